@@ -1,0 +1,35 @@
+# make test / make demo bootstrap .venv from nothing, then run.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+LINTED := src planners tests examples urdf
+
+.PHONY: test demo lint bench clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+lint: $(STAMP)
+	$(BIN)/ruff check $(LINTED)
+	$(BIN)/ruff format --check $(LINTED)
+	$(BIN)/mypy
+
+test: lint
+	$(BIN)/python -m pytest
+
+demo: $(STAMP)
+	$(BIN)/armplan demo
+
+# the full benchmarks whose figures go into closing notes (JSON under out/bench/)
+bench: $(STAMP)
+	$(BIN)/armplan bench ik --robot irb120 --solver clik --n 1000 --seed 0 --json out/bench/ik-irb120-clik.json
+	$(BIN)/armplan bench ik --robot ur5 --solver clik --n 1000 --seed 0 --json out/bench/ik-ur5-clik.json
+	$(BIN)/armplan bench fk --robot irb120 --n 10000 --json out/bench/fk-irb120.json
+	$(BIN)/armplan bench fk --robot ur5 --n 10000 --json out/bench/fk-ur5.json
+
+clean:
+	rm -rf $(VENV) out .pytest_cache .mypy_cache .ruff_cache

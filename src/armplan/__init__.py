@@ -1,0 +1,58 @@
+"""armplan: kinematics and motion planning for robot manipulators.
+
+Quick start::
+
+    import armplan
+    robot = armplan.load_robot("irb120")
+    pose = robot.fk([0, 0, 0, 0, 0, 0])          # tool0 in the base frame
+    result = armplan.ik.solve(robot, pose, solver="clik", seed=0)
+
+Conventions: SI units (m, rad); quaternions ordered (w, x, y, z); poses in the base frame.
+"""
+
+from . import ik
+from ._version import __version__
+from .errors import (
+    ArmplanError,
+    InvalidArgumentError,
+    JointLimitError,
+    MissingMeshError,
+    NonFiniteError,
+    QuaternionError,
+    RotationError,
+    ShapeError,
+    UnknownFrameError,
+    UnknownRobotError,
+    UnknownSolverError,
+    UnsupportedRobotError,
+    URDFError,
+)
+from .ik import IKResult, IKStatus
+from .pose import Pose, PoseError
+from .robot import FKBatch, Robot, available_robots, load_robot
+
+__all__ = [
+    "ArmplanError",
+    "FKBatch",
+    "IKResult",
+    "IKStatus",
+    "InvalidArgumentError",
+    "JointLimitError",
+    "MissingMeshError",
+    "NonFiniteError",
+    "Pose",
+    "PoseError",
+    "QuaternionError",
+    "Robot",
+    "RotationError",
+    "ShapeError",
+    "URDFError",
+    "UnknownFrameError",
+    "UnknownRobotError",
+    "UnknownSolverError",
+    "UnsupportedRobotError",
+    "__version__",
+    "available_robots",
+    "ik",
+    "load_robot",
+]

@@ -1,0 +1,90 @@
+"""Benchmark plumbing shared by the benchmark commands: run metadata, tables, JSON files."""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import os
+import platform
+import sys
+import tempfile
+from collections.abc import Sequence
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["Progress", "format_table", "percentile", "run_metadata", "write_json_atomic"]
+
+_PACKAGES = ("armplan", "pin", "coal", "ompl", "numpy", "meshcat", "example-robot-data")
+
+
+def run_metadata() -> dict[str, Any]:
+    """Versions of the stack and facts about the machine, for every benchmark record."""
+    versions: dict[str, str | None] = {}
+    for pkg in _PACKAGES:
+        try:
+            versions[pkg] = metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            versions[pkg] = None
+    return {
+        "versions": versions,
+        "python": sys.version.split()[0],
+        "machine": {
+            "cpu_count": os.cpu_count(),
+            "platform": platform.platform(),
+            "processor": platform.machine(),
+        },
+        "date_utc": _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds"),
+    }
+
+
+def percentile(values: Sequence[float], q: float) -> float:
+    """The q-th percentile of ``values`` (nan when empty)."""
+    return float(np.percentile(values, q)) if len(values) else float("nan")
+
+
+def format_table(rows: Sequence[Sequence[Any]], header: Sequence[str]) -> str:
+    """A plain-text table with right-aligned columns."""
+    cells = [[str(h) for h in header]] + [[_cell(v) for v in row] for row in rows]
+    widths = [max(len(r[i]) for r in cells) for i in range(len(header))]
+    lines = ["  ".join(c.rjust(w) for c, w in zip(r, widths, strict=True)) for r in cells]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines)
+
+
+def _cell(value: Any) -> str:
+    if isinstance(value, float):
+        return f"{value:.4g}"
+    return str(value)
+
+
+def write_json_atomic(path: str | os.PathLike[str], payload: dict[str, Any]) -> Path:
+    """Write ``payload`` as JSON via a temporary file and a rename: never a half-written file."""
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            json.dump(payload, fh, indent=2, sort_keys=False)
+            fh.write("\n")
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return target
+
+
+class Progress:
+    """Progress on stderr, about every 5 % of ``total``; silent when disabled."""
+
+    def __init__(self, total: int, label: str, enabled: bool = True) -> None:
+        self.total, self.label, self.enabled = total, label, enabled
+        self._step = max(1, total // 20)
+
+    def update(self, done: int) -> None:
+        if self.enabled and (done % self._step == 0 or done == self.total):
+            print(f"\r{self.label}: {done}/{self.total}", end="", file=sys.stderr, flush=True)
+            if done == self.total:
+                print(file=sys.stderr)

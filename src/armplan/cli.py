@@ -1,0 +1,240 @@
+"""The ``armplan`` command line (a leaf: it only calls the public API).
+
+Every error of armplan's hierarchy, and every bad argument, ends the program with exit code 2
+and one line on stderr: ``armplan: error: <what was wrong>``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from typing import Any, NoReturn
+
+import numpy as np
+
+from . import ik
+from .errors import ArmplanError, InvalidArgumentError
+from .pose import Pose
+from .robot import available_robots, load_robot
+
+__all__ = ["main"]
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:  # one line, not usage + message
+        self.exit(2, f"armplan: error: {message}\n")
+
+
+def _angles(values: Sequence[float], degrees: bool) -> np.ndarray:
+    arr = np.asarray(values, dtype=float)
+    return np.deg2rad(arr) if degrees else arr
+
+
+def _target_pose(args: argparse.Namespace) -> Pose:
+    given = [n for n in ("quaternion", "rpy", "euler") if getattr(args, n) is not None]
+    if len(given) > 1:
+        raise InvalidArgumentError(f"give one orientation, got --{' and --'.join(given)}")
+    if args.quaternion is not None:
+        return Pose.from_quaternion(args.position, args.quaternion, normalize=args.normalize)
+    if args.rpy is not None:
+        return Pose.from_rpy(args.position, _angles(args.rpy, args.degrees))
+    if args.euler is not None:
+        return Pose.from_euler(args.position, _angles(args.euler, args.degrees), args.order)
+    raise InvalidArgumentError(
+        "an orientation is required: --quaternion W X Y Z, --rpy R P Y "
+        "or --euler A B C [--order ZYX|ZYZ]"
+    )
+
+
+def _pose_json(pose: Pose) -> dict[str, Any]:
+    return {
+        "position": pose.position.tolist(),
+        "quaternion_wxyz": pose.quaternion_wxyz.tolist(),
+        "matrix": pose.matrix.tolist(),
+    }
+
+
+def _fmt_q(q: np.ndarray, degrees: bool) -> str:
+    vals = np.rad2deg(q) if degrees else q
+    unit = "deg" if degrees else "rad"
+    return "[" + ", ".join(f"{v:.6f}" for v in vals) + f"] {unit}"
+
+
+def cmd_robots(args: argparse.Namespace) -> int:
+    robots = available_robots()
+    if args.json:
+        print(json.dumps(robots, indent=2))
+    else:
+        width = max(map(len, robots))
+        for name, desc in robots.items():
+            print(f"{name.ljust(width)}  {desc}")
+    return 0
+
+
+def cmd_fk(args: argparse.Namespace) -> int:
+    robot = load_robot(args.robot)
+    q = robot.check_q(_angles(args.q, args.degrees), "--q")
+    pose = robot.fk(q, frame=args.frame)
+    if args.json:
+        print(json.dumps(_pose_json(pose)))
+        return 0
+    frame = args.frame or robot.ee_frame
+    print(f"{robot.name}: {frame} at q = {_fmt_q(q, args.degrees)}")
+    print(f"  position [m]            {np.array2string(pose.position, precision=9)}")
+    print(f"  quaternion (w, x, y, z) {np.array2string(pose.quaternion_wxyz, precision=9)}")
+    rpy = np.rad2deg(pose.rpy) if args.degrees else pose.rpy
+    print(
+        f"  rpy [{'deg' if args.degrees else 'rad'}]               "
+        f"{np.array2string(rpy, precision=6)}"
+    )
+    return 0
+
+
+def cmd_ik(args: argparse.Namespace) -> int:
+    robot = load_robot(args.robot)
+    target = _target_pose(args)
+    q_current = None if args.q_current is None else _angles(args.q_current, args.degrees)
+    result = ik.solve(
+        robot, target, solver=args.solver, q_current=q_current, seed=args.seed, frame=args.frame
+    )
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "status": result.status,
+                    "solutions": result.solutions.tolist(),
+                    "position_errors": result.position_errors.tolist(),
+                    "rotation_errors": result.rotation_errors.tolist(),
+                    "time_s": result.stats.time_s,
+                    "iterations": result.stats.iterations,
+                }
+            )
+        )
+        return 0
+    print(
+        f"{robot.name}: IK ({args.solver}) {result.status}, {len(result)} solution(s), "
+        f"{1e3 * result.stats.time_s:.2f} ms, {result.stats.iterations} iterations"
+    )
+    for s, pe, re in zip(
+        result.solutions, result.position_errors, result.rotation_errors, strict=True
+    ):
+        print(f"  {_fmt_q(s, args.degrees)}  |dp| {pe:.2e} m  |dR| {re:.2e} rad")
+    if not result.success:
+        print(
+            f"  best residual: {result.best_position_error:.3e} m, "
+            f"{result.best_rotation_error:.3e} rad"
+        )
+    return 0 if result.success else 1
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    from .bench import report
+
+    robot = load_robot(args.robot)
+    if args.bench == "ik":
+        from .bench.ik import IKBenchConfig, format_ik_report, run_ik_benchmark
+
+        record = run_ik_benchmark(
+            robot,
+            IKBenchConfig(args.robot, args.solver, args.n, args.seed),
+            progress=not args.quiet,
+        )
+        print(format_ik_report(record))
+    else:
+        from .bench.fk import FKBenchConfig, format_fk_report, run_fk_benchmark
+
+        record = run_fk_benchmark(robot, FKBenchConfig(args.robot, args.n, args.repeats, args.seed))
+        print(format_fk_report(record))
+    if args.json:
+        print(f"wrote {report.write_json_atomic(args.json, record)}")
+    return 130 if record.get("interrupted") else 0
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    from .demo import run_demo
+
+    print(run_demo(seed=args.seed))
+    return 0
+
+
+def _positive(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
+    return value
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(
+        prog="armplan",
+        description="Kinematics and motion planning for manipulators. "
+        "SI units (m, rad) unless --degrees; quaternions are (w, x, y, z).",
+    )
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    s = sub.add_parser("robots", help="list the robots load_robot knows by name")
+    s.add_argument("--json", action="store_true")
+    s.set_defaults(func=cmd_robots)
+
+    s = sub.add_parser("fk", help="forward kinematics of one configuration")
+    s.add_argument("--robot", default="irb120", help="name, URDF path (default irb120)")
+    s.add_argument("--q", type=float, nargs="+", required=True, help="joint values")
+    s.add_argument("--frame", help="frame (default: the end effector)")
+    s.add_argument("--degrees", action="store_true", help="angles in and out in degrees")
+    s.add_argument("--json", action="store_true", help="JSON in SI units")
+    s.set_defaults(func=cmd_fk)
+
+    s = sub.add_parser("ik", help="inverse kinematics of one pose")
+    s.add_argument("--robot", default="irb120")
+    s.add_argument("--solver", default="clik", choices=ik.available_solvers())
+    s.add_argument("--position", type=float, nargs=3, required=True, metavar=("X", "Y", "Z"))
+    s.add_argument("--quaternion", type=float, nargs=4, metavar=("W", "X", "Y", "Z"))
+    s.add_argument("--normalize", action="store_true", help="rescale a non-unit quaternion")
+    s.add_argument("--rpy", type=float, nargs=3, metavar=("ROLL", "PITCH", "YAW"))
+    s.add_argument("--euler", type=float, nargs=3, metavar=("A", "B", "C"))
+    s.add_argument("--order", default="ZYX", choices=["ZYX", "ZYZ"])
+    s.add_argument("--q-current", type=float, nargs="+", help="current configuration")
+    s.add_argument("--frame", help="frame the target is for (default: the end effector)")
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--degrees", action="store_true")
+    s.add_argument("--json", action="store_true")
+    s.set_defaults(func=cmd_ik)
+
+    s = sub.add_parser("bench", help="benchmarks: print a table, optionally write JSON")
+    bsub = s.add_subparsers(dest="bench", required=True, parser_class=_Parser)
+    b = bsub.add_parser("ik", help="IK on random reachable targets")
+    b.add_argument("--solver", default="clik", choices=ik.available_solvers())
+    b.add_argument("--n", type=_positive, default=1000)
+    b = bsub.add_parser("fk", help="FK per call and batched, vs raw Pinocchio")
+    b.add_argument("--n", type=_positive, default=10_000)
+    b.add_argument("--repeats", type=_positive, default=7)
+    for b in bsub.choices.values():
+        b.add_argument("--robot", default="irb120")
+        b.add_argument("--seed", type=int, default=0)
+        b.add_argument("--json", metavar="FILE", help="write the record here")
+        b.add_argument("--quiet", action="store_true", help="no progress on stderr")
+        b.set_defaults(func=cmd_bench)
+
+    s = sub.add_parser("demo", help="FK and IK of the IRB 120 on built-in defaults")
+    s.add_argument("--seed", type=int, default=0)
+    s.set_defaults(func=cmd_demo)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``armplan`` command."""
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args))
+    except ArmplanError as exc:
+        print(f"armplan: error: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("armplan: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

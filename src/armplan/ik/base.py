@@ -1,0 +1,228 @@
+"""The IK interface: the result type, the solver registry and :func:`solve`.
+
+A solver is a function ``(problem, options) -> IKResult`` registered under a name with its
+options dataclass; :func:`solve` validates the inputs, builds the options from keyword
+arguments (unknown names are an error listing the valid ones) and times the call.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any, Final
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .._checks import as_array, frozen
+from ..errors import InvalidArgumentError, UnknownSolverError
+from ..pose import Pose
+from ..robot.model import Robot
+
+__all__ = [
+    "IKProblem",
+    "IKResult",
+    "IKStats",
+    "IKStatus",
+    "available_solvers",
+    "register_solver",
+    "solve",
+]
+
+
+class IKStatus:
+    """Values of :attr:`IKResult.status`."""
+
+    SOLVED: Final = "solved"  # at least one solution within tolerance and limits
+    UNREACHABLE: Final = "unreachable"  # proved (or judged) to have no solution in the limits
+    MAX_ITERATIONS: Final = "max_iterations"  # budget spent without a solution
+
+
+@dataclass(frozen=True)
+class IKStats:
+    """Work done by a solve."""
+
+    iterations: int = 0
+    fk_evaluations: int = 0
+    restarts: int = 0
+    time_s: float = 0.0
+
+
+@dataclass(frozen=True)
+class IKProblem:
+    """What a registered solver receives: the robot, the target of ``frame`` (base frame),
+    an optional current configuration and a seeded generator."""
+
+    robot: Robot
+    target: Pose
+    frame: str
+    q_current: NDArray[np.float64] | None
+    rng: np.random.Generator
+
+
+@dataclass(frozen=True, eq=False)
+class IKResult:
+    """Outcome of an IK solve.
+
+    Attributes:
+        status: one of :class:`IKStatus`.
+        solutions: (k, dof) configurations [rad] inside the joint limits, k >= 0.
+        position_errors: (k,) [m], ``|p_fk - p_target|`` of each solution.
+        rotation_errors: (k,) [rad], angle of ``R_fk^T R_target``.
+        target: the target pose of ``frame`` in the base frame.
+        best_q: when no solution was found, the configuration with the smallest residual.
+        best_position_error, best_rotation_error: that residual [m], [rad].
+    """
+
+    status: str
+    solutions: NDArray[np.float64]
+    position_errors: NDArray[np.float64]
+    rotation_errors: NDArray[np.float64]
+    target: Pose
+    solver: str
+    frame: str
+    stats: IKStats = field(default_factory=IKStats)
+    best_q: NDArray[np.float64] | None = None
+    best_position_error: float = float("inf")
+    best_rotation_error: float = float("inf")
+
+    def __post_init__(self) -> None:
+        sols = np.asarray(self.solutions, dtype=np.float64)
+        if sols.ndim != 2:
+            raise InvalidArgumentError(f"solutions must be (k, dof), got shape {sols.shape}")
+        k = sols.shape[0]
+        for name in ("position_errors", "rotation_errors"):
+            arr = np.asarray(getattr(self, name), dtype=np.float64).reshape(-1)
+            if arr.shape != (k,):
+                raise InvalidArgumentError(f"{name} must have shape ({k},), got {arr.shape}")
+            object.__setattr__(self, name, frozen(arr))
+        object.__setattr__(self, "solutions", frozen(sols))
+        if self.best_q is not None:
+            object.__setattr__(self, "best_q", frozen(np.asarray(self.best_q)))
+        if k and not np.isfinite(self.best_position_error):
+            i = int(np.argmin(self.position_errors + self.rotation_errors))
+            object.__setattr__(self, "best_q", self.solutions[i])
+            object.__setattr__(self, "best_position_error", float(self.position_errors[i]))
+            object.__setattr__(self, "best_rotation_error", float(self.rotation_errors[i]))
+
+    @property
+    def success(self) -> bool:
+        """True when the status is "solved"."""
+        return self.status == IKStatus.SOLVED
+
+    def __len__(self) -> int:
+        return int(self.solutions.shape[0])
+
+    def distances(self, q: ArrayLike, weights: ArrayLike | None = None) -> NDArray[np.float64]:
+        """Weighted joint distance ``sqrt(sum w_i (s_i - q_i)^2)`` of every solution to ``q``."""
+        dof = self.solutions.shape[1]
+        q = as_array(q, (dof,), "q")
+        w = np.ones(dof) if weights is None else as_array(weights, (dof,), "weights")
+        if np.any(w < 0):
+            raise InvalidArgumentError(f"weights must be >= 0, got {w.tolist()}")
+        return np.sqrt(((self.solutions - q) ** 2 * w).sum(axis=1))
+
+    def nearest(
+        self,
+        q: ArrayLike,
+        weights: ArrayLike | None = None,
+        max_jump: float | ArrayLike | None = None,
+    ) -> NDArray[np.float64] | None:
+        """The solution closest to ``q`` in weighted joint distance, or None if there is none.
+
+        ``max_jump`` [rad], a scalar or (dof,), excludes solutions with any joint moving more.
+        """
+        if len(self) == 0:
+            return None
+        d = self.distances(q, weights)
+        if max_jump is not None:
+            dof = self.solutions.shape[1]
+            jump = np.broadcast_to(np.asarray(max_jump, dtype=np.float64), (dof,))
+            ok = np.all(np.abs(self.solutions - np.asarray(q)) <= jump, axis=1)
+            d = np.where(ok, d, np.inf)
+            if not np.any(ok):
+                return None
+        return self.solutions[int(np.argmin(d))].copy()
+
+
+SolverFn = Callable[[IKProblem, Any], IKResult]
+
+
+@dataclass(frozen=True)
+class _Entry:
+    fn: SolverFn
+    options: type
+
+
+_REGISTRY: dict[str, _Entry] = {}
+
+
+def register_solver(name: str, options: type) -> Callable[[SolverFn], SolverFn]:
+    """Decorator registering ``fn(problem, options) -> IKResult`` under ``name``.
+
+    ``options`` is a dataclass whose fields are the solver's keyword options.
+    """
+    if not dataclasses.is_dataclass(options):
+        raise InvalidArgumentError(f"options of solver {name!r} must be a dataclass type")
+
+    def decorator(fn: SolverFn) -> SolverFn:
+        _REGISTRY[name] = _Entry(fn, options)
+        return fn
+
+    return decorator
+
+
+def available_solvers() -> tuple[str, ...]:
+    """Names of the registered IK solvers."""
+    return tuple(sorted(_REGISTRY))
+
+
+def solve(
+    robot: Robot,
+    target: Pose | ArrayLike,
+    solver: str = "clik",
+    q_current: ArrayLike | None = None,
+    seed: int | np.random.Generator | None = None,
+    frame: str | None = None,
+    **options: Any,
+) -> IKResult:
+    """Solve IK for the pose ``target`` of ``frame`` (default: the robot's end effector).
+
+    Args:
+        target: a :class:`Pose` or a 4×4 homogeneous matrix, in the base frame.
+        solver: a registered name (see :func:`available_solvers`).
+        q_current: the robot's configuration (dof,) [rad], inside the limits; solvers start
+            from it or rank solutions by it.
+        seed: seed or generator for the solver's random choices (restarts, sampling).
+        **options: fields of the solver's options dataclass.
+
+    Raises:
+        UnknownSolverError, InvalidArgumentError (bad option), ShapeError, JointLimitError.
+    """
+    if solver not in _REGISTRY:
+        raise UnknownSolverError(
+            f"unknown IK solver {solver!r}; registered: {', '.join(available_solvers())}"
+        )
+    entry = _REGISTRY[solver]
+    pose = target if isinstance(target, Pose) else Pose.from_matrix(target)
+    frame_name = robot.ee_frame if frame is None else frame
+    robot.frame_id(frame_name)
+    q0 = None if q_current is None else robot.require_within_limits(q_current, "q_current")
+    opts = _build_options(solver, entry.options, options)
+    problem = IKProblem(robot, pose, frame_name, q0, np.random.default_rng(seed))
+    start = time.perf_counter()
+    result = entry.fn(problem, opts)
+    elapsed = time.perf_counter() - start
+    return dataclasses.replace(result, stats=dataclasses.replace(result.stats, time_s=elapsed))
+
+
+def _build_options(solver: str, options_type: type, options: dict[str, Any]) -> Any:
+    valid = [f.name for f in dataclasses.fields(options_type)]
+    unknown = sorted(set(options) - set(valid))
+    if unknown:
+        raise InvalidArgumentError(
+            f"solver {solver!r} has no option(s) {', '.join(unknown)}; valid: {', '.join(valid)}"
+        )
+    return options_type(**options)

@@ -1,0 +1,353 @@
+"""Loading robots: built-in URDFs, example-robot-data robots, URDF files and XML strings.
+
+Pinocchio's URDF parser (urdfdom) prints its reason for rejecting a file on the C++ stderr
+and raises a bare "does not contain a valid URDF model"; :func:`robot_from_xml` captures that
+stderr so the :class:`~armplan.errors.URDFError` carries the parser's own message.
+example-robot-data 6.0.0 on PyPI ships only the URDFs and meshes, under
+``<site-packages>/cmeel.prefix/share/example-robot-data/robots``; ``package://`` mesh paths
+resolve against ``.../cmeel.prefix/share``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import site
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from ..errors import MissingMeshError, UnknownRobotError, URDFError
+from .model import Robot
+
+__all__ = [
+    "BUILTIN_ROBOTS",
+    "ERD_ROBOTS",
+    "available_robots",
+    "build_geometry",
+    "builtin_urdf_dir",
+    "erd_share_dir",
+    "load_robot",
+    "robot_from_xml",
+]
+
+
+@dataclass(frozen=True)
+class RobotEntry:
+    """Where a named robot's files are and how to set it up."""
+
+    urdf: str
+    srdf: str | None = None
+    ee_frame: str | None = None
+    locked_joints: tuple[str, ...] = ()
+    description: str = ""
+
+
+BUILTIN_ROBOTS: dict[str, RobotEntry] = {
+    "irb120": RobotEntry(
+        "irb120.urdf", "irb120.srdf", "tool0", (), "ABB IRB 120, 6R, 0.58 m reach"
+    ),
+    "planar2r": RobotEntry("planar_2r.urdf", None, "tool0", (), "planar 2R arm, links 1.0, 0.8 m"),
+    "planar3r": RobotEntry(
+        "planar_3r.urdf", None, "tool0", (), "planar 3R arm, links 1.0, 0.8, 0.5 m"
+    ),
+}
+
+_PANDA_FINGERS = ("panda_finger_joint1", "panda_finger_joint2")
+ERD_ROBOTS: dict[str, RobotEntry] = {
+    "ur3": RobotEntry(
+        "ur_description/urdf/ur3_robot.urdf",
+        "ur_description/srdf/ur3.srdf",
+        "tool0",
+        (),
+        "Universal Robots UR3 (example-robot-data)",
+    ),
+    "ur5": RobotEntry(
+        "ur_description/urdf/ur5_robot.urdf",
+        "ur_description/srdf/ur5.srdf",
+        "tool0",
+        (),
+        "Universal Robots UR5 (example-robot-data)",
+    ),
+    "ur10": RobotEntry(
+        "ur_description/urdf/ur10_robot.urdf",
+        "ur_description/srdf/ur10.srdf",
+        "tool0",
+        (),
+        "Universal Robots UR10 (example-robot-data)",
+    ),
+    "panda": RobotEntry(
+        "panda_description/urdf/panda.urdf",
+        "panda_description/srdf/panda.srdf",
+        "panda_hand_tcp",
+        _PANDA_FINGERS,
+        "Franka Emika Panda, 7R, fingers locked (example-robot-data)",
+    ),
+    "z1": RobotEntry(
+        "z1_description/urdf/z1.urdf",
+        None,
+        "link06",
+        ("jointGripper",),
+        "Unitree Z1, 6R, gripper locked (example-robot-data)",
+    ),
+}
+
+
+def builtin_urdf_dir() -> Path:
+    """The folder of armplan's own URDFs (the repository's ``urdf/``)."""
+    return Path(str(resources.files("armplan.urdf")))
+
+
+def erd_share_dir() -> Path | None:
+    """``.../cmeel.prefix/share`` holding example-robot-data, or None if it is not installed."""
+    roots = [*site.getsitepackages(), site.getusersitepackages(), *sys.path]
+    for root in roots:
+        share = Path(root) / "cmeel.prefix" / "share"
+        if (share / "example-robot-data" / "robots").is_dir():
+            return share
+    return None
+
+
+def available_robots() -> dict[str, str]:
+    """Names accepted by :func:`load_robot`, with a one-line description."""
+    return {name: e.description for name, e in {**BUILTIN_ROBOTS, **ERD_ROBOTS}.items()}
+
+
+def load_robot(
+    name_or_path: str | os.PathLike[str],
+    *,
+    ee_frame: str | None = None,
+    package_dirs: Sequence[str | os.PathLike[str]] = (),
+    locked_joints: Sequence[str] | None = None,
+) -> Robot:
+    """Load a robot by built-in name (``irb120``, ``planar2r``, ``planar3r``), by
+    example-robot-data name (``ur5``, ``panda``, ...), from a URDF file path, or from URDF XML.
+
+    Args:
+        ee_frame: end-effector frame; default ``tool0`` where it exists, else the robot's entry,
+            else the last body frame on the last joint.
+        package_dirs: extra folders for ``package://`` meshes.
+        locked_joints: joints to remove (held at 0 or their nearest limit); named robots have
+            defaults (e.g. the Panda's fingers).
+
+    Raises:
+        UnknownRobotError: not a known name, not a file, not XML.
+        URDFError: the file cannot be read or parsed (with the parser's message).
+        MissingMeshError: a referenced mesh does not exist.
+    """
+    text = os.fspath(name_or_path)
+    dirs = [os.fspath(d) for d in package_dirs]
+    if text.lstrip().startswith("<"):
+        return robot_from_xml(
+            text, name=None, package_dirs=dirs, ee_frame=ee_frame, locked_joints=locked_joints or ()
+        )
+    key = text.lower()
+    if key in BUILTIN_ROBOTS:
+        entry = BUILTIN_ROBOTS[key]
+        folder = builtin_urdf_dir()
+        return _from_entry(key, entry, folder, folder, dirs, ee_frame, locked_joints)
+    if key in ERD_ROBOTS:
+        share = erd_share_dir()
+        if share is None:
+            raise UnknownRobotError(
+                f"robot {text!r} comes from example-robot-data, which is not installed "
+                "(pip install example-robot-data)"
+            )
+        folder = share / "example-robot-data" / "robots"
+        return _from_entry(key, ERD_ROBOTS[key], folder, share, dirs, ee_frame, locked_joints)
+    path = Path(text).expanduser()
+    if path.is_file():
+        return robot_from_file(
+            path, package_dirs=dirs, ee_frame=ee_frame, locked_joints=locked_joints or ()
+        )
+    if path.suffix.lower() in (".urdf", ".xml") or os.sep in text:
+        raise URDFError(f"URDF file {text!r} does not exist")
+    names = ", ".join(available_robots())
+    raise UnknownRobotError(
+        f"unknown robot {text!r}: use one of {names}, a URDF file path, or URDF XML text"
+    )
+
+
+def _from_entry(
+    name: str,
+    entry: RobotEntry,
+    folder: Path,
+    share: Path,
+    dirs: list[str],
+    ee_frame: str | None,
+    locked: Sequence[str] | None,
+) -> Robot:
+    srdf = folder / entry.srdf if entry.srdf and (folder / entry.srdf).is_file() else None
+    return robot_from_file(
+        folder / entry.urdf,
+        name=name,
+        package_dirs=[*dirs, str(share)],
+        ee_frame=ee_frame or entry.ee_frame,
+        locked_joints=entry.locked_joints if locked is None else locked,
+        srdf_path=srdf,
+    )
+
+
+def robot_from_file(
+    path: Path,
+    *,
+    name: str | None = None,
+    package_dirs: Sequence[str] = (),
+    ee_frame: str | None = None,
+    locked_joints: Sequence[str] = (),
+    srdf_path: Path | None = None,
+) -> Robot:
+    """Load a URDF file (see :func:`load_robot`)."""
+    try:
+        xml = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise URDFError(f"cannot read URDF file {str(path)!r}: {exc}") from None
+    return robot_from_xml(
+        xml,
+        name=name,
+        source=str(path),
+        urdf_path=path,
+        package_dirs=package_dirs,
+        ee_frame=ee_frame,
+        locked_joints=locked_joints,
+        srdf_path=srdf_path,
+    )
+
+
+def robot_from_xml(
+    xml: str,
+    *,
+    name: str | None = None,
+    source: str = "<URDF string>",
+    urdf_path: Path | None = None,
+    package_dirs: Sequence[str] = (),
+    ee_frame: str | None = None,
+    locked_joints: Sequence[str] = (),
+    srdf_path: Path | None = None,
+) -> Robot:
+    """Build a :class:`Robot` from URDF text; ``source`` names it in error messages."""
+    try:
+        root = ET.fromstring(xml)
+    except ET.ParseError as exc:
+        raise URDFError(f"{source}: malformed XML: {exc}") from None
+    if root.tag != "robot":
+        raise URDFError(f"{source}: the root element is <{root.tag}>, a URDF needs <robot>")
+    base_dir = urdf_path.parent if urdf_path is not None else Path.cwd()
+    check_meshes(root, source, base_dir, package_dirs)
+    with _captured_stderr() as captured:
+        try:
+            full = pin.buildModelFromXML(xml)
+        except (ValueError, RuntimeError) as exc:
+            failure: Exception | None = exc
+        else:
+            failure = None
+    if failure is not None:
+        detail = " ".join("".join(captured).split()) or str(failure)
+        raise URDFError(f"{source}: the URDF parser rejected it: {detail}")
+    model = full
+    locked = list(locked_joints)
+    if locked:
+        missing = [j for j in locked if not full.existJointName(j)]
+        if missing:
+            raise URDFError(
+                f"{source}: locked joints {missing} do not exist; joints: "
+                f"{', '.join(full.names[1:])}"
+            )
+        q_ref = np.clip(pin.neutral(full), full.lowerPositionLimit, full.upperPositionLimit)
+        model = pin.buildReducedModel(full, [full.getJointId(j) for j in locked], q_ref)
+    return Robot(
+        model,
+        name=name or root.get("name") or "robot",
+        urdf_xml=xml,
+        urdf_path=urdf_path,
+        srdf_path=srdf_path,
+        package_dirs=package_dirs,
+        ee_frame=ee_frame,
+        full_model=full,
+        locked_joints=locked,
+    )
+
+
+def check_meshes(
+    root: ET.Element, source: str, base_dir: Path, package_dirs: Sequence[str]
+) -> None:
+    """Raise MissingMeshError for the first ``<mesh filename>`` that resolves to no file."""
+    for link in root.iter("link"):
+        for mesh in link.iter("mesh"):
+            filename = mesh.get("filename", "")
+            if resolve_mesh(filename, base_dir, package_dirs) is None:
+                searched = [str(base_dir), *package_dirs]
+                raise MissingMeshError(
+                    f"{source}: mesh {filename!r} of link {link.get('name')!r} not found "
+                    f"(searched: {', '.join(searched)}); pass package_dirs=[...] holding it"
+                )
+
+
+def resolve_mesh(filename: str, base_dir: Path, package_dirs: Sequence[str]) -> Path | None:
+    """The file a URDF mesh reference points to, or None."""
+    if filename.startswith("package://"):
+        rest = filename[len("package://") :]
+        candidates = [Path(d) / rest for d in package_dirs]
+    elif filename.startswith("file://"):
+        candidates = [Path(filename[len("file://") :])]
+    else:
+        candidates = [base_dir / filename, *(Path(d) / filename for d in package_dirs)]
+    return next((c for c in candidates if c.is_file()), None)
+
+
+def build_geometry(robot: Robot, kind: pin.GeometryType) -> pin.GeometryModel:
+    """The robot's collision or visual GeometryModel, reduced like its model.
+
+    For collision models every pair is added, then pairs on the same or on adjacent joints
+    (parent and child, which touch by construction) are removed, then the SRDF's disabled pairs.
+    """
+    dirs = list(robot.package_dirs)
+    if robot.urdf_path is not None:
+        dirs.append(str(robot.urdf_path.parent))
+    full = robot._full_model
+    with _captured_stderr():
+        geom = pin.buildGeomFromUrdfString(full, robot.urdf_xml, kind, package_dirs=dirs)
+    if robot.locked_joints:
+        q_ref = np.clip(pin.neutral(full), full.lowerPositionLimit, full.upperPositionLimit)
+        ids = [full.getJointId(j) for j in robot.locked_joints]
+        _, geom = pin.buildReducedModel(full, geom, ids, q_ref)
+    if kind == pin.GeometryType.COLLISION:
+        geom.addAllCollisionPairs()
+        _remove_adjacent_pairs(robot.model, geom)
+        if robot.srdf_path is not None:
+            pin.removeCollisionPairs(robot.model, geom, str(robot.srdf_path))
+    return geom
+
+
+def _remove_adjacent_pairs(model: pin.Model, geom: pin.GeometryModel) -> None:
+    objects = geom.geometryObjects
+    for pair in list(geom.collisionPairs):
+        a, b = objects[pair.first].parentJoint, objects[pair.second].parentJoint
+        if a == b or model.parents[a] == b or model.parents[b] == a:
+            geom.removeCollisionPair(pair)
+
+
+@contextlib.contextmanager
+def _captured_stderr() -> Iterator[list[str]]:
+    """Redirect the process's fd 2 (C++ stderr included) into a temporary file; on exit the
+    yielded list holds what was written."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    captured: list[str] = []
+    with tempfile.TemporaryFile(mode="w+") as tmp:
+        os.dup2(tmp.fileno(), 2)
+        try:
+            yield captured
+        finally:
+            sys.stderr.flush()
+            os.dup2(saved, 2)
+            os.close(saved)
+            tmp.seek(0)
+            captured.append(tmp.read())

@@ -1,0 +1,217 @@
+"""The armplan command: outputs in SI units, JSON keys, one-line errors, benchmarks."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import armplan
+from armplan.cli import main
+
+
+def nums(values) -> list[str]:
+    return [repr(float(v)) for v in values]
+
+
+def run(capsys, *args: str) -> tuple[int, str, str]:
+    try:
+        code = main(list(args))
+    except SystemExit as exc:  # argparse errors
+        code = exc.code
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_robots(capsys):
+    code, out, _ = run(capsys, "robots", "--json")
+    assert code == 0 and {"irb120", "ur5", "panda"} <= set(json.loads(out))
+
+
+def test_fk_json_in_si_units(capsys, irb120):
+    code, out, _ = run(
+        capsys, "fk", "--robot", "irb120", "--q", "0", "0", "0", "0", "0", "0", "--json"
+    )
+    data = json.loads(out)
+    assert code == 0 and set(data) == {"position", "quaternion_wxyz", "matrix"}
+    np.testing.assert_allclose(data["position"], [0.374, 0, 0.63], atol=1e-12)
+    np.testing.assert_allclose(data["quaternion_wxyz"], [math.sqrt(0.5), 0, math.sqrt(0.5), 0])
+    code, out, _ = run(
+        capsys, "fk", "--q", "10", "20", "30", "40", "50", "60", "--degrees", "--json"
+    )
+    q = np.deg2rad([10, 20, 30, 40, 50, 60])
+    np.testing.assert_allclose(json.loads(out)["matrix"], irb120.fk(q).matrix, atol=1e-15)
+    code, out, _ = run(capsys, "fk", "--q", "0", "0", "0", "0", "0", "0")
+    assert code == 0 and "quaternion (w, x, y, z)" in out
+
+
+def test_ik_json_reproduces_the_target(capsys, irb120):
+    q = np.array([0.3, -0.2, 0.4, 0.5, -0.6, 0.7])
+    pose = irb120.fk(q)
+    args = [
+        "ik",
+        "--robot",
+        "irb120",
+        "--solver",
+        "clik",
+        "--position",
+        *nums(pose.position),
+        "--quaternion",
+        *nums(pose.quaternion_wxyz),
+        "--json",
+    ]
+    code, out, _ = run(capsys, *args)
+    data = json.loads(out)
+    assert code == 0 and data["status"] == "solved"
+    assert set(data) >= {"status", "solutions", "position_errors", "rotation_errors", "time_s"}
+    for sol in data["solutions"]:
+        assert irb120.fk(sol).isclose(pose)
+    code, out, _ = run(capsys, *args[:-1], "--degrees")  # text output
+    assert code == 0 and "deg" in out
+
+
+def test_ik_with_rpy_in_degrees(capsys, irb120):
+    pose = irb120.fk(np.deg2rad([10, 10, 10, 10, 10, 10]))
+    rpy = np.rad2deg(pose.rpy)
+    code, out, _ = run(
+        capsys, "ik", "--position", *nums(pose.position), "--rpy", *nums(rpy), "--degrees", "--json"
+    )
+    assert code == 0
+    assert irb120.fk(json.loads(out)["solutions"][0]).isclose(pose)
+
+
+@pytest.mark.parametrize(
+    ("args", "words"),
+    [
+        (["fk", "--robot", "kuka", "--q", "0"], "unknown robot 'kuka'"),
+        (["fk", "--q", "0", "0"], "shape (6,), got (2,)"),
+        (["ik", "--position", "0.3", "0", "0.5", "--quaternion", "1", "1", "0", "0"], "norm"),
+        (["ik", "--position", "0.3", "0", "0.5"], "orientation is required"),
+        (
+            [
+                "ik",
+                "--position",
+                "0.3",
+                "0",
+                "0.5",
+                "--rpy",
+                "0",
+                "0",
+                "0",
+                "--quaternion",
+                "1",
+                "0",
+                "0",
+                "0",
+            ],
+            "give one orientation",
+        ),
+        (
+            [
+                "ik",
+                "--position",
+                "0.3",
+                "0",
+                "0.5",
+                "--rpy",
+                "0",
+                "0",
+                "0",
+                "--q-current",
+                "0",
+                "0",
+                "3",
+                "0",
+                "0",
+                "0",
+            ],
+            "outside its limits",
+        ),
+        (["ik", "--solver", "magic", "--position", "0", "0", "0"], "invalid choice"),
+        (["bench", "ik", "--n", "0"], "must be >= 1"),
+    ],
+)
+def test_bad_input_is_one_line_and_non_zero(capsys, args, words):
+    code, _, err = run(capsys, *args)
+    assert code == 2
+    assert err.count("\n") == 1 and err.startswith("armplan: error: ")
+    assert words in err
+
+
+def test_unreached_ik_exits_one(capsys):
+    code, out, _ = run(capsys, "ik", "--position", "3", "0", "0", "--rpy", "0", "0", "0")
+    assert code == 1 and "max_iterations" in out and "best residual" in out
+
+
+def test_bench_ik_small_writes_json(capsys, tmp_path):
+    path = tmp_path / "out" / "ik.json"
+    code, out, _ = run(
+        capsys,
+        "bench",
+        "ik",
+        "--robot",
+        "irb120",
+        "--n",
+        "20",
+        "--seed",
+        "0",
+        "--json",
+        str(path),
+        "--quiet",
+    )
+    assert code == 0 and "success" in out and "median ms" in out
+    record = json.loads(path.read_text())
+    f = record["figures"]
+    assert record["inputs"] == {
+        "robot": "irb120",
+        "solver": "clik",
+        "n": 20,
+        "seed": 0,
+        "dof": 6,
+        "ee_frame": "tool0",
+    }
+    assert f["success_rate"] >= 0.9 and f["verified_rate"] == f["success_rate"]
+    assert f["max_position_error_m"] <= 1e-9 and f["time_p95_s"] >= f["time_median_s"] > 0
+    assert record["versions"]["pin"].startswith("4.") and record["machine"]["cpu_count"] >= 1
+    assert [p.name for p in path.parent.iterdir()] == ["ik.json"]  # no temporary left
+
+
+def test_bench_fk_small(capsys, tmp_path):
+    path = tmp_path / "fk.json"
+    code, out, _ = run(
+        capsys, "bench", "fk", "--robot", "ur5", "--n", "300", "--repeats", "2", "--json", str(path)
+    )
+    record = json.loads(path.read_text())
+    assert code == 0 and "ratio to baseline" in out
+    assert record["figures"]["fk_batch_max_position_diff_m"] < 1e-12
+    assert record["figures"]["fk_batch_per_config_s"] > 0
+
+
+def test_bench_interrupt_keeps_finished_results(monkeypatch, irb120):
+    from armplan.bench import ik as bench_ik
+
+    calls = {"n": 0}
+    real = bench_ik.ik.solve
+
+    def flaky(*args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] == 6:
+            raise KeyboardInterrupt
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(bench_ik.ik, "solve", flaky)
+    record = bench_ik.run_ik_benchmark(irb120, bench_ik.IKBenchConfig("irb120", n=50))
+    assert record["interrupted"] and record["poses_done"] == 5
+    assert record["figures"]["success_rate"] == 1.0
+
+
+def test_demo_and_console_script():
+    out = subprocess.run(
+        [sys.executable, "-m", "armplan.cli", "demo"], capture_output=True, text=True, check=True
+    ).stdout
+    assert "reproduces the target pose: True" in out
+    assert armplan.__version__

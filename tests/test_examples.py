@@ -1,0 +1,32 @@
+"""Every script in examples/ runs headless and succeeds."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+EXAMPLES = sorted((Path(__file__).parent.parent / "examples").glob("[0-9][0-9]_*.py"))
+
+
+def test_there_are_examples():
+    assert len(EXAMPLES) >= 2
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=[p.stem for p in EXAMPLES])
+def test_example_runs(path: Path, capsys):
+    spec = importlib.util.spec_from_file_location(path.stem, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    args = ["--headless"] + (["--n", "500"] if "batch" in path.stem else [])
+    assert module.main(args) == 0
+    assert capsys.readouterr().out.strip()
+
+
+def test_example_helpers_compute_the_right_thing():
+    spec = importlib.util.spec_from_file_location("ex1", EXAMPLES[0])
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    out = module.fk_ik_round_trip(seed=3)
+    assert out["robot"].fk(out["solution"]).isclose(out["pose"])

@@ -1,0 +1,129 @@
+"""Loading robots by name, file and XML; every loading error path."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import armplan
+from armplan.errors import (
+    MissingMeshError,
+    UnknownFrameError,
+    UnknownRobotError,
+    UnsupportedRobotError,
+    URDFError,
+)
+from armplan.robot.loaders import builtin_urdf_dir, erd_share_dir
+
+ONE_JOINT = """<robot name="one">
+  <link name="a"/><link name="b">{geom}</link>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>"""
+
+
+def test_builtin_and_erd_robots_load():
+    names = armplan.available_robots()
+    assert {"irb120", "planar2r", "planar3r", "ur5", "panda"} <= set(names)
+    panda = armplan.load_robot("panda")
+    assert panda.dof == 7 and panda.ee_frame == "panda_hand_tcp"
+    assert "panda_finger_joint1" not in panda.joint_names
+    # meshes resolved through package_dirs: the UR5 collision meshes are loaded
+    ur5 = armplan.load_robot("UR5")
+    assert ur5.collision_model.ngeoms > 0 and ur5.visual_model.ngeoms > 0
+
+
+def test_load_from_path_and_xml_string_agree(tmp_path):
+    path = builtin_urdf_dir() / "irb120.urdf"
+    from_path = armplan.load_robot(path)
+    from_xml = armplan.load_robot(path.read_text())
+    q = from_path.random_configuration(1)
+    assert from_path.fk(q).isclose(from_xml.fk(q), 0, 0)
+    assert from_path.urdf_path == path and from_xml.urdf_path is None
+
+
+def test_erd_file_with_package_dirs(tmp_path):
+    share = erd_share_dir()
+    assert share is not None
+    urdf = share / "example-robot-data/robots/ur_description/urdf/ur5_robot.urdf"
+    robot = armplan.load_robot(urdf, package_dirs=[share])
+    assert robot.dof == 6 and robot.collision_model.ngeoms == 8
+    with pytest.raises(MissingMeshError, match=r"package://.*not found.*package_dirs"):
+        armplan.load_robot(urdf)
+
+
+def test_ee_frame_override_and_unknown_frame():
+    robot = armplan.load_robot("irb120", ee_frame="flange")
+    assert robot.ee_frame == "flange"
+    with pytest.raises(UnknownFrameError, match="frames: .*tool0"):
+        armplan.load_robot("irb120", ee_frame="nope")
+
+
+def test_unknown_robot_lists_names():
+    with pytest.raises(UnknownRobotError, match="irb120.*planar2r.*ur5.*panda"):
+        armplan.load_robot("kuka")
+
+
+def test_missing_file():
+    with pytest.raises(URDFError, match="does not exist"):
+        armplan.load_robot("/no/such/robot.urdf")
+
+
+def test_malformed_xml_names_the_file(tmp_path: Path):
+    bad = tmp_path / "bad.urdf"
+    bad.write_text("<robot name='x'><link name='a'></robot>")
+    with pytest.raises(URDFError, match=r"bad\.urdf: malformed XML.*line 1"):
+        armplan.load_robot(bad)
+
+
+def test_parser_message_is_carried(tmp_path: Path):
+    bad = tmp_path / "nolimits.urdf"
+    bad.write_text(
+        ONE_JOINT.format(geom="").replace(
+            '<limit lower="-1" upper="1" effort="1" velocity="1"/>', ""
+        )
+    )
+    with pytest.raises(URDFError, match=r"nolimits\.urdf.*does not specify limits"):
+        armplan.load_robot(bad)
+
+
+def test_not_a_robot_root():
+    with pytest.raises(URDFError, match="<robot>"):
+        armplan.load_robot("<sdf version='1.6'/>")
+
+
+def test_missing_mesh(tmp_path: Path):
+    path = tmp_path / "mesh.urdf"
+    path.write_text(
+        ONE_JOINT.format(
+            geom='<visual><geometry><mesh filename="meshes/arm.stl"/></geometry></visual>'
+        )
+    )
+    with pytest.raises(MissingMeshError, match=r"meshes/arm\.stl.*link 'b'"):
+        armplan.load_robot(path)
+    (tmp_path / "meshes").mkdir()
+    (tmp_path / "meshes" / "arm.stl").write_text("solid empty\nendsolid empty\n")
+    assert armplan.load_robot(path).dof == 1  # found relative to the URDF's folder
+
+
+def test_unsupported_joint():
+    xml = """<robot name="f"><link name="a"/><link name="b"/>
+      <joint name="free" type="floating"><parent link="a"/><child link="b"/></joint></robot>"""
+    with pytest.raises(UnsupportedRobotError, match="free.*revolute"):
+        armplan.load_robot(xml)
+
+
+def test_bad_locked_joint():
+    with pytest.raises(URDFError, match=r"locked joints \['elbow'\].*joint_1"):
+        armplan.load_robot("irb120", locked_joints=["elbow"])
+
+
+def test_locked_joint_reduces_dof():
+    robot = armplan.load_robot("irb120", locked_joints=["joint_6"])
+    assert robot.dof == 5
+    full = armplan.load_robot("irb120")
+    q = np.array([0.1, 0.2, -0.3, 0.4, 0.5])
+    assert robot.fk(q).isclose(full.fk(np.r_[q, 0.0]), 1e-15, 1e-15)
+    assert robot.collision_model.ngeoms == 12

@@ -1,0 +1,1 @@
+"""Robot descriptions written for armplan (installed as the data package ``armplan.urdf``)."""
