@@ -127,3 +127,10 @@ def test_locked_joint_reduces_dof():
     q = np.array([0.1, 0.2, -0.3, 0.4, 0.5])
     assert robot.fk(q).isclose(full.fk(np.r_[q, 0.0]), 1e-15, 1e-15)
     assert robot.collision_model.ngeoms == 12
+
+
+def test_unreadable_file(tmp_path: Path):
+    bad = tmp_path / "latin1.urdf"
+    bad.write_bytes(b"<robot name='\xff\xfe'/>")
+    with pytest.raises(URDFError, match=r"cannot read URDF file .*latin1\.urdf"):
+        armplan.load_robot(bad)
