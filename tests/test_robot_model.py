@@ -287,3 +287,30 @@ def test_dh_errors():
         Robot.from_dh([0, 0, 0], [0, 0], [0, 0, 0])
     with pytest.raises(armplan.InvalidArgumentError, match="lower limit"):
         Robot.from_dh([0], [1], [0], lower=[1.0], upper=[0.0])
+
+
+@pytest.mark.parametrize("name", ["irb120", "ur5", "panda", "planar3r"])
+def test_jacobian_batch_equals_pinocchio(robots, name):
+    robot = robots[name]
+    Q = robot.random_configurations(50, seed=13)
+    batch, J = robot.jacobian_batch(Q)
+    for i, q in enumerate(Q):
+        np.testing.assert_allclose(J[i], robot.jacobian(q), atol=1e-12)
+        assert np.abs(batch.position[i] - robot.fk(q).position).max() < 1e-12
+
+
+def test_jacobian_batch_prismatic_and_unaligned():
+    xml = """<robot name="kinds">
+      <link name="a"/><link name="b"/><link name="c"/>
+      <joint name="slide" type="prismatic"><parent link="a"/><child link="b"/>
+        <origin xyz="0.1 0.2 0.3" rpy="0.1 0.2 0.3"/><axis xyz="0.3 0.5 0.8"/>
+        <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+      <joint name="tilted" type="revolute"><parent link="b"/><child link="c"/>
+        <origin xyz="0.1 0 0.3" rpy="0.4 0.2 0.3"/><axis xyz="0.3 -0.5 0.8"/>
+        <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+    </robot>"""
+    robot = armplan.load_robot(xml)
+    Q = robot.random_configurations(20, seed=2)
+    _, J = robot.jacobian_batch(Q)
+    for i, q in enumerate(Q):
+        np.testing.assert_allclose(J[i], robot.jacobian(q), atol=1e-12)

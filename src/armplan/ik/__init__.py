@@ -5,16 +5,21 @@ built-in ones.
 """
 
 from . import clik as _clik  # noqa: F401  (registers "clik")
+from . import opw as _opw  # noqa: F401  (registers "opw")
+from . import sir as _sir  # noqa: F401  (registers "sir")
 from .base import (
     IKProblem,
     IKResult,
     IKStats,
     IKStatus,
+    SolutionFamily,
     available_solvers,
     register_solver,
     solve,
 )
 from .clik import CLIKOptions
+from .opw import OPWOptions
+from .sir import SIROptions
 
 __all__ = [
     "CLIKOptions",
@@ -22,6 +27,9 @@ __all__ = [
     "IKResult",
     "IKStats",
     "IKStatus",
+    "OPWOptions",
+    "SIROptions",
+    "SolutionFamily",
     "available_solvers",
     "register_solver",
     "solve",

@@ -26,6 +26,7 @@ __all__ = [
     "IKResult",
     "IKStats",
     "IKStatus",
+    "SolutionFamily",
     "available_solvers",
     "register_solver",
     "solve",
@@ -36,6 +37,7 @@ class IKStatus:
     """Values of :attr:`IKResult.status`."""
 
     SOLVED: Final = "solved"  # at least one solution within tolerance and limits
+    APPROXIMATE: Final = "approximate"  # unrefined candidates (SIR with refine=False)
     UNREACHABLE: Final = "unreachable"  # proved (or judged) to have no solution in the limits
     MAX_ITERATIONS: Final = "max_iterations"  # budget spent without a solution
 
@@ -48,6 +50,27 @@ class IKStats:
     fk_evaluations: int = 0
     restarts: int = 0
     time_s: float = 0.0
+
+
+@dataclass(frozen=True)
+class SolutionFamily:
+    """A continuous set of solutions at a singular pose, of the form ``θ_i - s·θ_j = value``
+    with every other joint fixed (collinear axes i and j, e.g. the IRB 120's θ4 + θ6 at
+    θ5 = 0, where ``s = -1``).
+
+    Attributes:
+        joints: the two joint indices (0-based) moving along the family.
+        sign: ``s`` in the fixed combination ``θ_i - s·θ_j``.
+        value: the fixed value of that combination [rad].
+        description: the combination in words, e.g. ``"θ4 + θ6 = 1.234 rad"``.
+        members: (m, dof) representatives spread along the family inside the limits.
+    """
+
+    joints: tuple[int, int]
+    sign: int
+    value: float
+    description: str
+    members: NDArray[np.float64]
 
 
 @dataclass(frozen=True)
@@ -74,6 +97,11 @@ class IKResult:
         target: the target pose of ``frame`` in the base frame.
         best_q: when no solution was found, the configuration with the smallest residual.
         best_position_error, best_rotation_error: that residual [m], [rad].
+        labels: per-solution branch names (e.g. ``"front/up/noflip"``) where the geometry
+            allows, else empty.
+        families: continuous solution sets at singular poses (their members are also rows of
+            ``solutions``).
+        levels: per-level statistics of a filtering solver (SIR).
     """
 
     status: str
@@ -87,6 +115,9 @@ class IKResult:
     best_q: NDArray[np.float64] | None = None
     best_position_error: float = float("inf")
     best_rotation_error: float = float("inf")
+    labels: tuple[str, ...] = ()
+    families: tuple[SolutionFamily, ...] = ()
+    levels: tuple[Any, ...] = ()
 
     def __post_init__(self) -> None:
         sols = np.asarray(self.solutions, dtype=np.float64)
@@ -114,6 +145,23 @@ class IKResult:
 
     def __len__(self) -> int:
         return int(self.solutions.shape[0])
+
+    @property
+    def singular(self) -> bool:
+        """True when the solution set holds a continuous family (a singular pose)."""
+        return bool(self.families)
+
+    def sorted_by_distance(self, q: ArrayLike, weights: ArrayLike | None = None) -> IKResult:
+        """A copy with the solutions (and their errors and labels) ordered nearest first."""
+        order = np.argsort(self.distances(q, weights), kind="stable")
+        labels = tuple(self.labels[i] for i in order) if self.labels else ()
+        return dataclasses.replace(
+            self,
+            solutions=self.solutions[order],
+            position_errors=self.position_errors[order],
+            rotation_errors=self.rotation_errors[order],
+            labels=labels,
+        )
 
     def distances(self, q: ArrayLike, weights: ArrayLike | None = None) -> NDArray[np.float64]:
         """Weighted joint distance ``sqrt(sum w_i (s_i - q_i)^2)`` of every solution to ``q``."""

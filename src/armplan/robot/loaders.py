@@ -26,6 +26,7 @@ import pinocchio as pin
 
 from ..errors import MissingMeshError, UnknownRobotError, URDFError
 from .model import Robot
+from .opw import IRB120_OPW, OPWParameters
 
 __all__ = [
     "BUILTIN_ROBOTS",
@@ -48,11 +49,12 @@ class RobotEntry:
     ee_frame: str | None = None
     locked_joints: tuple[str, ...] = ()
     description: str = ""
+    opw: OPWParameters | None = None
 
 
 BUILTIN_ROBOTS: dict[str, RobotEntry] = {
     "irb120": RobotEntry(
-        "irb120.urdf", "irb120.srdf", "tool0", (), "ABB IRB 120, 6R, 0.58 m reach"
+        "irb120.urdf", "irb120.srdf", "tool0", (), "ABB IRB 120, 6R, 0.58 m reach", IRB120_OPW
     ),
     "planar2r": RobotEntry("planar_2r.urdf", None, "tool0", (), "planar 2R arm, links 1.0, 0.8 m"),
     "planar3r": RobotEntry(
@@ -185,7 +187,7 @@ def _from_entry(
     locked: Sequence[str] | None,
 ) -> Robot:
     srdf = folder / entry.srdf if entry.srdf and (folder / entry.srdf).is_file() else None
-    return robot_from_file(
+    robot = robot_from_file(
         folder / entry.urdf,
         name=name,
         package_dirs=[*dirs, str(share)],
@@ -193,6 +195,11 @@ def _from_entry(
         locked_joints=entry.locked_joints if locked is None else locked,
         srdf_path=srdf,
     )
+    # OPW parameters describe base → tool0 of the full chain: not with locked joints
+    uses_tool0 = (ee_frame or entry.ee_frame) == "tool0"
+    if entry.opw is not None and not robot.locked_joints and uses_tool0:
+        robot.opw = entry.opw
+    return robot
 
 
 def robot_from_file(

@@ -20,6 +20,7 @@ from .._checks import as_array, frozen
 from ..errors import InvalidArgumentError, JointLimitError, UnknownFrameError
 from ..pose import Pose
 from .chain import Chain, FKBatch
+from .opw import OPWParameters
 
 __all__ = ["JacobianReference", "Robot"]
 
@@ -43,6 +44,7 @@ class Robot:
         urdf_path: the file, when loaded from one.
         srdf_path: SRDF with the disabled self-collision pairs, if known.
         package_dirs: folders that ``package://`` mesh paths resolve against.
+        opw: OPW parameters of the chain base → ``tool0`` when known (analytic IK oracle).
     """
 
     def __init__(
@@ -81,6 +83,7 @@ class Robot:
         self.lower = frozen(lower)
         self.upper = frozen(upper)
         self.velocity_limits = frozen(np.asarray(model.velocityLimit, dtype=np.float64))
+        self.opw: OPWParameters | None = None  # set by the loader for robots that have them
         self.ee_frame = self._default_ee_frame() if ee_frame is None else ee_frame
         self.ee_frame_id = self.frame_id(self.ee_frame)
 
@@ -234,6 +237,16 @@ class Robot:
         Vectorised numpy over the chain (see :class:`armplan.robot.chain.Chain`).
         """
         return self.chain.frame_batch(self.check_batch(Q), self._frame_or_ee(frame))
+
+    def jacobian_batch(
+        self, Q: ArrayLike, frame: str | None = None
+    ) -> tuple[FKBatch, NDArray[np.float64]]:
+        """Poses of ``frame`` and its Jacobians (N, 6, dof) for configurations (N, dof).
+
+        Rows ``[linear; angular]`` in base axes (the ``"local_world_aligned"`` convention),
+        vectorised in numpy like :meth:`fk_batch`.
+        """
+        return self.chain.jacobian_batch(self.check_batch(Q), self._frame_or_ee(frame))
 
     def jacobian(
         self,

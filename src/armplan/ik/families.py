@@ -1,0 +1,104 @@
+"""Continuous solution families at singular poses.
+
+At a singular configuration the Jacobian loses rank. When its null direction moves exactly two
+joints i and j by equal amounts, the two axes are collinear (the IRB 120 at θ5 = 0: axes 4 and
+6) and the whole line ``θ_i - s·θ_j = value``, all other joints fixed, reproduces the pose
+exactly. Solutions on such a line are collapsed into a :class:`SolutionFamily` per connected
+piece inside the joint limits, with representatives spread along it; each representative is
+checked by FK before it is returned.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..pose import Pose
+from ..robot.model import Robot
+from .base import SolutionFamily
+
+__all__ = ["RANK_TOL", "find_families", "null_pairs"]
+
+RANK_TOL = 1e-7  # smallest/largest singular value below this: singular
+TWO_PI = 2.0 * np.pi
+
+
+def null_pairs(J: NDArray[np.float64]) -> list[tuple[int, int, int] | None]:
+    """For each Jacobian (k, 6, dof): ``(i, j, s)`` when it is singular and its null direction
+    is ``e_i + s·e_j`` (|s| = 1), else None."""
+    out: list[tuple[int, int, int] | None] = [None] * len(J)
+    if J.shape[2] != 6 or len(J) == 0:
+        return out
+    _, sv, Vt = np.linalg.svd(J)
+    for row in np.flatnonzero(sv[:, -1] <= RANK_TOL * sv[:, 0]):
+        n = Vt[row, -1]
+        big = np.flatnonzero(np.abs(n) > 1e-6)
+        if len(big) == 2 and abs(abs(n[big[0]]) - abs(n[big[1]])) <= 1e-6:
+            i, j = int(big[0]), int(big[1])
+            out[row] = (i, j, int(np.sign(n[i] * n[j])))
+    return out
+
+
+def _wrap(x: float) -> float:
+    return (x + np.pi) % TWO_PI - np.pi
+
+
+def find_families(
+    robot: Robot, frame: str, target: Pose, Q: NDArray[np.float64], members: int, verify_tol: float
+) -> tuple[tuple[SolutionFamily, ...], NDArray[np.float64]]:
+    """Families among the solutions ``Q`` (k, dof) and the solutions with each family replaced
+    by its representatives."""
+    regular: list[NDArray[np.float64]] = []
+    groups: dict[tuple, tuple[int, int, int, NDArray[np.float64]]] = {}
+    _, J = robot.jacobian_batch(Q, frame)
+    for q, pair in zip(Q, null_pairs(J), strict=True):
+        if pair is None:
+            regular.append(q)
+            continue
+        i, j, s = pair
+        others = np.delete(q, [i, j])
+        value = _wrap(q[i] - s * q[j])
+        key = (i, j, s, *np.round(others, 6), round(value, 6))
+        groups.setdefault(key, (i, j, s, q))
+    families: list[SolutionFamily] = []
+    for i, j, s, q in groups.values():
+        families.extend(_sheets(robot, frame, target, q, i, j, s, members, verify_tol))
+    out = regular + [m for f in families for m in f.members]
+    return tuple(families), (np.array(out) if out else np.empty((0, robot.dof)))
+
+
+def _sheets(
+    robot: Robot,
+    frame: str,
+    target: Pose,
+    q: NDArray[np.float64],
+    i: int,
+    j: int,
+    s: int,
+    members: int,
+    verify_tol: float,
+) -> list[SolutionFamily]:
+    """One family per connected piece: ``θ_j = s·(θ_i - c)`` for each in-limit 2π shift."""
+    base = q[i] - s * q[j]
+    lo_i, hi_i = robot.sampling_bounds[0][i], robot.sampling_bounds[1][i]
+    lo_j, hi_j = robot.sampling_bounds[0][j], robot.sampling_bounds[1][j]
+    sheets = []
+    for k in range(-4, 5):
+        c = base + k * TWO_PI
+        # θ_j = s(θ_i - c) inside [lo_j, hi_j]  <=>  θ_i inside c + s·[lo_j, hi_j]
+        a, b = sorted((c + s * lo_j, c + s * hi_j))
+        start, stop = max(lo_i, a), min(hi_i, b)
+        if start > stop:
+            continue
+        t = np.linspace(start, stop, members) if stop > start else np.array([start])
+        M = np.repeat(q[None, :], len(t), axis=0)
+        M[:, i] = t
+        M[:, j] = s * (t - c)
+        ok = [max(robot.fk(m, frame).error(target)) <= verify_tol for m in M]
+        M = M[np.array(ok, dtype=bool)]
+        if len(M) == 0:
+            continue
+        op = "-" if s > 0 else "+"
+        text = f"θ{i + 1} {op} θ{j + 1} = {c:.9f} rad (joints {i + 1} and {j + 1} collinear)"
+        sheets.append(SolutionFamily((i, j), s, float(c), text, M))
+    return sheets

@@ -1,0 +1,206 @@
+"""Sampling importance resampling over a hierarchical grid of joint space.
+
+The filter behind the ``"sir"`` IK solver, independent of any robot: it searches a box
+``[lo, hi]`` of a d-dimensional space for the zeros of an error function with ``k``
+components (position [m], angle [rad], ...), for several independent problems at once.
+
+Level 0 divides each side of the box into ``n_0`` parts and puts one particle at every cell
+centre. Each particle is weighted by ``exp(-½ Σ_c (e_c / σ_c)²)`` and the weights are
+normalised per problem; resampling (systematic by default) keeps cells in proportion to
+their weights, so cells holding solutions survive and the rest vanish. Level ``l`` divides
+each surviving cell into ``n_l^d`` children and runs one independent filter per surviving
+cell (weights normalised within the parent), and so on.
+
+Errors are measured in cells. The error function returns, with each error component
+``e``, a first-order bound ``b = Σ_j |∂e/∂q_j| · h_j`` of how much it can change inside the
+particle's cell of half-widths ``h`` (for a point: its lever arm about each axis times the
+half-width; for an angle: ``Σ h_j``, exact). The normalised error ``r = e / b`` is about 1 or
+less when the cell holds a solution, at any level. A particle with ``r > margin`` on any
+component is taken to have an empty cell (weight 0; ``margin`` > 1 leaves room for the
+second-order terms); the weight is ``exp(-½ Σ (r / κ)²)``. ``κ`` (``kappa``), ``margin``, the
+schedule and the draws per level are the tuning knobs.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import InvalidArgumentError
+
+__all__ = [
+    "RESAMPLING_SCHEMES",
+    "FilterOutput",
+    "LevelStats",
+    "cluster_cells",
+    "grid_filter",
+    "resample_grouped",
+]
+
+RESAMPLING_SCHEMES = ("systematic", "multinomial")
+
+ErrorFn = Callable[
+    [NDArray[np.float64], NDArray[np.intp], NDArray[np.float64]],
+    tuple[NDArray[np.float64], NDArray[np.float64]],
+]
+
+
+@dataclass(frozen=True)
+class LevelStats:
+    """One level of the filter: particles evaluated, cells alive after resampling, and the
+    fraction of the search volume those cells still cover (the location uncertainty)."""
+
+    level: int
+    divisions: int
+    particles: int
+    cells_alive: int
+    volume_fraction: float
+
+
+@dataclass(frozen=True)
+class FilterOutput:
+    """Surviving cells of the last level: centres (m, d), their problem index (m,), their
+    normalised errors (m, k), the cell half-widths (d,), and the per-level statistics."""
+
+    centres: NDArray[np.float64]
+    problems: NDArray[np.intp]
+    errors: NDArray[np.float64]
+    half_widths: NDArray[np.float64]
+    levels: tuple[LevelStats, ...]
+    best: NDArray[np.float64]  # centre of the lowest-error particle evaluated (d,)
+
+
+def _cell_offsets(n: int, d: int) -> NDArray[np.float64]:
+    """Centres of the n^d sub-cells of the cell [-1, 1]^d, in units of the parent half-width."""
+    ticks = (2.0 * np.arange(n) + 1.0) / n - 1.0
+    return np.array(list(itertools.product(ticks, repeat=d)), dtype=np.float64)
+
+
+def resample_grouped(
+    weights: NDArray[np.float64],
+    group_sizes: NDArray[np.intp],
+    scheme: str,
+    rng: np.random.Generator,
+    draws: int | None = None,
+) -> NDArray[np.intp]:
+    """Resampling counts (M,) for weights laid out as contiguous groups of ``group_sizes``;
+    each group draws ``draws`` times (default: as many as it has members) from its own
+    normalised weights. Groups of total weight zero draw nothing."""
+    cum = np.cumsum(weights)
+    ends = np.cumsum(group_sizes) - 1
+    totals = np.diff(np.concatenate([[0.0], cum[ends]]))
+    bases = cum[ends] - totals
+    live = totals > 0
+    if not np.any(live):
+        return np.zeros(weights.shape[0], dtype=np.intp)
+    sizes = group_sizes[live] if draws is None else np.full(live.sum(), draws, dtype=np.intp)
+    owner = np.repeat(np.arange(live.sum()), sizes)
+    if scheme == "systematic":
+        u = rng.random(live.sum())[owner]
+        rank = np.arange(sizes.sum()) - np.repeat(np.cumsum(sizes) - sizes, sizes)
+        frac = (u + rank) / np.repeat(sizes, sizes)
+    elif scheme == "multinomial":
+        frac = rng.random(sizes.sum())
+    else:
+        raise InvalidArgumentError(
+            f"resampling {scheme!r} is not one of {', '.join(RESAMPLING_SCHEMES)}"
+        )
+    positions = bases[live][owner] + totals[live][owner] * frac
+    idx = np.searchsorted(cum, positions, side="right")
+    return np.bincount(np.minimum(idx, weights.shape[0] - 1), minlength=weights.shape[0])
+
+
+def grid_filter(
+    lo: NDArray[np.float64],
+    hi: NDArray[np.float64],
+    n_problems: int,
+    evaluate: ErrorFn,
+    schedule: Sequence[int],
+    kappa: float,
+    rng: np.random.Generator,
+    resampling: str = "systematic",
+    draws: Sequence[int] | None = None,
+    margin: float = 1.5,
+) -> FilterOutput:
+    """Run the hierarchical filter (see the module doc).
+
+    Args:
+        lo, hi: the box (d,).
+        n_problems: independent problems searched in the same box.
+        evaluate: ``(centres (M, d), problem (M,), half_widths (d,)) -> (errors (M, k),
+            bounds (M, k))``, errors >= 0 and their in-cell change bounds > 0.
+        schedule: divisions per side at each level, e.g. (6, 4, 2).
+        kappa: spread of the weights in normalised error.
+        margin: normalised error above which a cell is taken to be empty.
+        draws: resampling draws per filter at each level (default: one per particle); fewer
+            draws keep fewer, better cells.
+    """
+    d = lo.shape[0]
+    h = (hi - lo) / (2.0 * schedule[0])
+    offsets = _cell_offsets(schedule[0], d)
+    grid = (lo + hi) / 2.0 + offsets * ((hi - lo) / 2.0)
+    centres = np.tile(grid, (n_problems, 1))
+    problems = np.repeat(np.arange(n_problems), len(grid))
+    group_sizes = np.full(n_problems, len(grid), dtype=np.intp)
+    total_volume = n_problems * float(np.prod(hi - lo))
+    stats: list[LevelStats] = []
+    best, best_error = centres[0].copy(), np.inf
+    for level, n in enumerate(schedule):
+        if level > 0:
+            child = _cell_offsets(n, d)
+            h = h / n
+            centres = (centres[:, None, :] + child[None, :, :] * (h * n)).reshape(-1, d)
+            problems = np.repeat(problems, len(child))
+            group_sizes = np.full(len(centres) // len(child), len(child), dtype=np.intp)
+        errors, bounds = evaluate(centres, problems, h)
+        total = errors.sum(axis=1)
+        i_best = int(np.argmin(total))
+        if total[i_best] < best_error:
+            best, best_error = centres[i_best].copy(), float(total[i_best])
+        ratio = errors / np.maximum(bounds, 1e-300)
+        feasible = np.all(ratio <= margin, axis=1)
+        logw = -0.5 * np.sum((ratio / kappa) ** 2, axis=1)
+        weights = np.where(feasible, np.exp(logw), 0.0)
+        n_draws = None if draws is None else int(draws[min(level, len(draws) - 1)])
+        counts = resample_grouped(weights, group_sizes, resampling, rng, n_draws)
+        alive = counts > 0
+        cell_volume = float(np.prod(2.0 * h))
+        stats.append(
+            LevelStats(
+                level,
+                n,
+                len(centres),
+                int(alive.sum()),
+                alive.sum() * cell_volume / total_volume,
+            )
+        )
+        centres, problems, errors = centres[alive], problems[alive], ratio[alive]
+        if len(centres) == 0:
+            break
+    return FilterOutput(centres, problems, errors, h, tuple(stats), best)
+
+
+def cluster_cells(
+    centres: NDArray[np.float64],
+    problems: NDArray[np.intp],
+    score: NDArray[np.float64],
+    half_widths: NDArray[np.float64],
+) -> NDArray[np.intp]:
+    """Non-maximum suppression: indices of cells, best score first, each suppressing its
+    touching neighbours (same problem, centres one cell apart in every coordinate). Not
+    transitive, so two solutions a few cells apart keep a candidate each."""
+    order = np.argsort(score, kind="stable")
+    step = 2.0 * half_widths * 1.0001
+    suppressed = np.zeros(len(centres), dtype=bool)
+    reps: list[int] = []
+    for i in order:
+        if suppressed[i]:
+            continue
+        reps.append(int(i))
+        near = (problems == problems[i]) & np.all(np.abs(centres - centres[i]) <= step, axis=1)
+        suppressed |= near
+    return np.array(reps, dtype=np.intp)

@@ -1,0 +1,283 @@
+"""SIR inverse kinematics: every solution of a pose, with no initial guess.
+
+IK as a filtering problem over joint space (see :mod:`armplan.ik.grid_filter`): a grid of
+particles is weighted by the pose error and resampled level after level, so the cells that
+hold solutions survive and shrink. Arms with a spherical wrist (detected from the model)
+are searched as two 3-D problems: joints 1–3 place the wrist centre, then joints 4–6 give
+the orientation; any other chain is searched over all joints at once. Attempt 1 of the
+method, uniform random particles over the whole joint space, is kept as ``mode="uniform"``
+for comparison.
+
+The filter localises solutions to small cells (about half a degree); each candidate is then
+refined by batched Levenberg–Marquardt (:mod:`armplan.ik.refine`) to 1e-10 m / 1e-10 rad.
+A candidate becomes a solution only if Pinocchio FK reproduces the target within
+``verify_tol`` inside the joint limits; duplicates are merged (angles compared modulo 2π on
+joints whose range exceeds 2π), then every in-limit 2π copy is listed. With no admissible
+candidate the status is ``"unreachable"`` with the best residual. Singular poses whose
+solution set is a continuous family are reported in ``families`` (:mod:`armplan.ik.families`).
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InvalidArgumentError
+from ..robot.model import Robot
+from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
+from .branches import branch_labels
+from .families import find_families
+from .grid_filter import RESAMPLING_SCHEMES
+from .refine import RefineResult, pose_errors_batch, refine_batch
+from .sir_search import Candidates, generic_search, uniform_search, wrist_search
+from .solutions import canonical, expand_periodic, merge_duplicates
+from .structure import SphericalWrist, detect_spherical_wrist
+
+__all__ = ["SIROptions", "solve_sir"]
+
+MODES = ("grid", "uniform")
+APPROXIMATE_MERGE_RAD = 0.15  # unrefined estimates closer than this are one (about a cell)
+STRUCTURES = ("auto", "wrist", "generic")
+_WRISTS: weakref.WeakKeyDictionary[Robot, dict[str, SphericalWrist | None]] = (
+    weakref.WeakKeyDictionary()
+)
+
+
+@dataclass(frozen=True)
+class SIROptions:
+    """Options of the ``"sir"`` solver.
+
+    Attributes:
+        schedule: divisions per side at each level of each 3-D wrist-partitioned filter.
+        draws: resampling draws per filter at each level (how many cells may survive).
+        generic_schedule, generic_draws: the same for the all-joint filter (UR5, Panda, ...);
+            default (6, 2, 2) / (128, 8, 4) up to 6 joints, (3, 2) / (256, 8) beyond (a
+            redundant arm has a continuum of solutions: fewer, coarser cells suffice).
+        kappa: spread of the weights, σ = κ · (largest error change inside a cell).
+        resampling: "systematic" or "multinomial".
+        mode: "grid" (the method) or "uniform" (attempt 1: random particles).
+        particles, rounds: budget of the uniform mode.
+        structure: "auto" (detect a spherical wrist), "wrist" or "generic".
+        refine: refine candidates to the tolerances; off returns the filter's own estimates
+            (cell centres, merged within 0.15 rad) with status "approximate".
+        position_tol [m], rotation_tol [rad]: refinement tolerances.
+        verify_tol: admissibility bound on the Pinocchio FK residual [m and rad].
+        duplicate_tol: two solutions closer than this in every joint [rad] are one.
+        min_separation: keep solutions at least this far apart (largest joint difference,
+            rad); default 0 for arms with 6 or fewer joints, 0.1 rad for redundant ones.
+        max_candidates: most candidates refined (best-weighted first).
+        family_members: representatives returned per singular family.
+    """
+
+    schedule: tuple[int, ...] = (8, 3)
+    draws: tuple[int, ...] = (24, 6)
+    generic_schedule: tuple[int, ...] | None = None
+    generic_draws: tuple[int, ...] | None = None
+    kappa: float = 0.5
+    resampling: str = "systematic"
+    mode: str = "grid"
+    particles: int = 20_000
+    rounds: int = 4
+    structure: str = "auto"
+    refine: bool = True
+    position_tol: float = 1e-10
+    rotation_tol: float = 1e-10
+    verify_tol: float = 1e-9
+    duplicate_tol: float = 1e-6
+    min_separation: float | None = None
+    max_candidates: int = 512
+    family_members: int = 8
+
+    def __post_init__(self) -> None:
+        for name in ("draws", "generic_draws"):
+            if getattr(self, name) is None:
+                continue
+            value = tuple(getattr(self, name))
+            if not value or any(int(n) < 1 for n in value):
+                raise InvalidArgumentError(f"{name} needs >= 1 draw per level, got {value}")
+        for name in ("schedule", "generic_schedule"):
+            if getattr(self, name) is None:
+                continue
+            value = tuple(getattr(self, name))
+            if not value or any(int(n) < 2 for n in value):
+                raise InvalidArgumentError(
+                    f"{name} needs >= 1 level of >= 2 divisions, got {value}"
+                )
+        checks = {"resampling": RESAMPLING_SCHEMES, "mode": MODES, "structure": STRUCTURES}
+        for name, valid in checks.items():
+            if getattr(self, name) not in valid:
+                raise InvalidArgumentError(
+                    f"{name} {getattr(self, name)!r} is not one of {', '.join(valid)}"
+                )
+        positive = ("kappa", "position_tol", "rotation_tol", "verify_tol", "duplicate_tol")
+        for name in positive:
+            if not float(getattr(self, name)) > 0:
+                raise InvalidArgumentError(f"{name} must be > 0, got {getattr(self, name)}")
+        for name in ("particles", "rounds", "max_candidates", "family_members"):
+            if int(getattr(self, name)) < 1:
+                raise InvalidArgumentError(f"{name} must be >= 1, got {getattr(self, name)}")
+
+
+def _wrist(robot: Robot, frame: str) -> SphericalWrist | None:
+    cache = _WRISTS.setdefault(robot, {})
+    if frame not in cache:
+        cache[frame] = detect_spherical_wrist(robot, frame)
+    return cache[frame]
+
+
+def _search(problem: IKProblem, opts: SIROptions) -> tuple[Candidates, SphericalWrist | None]:
+    robot, target, frame, rng = problem.robot, problem.target, problem.frame, problem.rng
+    wrist = _wrist(robot, frame) if opts.structure != "generic" else None
+    if opts.structure == "wrist" and wrist is None:
+        raise InvalidArgumentError(
+            f"structure='wrist' needs a spherical wrist; {robot.name!r} ({frame}) has none"
+        )
+    if opts.mode == "uniform":
+        return uniform_search(
+            robot, frame, target, opts.particles, opts.rounds, opts.kappa, rng
+        ), wrist
+    if wrist is not None:
+        return wrist_search(
+            robot,
+            wrist,
+            target,
+            opts.schedule,
+            opts.kappa,
+            opts.resampling,
+            rng,
+            opts.draws,
+            opts.refine,
+        ), wrist
+    schedule, draws = generic_defaults(robot.dof)
+    return generic_search(
+        robot,
+        frame,
+        target,
+        opts.generic_schedule or schedule,
+        opts.kappa,
+        opts.resampling,
+        rng,
+        opts.generic_draws or draws,
+    ), wrist
+
+
+def generic_defaults(dof: int) -> tuple[tuple[int, ...], tuple[int, ...]]:
+    """Schedule and draws of the all-joint filter, measured per arm class (see SIROptions)."""
+    return ((6, 2, 2), (128, 8, 4)) if dof <= 6 else ((3, 2), (256, 8))
+
+
+@register_solver("sir", SIROptions)
+def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
+    """Run the SIR filter, refine, check and merge (see the module doc)."""
+    robot, target, frame = problem.robot, problem.target, problem.frame
+    found, wrist = _search(problem, opts)
+    Q = found.Q[: opts.max_candidates]
+    stats = IKStats(iterations=len(found.levels), fk_evaluations=found.evaluations)
+    empty = np.empty((0, robot.dof))
+    if len(Q) == 0:
+        best: dict = {}
+        if found.best_q is not None:
+            q_best = robot.clamp(found.best_q)
+            err = robot.fk(q_best, frame).error(target)
+            best = {
+                "best_q": q_best,
+                "best_position_error": err.position_m,
+                "best_rotation_error": err.rotation_rad,
+            }
+        return IKResult(
+            IKStatus.UNREACHABLE,
+            empty,
+            np.empty(0),
+            np.empty(0),
+            target,
+            "sir",
+            frame,
+            stats,
+            levels=found.levels,
+            **best,
+        )
+    if not opts.refine:
+        errs = [robot.fk(q, frame).error(target) for q in Q]
+        score = np.array([e.position_m + e.rotation_rad for e in errs])
+        keep = merge_duplicates(canonical(robot, Q), APPROXIMATE_MERGE_RAD, score)
+        return IKResult(
+            IKStatus.APPROXIMATE,
+            Q[keep],
+            np.array([errs[i].position_m for i in keep]),
+            np.array([errs[i].rotation_rad for i in keep]),
+            target,
+            "sir",
+            frame,
+            stats,
+            levels=found.levels,
+        )
+    if found.refined:  # the wrist path refines its two halves itself
+        batch = robot.fk_batch(Q, frame)
+        pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
+        converged = (pos <= opts.position_tol) & (rot <= opts.rotation_tol)
+        refined = RefineResult(Q, pos, rot, converged, 0, len(Q))
+    else:
+        refined = refine_batch(
+            robot, frame, target, Q, position_tol=opts.position_tol, rotation_tol=opts.rotation_tol
+        )
+    stats = IKStats(
+        iterations=len(found.levels) + refined.iterations,
+        fk_evaluations=found.evaluations + refined.fk_evaluations,
+    )
+    solutions = _admissible(robot, frame, target, refined.Q[refined.converged], opts)
+    if len(solutions) == 0:
+        i_best = int(np.argmin(refined.position_errors + refined.rotation_errors))
+        return IKResult(
+            IKStatus.UNREACHABLE,
+            empty,
+            np.empty(0),
+            np.empty(0),
+            target,
+            "sir",
+            frame,
+            stats,
+            best_q=refined.Q[i_best],
+            best_position_error=float(refined.position_errors[i_best]),
+            best_rotation_error=float(refined.rotation_errors[i_best]),
+            levels=found.levels,
+        )
+    families, solutions = find_families(
+        robot, frame, target, solutions, opts.family_members, opts.verify_tol
+    )
+    batch = robot.fk_batch(solutions, frame)
+    pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
+    labels = branch_labels(robot, wrist, solutions) if wrist is not None else ()
+    return IKResult(
+        IKStatus.SOLVED,
+        solutions,
+        pos,
+        rot,
+        target,
+        "sir",
+        frame,
+        stats,
+        labels=labels,
+        families=families,
+        levels=found.levels,
+    )
+
+
+def _admissible(robot: Robot, frame: str, target, Q: np.ndarray, opts: SIROptions) -> np.ndarray:
+    """Merge duplicates, list 2π copies, keep what FK reproduces inside the limits."""
+    if len(Q) == 0:
+        return Q
+    Q = Q[merge_duplicates(canonical(robot, Q), opts.duplicate_tol)]
+    Q = expand_periodic(robot, Q)
+    if len(Q) == 0:
+        return Q
+    batch = robot.fk_batch(Q, frame)
+    pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
+    Q = Q[(pos <= opts.verify_tol) & (rot <= opts.verify_tol)]
+    separation = opts.min_separation
+    if separation is None:
+        separation = 0.1 if robot.dof > 6 else 0.0
+    if separation > 0 and len(Q):
+        Q = Q[merge_duplicates(Q, separation)]
+    return Q

@@ -1,0 +1,295 @@
+"""The searches of the SIR solver: wrist-partitioned (two 3-D filters) and generic (all joints).
+
+Each returns candidate configurations (c, dof), roughly located (to a cell of the last
+level), plus the filter statistics and the number of particle evaluations. Refinement,
+merging and checks happen in :mod:`armplan.ik.sir`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..pose import Pose
+from ..robot.model import Robot
+from .grid_filter import LevelStats, cluster_cells, grid_filter
+from .refine import log3_batch
+from .solutions import canonical, merge_duplicates, search_bounds
+from .structure import SphericalWrist
+
+__all__ = ["Candidates", "generic_search", "uniform_search", "wrist_search"]
+
+
+@dataclass(frozen=True)
+class Candidates:
+    """Candidate configurations (c, dof); ``refined`` when already exact (wrist path)."""
+
+    Q: NDArray[np.float64]
+    levels: tuple[LevelStats, ...]
+    evaluations: int
+    refined: bool = False
+    best_q: NDArray[np.float64] | None = None  # lowest-error particle seen (for residuals)
+
+
+def _angle_between(Ra: NDArray[np.float64], Rb: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Angles (M,) of Ra^T Rb for stacks (M, 3, 3), from the trace (cheap; fine for weights)."""
+    cos = 0.5 * (np.einsum("nij,nij->n", Ra, Rb) - 1.0)
+    return np.arccos(np.clip(cos, -1.0, 1.0))
+
+
+def _refine_point(
+    robot: Robot,
+    wrist: SphericalWrist,
+    target_point: NDArray[np.float64],
+    Q3: NDArray[np.float64],
+    iterations: int = 15,
+) -> tuple[NDArray, NDArray]:
+    """Damped Newton on joints 1–3 placing the wrist centre: rows (c, 3), residuals (c,).
+    Rows stop below 1e-13 m, or give up after 3 steps that cut the residual by < 10 %."""
+    Q = np.zeros((len(Q3), robot.dof))
+    Q[:, :3] = Q3
+    lo, hi = robot.lower[:3], robot.upper[:3]
+    err = np.full(len(Q3), np.inf)
+    stalls = np.zeros(len(Q3), dtype=np.intp)
+    active = np.arange(len(Q3))
+    for _ in range(iterations):
+        batch, axes = robot.chain.frame_batch_axes(Q[active], wrist.wrist_frame, 3)
+        point = batch.position + batch.rotation @ wrist.point_in_wrist_frame
+        e = target_point - point
+        new = np.linalg.norm(e, axis=1)
+        stalls[active] = np.where(new > 0.9 * err[active], stalls[active] + 1, 0)
+        err[active] = new
+        go = (new >= 1e-13) & (stalls[active] < 3)
+        if not np.any(go):
+            break
+        active, e = active[go], e[go]
+        Jw = np.stack([_cross_rows(a[go], point[go] - o[go]) for a, o in axes], axis=2)
+        lam = 1e-3 * err[active] ** 2 + 1e-12
+        A = np.transpose(Jw, (0, 2, 1)) @ Jw + lam[:, None, None] * np.eye(3)
+        dq = np.linalg.solve(A, np.einsum("nji,nj->ni", Jw, e)[:, :, None])[:, :, 0]
+        dq *= np.minimum(1.0, 0.3 / np.maximum(np.abs(dq).max(axis=1), 1e-300))[:, None]
+        Q[active, :3] = np.clip(Q[active, :3] + dq, lo, hi)
+    return Q[:, :3], err
+
+
+def _blobs(out) -> NDArray[np.intp]:
+    score = np.sum(out.errors, axis=1)
+    return cluster_cells(out.centres, out.problems, score, out.half_widths)
+
+
+def wrist_search(
+    robot: Robot,
+    wrist: SphericalWrist,
+    target: Pose,
+    schedule: Sequence[int],
+    kappa: float,
+    resampling: str,
+    rng: np.random.Generator,
+    draws: Sequence[int] | None = None,
+    refine: bool = True,
+) -> Candidates:
+    """Joints 1–3 place the wrist centre, then joints 4–6 give the orientation. With
+    ``refine`` each half is refined by damped Newton before it is used (the wrist filter needs
+    the exact arm), otherwise the filter's cell centres are returned as they are."""
+    lo, hi = search_bounds(robot)
+    w_local = wrist.point_in_wrist_frame
+    goal = target.position + target.rotation @ wrist.point_in_tool
+    evaluations = 0
+
+    def arm_error(centres: NDArray, _problems: NDArray, h: NDArray) -> tuple[NDArray, NDArray]:
+        Q = np.zeros((len(centres), robot.dof))
+        Q[:, :3] = centres
+        b, axes = robot.chain.frame_batch_axes(Q, wrist.wrist_frame, 3)
+        point = b.position + b.rotation @ w_local
+        err = np.linalg.norm(point - goal, axis=1)
+        bound = np.zeros(len(centres))
+        for k, (axis, origin) in enumerate(axes):
+            bound += _norm_cross(axis, point - origin) * h[k]
+        return err[:, None], bound[:, None]
+
+    arm = grid_filter(lo[:3], hi[:3], 1, arm_error, schedule, kappa, rng, resampling, draws)
+    evaluations += sum(s.particles for s in arm.levels)
+    best = np.zeros(robot.dof)
+    best[:3] = arm.best
+    if len(arm.centres) == 0:
+        return Candidates(np.empty((0, robot.dof)), arm.levels, evaluations, best_q=best)
+    Q3 = arm.centres[_blobs(arm)]
+    if refine:
+        Q3, residual = _refine_point(robot, wrist, goal, Q3)
+        evaluations += 10 * len(Q3)
+        if np.any(residual < np.inf):
+            best[:3] = Q3[int(np.argmin(residual))]
+        Q3 = Q3[residual < 1e-9]
+    if len(Q3) == 0:
+        return Candidates(np.empty((0, robot.dof)), arm.levels, evaluations, best_q=best)
+    padded = np.zeros((len(Q3), robot.dof))
+    padded[:, :3] = Q3
+    keep = merge_duplicates(canonical(robot, padded)[:, :3], 1e-7)
+    Q3 = Q3[keep]
+
+    padded = np.zeros((len(Q3), robot.dof))
+    padded[:, :3] = Q3
+    R_pre = robot.chain.frame_batch(padded, wrist.wrist_frame).rotation
+    R_req = np.transpose(R_pre, (0, 2, 1)) @ target.rotation
+    tool = robot.frame_id(wrist.tool_frame)
+    start = robot.chain.joints[3].index
+
+    def wrist_error(centres: NDArray, problems: NDArray, h: NDArray) -> tuple[NDArray, NDArray]:
+        Q = np.zeros((len(centres), robot.dof))
+        Q[:, 3:] = centres
+        R_w = robot.chain.frame_batch_from(Q, tool, start).rotation
+        err = _angle_between(R_w, R_req[problems])[:, None]
+        return err, np.full_like(err, float(np.sum(h)))
+
+    hand = grid_filter(
+        lo[3:], hi[3:], len(Q3), wrist_error, schedule, kappa, rng, resampling, draws
+    )
+    evaluations += sum(s.particles for s in hand.levels)
+    best[3:] = hand.best
+    if len(hand.centres) == 0:
+        return Candidates(
+            np.empty((0, robot.dof)), arm.levels + hand.levels, evaluations, best_q=best
+        )
+    keep = _blobs(hand)
+    problems, Q456 = hand.problems[keep], hand.centres[keep]
+    if refine:
+        Q456, residual = _refine_wrist(robot, tool, start, R_req[problems], Q456)
+        evaluations += 10 * len(Q456)
+        good = residual < 1e-12
+        problems, Q456 = problems[good], Q456[good]
+    Q = np.concatenate([Q3[problems], Q456], axis=1)
+    return Candidates(Q, arm.levels + hand.levels, evaluations, refined=refine, best_q=best)
+
+
+def _refine_wrist(
+    robot: Robot,
+    tool: int,
+    start: int,
+    R_req: NDArray[np.float64],
+    Q456: NDArray[np.float64],
+    iterations: int = 15,
+) -> tuple[NDArray, NDArray]:
+    """Damped Newton on joints 4–6 for the wrist rotation ``R_req`` (c, 3, 3) relative to the
+    joint-4 frame: rows (c, 3), residual angles (c,). Same stopping rules as the arm."""
+    Q = np.zeros((len(Q456), robot.dof))
+    Q[:, 3:] = Q456
+    lo, hi = robot.lower[3:], robot.upper[3:]
+    err = np.full(len(Q456), np.inf)
+    stalls = np.zeros(len(Q456), dtype=np.intp)
+    active = np.arange(len(Q456))
+    for _ in range(iterations):
+        batch, axes = robot.chain.frame_batch_axes(Q[active], tool, 3, start)
+        w, angle = log3_batch(R_req[active] @ np.transpose(batch.rotation, (0, 2, 1)))
+        stalls[active] = np.where(angle > 0.9 * err[active], stalls[active] + 1, 0)
+        err[active] = angle
+        go = (angle >= 1e-13) & (stalls[active] < 3)
+        if not np.any(go):
+            break
+        active, w = active[go], w[go]
+        Jr = np.stack([a[go] for a, _ in axes], axis=2)
+        lam = 1e-3 * err[active] ** 2 + 1e-12
+        A = np.transpose(Jr, (0, 2, 1)) @ Jr + lam[:, None, None] * np.eye(3)
+        dq = np.linalg.solve(A, np.einsum("nji,nj->ni", Jr, w)[:, :, None])[:, :, 0]
+        dq *= np.minimum(1.0, 0.3 / np.maximum(np.abs(dq).max(axis=1), 1e-300))[:, None]
+        Q[active, 3:] = np.clip(Q[active, 3:] + dq, lo, hi)
+    return Q[:, 3:], err
+
+
+def _cross_rows(a: NDArray, b: NDArray) -> NDArray:
+    """a × b row by row for stacks (M, 3)."""
+    return np.stack(
+        [
+            a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
+            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0],
+        ],
+        axis=1,
+    )
+
+
+def _norm_cross(a: NDArray, b: NDArray) -> NDArray:
+    """|a × b| row by row for stacks (M, 3), without numpy.cross's overhead."""
+    cx = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    cy = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    cz = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return np.sqrt(cx * cx + cy * cy + cz * cz)
+
+
+def _pose_error_fn(robot: Robot, frame_id: int, target: Pose):
+    revolute = np.array([j.kind == "revolute" for j in robot.chain.joints])
+
+    def error(centres: NDArray, _problems: NDArray, h: NDArray) -> tuple[NDArray, NDArray]:
+        b, axes = robot.chain.frame_batch_axes(centres, frame_id, robot.dof)
+        dp = np.linalg.norm(b.position - target.position, axis=1)
+        rot = _angle_between(b.rotation, np.broadcast_to(target.rotation, b.rotation.shape))
+        pos_bound = np.zeros(len(centres))
+        for k, (axis, origin) in enumerate(axes):
+            lever = _norm_cross(axis, b.position - origin) if revolute[k] else 1.0
+            pos_bound += lever * h[k]
+        rot_bound = np.full(len(centres), float(np.sum(h[revolute])) or 1.0)
+        return np.stack([dp, rot], axis=1), np.stack([pos_bound, rot_bound], axis=1)
+
+    return error
+
+
+def generic_search(
+    robot: Robot,
+    frame: str,
+    target: Pose,
+    schedule: Sequence[int],
+    kappa: float,
+    resampling: str,
+    rng: np.random.Generator,
+    draws: Sequence[int] | None = None,
+) -> Candidates:
+    """One filter over all joints on the full pose error (UR5, Panda, any chain)."""
+    lo, hi = search_bounds(robot)
+    fid = robot.frame_id(frame)
+    out = grid_filter(
+        lo, hi, 1, _pose_error_fn(robot, fid, target), schedule, kappa, rng, resampling, draws
+    )
+    keep = _blobs(out) if len(out.centres) else np.empty(0, dtype=np.intp)
+    return Candidates(
+        out.centres[keep], out.levels, sum(s.particles for s in out.levels), best_q=out.best
+    )
+
+
+def uniform_search(
+    robot: Robot,
+    frame: str,
+    target: Pose,
+    particles: int,
+    rounds: int,
+    kappa: float,
+    rng: np.random.Generator,
+) -> Candidates:
+    """Attempt 1 (the baseline): uniform random particles over the whole search window,
+    weighted and resampled, then jittered by a Gaussian that shrinks each round."""
+    lo, hi = search_bounds(robot)
+    fid = robot.frame_id(frame)
+    error = _pose_error_fn(robot, fid, target)
+    scale = np.array([0.3, 1.0])  # metres per radian weighting of the two components
+    X = lo + (hi - lo) * rng.random((particles, robot.dof))
+    spread = (hi - lo) / 4.0
+    levels = []
+    sigma = 1.0
+    for r in range(rounds):
+        e = error(X, np.zeros(len(X), dtype=np.intp), np.zeros(robot.dof))[0] / scale
+        w = np.exp(-0.5 * np.sum(e**2, axis=1) / (kappa * sigma) ** 2)
+        if not np.any(w > 0):
+            w = np.exp(-0.5 * (np.sum(e**2, axis=1) - np.min(np.sum(e**2, axis=1))))
+        w /= w.sum()
+        positions = (rng.random() + np.arange(particles)) / particles
+        idx = np.minimum(np.searchsorted(np.cumsum(w), positions, side="right"), particles - 1)
+        unique = np.unique(idx)
+        levels.append(LevelStats(r, 0, particles, len(unique), float(len(unique)) / particles))
+        if r == rounds - 1:
+            X = X[unique]
+            break
+        X = np.clip(X[idx] + rng.normal(size=X.shape) * spread, lo, hi)
+        spread /= 3.0
+        sigma /= 3.0
+    return Candidates(X, tuple(levels), particles * rounds)

@@ -1,0 +1,90 @@
+"""Solution-set bookkeeping shared by the solvers: 2π copies, canonical angles, merging.
+
+A revolute joint whose range is wider than 2π reaches the same angle more than once: θ and
+θ ± 2π are *different configurations* (the cables wind differently) that give the same pose.
+Searches run modulo 2π on such joints (:func:`search_bounds`) and :func:`expand_periodic`
+then lists every in-limit copy.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..robot.model import Robot
+
+__all__ = ["canonical", "expand_periodic", "merge_duplicates", "periodic_mask", "search_bounds"]
+
+TWO_PI = 2.0 * np.pi
+
+
+def periodic_mask(robot: Robot) -> NDArray[np.bool_]:
+    """Revolute joints whose range spans at least 2π (searched modulo 2π)."""
+    revolute = np.array([j.kind == "revolute" for j in robot.chain.joints])
+    return revolute & ((robot.upper - robot.lower) >= TWO_PI)
+
+
+def search_bounds(robot: Robot) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Per-joint search window: [-π, π) on periodic joints, the limits elsewhere."""
+    lo, hi = robot.lower.copy(), robot.upper.copy()
+    mask = periodic_mask(robot)
+    lo[mask], hi[mask] = -np.pi, np.pi
+    return lo, hi
+
+
+def canonical(robot: Robot, Q: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``Q`` (k, dof) with periodic joints wrapped into [-π, π)."""
+    out = np.array(Q, dtype=np.float64, copy=True)
+    mask = periodic_mask(robot)
+    out[:, mask] = (out[:, mask] + np.pi) % TWO_PI - np.pi
+    return out
+
+
+def merge_duplicates(
+    Q: NDArray[np.float64], tol: float, score: NDArray[np.float64] | None = None
+) -> NDArray[np.intp]:
+    """Indices of one representative per group of rows equal within ``tol`` in every joint.
+
+    With ``score`` the best (lowest) row of each group is kept. Rows are compared as given:
+    wrap them first (:func:`canonical`) where angles may differ by 2π.
+    """
+    order = np.argsort(score, kind="stable") if score is not None else np.arange(len(Q))
+    kept: list[int] = []
+    for i in order:
+        if not kept or np.min(np.max(np.abs(Q[kept] - Q[i]), axis=1)) > tol:
+            kept.append(int(i))
+    return np.array(sorted(kept), dtype=np.intp)
+
+
+def expand_periodic(
+    robot: Robot, Q: NDArray[np.float64], tol: float = 1e-12
+) -> NDArray[np.float64]:
+    """Every in-limit 2π copy (k', dof) of the solutions ``Q`` (k, dof).
+
+    On each revolute joint the angle is taken modulo 2π and every representative inside the
+    limits (within ``tol``) is listed: several on periodic joints, at most one elsewhere.
+    Prismatic joints are only checked against their limits. Rows without any in-limit
+    representative are dropped.
+    """
+    revolute = [j.kind == "revolute" for j in robot.chain.joints]
+    out: list[NDArray[np.float64]] = []
+    for q in np.atleast_2d(Q):
+        choices = []
+        for i, value in enumerate(q):
+            lo, hi = robot.lower[i] - tol, robot.upper[i] + tol
+            if revolute[i]:
+                lo_f, hi_f = max(lo, -1e3), min(hi, 1e3)  # unbounded: one turn around 0
+                if not np.isfinite(robot.lower[i]):
+                    lo_f, hi_f = -np.pi, np.pi - 1e-15
+                base = (value + np.pi) % TWO_PI - np.pi
+                k_lo = int(np.ceil((lo_f - base) / TWO_PI))
+                k_hi = int(np.floor((hi_f - base) / TWO_PI))
+                choices.append([base + k * TWO_PI for k in range(k_lo, k_hi + 1)])
+            else:
+                choices.append([value] if lo <= value <= hi else [])
+        out.extend(np.array(c) for c in itertools.product(*choices))
+    if not out:
+        return np.empty((0, robot.dof))
+    return robot.clamp(np.array(out))
