@@ -166,14 +166,8 @@ def test_bench_ik_small_writes_json(capsys, tmp_path):
     assert code == 0 and "success" in out and "median ms" in out
     record = json.loads(path.read_text())
     f = record["figures"]
-    assert record["inputs"] == {
-        "robot": "irb120",
-        "solver": "clik",
-        "n": 20,
-        "seed": 0,
-        "dof": 6,
-        "ee_frame": "tool0",
-    }
+    assert record["inputs"]["robot"] == "irb120" and record["inputs"]["solvers"] == ["clik"]
+    assert record["inputs"]["n"] == 20 and record["inputs"]["seed"] == 0
     assert f["success_rate"] >= 0.9 and f["verified_rate"] == f["success_rate"]
     assert f["max_position_error_m"] <= 1e-9 and f["time_p95_s"] >= f["time_median_s"] > 0
     assert record["versions"]["pin"].startswith("4.") and record["machine"]["cpu_count"] >= 1

@@ -205,7 +205,7 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("bench", help="benchmarks: print a table, optionally write JSON")
     bsub = s.add_subparsers(dest="bench", required=True, parser_class=_Parser)
     b = bsub.add_parser("ik", help="IK on random reachable targets")
-    b.add_argument("--solver", default="clik", choices=ik.available_solvers())
+    b.add_argument("--solver", default="clik", choices=[*ik.available_solvers(), "all"])
     b.add_argument("--n", type=_positive, default=1000)
     b = bsub.add_parser("fk", help="FK per call and batched, vs raw Pinocchio")
     b.add_argument("--n", type=_positive, default=10_000)

@@ -23,6 +23,7 @@ schedule and the draws per level are the tuning knobs.
 
 from __future__ import annotations
 
+import functools
 import itertools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -44,7 +45,7 @@ __all__ = [
 RESAMPLING_SCHEMES = ("systematic", "multinomial")
 
 ErrorFn = Callable[
-    [NDArray[np.float64], NDArray[np.intp], NDArray[np.float64]],
+    [NDArray[np.float64], NDArray[np.intp], NDArray[np.float64], int],
     tuple[NDArray[np.float64], NDArray[np.float64]],
 ]
 
@@ -74,10 +75,14 @@ class FilterOutput:
     best: NDArray[np.float64]  # centre of the lowest-error particle evaluated (d,)
 
 
+@functools.lru_cache(maxsize=64)
 def _cell_offsets(n: int, d: int) -> NDArray[np.float64]:
-    """Centres of the n^d sub-cells of the cell [-1, 1]^d, in units of the parent half-width."""
+    """Centres of the n^d sub-cells of the cell [-1, 1]^d, in units of the parent half-width
+    (cached, read-only)."""
     ticks = (2.0 * np.arange(n) + 1.0) / n - 1.0
-    return np.array(list(itertools.product(ticks, repeat=d)), dtype=np.float64)
+    out = np.array(list(itertools.product(ticks, repeat=d)), dtype=np.float64)
+    out.setflags(write=False)
+    return out
 
 
 def resample_grouped(
@@ -131,8 +136,9 @@ def grid_filter(
     Args:
         lo, hi: the box (d,).
         n_problems: independent problems searched in the same box.
-        evaluate: ``(centres (M, d), problem (M,), half_widths (d,)) -> (errors (M, k),
-            bounds (M, k))``, errors >= 0 and their in-cell change bounds > 0.
+        evaluate: ``(centres (M, d), problem (M,), half_widths (d,), level) -> (errors
+            (M, k), bounds (M, k))``, errors >= 0 and their in-cell change bounds > 0. At
+            level 0 the centres are the fixed grid repeated per problem (cacheable).
         schedule: divisions per side at each level, e.g. (6, 4, 2).
         kappa: spread of the weights in normalised error.
         margin: normalised error above which a cell is taken to be empty.
@@ -156,7 +162,7 @@ def grid_filter(
             centres = (centres[:, None, :] + child[None, :, :] * (h * n)).reshape(-1, d)
             problems = np.repeat(problems, len(child))
             group_sizes = np.full(len(centres) // len(child), len(child), dtype=np.intp)
-        errors, bounds = evaluate(centres, problems, h)
+        errors, bounds = evaluate(centres, problems, h, level)
         total = errors.sum(axis=1)
         i_best = int(np.argmin(total))
         if total[i_best] < best_error:
@@ -201,6 +207,7 @@ def cluster_cells(
         if suppressed[i]:
             continue
         reps.append(int(i))
-        near = (problems == problems[i]) & np.all(np.abs(centres - centres[i]) <= step, axis=1)
-        suppressed |= near
+        suppressed |= (problems == problems[i]) & np.all(
+            np.abs(centres - centres[i]) <= step, axis=1
+        )
     return np.array(reps, dtype=np.intp)

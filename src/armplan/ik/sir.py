@@ -72,7 +72,7 @@ class SIROptions:
     """
 
     schedule: tuple[int, ...] = (8, 3)
-    draws: tuple[int, ...] = (24, 6)
+    draws: tuple[int, ...] = (32, 6)
     generic_schedule: tuple[int, ...] | None = None
     generic_draws: tuple[int, ...] | None = None
     kappa: float = 0.5

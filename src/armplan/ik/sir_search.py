@@ -7,8 +7,10 @@ merging and checks happen in :mod:`armplan.ik.sir`.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import weakref
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -99,16 +101,24 @@ def wrist_search(
     goal = target.position + target.rotation @ wrist.point_in_tool
     evaluations = 0
 
-    def arm_error(centres: NDArray, _problems: NDArray, h: NDArray) -> tuple[NDArray, NDArray]:
+    def arm_points(centres: NDArray) -> tuple[NDArray, NDArray]:
+        """Wrist centres (M, 3) and lever arms (M, 3) of joints 1–3 about them."""
         Q = np.zeros((len(centres), robot.dof))
         Q[:, :3] = centres
         b, axes = robot.chain.frame_batch_axes(Q, wrist.wrist_frame, 3)
         point = b.position + b.rotation @ w_local
+        levers = np.stack([_norm_cross(a, point - o) for a, o in axes], axis=1)
+        return point, levers
+
+    def arm_error(
+        centres: NDArray, _problems: NDArray, h: NDArray, level: int
+    ) -> tuple[NDArray, NDArray]:
+        if level == 0:  # the level-0 grid is the same for every pose: cached per robot
+            point, levers = _cached(robot, ("arm", len(centres)), lambda: arm_points(centres))
+        else:
+            point, levers = arm_points(centres)
         err = np.linalg.norm(point - goal, axis=1)
-        bound = np.zeros(len(centres))
-        for k, (axis, origin) in enumerate(axes):
-            bound += _norm_cross(axis, point - origin) * h[k]
-        return err[:, None], bound[:, None]
+        return err[:, None], (levers @ h)[:, None]
 
     arm = grid_filter(lo[:3], hi[:3], 1, arm_error, schedule, kappa, rng, resampling, draws)
     evaluations += sum(s.particles for s in arm.levels)
@@ -137,10 +147,20 @@ def wrist_search(
     tool = robot.frame_id(wrist.tool_frame)
     start = robot.chain.joints[3].index
 
-    def wrist_error(centres: NDArray, problems: NDArray, h: NDArray) -> tuple[NDArray, NDArray]:
+    def wrist_rotations(centres: NDArray) -> NDArray:
         Q = np.zeros((len(centres), robot.dof))
         Q[:, 3:] = centres
-        R_w = robot.chain.frame_batch_from(Q, tool, start).rotation
+        return robot.chain.frame_batch_from(Q, tool, start).rotation
+
+    def wrist_error(
+        centres: NDArray, problems: NDArray, h: NDArray, level: int
+    ) -> tuple[NDArray, NDArray]:
+        if level == 0:  # one grid, repeated per arm solution: rotations cached per robot
+            n_grid = len(centres) // len(Q3)
+            grid = _cached(robot, ("wrist", n_grid), lambda: wrist_rotations(centres[:n_grid]))
+            R_w = np.tile(grid, (len(Q3), 1, 1))
+        else:
+            R_w = wrist_rotations(centres)
         err = _angle_between(R_w, R_req[problems])[:, None]
         return err, np.full_like(err, float(np.sum(h)))
 
@@ -198,6 +218,17 @@ def _refine_wrist(
     return Q[:, 3:], err
 
 
+_CACHE: weakref.WeakKeyDictionary[Robot, dict[tuple, Any]] = weakref.WeakKeyDictionary()
+
+
+def _cached(robot: Robot, key: tuple, make: Callable[[], Any]) -> Any:
+    """Pose-independent arrays of a robot (the level-0 grids), computed once."""
+    store = _CACHE.setdefault(robot, {})
+    if key not in store:
+        store[key] = make()
+    return store[key]
+
+
 def _cross_rows(a: NDArray, b: NDArray) -> NDArray:
     """a × b row by row for stacks (M, 3)."""
     return np.stack(
@@ -221,7 +252,9 @@ def _norm_cross(a: NDArray, b: NDArray) -> NDArray:
 def _pose_error_fn(robot: Robot, frame_id: int, target: Pose):
     revolute = np.array([j.kind == "revolute" for j in robot.chain.joints])
 
-    def error(centres: NDArray, _problems: NDArray, h: NDArray) -> tuple[NDArray, NDArray]:
+    def error(
+        centres: NDArray, _problems: NDArray, h: NDArray, _level: int = 0
+    ) -> tuple[NDArray, NDArray]:
         b, axes = robot.chain.frame_batch_axes(centres, frame_id, robot.dof)
         dp = np.linalg.norm(b.position - target.position, axis=1)
         rot = _angle_between(b.rotation, np.broadcast_to(target.rotation, b.rotation.shape))
