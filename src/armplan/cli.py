@@ -109,18 +109,31 @@ def cmd_ik(args: argparse.Namespace) -> int:
                     "rotation_errors": result.rotation_errors.tolist(),
                     "time_s": result.stats.time_s,
                     "iterations": result.stats.iterations,
+                    "labels": list(result.labels),
+                    "families": [
+                        {
+                            "joints": list(f.joints),
+                            "sign": f.sign,
+                            "value": f.value,
+                            "description": f.description,
+                        }
+                        for f in result.families
+                    ],
                 }
             )
         )
-        return 0
+        return 0 if result.success else 1
     print(
         f"{robot.name}: IK ({args.solver}) {result.status}, {len(result)} solution(s), "
         f"{1e3 * result.stats.time_s:.2f} ms, {result.stats.iterations} iterations"
     )
-    for s, pe, re in zip(
-        result.solutions, result.position_errors, result.rotation_errors, strict=True
+    labels = result.labels or ("",) * len(result)
+    for s, pe, re, label in zip(
+        result.solutions, result.position_errors, result.rotation_errors, labels, strict=True
     ):
-        print(f"  {_fmt_q(s, args.degrees)}  |dp| {pe:.2e} m  |dR| {re:.2e} rad")
+        print(f"  {_fmt_q(s, args.degrees)}  |dp| {pe:.2e} m  |dR| {re:.2e} rad  {label}")
+    for family in result.families:
+        print(f"  singular family: {family.description}, {len(family.members)} members shown")
     if not result.success:
         print(
             f"  best residual: {result.best_position_error:.3e} m, "
@@ -138,7 +151,14 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
         record = run_ik_benchmark(
             robot,
-            IKBenchConfig(args.robot, args.solver, args.n, args.seed),
+            IKBenchConfig(
+                args.robot,
+                args.solver,
+                args.n,
+                args.seed,
+                unreachable_n=args.unreachable_n,
+                baseline_n=args.baseline_n,
+            ),
             progress=not args.quiet,
         )
         print(format_ik_report(record))
@@ -207,6 +227,18 @@ def build_parser() -> argparse.ArgumentParser:
     b = bsub.add_parser("ik", help="IK on random reachable targets")
     b.add_argument("--solver", default="clik", choices=[*ik.available_solvers(), "all"])
     b.add_argument("--n", type=_positive, default=1000)
+    b.add_argument(
+        "--unreachable-n",
+        type=_positive,
+        default=100,
+        help="with --solver all: poses just outside the workspace",
+    )
+    b.add_argument(
+        "--baseline-n",
+        type=_positive,
+        default=50,
+        help="with --solver all: poses for SIR's attempt-1 baseline",
+    )
     b = bsub.add_parser("fk", help="FK per call and batched, vs raw Pinocchio")
     b.add_argument("--n", type=_positive, default=10_000)
     b.add_argument("--repeats", type=_positive, default=7)

@@ -29,6 +29,7 @@ from .report import Progress, format_table, percentile, run_metadata
 __all__ = ["IKBenchConfig", "format_ik_report", "run_ik_benchmark", "solvers_for"]
 
 CLIK_SEEDS = (1, 8, 32)
+MAX_BASELINE_PARTICLES = 2**18  # the uniform baseline stops doubling here
 
 
 @dataclass(frozen=True)
@@ -248,7 +249,8 @@ def _baseline(robot: Robot, config: IKBenchConfig, kind: str) -> dict[str, Any]:
     budget = max(int(grid["fk_evaluations_per_pose"] / rounds), 100)
     equal_budget = run(mode="uniform", particles=budget, rounds=rounds)
     particles, equal_recall = budget, equal_budget
-    while equal_recall["recall"] < grid["recall"] and particles < 64 * budget:
+    cap = min(64 * budget, MAX_BASELINE_PARTICLES)
+    while equal_recall["recall"] < grid["recall"] and particles * 2 <= cap:
         particles *= 2
         equal_recall = run(mode="uniform", particles=particles, rounds=rounds)
     return {

@@ -19,7 +19,7 @@ from ..robot.model import Robot
 
 __all__ = ["MATCH_TOL", "diversity", "matched", "oracle_kind", "oracle_solutions"]
 
-MATCH_TOL = 1e-6  # two solutions are the same when every joint agrees to this [rad]
+MATCH_TOL = 1e-5  # same solution when every joint agrees to this [rad] (SIR's duplicate_tol)
 CLIK_ORACLE_SEEDS = 64
 
 

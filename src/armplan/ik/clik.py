@@ -54,7 +54,7 @@ class CLIKOptions:
     position_tol: float = 1e-10
     rotation_tol: float = 1e-10
     distinct: bool = False
-    distinct_tol: float = 1e-6
+    distinct_tol: float = 1e-5
 
     def __post_init__(self) -> None:
         for name in ("max_iterations", "restarts", "stall_iterations"):

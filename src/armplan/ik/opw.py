@@ -24,6 +24,7 @@ from ..errors import InvalidArgumentError
 from ..pose import Pose
 from ..robot.opw import OPWParameters
 from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
+from .refine import pose_errors_batch, refine_batch
 from .solutions import expand_periodic, merge_duplicates
 
 __all__ = ["OPWOptions", "opw_branches", "solve_opw"]
@@ -84,11 +85,12 @@ def opw_branches(params: OPWParameters, target: Pose) -> NDArray[np.float64]:
             s1, co1 = math.sin(t1), math.cos(t1)
             s23, c23 = math.sin(t2 + t3), math.cos(t2 + t3)
             m = R[0, 2] * s23 * co1 + R[1, 2] * s23 * s1 + R[2, 2] * c23
-            t5 = math.atan2(math.sqrt(max(0.0, 1.0 - m * m)), m)
-            t4 = math.atan2(
-                R[1, 2] * co1 - R[0, 2] * s1,
-                R[0, 2] * c23 * co1 + R[1, 2] * c23 * s1 - R[2, 2] * s23,
-            )
+            # tool z in the forearm frame is (sin θ5 sin θ4, ·, ·): its component off the
+            # forearm axis gives sin θ5 without the cancellation of sqrt(1 - m²)
+            y4 = R[1, 2] * co1 - R[0, 2] * s1
+            x4 = R[0, 2] * c23 * co1 + R[1, 2] * c23 * s1 - R[2, 2] * s23
+            t5 = math.atan2(math.hypot(x4, y4), m)
+            t4 = math.atan2(y4, x4)
             t6 = math.atan2(
                 R[0, 1] * s23 * co1 + R[1, 1] * s23 * s1 + R[2, 1] * c23,
                 -R[0, 0] * s23 * co1 - R[1, 0] * s23 * s1 - R[2, 0] * c23,
@@ -118,6 +120,39 @@ def _fix_singular_wrists(
         vee = np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]])
         row[5] = math.atan2(0.5 * float(vee @ a), 0.5 * (np.trace(M) - 1.0))
     return out
+
+
+def polished_branches(robot, target: Pose, singular_tol: float = 1e-9) -> NDArray[np.float64]:
+    """The analytic branches of ``target`` for ``robot`` (k, 6), exact at the wrist
+    singularity, each polished by two Gauss–Newton steps: the law of cosines loses digits on
+    near-degenerate triangles (arm almost stretched or folded), where the closed form alone
+    leaves residuals up to ~2e-12; after the polish they are at rounding level."""
+    branches = _fix_singular_wrists(robot, target, opw_branches(robot.opw, target), singular_tol)
+    if len(branches) == 0:
+        return branches
+    # the limits are applied afterwards: branches outside them are polished too
+    polished = refine_batch(
+        robot,
+        "tool0",
+        target,
+        branches,
+        max_iterations=2,
+        position_tol=1e-16,
+        rotation_tol=1e-16,
+        clamp=False,
+    )
+    better = (polished.position_errors + polished.rotation_errors) < _residual(
+        robot, target, branches
+    )
+    out = branches.copy()
+    out[better] = polished.Q[better]
+    return out
+
+
+def _residual(robot, target: Pose, Q: NDArray[np.float64]) -> NDArray[np.float64]:
+    batch = robot.fk_batch(Q)
+    pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
+    return pos + rot
 
 
 @register_solver("opw", OPWOptions)

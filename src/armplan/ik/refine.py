@@ -68,9 +68,12 @@ def refine_batch(
     damping: float = 1e-3,
     max_step: float = 0.3,
     stall_iterations: int = 4,
+    clamp: bool = True,
 ) -> RefineResult:
-    """Refine every row of ``Q0`` (k, dof) towards ``target`` (see the module doc)."""
-    Q = robot.clamp(np.array(Q0, dtype=np.float64, copy=True))
+    """Refine every row of ``Q0`` (k, dof) towards ``target`` (see the module doc);
+    ``clamp=False`` ignores the joint limits (polishing solutions that may lie outside)."""
+    limit = robot.clamp if clamp else np.asarray
+    Q = limit(np.array(Q0, dtype=np.float64, copy=True))
     k = Q.shape[0]
     pos_err, rot_err = np.full(k, np.inf), np.full(k, np.inf)
     done = np.zeros(k, dtype=bool)
@@ -108,5 +111,5 @@ def refine_batch(
         dq = np.einsum("nji,nj->ni", Jg, np.linalg.solve(A, e[:, :, None])[:, :, 0])
         biggest = np.max(np.abs(dq), axis=1)
         dq *= np.minimum(1.0, max_step / np.maximum(biggest, 1e-300))[:, None]
-        Q[rows] = robot.clamp(Q[rows] + dq)
+        Q[rows] = limit(Q[rows] + dq)
     return RefineResult(Q, pos_err, rot_err, done, iterations, fk_evals)

@@ -64,7 +64,11 @@ class SIROptions:
             (cell centres, merged within 0.15 rad) with status "approximate".
         position_tol [m], rotation_tol [rad]: refinement tolerances.
         verify_tol: admissibility bound on the Pinocchio FK residual [m and rad].
-        duplicate_tol: two solutions closer than this in every joint [rad] are one.
+        duplicate_tol: two solutions closer than this in every joint [rad] are one (the
+            lower-residual one is kept). Near an elbow singularity the tolerance ball of a
+            solution is ~1e-5 rad wide (the residual grows quadratically there), so a tighter
+            value would report near-copies; distinct IRB 120 solutions were never found
+            closer than 2.7e-4 rad on 1,000 poses.
         min_separation: keep solutions at least this far apart (largest joint difference,
             rad); default 0 for arms with 6 or fewer joints, 0.1 rad for redundant ones.
         max_candidates: most candidates refined (best-weighted first).
@@ -85,7 +89,7 @@ class SIROptions:
     position_tol: float = 1e-10
     rotation_tol: float = 1e-10
     verify_tol: float = 1e-9
-    duplicate_tol: float = 1e-6
+    duplicate_tol: float = 1e-5
     min_separation: float | None = None
     max_candidates: int = 512
     family_members: int = 8
@@ -268,7 +272,9 @@ def _admissible(robot: Robot, frame: str, target, Q: np.ndarray, opts: SIROption
     """Merge duplicates, list 2π copies, keep what FK reproduces inside the limits."""
     if len(Q) == 0:
         return Q
-    Q = Q[merge_duplicates(canonical(robot, Q), opts.duplicate_tol)]
+    batch = robot.fk_batch(Q, frame)
+    pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
+    Q = Q[merge_duplicates(canonical(robot, Q), opts.duplicate_tol, pos + rot)]
     Q = expand_periodic(robot, Q)
     if len(Q) == 0:
         return Q

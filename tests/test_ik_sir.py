@@ -1,0 +1,209 @@
+"""The SIR solver: every solution of a pose against the OPW oracle (and CLIK on the UR5),
+precision, unreachable poses, singular families, determinism, options."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import armplan
+from armplan import Pose, ik
+from armplan.bench.ik_oracle import diversity, matched, oracle_solutions
+
+
+def _missing(reference: np.ndarray, found: np.ndarray) -> int:
+    if len(found) == 0:
+        return len(reference)
+    return int(sum(np.min(np.abs(found - r).max(axis=1)) > 1e-6 for r in reference))
+
+
+def _check_exact(robot, target, res):
+    for q in res.solutions:
+        assert robot.within_limits(q)
+        err = robot.fk(q).error(target)
+        assert err.position_m <= 1e-9 and err.rotation_rad <= 1e-9
+
+
+def test_finds_every_oracle_solution_on_200_random_poses(irb120):
+    missing = total = 0
+    for i, q in enumerate(irb120.random_configurations(200, seed=41)):
+        target = irb120.fk(q)
+        oracle = ik.solve(irb120, target, solver="opw").solutions
+        res = ik.solve(irb120, target, solver="sir", seed=i)
+        assert res.success
+        _check_exact(irb120, target, res)
+        missing += _missing(oracle, res.solutions)
+        total += len(oracle)
+        assert _missing(res.solutions, oracle) == 0  # nothing the oracle does not know
+    assert missing == 0, f"missed {missing} of {total}"
+
+
+def _near_special_poses(robot, n):
+    rng = np.random.default_rng(43)
+    poses = []
+    for k in range(n):
+        q = robot.random_configuration(rng)
+        if k % 2 == 0:  # wrist nearly singular
+            q[4] = rng.choice([-1, 1]) * rng.uniform(1e-5, 1e-3)
+        else:  # some joints close to a limit
+            j = rng.integers(0, 6)
+            q[j] = (robot.upper[j] if rng.random() < 0.5 else robot.lower[j]) - np.sign(
+                q[j]
+            ) * rng.uniform(1e-4, 1e-2)
+        poses.append(q)
+    return poses
+
+
+def test_near_singular_and_near_limit_poses(irb120):
+    for i, q in enumerate(_near_special_poses(irb120, 40)):
+        q = irb120.clamp(q)
+        target = irb120.fk(q)
+        oracle = ik.solve(irb120, target, solver="opw").solutions
+        res = ik.solve(irb120, target, solver="sir", seed=i)
+        _check_exact(irb120, target, res)
+        assert _missing(oracle, res.solutions) == 0, (i, q)
+
+
+def _impossible_orientations(robot, n):
+    """Reachable wrist positions with orientations no in-limit wrist can give (OPW: branches
+    exist, none inside the limits)."""
+    rng = np.random.default_rng(44)
+    out = []
+    while len(out) < n:
+        q = robot.random_configuration(rng)
+        pose = robot.fk(q)
+        R = armplan.rotations.matrix_from_quaternion(rng.normal(size=4), normalize=True)
+        candidate = Pose(pose.position, R)
+        if ik.solve(robot, candidate, solver="opw").status == "unreachable":
+            out.append(candidate)
+    return out
+
+
+def test_unreachable_targets_give_no_false_solution(irb120):
+    beyond = [
+        Pose.from_rpy([0.75 * math.cos(a), 0.75 * math.sin(a), 0.4], [0, a, 0])
+        for a in np.linspace(0, 2, 10)
+    ]
+    for i, pose in enumerate(beyond + _impossible_orientations(irb120, 10)):
+        res = ik.solve(irb120, pose, solver="sir", seed=i)
+        assert res.status == "unreachable" and len(res) == 0
+        assert res.best_position_error > 0 or res.best_rotation_error > 0
+
+
+def test_singular_pose_returns_the_family(irb120):
+    q = np.array([0.3, 0.2, -0.4, 0.7, 0.0, -0.5])
+    target = irb120.fk(q)
+    res = ik.solve(irb120, target, solver="sir", seed=0)
+    assert res.success and res.singular
+    for fam in res.families:
+        assert fam.joints == (3, 5) and fam.sign == -1 and "θ4 + θ6" in fam.description
+        assert len(fam.members) >= 2
+        np.testing.assert_allclose(fam.members[:, 3] + fam.members[:, 5], fam.value, atol=1e-9)
+        spread = np.ptp(fam.members[:, 3])
+        assert spread > 1.0  # representatives spread along the family
+        for m in fam.members:
+            assert irb120.within_limits(m)
+            assert max(irb120.fk(m).error(target)) <= 1e-9
+    # the generating configuration lies on one of the families
+    on = [
+        abs(q[3] + q[5] - f.value) < 1e-9
+        and np.allclose(np.delete(q, [3, 5]), np.delete(f.members[0], [3, 5]), atol=1e-9)
+        for f in res.families
+    ]
+    assert any(on)
+
+
+def test_fixed_seed_gives_identical_results(irb120):
+    target = irb120.fk(irb120.random_configuration(45))
+    a = ik.solve(irb120, target, solver="sir", seed=7)
+    b = ik.solve(irb120, target, solver="sir", seed=7)
+    np.testing.assert_array_equal(a.solutions, b.solutions)
+    assert a.levels == b.levels and a.labels == b.labels
+
+
+def test_branch_labels_name_the_eight_branches(irb120):
+    q = np.array([0.2, 0.1, -0.3, 0.4, 0.9, 0.3])
+    res = ik.solve(irb120, irb120.fk(q), solver="sir", seed=0)
+    assert len(res.labels) == len(res)
+    first_copies = {
+        lab for lab, s in zip(res.labels, res.solutions, strict=True) if -math.pi <= s[5] < math.pi
+    }
+    assert all(lab.split("/")[2] in ("flip", "noflip") for lab in res.labels)
+    assert len(first_copies) == len({tuple(np.round(s[:5], 6)) for s in res.solutions})
+    generating = res.labels[int(np.argmin(np.abs(res.solutions - q).max(axis=1)))]
+    assert generating == "front/up/noflip"
+
+
+def test_filter_statistics_shrink(irb120):
+    res = ik.solve(irb120, irb120.fk(irb120.random_configuration(46)), solver="sir", seed=0)
+    arm = res.levels[:2]
+    assert arm[0].particles == 512 and arm[1].volume_fraction < arm[0].volume_fraction
+    assert all(level.cells_alive > 0 for level in res.levels)
+    assert res.stats.fk_evaluations >= sum(level.particles for level in res.levels)
+
+
+def test_unrefined_and_uniform_modes(irb120):
+    q = irb120.random_configuration(47)
+    target = irb120.fk(q)
+    rough = ik.solve(irb120, target, solver="sir", seed=0, refine=False)
+    assert rough.status == "approximate" and len(rough) > 0
+    assert np.min(rough.position_errors) < 0.05
+    uniform = ik.solve(irb120, target, solver="sir", seed=0, mode="uniform", particles=5000)
+    _check_exact(irb120, target, uniform)
+
+
+def test_ur5_recall_against_many_seed_clik(ur5):
+    found = total = 0
+    for i, q in enumerate(ur5.random_configurations(4, seed=48)):
+        target = ur5.fk(q)
+        reference = oracle_solutions(ur5, target, "clik64", seed=i)
+        res = ik.solve(ur5, target, solver="sir", seed=i)
+        _check_exact(ur5, target, res)
+        found += matched(ur5, reference, res.solutions, "clik64")
+        total += len(reference)
+    assert found / total >= 0.99, (found, total)
+
+
+def test_panda_returns_many_diverse_exact_solutions(panda):
+    for i, q in enumerate(panda.random_configurations(2, seed=49)):
+        target = panda.fk(q)
+        res = ik.solve(panda, target, solver="sir", seed=i)
+        _check_exact(panda, target, res)
+        assert diversity(res.solutions) >= 16
+
+
+def test_sorting_and_choice(irb120):
+    q = irb120.random_configuration(50)
+    res = ik.solve(irb120, irb120.fk(q), solver="sir", seed=0)
+    ordered = res.sorted_by_distance(q)
+    np.testing.assert_allclose(ordered.solutions[0], q, atol=1e-9)
+    d = ordered.distances(q)
+    assert (
+        np.all(np.diff(d) >= 0)
+        and ordered.labels[0] == res.labels[int(np.argmin(res.distances(q)))]
+    )
+    assert res.nearest(q, max_jump=1e-6) is not None
+    assert res.nearest(q + 0.5, max_jump=1e-3) is None
+
+
+@pytest.mark.parametrize(
+    ("options", "words"),
+    [
+        ({"schedule": (1, 2)}, "schedule"),
+        ({"draws": (0,)}, "draws"),
+        ({"mode": "random"}, "mode 'random' is not one of grid, uniform"),
+        ({"resampling": "residual"}, "systematic"),
+        ({"kappa": 0.0}, "kappa must be > 0"),
+        ({"particles": 0}, "particles must be >= 1"),
+    ],
+)
+def test_option_errors(irb120, options, words):
+    with pytest.raises(armplan.InvalidArgumentError, match=words):
+        ik.solve(irb120, irb120.fk(np.zeros(6)), solver="sir", **options)
+
+
+def test_wrist_structure_is_required_when_asked(ur5):
+    with pytest.raises(armplan.InvalidArgumentError, match="spherical wrist"):
+        ik.solve(ur5, ur5.fk(np.zeros(6)), solver="sir", structure="wrist")
