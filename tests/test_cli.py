@@ -209,3 +209,54 @@ def test_demo_and_console_script():
     ).stdout
     assert "reproduces the target pose: True" in out
     assert armplan.__version__
+
+
+def test_ik_sir_png_and_labels(capsys, tmp_path, irb120):
+    pose = irb120.fk(np.deg2rad([60, 80, -70, 120, 90, -20]))
+    png = tmp_path / "ik.png"
+    code, out, _ = run(
+        capsys,
+        "ik",
+        "--solver",
+        "sir",
+        "--position",
+        *nums(pose.position),
+        "--quaternion",
+        *nums(pose.quaternion_wxyz),
+        "--json",
+        "--png",
+        str(png),
+    )
+    data = json.loads(out)
+    assert code == 0 and len(data["solutions"]) == 20 and len(data["labels"]) == 20
+    assert png.stat().st_size > 10_000
+
+
+def test_bench_ik_all_small(capsys, tmp_path):
+    path = tmp_path / "all.json"
+    code, out, _ = run(
+        capsys,
+        "bench",
+        "ik",
+        "--robot",
+        "irb120",
+        "--solver",
+        "all",
+        "--n",
+        "4",
+        "--unreachable-n",
+        "4",
+        "--baseline-n",
+        "2",
+        "--quiet",
+        "--json",
+        str(path),
+    )
+    record = json.loads(path.read_text())
+    assert code == 0 and "CLIK recall" in out and "Attempt 1" in out
+    assert record["results"]["sir"]["recall"] == 1.0
+    assert record["results"]["sir"]["precision"] == 1.0
+    assert record["results"]["opw"]["recall"] == 1.0
+    assert record["unreachable"]["false_solutions"] == 0
+    assert set(record["clik_seeds_recall"]) == {"1", "8", "32"}
+    assert record["baseline"]["grid"]["recall"] == 1.0

@@ -15,13 +15,17 @@ def test_there_are_examples():
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=[p.stem for p in EXAMPLES])
-def test_example_runs(path: Path, capsys):
+def test_example_runs(path: Path, capsys, tmp_path: Path):
     spec = importlib.util.spec_from_file_location(path.stem, path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     args = ["--headless"] + (["--n", "500"] if "batch" in path.stem else [])
+    if "--png" in path.read_text():
+        args += ["--png", str(tmp_path / "figure.png")]
     assert module.main(args) == 0
     assert capsys.readouterr().out.strip()
+    if "--png" in args:
+        assert (tmp_path / "figure.png").stat().st_size > 10_000
 
 
 def test_example_helpers_compute_the_right_thing():

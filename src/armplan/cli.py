@@ -99,6 +99,12 @@ def cmd_ik(args: argparse.Namespace) -> int:
     result = ik.solve(
         robot, target, solver=args.solver, q_current=q_current, seed=args.seed, frame=args.frame
     )
+    if args.png:
+        from .plots import save_ik_figure
+
+        path = save_ik_figure(robot, result, args.png)
+        if not args.json:
+            print(f"figure: {path}")
     if args.json:
         print(
             json.dumps(
@@ -220,6 +226,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--seed", type=int, default=0)
     s.add_argument("--degrees", action="store_true")
     s.add_argument("--json", action="store_true")
+    s.add_argument("--png", metavar="FILE", help="save a figure: ghost arms (+ SIR uncertainty)")
     s.set_defaults(func=cmd_ik)
 
     s = sub.add_parser("bench", help="benchmarks: print a table, optionally write JSON")

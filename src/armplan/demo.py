@@ -27,6 +27,15 @@ def run_demo(seed: int = 0) -> str:
         f"  position [m]            {np.array2string(pose.position, precision=6)}",
         f"  quaternion (w, x, y, z) {np.array2string(pose.quaternion_wxyz, precision=6)}",
     ]
+    sir = ik.solve(robot, pose, solver="sir", seed=seed)
+    opw = ik.solve(robot, pose, solver="opw")
+    lines.append(
+        f"IK (sir, no initial guess): {sir.status}, all {len(sir)} solutions in "
+        f"{1e3 * sir.stats.time_s:.2f} ms; the analytic OPW oracle has {len(opw)}"
+    )
+    for sol, label in zip(sir.solutions, sir.labels, strict=True):
+        deg = ", ".join(f"{v:9.4f}" for v in np.rad2deg(sol))
+        lines.append(f"  q = [{deg}] deg  {label}")
     result = ik.solve(robot, pose, solver="clik", seed=seed)
     lines.append(
         f"IK (clik, seed {seed}): {result.status}, {len(result)} solution(s), "

@@ -29,9 +29,16 @@ def null_pairs(J: NDArray[np.float64]) -> list[tuple[int, int, int] | None]:
     out: list[tuple[int, int, int] | None] = [None] * len(J)
     if J.shape[2] != 6 or len(J) == 0:
         return out
-    _, sv, Vt = np.linalg.svd(J)
-    for row in np.flatnonzero(sv[:, -1] <= RANK_TOL * sv[:, 0]):
-        n = Vt[row, -1]
+    # cheap screen first: σ_min <= RANK_TOL·σ_max implies |det J| = Πσ <= RANK_TOL·σ_max^6
+    # <= RANK_TOL·|J|_F^6, so rows failing that bound are regular; only the others get an SVD
+    frob = np.sqrt(np.einsum("nij,nij->n", J, J))
+    maybe = np.flatnonzero(np.abs(np.linalg.det(J)) <= RANK_TOL * frob**6)
+    if len(maybe) == 0:
+        return out
+    _, sv, Vt = np.linalg.svd(J[maybe])
+    for k in np.flatnonzero(sv[:, -1] <= RANK_TOL * sv[:, 0]):
+        row = int(maybe[k])
+        n = Vt[k, -1]
         big = np.flatnonzero(np.abs(n) > 1e-6)
         if len(big) == 2 and abs(abs(n[big[0]]) - abs(n[big[1]])) <= 1e-6:
             i, j = int(big[0]), int(big[1])

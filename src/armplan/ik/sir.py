@@ -53,9 +53,10 @@ class SIROptions:
         schedule: divisions per side at each level of each 3-D wrist-partitioned filter.
         draws: resampling draws per filter at each level (how many cells may survive).
         generic_schedule, generic_draws: the same for the all-joint filter (UR5, Panda, ...);
-            default (6, 2, 2) / (128, 8, 4) up to 6 joints, (3, 2) / (256, 8) beyond (a
-            redundant arm has a continuum of solutions: fewer, coarser cells suffice).
-        kappa: spread of the weights, σ = κ · (largest error change inside a cell).
+            default (6, 2, 2) / (256, 8, 4) up to 6 joints, (4, 2) / (1024, 4) beyond (a
+            redundant arm has a continuum of solutions: many cells are kept so that the
+            refined solutions spread along it).
+        kappa: spread of the weights in normalised error (error / its in-cell bound).
         resampling: "systematic" or "multinomial".
         mode: "grid" (the method) or "uniform" (attempt 1: random particles).
         particles, rounds: budget of the uniform mode.
@@ -79,7 +80,7 @@ class SIROptions:
     draws: tuple[int, ...] = (32, 6)
     generic_schedule: tuple[int, ...] | None = None
     generic_draws: tuple[int, ...] | None = None
-    kappa: float = 0.5
+    kappa: float = 0.4
     resampling: str = "systematic"
     mode: str = "grid"
     particles: int = 20_000
@@ -169,7 +170,7 @@ def _search(problem: IKProblem, opts: SIROptions) -> tuple[Candidates, Spherical
 
 def generic_defaults(dof: int) -> tuple[tuple[int, ...], tuple[int, ...]]:
     """Schedule and draws of the all-joint filter, measured per arm class (see SIROptions)."""
-    return ((6, 2, 2), (128, 8, 4)) if dof <= 6 else ((3, 2), (256, 8))
+    return ((6, 2, 2), (256, 8, 4)) if dof <= 6 else ((4, 2), (1024, 4))
 
 
 @register_solver("sir", SIROptions)
@@ -230,7 +231,9 @@ def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
         iterations=len(found.levels) + refined.iterations,
         fk_evaluations=found.evaluations + refined.fk_evaluations,
     )
-    solutions = _admissible(robot, frame, target, refined.Q[refined.converged], opts)
+    ok = refined.converged
+    score = refined.position_errors[ok] + refined.rotation_errors[ok]
+    solutions, pos, rot = _admissible(robot, frame, target, refined.Q[ok], score, opts)
     if len(solutions) == 0:
         i_best = int(np.argmin(refined.position_errors + refined.rotation_errors))
         return IKResult(
@@ -247,11 +250,13 @@ def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
             best_rotation_error=float(refined.rotation_errors[i_best]),
             levels=found.levels,
         )
-    families, solutions = find_families(
+    families, members = find_families(
         robot, frame, target, solutions, opts.family_members, opts.verify_tol
     )
-    batch = robot.fk_batch(solutions, frame)
-    pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
+    if families:  # representatives replaced the raw members: errors anew
+        solutions = members
+        batch = robot.fk_batch(solutions, frame)
+        pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
     labels = branch_labels(robot, wrist, solutions) if wrist is not None else ()
     return IKResult(
         IKStatus.SOLVED,
@@ -268,22 +273,25 @@ def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
     )
 
 
-def _admissible(robot: Robot, frame: str, target, Q: np.ndarray, opts: SIROptions) -> np.ndarray:
-    """Merge duplicates, list 2π copies, keep what FK reproduces inside the limits."""
+def _admissible(
+    robot: Robot, frame: str, target, Q: np.ndarray, score: np.ndarray, opts: SIROptions
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Merge duplicates (keeping the lowest ``score``), list 2π copies, keep what FK reproduces
+    inside the limits: solutions and their position and rotation errors."""
+    none = (np.empty((0, robot.dof)), np.empty(0), np.empty(0))
     if len(Q) == 0:
-        return Q
+        return none
+    Q = expand_periodic(robot, Q[merge_duplicates(canonical(robot, Q), opts.duplicate_tol, score)])
+    if len(Q) == 0:
+        return none
     batch = robot.fk_batch(Q, frame)
     pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
-    Q = Q[merge_duplicates(canonical(robot, Q), opts.duplicate_tol, pos + rot)]
-    Q = expand_periodic(robot, Q)
-    if len(Q) == 0:
-        return Q
-    batch = robot.fk_batch(Q, frame)
-    pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
-    Q = Q[(pos <= opts.verify_tol) & (rot <= opts.verify_tol)]
+    good = (pos <= opts.verify_tol) & (rot <= opts.verify_tol)
+    Q, pos, rot = Q[good], pos[good], rot[good]
     separation = opts.min_separation
     if separation is None:
         separation = 0.1 if robot.dof > 6 else 0.0
     if separation > 0 and len(Q):
-        Q = Q[merge_duplicates(Q, separation)]
-    return Q
+        keep = merge_duplicates(Q, separation, pos + rot)
+        Q, pos, rot = Q[keep], pos[keep], rot[keep]
+    return Q, pos, rot

@@ -42,39 +42,61 @@ def _angle_between(Ra: NDArray[np.float64], Rb: NDArray[np.float64]) -> NDArray[
     return np.arccos(np.clip(cos, -1.0, 1.0))
 
 
-def _refine_point(
-    robot: Robot,
-    wrist: SphericalWrist,
-    target_point: NDArray[np.float64],
-    Q3: NDArray[np.float64],
+MAX_STEP = 0.3  # largest Newton step per joint [rad]
+Residual = Callable[[NDArray[np.float64], NDArray[np.intp]], tuple[NDArray, NDArray]]
+
+
+def _newton3(
+    residual: Residual,
+    X: NDArray[np.float64],
+    lo: NDArray[np.float64],
+    hi: NDArray[np.float64],
     iterations: int = 15,
 ) -> tuple[NDArray, NDArray]:
-    """Damped Newton on joints 1–3 placing the wrist centre: rows (c, 3), residuals (c,).
-    Rows stop below 1e-13 m, or give up after 3 steps that cut the residual by < 10 %."""
-    Q = np.zeros((len(Q3), robot.dof))
-    Q[:, :3] = Q3
-    lo, hi = robot.lower[:3], robot.upper[:3]
-    err = np.full(len(Q3), np.inf)
-    stalls = np.zeros(len(Q3), dtype=np.intp)
-    active = np.arange(len(Q3))
+    """Damped Newton on 3 joints for many rows at once: ``residual(X_rows, rows) -> (e (m, 3),
+    J (m, 3, 3))`` with ``de = -J dX``. Rows stop below 1e-13, or give up after 3 steps that
+    cut the residual by < 10 % (or one such step while pinned against a limit: a solution
+    outside the limits). Returns the rows (c, 3) and their residual norms (c,)."""
+    X = np.array(X, dtype=np.float64, copy=True)
+    err = np.full(len(X), np.inf)
+    stalls = np.zeros(len(X), dtype=np.intp)
+    pinned = np.zeros(len(X), dtype=bool)
+    active = np.arange(len(X))
     for _ in range(iterations):
-        batch, axes = robot.chain.frame_batch_axes(Q[active], wrist.wrist_frame, 3)
-        point = batch.position + batch.rotation @ wrist.point_in_wrist_frame
-        e = target_point - point
+        e, J = residual(X[active], active)
         new = np.linalg.norm(e, axis=1)
-        stalls[active] = np.where(new > 0.9 * err[active], stalls[active] + 1, 0)
+        slow = new > 0.9 * err[active]
+        stalls[active] = np.where(slow, stalls[active] + 1, 0)
         err[active] = new
-        go = (new >= 1e-13) & (stalls[active] < 3)
+        go = (new >= 1e-13) & (stalls[active] < 3) & ~(slow & pinned[active])
         if not np.any(go):
             break
-        active, e = active[go], e[go]
-        Jw = np.stack([_cross_rows(a[go], point[go] - o[go]) for a, o in axes], axis=2)
+        active, e, J = active[go], e[go], J[go]
         lam = 1e-3 * err[active] ** 2 + 1e-12
-        A = np.transpose(Jw, (0, 2, 1)) @ Jw + lam[:, None, None] * np.eye(3)
-        dq = np.linalg.solve(A, np.einsum("nji,nj->ni", Jw, e)[:, :, None])[:, :, 0]
-        dq *= np.minimum(1.0, 0.3 / np.maximum(np.abs(dq).max(axis=1), 1e-300))[:, None]
-        Q[active, :3] = np.clip(Q[active, :3] + dq, lo, hi)
-    return Q[:, :3], err
+        A = np.transpose(J, (0, 2, 1)) @ J + lam[:, None, None] * np.eye(3)
+        dX = np.linalg.solve(A, np.einsum("nji,nj->ni", J, e)[:, :, None])[:, :, 0]
+        dX *= np.minimum(1.0, MAX_STEP / np.maximum(np.abs(dX).max(axis=1), 1e-300))[:, None]
+        moved = X[active] + dX
+        clipped = np.clip(moved, lo, hi)
+        pinned[active] = np.any(clipped != moved, axis=1)
+        X[active] = clipped
+    return X, err
+
+
+def _refine_point(
+    robot: Robot, wrist: SphericalWrist, target_point: NDArray[np.float64], Q3: NDArray[np.float64]
+) -> tuple[NDArray, NDArray]:
+    """Joints 1–3 placing the wrist centre at ``target_point``: rows (c, 3), residuals [m]."""
+
+    def residual(X: NDArray, _rows: NDArray) -> tuple[NDArray, NDArray]:
+        Q = np.zeros((len(X), robot.dof))
+        Q[:, :3] = X
+        batch, axes = robot.chain.frame_batch_axes(Q, wrist.wrist_frame, 3)
+        point = batch.position + batch.rotation @ wrist.point_in_wrist_frame
+        J = np.stack([_cross_rows(a, point - o) for a, o in axes], axis=2)
+        return target_point - point, J
+
+    return _newton3(residual, Q3, robot.lower[:3], robot.upper[:3])
 
 
 def _blobs(out) -> NDArray[np.intp]:
@@ -185,37 +207,19 @@ def wrist_search(
 
 
 def _refine_wrist(
-    robot: Robot,
-    tool: int,
-    start: int,
-    R_req: NDArray[np.float64],
-    Q456: NDArray[np.float64],
-    iterations: int = 15,
+    robot: Robot, tool: int, start: int, R_req: NDArray[np.float64], Q456: NDArray[np.float64]
 ) -> tuple[NDArray, NDArray]:
-    """Damped Newton on joints 4–6 for the wrist rotation ``R_req`` (c, 3, 3) relative to the
-    joint-4 frame: rows (c, 3), residual angles (c,). Same stopping rules as the arm."""
-    Q = np.zeros((len(Q456), robot.dof))
-    Q[:, 3:] = Q456
-    lo, hi = robot.lower[3:], robot.upper[3:]
-    err = np.full(len(Q456), np.inf)
-    stalls = np.zeros(len(Q456), dtype=np.intp)
-    active = np.arange(len(Q456))
-    for _ in range(iterations):
-        batch, axes = robot.chain.frame_batch_axes(Q[active], tool, 3, start)
-        w, angle = log3_batch(R_req[active] @ np.transpose(batch.rotation, (0, 2, 1)))
-        stalls[active] = np.where(angle > 0.9 * err[active], stalls[active] + 1, 0)
-        err[active] = angle
-        go = (angle >= 1e-13) & (stalls[active] < 3)
-        if not np.any(go):
-            break
-        active, w = active[go], w[go]
-        Jr = np.stack([a[go] for a, _ in axes], axis=2)
-        lam = 1e-3 * err[active] ** 2 + 1e-12
-        A = np.transpose(Jr, (0, 2, 1)) @ Jr + lam[:, None, None] * np.eye(3)
-        dq = np.linalg.solve(A, np.einsum("nji,nj->ni", Jr, w)[:, :, None])[:, :, 0]
-        dq *= np.minimum(1.0, 0.3 / np.maximum(np.abs(dq).max(axis=1), 1e-300))[:, None]
-        Q[active, 3:] = np.clip(Q[active, 3:] + dq, lo, hi)
-    return Q[:, 3:], err
+    """Joints 4–6 giving the wrist rotation ``R_req`` (c, 3, 3) relative to the joint-4 frame:
+    rows (c, 3), residual angles [rad]."""
+
+    def residual(X: NDArray, rows: NDArray) -> tuple[NDArray, NDArray]:
+        Q = np.zeros((len(X), robot.dof))
+        Q[:, 3:] = X
+        batch, axes = robot.chain.frame_batch_axes(Q, tool, 3, start)
+        w, _ = log3_batch(R_req[rows] @ np.transpose(batch.rotation, (0, 2, 1)))
+        return w, np.stack([a for a, _ in axes], axis=2)
+
+    return _newton3(residual, Q456, robot.lower[3:], robot.upper[3:])
 
 
 _CACHE: weakref.WeakKeyDictionary[Robot, dict[tuple, Any]] = weakref.WeakKeyDictionary()
