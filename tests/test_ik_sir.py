@@ -207,3 +207,13 @@ def test_option_errors(irb120, options, words):
 def test_wrist_structure_is_required_when_asked(ur5):
     with pytest.raises(armplan.InvalidArgumentError, match="spherical wrist"):
         ik.solve(ur5, ur5.fk(np.zeros(6)), solver="sir", structure="wrist")
+
+
+def test_solve_many_is_order_independent(irb120):
+    targets = [irb120.fk(q) for q in irb120.random_configurations(3, seed=51)]
+    batch = ik.solve_many(irb120, targets, solver="sir", seed=3)
+    again = ik.solve_many(irb120, targets[:2], solver="sir", seed=3)
+    assert [len(r) for r in batch[:2]] == [len(r) for r in again]
+    np.testing.assert_array_equal(batch[1].solutions, again[1].solutions)
+    with pytest.raises(armplan.InvalidArgumentError, match="no option"):
+        ik.solve_many(irb120, targets, solver="sir", bogus=1)

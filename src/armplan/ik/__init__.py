@@ -16,6 +16,7 @@ from .base import (
     available_solvers,
     register_solver,
     solve,
+    solve_many,
 )
 from .clik import CLIKOptions
 from .opw import OPWOptions
@@ -33,4 +34,5 @@ __all__ = [
     "available_solvers",
     "register_solver",
     "solve",
+    "solve_many",
 ]

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Final
 
@@ -30,6 +30,7 @@ __all__ = [
     "available_solvers",
     "register_solver",
     "solve",
+    "solve_many",
 ]
 
 
@@ -264,6 +265,31 @@ def solve(
     result = entry.fn(problem, opts)
     elapsed = time.perf_counter() - start
     return dataclasses.replace(result, stats=dataclasses.replace(result.stats, time_s=elapsed))
+
+
+def solve_many(
+    robot: Robot,
+    targets: Sequence[Pose | ArrayLike],
+    solver: str = "sir",
+    seed: int | None = None,
+    frame: str | None = None,
+    **options: Any,
+) -> list[IKResult]:
+    """Solve every pose of ``targets`` (same solver and options); pose ``i`` gets the
+    generator ``default_rng([seed, i])``, so results do not depend on the batch's order or
+    size. Options are validated once, before the first pose."""
+    if solver not in _REGISTRY:
+        raise UnknownSolverError(
+            f"unknown IK solver {solver!r}; registered: {', '.join(available_solvers())}"
+        )
+    _build_options(solver, _REGISTRY[solver].options, options)
+    base = 0 if seed is None else seed
+    return [
+        solve(
+            robot, t, solver=solver, seed=np.random.default_rng([base, i]), frame=frame, **options
+        )
+        for i, t in enumerate(targets)
+    ]
 
 
 def _build_options(solver: str, options_type: type, options: dict[str, Any]) -> Any:

@@ -27,7 +27,7 @@ from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
 from .refine import pose_errors_batch, refine_batch
 from .solutions import expand_periodic, merge_duplicates
 
-__all__ = ["OPWOptions", "opw_branches", "solve_opw"]
+__all__ = ["OPWOptions", "opw_branches", "polished_branches", "solve_opw"]
 
 
 @dataclass(frozen=True)

@@ -180,29 +180,8 @@ def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
     found, wrist = _search(problem, opts)
     Q = found.Q[: opts.max_candidates]
     stats = IKStats(iterations=len(found.levels), fk_evaluations=found.evaluations)
-    empty = np.empty((0, robot.dof))
     if len(Q) == 0:
-        best: dict = {}
-        if found.best_q is not None:
-            q_best = robot.clamp(found.best_q)
-            err = robot.fk(q_best, frame).error(target)
-            best = {
-                "best_q": q_best,
-                "best_position_error": err.position_m,
-                "best_rotation_error": err.rotation_rad,
-            }
-        return IKResult(
-            IKStatus.UNREACHABLE,
-            empty,
-            np.empty(0),
-            np.empty(0),
-            target,
-            "sir",
-            frame,
-            stats,
-            levels=found.levels,
-            **best,
-        )
+        return _unreachable(robot, target, frame, stats, found.levels, found.best_q)
     if not opts.refine:
         errs = [robot.fk(q, frame).error(target) for q in Q]
         score = np.array([e.position_m + e.rotation_rad for e in errs])
@@ -236,20 +215,7 @@ def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
     solutions, pos, rot = _admissible(robot, frame, target, refined.Q[ok], score, opts)
     if len(solutions) == 0:
         i_best = int(np.argmin(refined.position_errors + refined.rotation_errors))
-        return IKResult(
-            IKStatus.UNREACHABLE,
-            empty,
-            np.empty(0),
-            np.empty(0),
-            target,
-            "sir",
-            frame,
-            stats,
-            best_q=refined.Q[i_best],
-            best_position_error=float(refined.position_errors[i_best]),
-            best_rotation_error=float(refined.rotation_errors[i_best]),
-            levels=found.levels,
-        )
+        return _unreachable(robot, target, frame, stats, found.levels, refined.Q[i_best])
     families, members = find_families(
         robot, frame, target, solutions, opts.family_members, opts.verify_tol
     )
@@ -270,6 +236,34 @@ def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
         labels=labels,
         families=families,
         levels=found.levels,
+    )
+
+
+def _unreachable(
+    robot: Robot, target, frame: str, stats: IKStats, levels: tuple, q_best: np.ndarray | None
+) -> IKResult:
+    """The "unreachable" result, with the residual of the best configuration seen."""
+    best: dict = {}
+    if q_best is not None:
+        q = robot.clamp(q_best)
+        err = robot.fk(q, frame).error(target)
+        best = {
+            "best_q": q,
+            "best_position_error": err.position_m,
+            "best_rotation_error": err.rotation_rad,
+        }
+    empty = np.empty((0, robot.dof))
+    return IKResult(
+        IKStatus.UNREACHABLE,
+        empty,
+        np.empty(0),
+        np.empty(0),
+        target,
+        "sir",
+        frame,
+        stats,
+        levels=levels,
+        **best,
     )
 
 
