@@ -199,15 +199,34 @@ def cluster_cells(
     """Non-maximum suppression: indices of cells, best score first, each suppressing its
     touching neighbours (same problem, centres one cell apart in every coordinate). Not
     transitive, so two solutions a few cells apart keep a candidate each."""
+    return cluster_estimates(centres, problems, score, half_widths)[0]
+
+
+def cluster_estimates(
+    centres: NDArray[np.float64],
+    problems: NDArray[np.intp],
+    score: NDArray[np.float64],
+    half_widths: NDArray[np.float64],
+    weights: NDArray[np.float64] | None = None,
+) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
+    """:func:`cluster_cells` plus one estimate per representative: the ``weights``-weighted
+    mean of the centres of the cells touching it (the SIR estimate of the solution in that
+    neighbourhood; the representative's own centre when no weights are given)."""
     order = np.argsort(score, kind="stable")
     step = 2.0 * half_widths * 1.0001
     suppressed = np.zeros(len(centres), dtype=bool)
     reps: list[int] = []
+    estimates: list[NDArray[np.float64]] = []
     for i in order:
         if suppressed[i]:
             continue
         reps.append(int(i))
-        suppressed |= (problems == problems[i]) & np.all(
-            np.abs(centres - centres[i]) <= step, axis=1
-        )
-    return np.array(reps, dtype=np.intp)
+        near = (problems == problems[i]) & np.all(np.abs(centres - centres[i]) <= step, axis=1)
+        suppressed |= near
+        if weights is None:
+            estimates.append(centres[i])
+        else:
+            w = weights[near]
+            estimates.append(w @ centres[near] / w.sum() if w.sum() > 0 else centres[i])
+    d = centres.shape[1]
+    return np.array(reps, dtype=np.intp), np.array(estimates).reshape(-1, d)

@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 
 from ..pose import Pose
 from ..robot.model import Robot
-from .grid_filter import LevelStats, cluster_cells, grid_filter
+from .grid_filter import LevelStats, cluster_estimates, grid_filter
 from .refine import log3_batch
 from .solutions import canonical, merge_duplicates, search_bounds
 from .structure import SphericalWrist
@@ -54,13 +54,12 @@ def _newton3(
     iterations: int = 15,
 ) -> tuple[NDArray, NDArray]:
     """Damped Newton on 3 joints for many rows at once: ``residual(X_rows, rows) -> (e (m, 3),
-    J (m, 3, 3))`` with ``de = -J dX``. Rows stop below 1e-13, or give up after 3 steps that
-    cut the residual by < 10 % (or one such step while pinned against a limit: a solution
-    outside the limits). Returns the rows (c, 3) and their residual norms (c,)."""
+    J (m, 3, 3))`` with ``de = -J dX``. Rows stop below 1e-12, or give up after 3 steps that
+    cut the residual by < 10 % (pinned against a limit, or heading for a solution outside the
+    limits). Returns the rows (c, 3) and their residual norms (c,)."""
     X = np.array(X, dtype=np.float64, copy=True)
     err = np.full(len(X), np.inf)
     stalls = np.zeros(len(X), dtype=np.intp)
-    pinned = np.zeros(len(X), dtype=bool)
     active = np.arange(len(X))
     for _ in range(iterations):
         e, J = residual(X[active], active)
@@ -68,7 +67,7 @@ def _newton3(
         slow = new > 0.9 * err[active]
         stalls[active] = np.where(slow, stalls[active] + 1, 0)
         err[active] = new
-        go = (new >= 1e-13) & (stalls[active] < 3) & ~(slow & pinned[active])
+        go = (new >= 1e-12) & (stalls[active] < 3)
         if not np.any(go):
             break
         active, e, J = active[go], e[go], J[go]
@@ -76,10 +75,7 @@ def _newton3(
         A = np.transpose(J, (0, 2, 1)) @ J + lam[:, None, None] * np.eye(3)
         dX = np.linalg.solve(A, np.einsum("nji,nj->ni", J, e)[:, :, None])[:, :, 0]
         dX *= np.minimum(1.0, MAX_STEP / np.maximum(np.abs(dX).max(axis=1), 1e-300))[:, None]
-        moved = X[active] + dX
-        clipped = np.clip(moved, lo, hi)
-        pinned[active] = np.any(clipped != moved, axis=1)
-        X[active] = clipped
+        X[active] = np.clip(X[active] + dX, lo, hi)
     return X, err
 
 
@@ -99,9 +95,10 @@ def _refine_point(
     return _newton3(residual, Q3, robot.lower[:3], robot.upper[:3])
 
 
-def _blobs(out) -> NDArray[np.intp]:
-    score = np.sum(out.errors, axis=1)
-    return cluster_cells(out.centres, out.problems, score, out.half_widths)
+def _blobs(out, kappa: float) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
+    """Representatives of the surviving cells and their SIR estimates (weighted means)."""
+    weights = np.exp(-0.5 * np.sum((out.errors / kappa) ** 2, axis=1))
+    return cluster_estimates(out.centres, out.problems, -weights, out.half_widths, weights)
 
 
 def wrist_search(
@@ -148,7 +145,7 @@ def wrist_search(
     best[:3] = arm.best
     if len(arm.centres) == 0:
         return Candidates(np.empty((0, robot.dof)), arm.levels, evaluations, best_q=best)
-    Q3 = arm.centres[_blobs(arm)]
+    Q3 = _blobs(arm, kappa)[1]
     if refine:
         Q3, residual = _refine_point(robot, wrist, goal, Q3)
         evaluations += 10 * len(Q3)
@@ -195,12 +192,12 @@ def wrist_search(
         return Candidates(
             np.empty((0, robot.dof)), arm.levels + hand.levels, evaluations, best_q=best
         )
-    keep = _blobs(hand)
-    problems, Q456 = hand.problems[keep], hand.centres[keep]
+    keep, Q456 = _blobs(hand, kappa)
+    problems = hand.problems[keep]
     if refine:
         Q456, residual = _refine_wrist(robot, tool, start, R_req[problems], Q456)
         evaluations += 10 * len(Q456)
-        good = residual < 1e-12
+        good = residual < 1e-11
         problems, Q456 = problems[good], Q456[good]
     Q = np.concatenate([Q3[problems], Q456], axis=1)
     return Candidates(Q, arm.levels + hand.levels, evaluations, refined=refine, best_q=best)
@@ -288,10 +285,8 @@ def generic_search(
     out = grid_filter(
         lo, hi, 1, _pose_error_fn(robot, fid, target), schedule, kappa, rng, resampling, draws
     )
-    keep = _blobs(out) if len(out.centres) else np.empty(0, dtype=np.intp)
-    return Candidates(
-        out.centres[keep], out.levels, sum(s.particles for s in out.levels), best_q=out.best
-    )
+    estimates = _blobs(out, kappa)[1] if len(out.centres) else np.empty((0, robot.dof))
+    return Candidates(estimates, out.levels, sum(s.particles for s in out.levels), best_q=out.best)
 
 
 def uniform_search(

@@ -103,10 +103,25 @@ def _rotate_columns(
 ) -> NDArray[np.float64]:
     """``R @ R_label(θ)`` for a stack R (3, 3, N), given cos/sin (N,): two column updates."""
     i, j = _COLUMN_PAIRS[label]
-    out = R.copy()
+    out = np.empty_like(R)
+    k = 3 - i - j
+    out[:, k] = R[:, k]
     ci, cj = R[:, i], R[:, j]
     out[:, i] = ci * c + cj * s
     out[:, j] = cj * c - ci * s
+    return out
+
+
+def _axis_rotation(
+    label: str, c: NDArray[np.float64], s: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """Rotations (3, 3, N) about the frame axis ``label`` with cos/sin (N,)."""
+    i, j = _COLUMN_PAIRS[label]
+    k = 3 - i - j
+    out = np.zeros((3, 3, c.shape[0]))
+    out[k, k] = 1.0
+    out[i, i], out[j, i] = c, s
+    out[i, j], out[j, j] = -s, c
     return out
 
 
@@ -273,10 +288,10 @@ class Chain:
                 if j.kind == "prismatic":
                     p = p + world_axis * x
                     continue
-            if R is None:
-                R = np.repeat(np.eye(3)[:, :, None], n, axis=2)
             c, s = np.cos(x), np.sin(x)
-            if j.axis_label is not None:
+            if R is None:  # first moving joint: its rotation is the stack itself
+                R = _axis_rotation(j.axis_label, c, s) if j.axis_label else _rodrigues(j.axis, c, s)
+            elif j.axis_label is not None:
                 R = _rotate_columns(R, j.axis_label, c, s)
             else:
                 R = np.einsum("ijn,jkn->ikn", R, _rodrigues(j.axis, c, s))
