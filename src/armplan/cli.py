@@ -7,6 +7,7 @@ and one line on stderr: ``armplan: error: <what was wrong>``.
 from __future__ import annotations
 
 import argparse
+import ast
 import json
 import sys
 from collections.abc import Sequence
@@ -164,6 +165,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
                 args.seed,
                 unreachable_n=args.unreachable_n,
                 baseline_n=args.baseline_n,
+                options=dict(args.option or []),
             ),
             progress=not args.quiet,
         )
@@ -183,6 +185,18 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
     print(run_demo(seed=args.seed))
     return 0
+
+
+def _solver_option(text: str) -> tuple[str, object]:
+    """``NAME=VALUE`` with VALUE a Python literal; ``a,b`` is read as a tuple."""
+    name, sep, value = text.partition("=")
+    if not sep or not name.isidentifier():
+        raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got {text!r}")
+    literal = f"({value},)" if "," in value and not value.startswith(("(", "[")) else value
+    try:
+        return name, ast.literal_eval(literal)
+    except (ValueError, SyntaxError):
+        return name, value  # a plain string, e.g. resampling=multinomial
 
 
 def _positive(text: str) -> int:
@@ -245,6 +259,13 @@ def build_parser() -> argparse.ArgumentParser:
         type=_positive,
         default=50,
         help="with --solver all: poses for SIR's attempt-1 baseline",
+    )
+    b.add_argument(
+        "--option",
+        type=_solver_option,
+        action="append",
+        metavar="NAME=VALUE",
+        help="solver option for the measured solver, e.g. kappa=0.3 or schedule=8,3 (repeat)",
     )
     b = bsub.add_parser("fk", help="FK per call and batched, vs raw Pinocchio")
     b.add_argument("--n", type=_positive, default=10_000)
