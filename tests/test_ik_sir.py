@@ -193,6 +193,7 @@ def test_sorting_and_choice(irb120):
     [
         ({"schedule": (1, 2)}, "schedule"),
         ({"draws": (0,)}, "draws"),
+        ({"schedule": "12,"}, "tuple of ints"),
         ({"mode": "random"}, "mode 'random' is not one of grid, uniform"),
         ({"resampling": "residual"}, "systematic"),
         ({"kappa": 0.0}, "kappa must be > 0"),

@@ -192,7 +192,9 @@ def _solver_option(text: str) -> tuple[str, object]:
     name, sep, value = text.partition("=")
     if not sep or not name.isidentifier():
         raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got {text!r}")
-    literal = f"({value},)" if "," in value and not value.startswith(("(", "[")) else value
+    literal = value
+    if "," in value and not value.startswith(("(", "[")):
+        literal = f"({value})" if value.endswith(",") else f"({value},)"
     try:
         return name, ast.literal_eval(literal)
     except (ValueError, SyntaxError):

@@ -99,16 +99,16 @@ class SIROptions:
         for name in ("draws", "generic_draws"):
             if getattr(self, name) is None:
                 continue
-            value = tuple(getattr(self, name))
-            if not value or any(int(n) < 1 for n in value):
-                raise InvalidArgumentError(f"{name} needs >= 1 draw per level, got {value}")
+            value = getattr(self, name)
+            if not _int_tuple(value) or any(n < 1 for n in value):
+                raise InvalidArgumentError(f"{name} needs >= 1 draw per level, got {value!r}")
         for name in ("schedule", "generic_schedule"):
             if getattr(self, name) is None:
                 continue
-            value = tuple(getattr(self, name))
-            if not value or any(int(n) < 2 for n in value):
+            value = getattr(self, name)
+            if not _int_tuple(value) or any(n < 2 for n in value):
                 raise InvalidArgumentError(
-                    f"{name} needs >= 1 level of >= 2 divisions, got {value}"
+                    f"{name} needs >= 1 level of >= 2 divisions (a tuple of ints), got {value!r}"
                 )
         checks = {"resampling": RESAMPLING_SCHEMES, "mode": MODES, "structure": STRUCTURES}
         for name, valid in checks.items():
@@ -123,6 +123,15 @@ class SIROptions:
         for name in ("particles", "rounds", "max_candidates", "family_members"):
             if int(getattr(self, name)) < 1:
                 raise InvalidArgumentError(f"{name} must be >= 1, got {getattr(self, name)}")
+
+
+def _int_tuple(value: object) -> bool:
+    """A non-empty tuple or list of ints."""
+    return (
+        isinstance(value, tuple | list)
+        and len(value) > 0
+        and all(isinstance(n, int) and not isinstance(n, bool) for n in value)
+    )
 
 
 def _wrist(robot: Robot, frame: str) -> SphericalWrist | None:
