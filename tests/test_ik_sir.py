@@ -138,9 +138,16 @@ def test_branch_labels_name_the_eight_branches(irb120):
 
 def test_filter_statistics_shrink(irb120):
     res = ik.solve(irb120, irb120.fk(irb120.random_configuration(46)), solver="sir", seed=0)
-    arm = res.levels[:2]
-    assert arm[0].particles == 512 and arm[1].volume_fraction < arm[0].volume_fraction
-    assert all(level.cells_alive > 0 for level in res.levels)
+    arm, wrist = res.levels[0], res.levels[-1]
+    assert arm.level == 0 and arm.particles == 12**3  # the default schedule (12,)
+    assert wrist.particles % 12**3 == 0  # one wrist filter per arm solution
+    assert all(0 < level.volume_fraction < 0.2 and level.cells_alive > 0 for level in res.levels)
+    deeper = ik.solve(
+        irb120, res.target, solver="sir", seed=0, schedule=(8, 3, 2), draws=(32, 6, 4)
+    )
+    stage = [lv for lv in deeper.levels[:3]]
+    assert [lv.level for lv in stage] == [0, 1, 2]
+    assert stage[0].volume_fraction > stage[1].volume_fraction > stage[2].volume_fraction
     assert res.stats.fk_evaluations >= sum(level.particles for level in res.levels)
 
 

@@ -51,12 +51,17 @@ class SIROptions:
 
     Attributes:
         schedule: divisions per side at each level of each 3-D wrist-partitioned filter.
-        draws: resampling draws per filter at each level (how many cells may survive).
+            Default (12,): the level-0 grid is cached per robot, so one fine level costs
+            less than several coarse ones (measured on 300–1,000 IRB 120 poses: (12,) 100 %
+            recall at ~4.5–5 ms; (8, 3) 100 % at ~6 ms; (6, 4, 2) 100 % at ~8 ms; (10,) 99.7 %).
+        draws: resampling draws per filter at each level (how many cells may survive);
+            (64,) with (12,); 24 at level 0 of (8, 3) lost 0.3 % of the solutions.
         generic_schedule, generic_draws: the same for the all-joint filter (UR5, Panda, ...);
             default (6, 2, 2) / (256, 8, 4) up to 6 joints, (4, 2) / (1024, 4) beyond (a
             redundant arm has a continuum of solutions: many cells are kept so that the
             refined solutions spread along it).
-        kappa: spread of the weights in normalised error (error / its in-cell bound).
+        kappa: spread of the weights in normalised error (error / its in-cell bound); 0.4
+            measured best (0.3 and 0.5 also reach 100 % recall, 0.7 loses 1 %).
         resampling: "systematic" or "multinomial".
         mode: "grid" (the method) or "uniform" (attempt 1: random particles).
         particles, rounds: budget of the uniform mode.
@@ -76,8 +81,8 @@ class SIROptions:
         family_members: representatives returned per singular family.
     """
 
-    schedule: tuple[int, ...] = (8, 3)
-    draws: tuple[int, ...] = (32, 6)
+    schedule: tuple[int, ...] = (12,)
+    draws: tuple[int, ...] = (64,)
     generic_schedule: tuple[int, ...] | None = None
     generic_draws: tuple[int, ...] | None = None
     kappa: float = 0.4
