@@ -235,8 +235,10 @@ def test_irb120_collision_geometry_and_self_collision_pairs(irb120):
     for obj in geom.geometryObjects:
         full.addGeometryObject(obj)
     full.addAllCollisionPairs()
+    from armplan.collision.world import reliable_requests
+
     for gm in (geom, full):
-        gd = gm.createData()
+        gd = reliable_requests(gm.createData())
         pin.computeCollisions(irb120.model, data, gm, gd, np.zeros(6), False)
         hits = {
             gm.geometryObjects[p.first].name.rsplit("_", 1)[0]

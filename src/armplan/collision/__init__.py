@@ -1,0 +1,18 @@
+"""Collision checking with coal: world obstacles and the robot's own geometry."""
+
+from .obstacles import Box, Capsule, ConvexMesh, Cylinder, Obstacle, Point, Polygon, Segment, Sphere
+from .world import CollisionWorld, DistanceResult
+
+__all__ = [
+    "Box",
+    "Capsule",
+    "CollisionWorld",
+    "ConvexMesh",
+    "Cylinder",
+    "DistanceResult",
+    "Obstacle",
+    "Point",
+    "Polygon",
+    "Segment",
+    "Sphere",
+]

@@ -1,0 +1,252 @@
+"""The collision world: a robot's collision geometry plus world obstacles, checked by coal.
+
+Built on Pinocchio's GeometryModel. Robot geometry comes from the URDF (self-collision pairs
+on the same or adjacent links and the SRDF's disabled pairs are removed, see
+:func:`armplan.robot.loaders.build_geometry`), or, with ``link_radius``, is rebuilt as one
+capsule per link along the segment from each joint to the next (to the end-effector frame for
+the last link): a radius of 0 gives true segments, exact for coal's GJK. ``inflation`` instead
+grows the URDF's convex shapes by a swept-sphere radius (not meshes). Obstacles sit on the
+universe joint, placed in the base frame or in a named frame (a camera, with its base←camera
+pose given in ``frames``). Only robot–obstacle and the robot's own self pairs are checked.
+
+Two pitfalls of the pinned wheels (pin 4.1 / coal 3.0.3), both switched off by
+:func:`reliable_requests` in every GeometryData armplan uses, the parallel pool's included:
+
+* Pinocchio creates its collision requests with ``enable_cached_gjk_guess = True``: GJK starts
+  from the previous query's result. Reused across configurations this gave wrong answers — 428
+  of 2,000 random IRB 120 configurations with one box reported free while a fresh GeometryData
+  and coal's distance said "collision".
+* It also sets ``enable_contact = False``, and coal's GJK-only intersection test then missed deep
+  cylinder–cylinder penetrations (link_4 against link_6 of the IRB 120, 2.4 cm deep, confirmed by
+  sampling points of one cylinder inside the other) that ``coal.collide`` with contacts, and
+  ``coal.distance``, report. With contacts on, collisions and the sign of the distance agree.
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import coal
+import numpy as np
+import pinocchio as pin
+from numpy.typing import ArrayLike, NDArray
+
+from ..errors import InvalidArgumentError, UnknownFrameError
+from ..pose import Pose
+from ..robot.model import Robot
+from .obstacles import BASE, Obstacle
+
+__all__ = ["CollisionWorld", "DistanceResult", "reliable_requests"]
+
+OBSTACLE_PREFIX = "obstacle:"
+
+
+@dataclass(frozen=True)
+class DistanceResult:
+    """Smallest signed distance [m] over the checked pairs (negative: penetration depth), the
+    two geometry names and the nearest points (3,) on each, in the base frame."""
+
+    distance: float
+    pair: tuple[str, str]
+    points: tuple[NDArray[np.float64], NDArray[np.float64]]
+
+
+def reliable_requests(gdata: pin.GeometryData) -> pin.GeometryData:
+    """Every collision request of ``gdata`` without GJK warm start and with contacts (see the
+    module doc); returns ``gdata``."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)  # the flag is marked deprecated
+        for request in gdata.collisionRequests:
+            request.enable_cached_gjk_guess = False
+            request.gjk_initial_guess = coal.GJKInitialGuess.DefaultGuess
+            request.enable_contact = True
+    return gdata
+
+
+def _se3(pose: Pose) -> pin.SE3:
+    return pin.SE3(pose.rotation, pose.position)
+
+
+class CollisionWorld:
+    """A robot among obstacles.
+
+    Args:
+        robot: the robot (its collision model, or stick links with ``link_radius``).
+        obstacles: world obstacles.
+        frames: named frames, each the pose of that frame in the base frame (base←frame).
+        link_radius: rebuild the robot as capsules of this radius [m] along its links.
+        inflation: grow the URDF's convex collision shapes by this radius [m].
+    """
+
+    def __init__(
+        self,
+        robot: Robot,
+        obstacles: Sequence[Obstacle] = (),
+        frames: Mapping[str, Pose] | None = None,
+        link_radius: float | None = None,
+        inflation: float = 0.0,
+    ) -> None:
+        self.robot = robot
+        self.frames = {BASE: Pose.identity(), "world": Pose.identity(), **dict(frames or {})}
+        self.obstacles = tuple(obstacles)
+        self.link_radius = link_radius
+        self.checks = 0  # configurations checked
+        self.distance_queries = 0
+        if link_radius is not None:
+            if not np.isfinite(link_radius) or link_radius < 0:
+                raise InvalidArgumentError(f"link_radius must be >= 0 m, got {link_radius}")
+            geom = self._stick_links(link_radius)
+        else:
+            geom = robot.collision_model.copy()
+            if inflation:
+                self._inflate(geom, inflation)
+        robot_ids = list(range(geom.ngeoms))
+        self_pairs = (
+            [(p.first, p.second) for p in robot.collision_model.collisionPairs]
+            if link_radius is None
+            else self._stick_self_pairs(geom)
+        )
+        geom.removeAllCollisionPairs()
+        for a, b in self_pairs:
+            geom.addCollisionPair(pin.CollisionPair(a, b))
+        for obstacle in self.obstacles:
+            placement = self.frame_pose(obstacle.frame)
+            for k, (shape, pose) in enumerate(obstacle.parts()):
+                name = f"{OBSTACLE_PREFIX}{obstacle.name or type(obstacle).__name__.lower()}#{k}"
+                oid = geom.addGeometryObject(
+                    pin.GeometryObject(name, 0, _se3(placement @ pose), shape)
+                )
+                for rid in robot_ids:
+                    geom.addCollisionPair(pin.CollisionPair(rid, oid))
+        self.geometry = geom
+        self._data = robot.model.createData()
+        self._gdata = reliable_requests(geom.createData())
+        self._pool: pin.GeometryPool | None = None
+
+    # construction -----------------------------------------------------------------------------
+    def frame_pose(self, frame: str) -> Pose:
+        """base←frame for a named frame. Raises UnknownFrameError listing the frames."""
+        if frame not in self.frames:
+            raise UnknownFrameError(
+                f"unknown frame {frame!r} for an obstacle; frames: {', '.join(self.frames)}"
+            )
+        return self.frames[frame]
+
+    def _stick_links(self, radius: float) -> pin.GeometryModel:
+        """One capsule per link, joint i → joint i+1 (→ the end-effector frame)."""
+        model = self.robot.model
+        geom = pin.GeometryModel()
+        joints = self.robot.chain.joints
+        ee = model.frames[self.robot.ee_frame_id]
+        for n, j in enumerate(joints):
+            if n + 1 < len(joints):
+                tip = np.asarray(model.jointPlacements[joints[n + 1].index].translation)
+            else:
+                tip = self._ee_offset(ee, j.index)
+            length = float(np.linalg.norm(tip))
+            if length < 1e-12:
+                continue
+            z = tip / length
+            helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+            x = np.cross(helper, z)
+            x /= np.linalg.norm(x)
+            R = np.column_stack([x, np.cross(z, x), z])
+            geom.addGeometryObject(
+                pin.GeometryObject(
+                    f"link_{n + 1}", j.index, pin.SE3(R, tip / 2), coal.Capsule(radius, length)
+                )
+            )
+        return geom
+
+    def _ee_offset(self, ee: pin.Frame, joint_index: int) -> NDArray[np.float64]:
+        if ee.parentJoint != joint_index:
+            return np.zeros(3)
+        return np.asarray(ee.placement.translation)
+
+    def _stick_self_pairs(self, geom: pin.GeometryModel) -> list[tuple[int, int]]:
+        """Capsule pairs more than one joint apart (adjacent capsules share a joint)."""
+        parents = [o.parentJoint for o in geom.geometryObjects]
+        model = self.robot.model
+        pairs = []
+        for a in range(len(parents)):
+            for b in range(a + 1, len(parents)):
+                ja, jb = parents[a], parents[b]
+                if ja != jb and model.parents[jb] != ja and model.parents[ja] != jb:
+                    pairs.append((a, b))
+        return pairs
+
+    @staticmethod
+    def _inflate(geom: pin.GeometryModel, radius: float) -> None:
+        for obj in geom.geometryObjects:
+            if isinstance(obj.geometry, coal.BVHModelBase):
+                raise InvalidArgumentError(
+                    f"inflation needs convex primitives; {obj.name!r} is a mesh (use "
+                    "link_radius to rebuild the links as capsules)"
+                )
+            # GeometryModel.copy() shares the coal shapes: clone before changing one
+            shape = obj.geometry.clone()
+            shape.setSweptSphereRadius(radius)
+            obj.geometry = shape
+
+    # queries ----------------------------------------------------------------------------------
+    def _pin_q(self, q: ArrayLike) -> NDArray[np.float64]:
+        return self.robot.to_pinocchio(q)
+
+    def in_collision(self, q: ArrayLike) -> bool:
+        """Whether configuration ``q`` (dof,) collides (self or with an obstacle)."""
+        self.checks += 1
+        return bool(
+            pin.computeCollisions(
+                self.robot.model, self._data, self.geometry, self._gdata, self._pin_q(q), True
+            )
+        )
+
+    def in_collision_batch(self, Q: ArrayLike, threads: int = 2) -> NDArray[np.bool_]:
+        """Collision of every row of ``Q`` (N, dof), evaluated in parallel by Pinocchio."""
+        Q = self.robot.check_batch(Q)
+        if self._pool is None or self._pool.size() < threads:
+            self._pool = pin.GeometryPool(self.robot.model, self.geometry, threads)
+            for gdata in self._pool.getGeometryDatas():
+                reliable_requests(gdata)
+        qs = (
+            np.column_stack([self.robot.chain.to_pinocchio(q) for q in Q])
+            if len(Q)
+            else np.zeros((self.robot.model.nq, 0))
+        )
+        self.checks += len(Q)
+        if len(Q) == 0:
+            return np.zeros(0, dtype=bool)
+        out = pin.computeCollisionsInParallel(threads, self._pool, np.asfortranarray(qs), True)
+        return np.asarray(out, dtype=bool)
+
+    def distance(self, q: ArrayLike) -> DistanceResult:
+        """The closest checked pair at ``q`` (signed distance, names, nearest points)."""
+        self.distance_queries += 1
+        if not self.geometry.collisionPairs:
+            raise InvalidArgumentError(
+                "the world has no pairs to measure (no obstacles and no self-collision pairs)"
+            )
+        pin.computeDistances(
+            self.robot.model, self._data, self.geometry, self._gdata, self._pin_q(q)
+        )
+        results = self._gdata.distanceResults
+        k = int(np.argmin([r.min_distance for r in results]))
+        pair = self.geometry.collisionPairs[k]
+        names = (
+            self.geometry.geometryObjects[pair.first].name,
+            self.geometry.geometryObjects[pair.second].name,
+        )
+        r = results[k]
+        return DistanceResult(
+            float(r.min_distance),
+            names,
+            (np.array(r.getNearestPoint1()), np.array(r.getNearestPoint2())),
+        )
+
+    def __repr__(self) -> str:
+        return (
+            f"CollisionWorld({self.robot.name!r}, {len(self.obstacles)} obstacles, "
+            f"{len(self.geometry.collisionPairs)} pairs)"
+        )
