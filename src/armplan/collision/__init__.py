@@ -1,6 +1,7 @@
 """Collision checking with coal: world obstacles and the robot's own geometry."""
 
 from .obstacles import Box, Capsule, ConvexMesh, Cylinder, Obstacle, Point, Polygon, Segment, Sphere
+from .scene import Scene, SceneError, load_scene, parse_scene
 from .world import CollisionWorld, DistanceResult
 
 __all__ = [
@@ -13,6 +14,10 @@ __all__ = [
     "Obstacle",
     "Point",
     "Polygon",
+    "Scene",
+    "SceneError",
     "Segment",
     "Sphere",
+    "load_scene",
+    "parse_scene",
 ]

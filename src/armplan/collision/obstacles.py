@@ -281,7 +281,7 @@ class Polygon(Obstacle):
 
     def __post_init__(self) -> None:
         v = _planar(self.vertices, "polygon vertices")
-        polygon_check(v)
+        polygon_check(v, "polygon vertices")
         object.__setattr__(self, "vertices", frozen(v))
         object.__setattr__(self, "height", _positive(self.height, "polygon height"))
 

@@ -1,0 +1,253 @@
+"""Scene files: a robot, named frames and obstacles, in YAML or JSON.
+
+::
+
+    robot: {name: planar2r, l1: 1.0, l2: 0.8, link_radius: 0.0}   # or {name: irb120}, {urdf: f}
+    frames:
+      camera: {position: [0.5, -1.0, 1.2], rpy: [3.14159, 0, 0]}  # base←camera
+    obstacles:
+      - {type: point, position: [1.5, 0.2]}
+      - {type: segment, points: [[0.2, 1.1], [0.9, 1.3]]}
+      - {type: polygon, vertices: [[1.0, -0.6], [1.4, -0.6], [1.2, -0.2]]}
+      - {type: box, size: [0.2, 0.2, 0.2], pose: {position: [0.1, 0.1, 1.2]}, frame: camera}
+
+Obstacle types: point, segment, polygon (simple; non-convex ones are triangulated), box,
+sphere, cylinder, capsule, convex_mesh. A pose is ``{position: [x, y, z]}`` plus at most one of
+``quaternion_wxyz``, ``rpy`` or ``matrix`` (4×4), with ``degrees: true`` for angles in degrees.
+Planar arms take their link lengths as ``l1, l2[, l3]`` or ``lengths: [...]`` and a
+``link_radius`` [m] (0 = segments); other robots may take ``inflation`` [m]. Errors name the
+file, the entry and the field.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import ArmplanError
+from ..pose import Pose
+from ..robot.loaders import load_robot
+from ..robot.model import Robot
+from .obstacles import (
+    Box,
+    Capsule,
+    ConvexMesh,
+    Cylinder,
+    Obstacle,
+    Point,
+    Polygon,
+    Segment,
+    Sphere,
+)
+from .world import CollisionWorld
+
+__all__ = ["OBSTACLE_TYPES", "Scene", "SceneError", "load_scene", "parse_scene"]
+
+PLANAR = {"planar2r": 2, "planar3r": 3}
+
+
+class SceneError(ArmplanError, ValueError):
+    """A scene file is unreadable or malformed (the message names file, entry and field)."""
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A loaded scene: the robot, its collision world and what it was built from."""
+
+    robot: Robot
+    world: CollisionWorld
+    obstacles: tuple[Obstacle, ...]
+    frames: Mapping[str, Pose]
+    link_radius: float | None
+    source: str
+
+
+def _fail(source: str, where: str, message: str) -> SceneError:
+    return SceneError(f"{source}: {where}: {message}")
+
+
+def _pose(spec: Any, source: str, where: str) -> Pose:
+    if spec is None:
+        return Pose.identity()
+    if not isinstance(spec, Mapping):
+        raise _fail(source, where, f"a pose must be a mapping, got {type(spec).__name__}")
+    unknown = set(spec) - {"position", "quaternion_wxyz", "rpy", "matrix", "degrees"}
+    if unknown:
+        raise _fail(
+            source,
+            where,
+            f"unknown pose field(s) {sorted(unknown)}; valid: position, "
+            "quaternion_wxyz, rpy, matrix, degrees",
+        )
+    orientations = [k for k in ("quaternion_wxyz", "rpy", "matrix") if k in spec]
+    if len(orientations) > 1:
+        raise _fail(source, where, f"give one orientation, got {orientations}")
+    try:
+        if "matrix" in spec:
+            return Pose.from_matrix(spec["matrix"])
+        position = spec.get("position", [0.0, 0.0, 0.0])
+        if len(position) == 2:
+            position = [*position, 0.0]
+        if "quaternion_wxyz" in spec:
+            return Pose.from_quaternion(position, spec["quaternion_wxyz"])
+        rpy = np.asarray(spec.get("rpy", [0.0, 0.0, 0.0]), dtype=float)
+        return Pose.from_rpy(position, np.deg2rad(rpy) if spec.get("degrees") else rpy)
+    except (ArmplanError, TypeError, ValueError) as exc:
+        raise _fail(source, where, str(exc)) from None
+
+
+def _number(
+    entry: Mapping[str, Any], key: str, source: str, where: str, default: float | None = None
+) -> float:
+    if key not in entry:
+        if default is None:
+            raise _fail(source, where, f"missing field '{key}'")
+        return default
+    value = entry[key]
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        raise _fail(source, f"{where}.{key}", f"must be a finite number, got {value!r}")
+    return float(value)
+
+
+OBSTACLE_TYPES: dict[str, tuple[type[Obstacle], tuple[str, ...]]] = {
+    "point": (Point, ("position",)),
+    "segment": (Segment, ("points",)),
+    "polygon": (Polygon, ("vertices", "height")),
+    "box": (Box, ("size",)),
+    "sphere": (Sphere, ("radius",)),
+    "cylinder": (Cylinder, ("radius", "length")),
+    "capsule": (Capsule, ("radius", "length")),
+    "convex_mesh": (ConvexMesh, ("vertices",)),
+}
+_COMMON = ("type", "pose", "frame", "name")
+
+
+def _obstacle(entry: Any, index: int, frames: Mapping[str, Pose], source: str) -> Obstacle:
+    where = f"obstacles[{index}]"
+    if not isinstance(entry, Mapping):
+        raise _fail(source, where, f"an obstacle must be a mapping, got {type(entry).__name__}")
+    kind = entry.get("type")
+    if kind not in OBSTACLE_TYPES:
+        raise _fail(
+            source,
+            f"{where}.type",
+            f"unknown obstacle type {kind!r}; valid: {', '.join(OBSTACLE_TYPES)}",
+        )
+    cls, fields = OBSTACLE_TYPES[kind]
+    unknown = set(entry) - set(fields) - set(_COMMON)
+    if unknown:
+        raise _fail(
+            source,
+            where,
+            f"unknown field(s) {sorted(unknown)} for a {kind}; valid: "
+            f"{', '.join((*fields, *_COMMON[1:]))}",
+        )
+    required = [f for f in fields if f != "height"]
+    missing = [f for f in required if f not in entry]
+    if missing:
+        raise _fail(source, where, f"a {kind} needs field(s) {missing}")
+    frame = entry.get("frame", "base")
+    if frame not in frames:
+        raise _fail(
+            source, f"{where}.frame", f"unknown frame {frame!r}; frames: {', '.join(frames)}"
+        )
+    kwargs: dict[str, Any] = {k: entry[k] for k in fields if k in entry}
+    if "size" in kwargs:
+        kwargs["size"] = (
+            tuple(kwargs["size"]) if isinstance(kwargs["size"], list) else kwargs["size"]
+        )
+    try:
+        return cls(
+            pose=_pose(entry.get("pose"), source, f"{where}.pose"),
+            frame=frame,
+            name=str(entry.get("name", f"{kind}{index}")),
+            **kwargs,
+        )
+    except SceneError:
+        raise
+    except (ArmplanError, TypeError, ValueError) as exc:
+        field = next((f for f in fields if f in str(exc)), kind)
+        raise _fail(source, f"{where}.{field}", str(exc)) from None
+
+
+def _robot(spec: Any, source: str) -> tuple[Robot, float | None, float]:
+    if not isinstance(spec, Mapping) or not ({"name", "urdf"} & set(spec)):
+        raise _fail(source, "robot", "needs a mapping with 'name' (or 'urdf')")
+    name = str(spec.get("name", "")).lower()
+    radius = spec.get("link_radius")
+    if name in PLANAR:
+        n = PLANAR[name]
+        if "lengths" in spec:
+            lengths = [float(v) for v in spec["lengths"]]
+        else:
+            defaults = (1.0, 0.8, 0.5)
+            lengths = [_number(spec, f"l{i + 1}", source, "robot", defaults[i]) for i in range(n)]
+        if len(lengths) != n:
+            raise _fail(
+                source, "robot.lengths", f"{name} needs {n} link lengths, got {len(lengths)}"
+            )
+        planar_radius = _number(spec, "link_radius", source, "robot", 0.0)
+        try:
+            robot = Robot.planar(lengths, planar_radius, name=name)
+        except ArmplanError as exc:
+            raise _fail(source, "robot", str(exc)) from None
+        return robot, planar_radius, 0.0
+    try:
+        robot = load_robot(spec.get("urdf") or spec["name"])
+    except ArmplanError as exc:
+        raise _fail(source, "robot", str(exc)) from None
+    extra_radius: float | None = None
+    if radius is not None:
+        extra_radius = _number(spec, "link_radius", source, "robot")
+    return robot, extra_radius, _number(spec, "inflation", source, "robot", 0.0)
+
+
+def parse_scene(data: Any, source: str = "<scene>") -> Scene:
+    """Build a :class:`Scene` from parsed YAML/JSON data (see the module doc)."""
+    if not isinstance(data, Mapping):
+        raise _fail(source, "top level", "a scene must be a mapping with 'robot' and 'obstacles'")
+    unknown = set(data) - {"robot", "frames", "obstacles"}
+    if unknown:
+        raise _fail(
+            source,
+            "top level",
+            f"unknown key(s) {sorted(unknown)}; valid: robot, frames, obstacles",
+        )
+    robot, link_radius, inflation = _robot(data.get("robot"), source)
+    frames: dict[str, Pose] = {"base": Pose.identity()}
+    raw_frames = data.get("frames") or {}
+    if not isinstance(raw_frames, Mapping):
+        raise _fail(source, "frames", "must be a mapping of frame name to pose")
+    for name, spec in raw_frames.items():
+        frames[str(name)] = _pose(spec, source, f"frames.{name}")
+    raw = data.get("obstacles") or []
+    if not isinstance(raw, list):
+        raise _fail(source, "obstacles", "must be a list")
+    obstacles = tuple(_obstacle(e, i, frames, source) for i, e in enumerate(raw))
+    world = CollisionWorld(robot, obstacles, frames, link_radius=link_radius, inflation=inflation)
+    return Scene(robot, world, obstacles, frames, link_radius, source)
+
+
+def load_scene(path: str | Path) -> Scene:
+    """Read a ``.yaml``/``.yml`` or ``.json`` scene file."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SceneError(f"cannot read scene file {str(p)!r}: {exc}") from None
+    import yaml
+
+    try:
+        data = json.loads(text) if p.suffix.lower() == ".json" else yaml.safe_load(text)
+    except (json.JSONDecodeError, yaml.YAMLError) as exc:
+        raise SceneError(
+            f"{p}: not valid {'JSON' if p.suffix == '.json' else 'YAML'}: "
+            f"{' '.join(str(exc).split())}"
+        ) from None
+    return parse_scene(data, str(p))

@@ -1,0 +1,96 @@
+"""Scene files: YAML and JSON agree, frames are applied, every malformed entry is named."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from armplan.collision import SceneError, load_scene, parse_scene
+
+SCENES = Path(__file__).parent.parent / "examples" / "scenes"
+
+
+def test_yaml_and_json_describe_the_same_scene():
+    a = load_scene(SCENES / "five_obstacles.yaml")
+    b = load_scene(SCENES / "five_obstacles.json")
+    assert [o.name for o in a.obstacles] == ["pin", "rail", "triangle", "ell", "crate"]
+    Q = a.robot.random_configurations(400, seed=1)
+    np.testing.assert_array_equal(a.world.in_collision_batch(Q), b.world.in_collision_batch(Q))
+    assert a.link_radius == 0.0 and a.robot.dof == 2
+
+
+def test_camera_frame_is_base_from_camera():
+    scene = load_scene(SCENES / "five_obstacles.yaml")
+    crate = scene.world.geometry.geometryObjects[-1]
+    # camera at (0, 2, 1.5) looking down (rpy 180, 0, -90 deg): (0.4, 1.0, 1.5) -> (-1.0, 1.6, 0)
+    np.testing.assert_allclose(crate.placement.translation, [-1.0, 1.6, 0.0], atol=1e-12)
+
+
+def test_planar_lengths_and_radius():
+    scene = parse_scene(
+        {
+            "robot": {"name": "planar2r", "lengths": [0.7, 0.5], "link_radius": 0.05},
+            "obstacles": [{"type": "point", "position": [1.0, 0.0]}],
+        }
+    )
+    np.testing.assert_allclose(scene.robot.fk([0, 0]).position, [1.2, 0, 0])
+    assert scene.world.distance([0.0, 0.0]).distance == pytest.approx(-0.05)
+
+
+def _scene(obstacle):
+    return {
+        "robot": {"name": "planar2r"},
+        "obstacles": [{"type": "point", "position": [1, 1]}, obstacle],
+    }
+
+
+@pytest.mark.parametrize(
+    ("obstacle", "words"),
+    [
+        ({"type": "blob"}, r"obstacles\[1\]\.type: unknown obstacle type 'blob'; valid: point"),
+        ({"type": "polygon", "vertices": [[0, 0], [1, 0]]}, r"obstacles\[1\]\.vertices: .*>= 3"),
+        (
+            {"type": "polygon", "vertices": [[0, 0], [1, 1], [1, 0], [0, 1]]},
+            r"obstacles\[1\]\.vertices: .*self-intersecting",
+        ),
+        ({"type": "point", "position": [float("nan"), 0]}, r"obstacles\[1\]\.position: .*finite"),
+        ({"type": "segment"}, r"obstacles\[1\]: a segment needs field\(s\) \['points'\]"),
+        (
+            {"type": "box", "size": [1, 1, 1], "frame": "camera"},
+            r"obstacles\[1\]\.frame: unknown frame 'camera'; frames: base",
+        ),
+        ({"type": "box", "size": [1, 1, 1], "colour": "red"}, r"unknown field\(s\) \['colour'\]"),
+        (
+            {
+                "type": "box",
+                "size": [1, 1, 1],
+                "pose": {"position": [0, 0, 0], "rpy": [0, 0, 0], "matrix": np.eye(4).tolist()},
+            },
+            r"obstacles\[1\]\.pose: give one orientation",
+        ),
+        ({"type": "sphere", "radius": -1}, r"obstacles\[1\]\.radius: .*>= 0"),
+    ],
+)
+def test_malformed_entries_are_named(obstacle, words):
+    with pytest.raises(SceneError, match=words):
+        parse_scene(_scene(obstacle), "scene.yaml")
+
+
+def test_malformed_files(tmp_path: Path):
+    bad_yaml = tmp_path / "bad.yaml"
+    bad_yaml.write_text("robot: {name: planar2r\nobstacles: [")
+    with pytest.raises(SceneError, match=r"bad\.yaml: not valid YAML"):
+        load_scene(bad_yaml)
+    bad_json = tmp_path / "bad.json"
+    bad_json.write_text(json.dumps({"robot": {"name": "kuka"}, "obstacles": []}))
+    with pytest.raises(SceneError, match=r"bad\.json: robot: unknown robot 'kuka'"):
+        load_scene(bad_json)
+    with pytest.raises(SceneError, match="cannot read scene file"):
+        load_scene(tmp_path / "missing.yaml")
+    with pytest.raises(SceneError, match=r"top level: unknown key\(s\) \['obstacle'\]"):
+        parse_scene({"robot": {"name": "planar2r"}, "obstacle": []}, "s.yaml")
+    with pytest.raises(SceneError, match=r"robot\.l1: must be a finite number"):
+        parse_scene({"robot": {"name": "planar2r", "l1": "long"}}, "s.yaml")
