@@ -260,3 +260,53 @@ def test_bench_ik_all_small(capsys, tmp_path):
     assert record["unreachable"]["false_solutions"] == 0
     assert set(record["clik_seeds_recall"]) == {"1", "8", "32"}
     assert record["baseline"]["grid"]["recall"] == 1.0
+
+
+def test_cspace_command(capsys, tmp_path):
+    npy, png = tmp_path / "c.npy", tmp_path / "c.png"
+    code, out, _ = run(
+        capsys,
+        "cspace",
+        "--scene",
+        "examples/scenes/segment.yaml",
+        "--resolution",
+        "2",
+        "--compare",
+        "--json",
+        "--npy",
+        str(npy),
+        "--png",
+        str(png),
+    )
+    data = json.loads(out)
+    assert code == 0 and data["shape"] == [180, 180] and data["iou"] == 1.0
+    grid = np.load(npy)
+    assert grid.shape == (180, 180) and grid.dtype == bool
+    assert abs(grid.mean() - data["occupied_fraction"]) < 1e-12
+    assert png.stat().st_size > 10_000
+    code, _, err = run(
+        capsys, "cspace", "--scene", "examples/scenes/segment.yaml", "--link-radius", "0.05"
+    )
+    assert code == 2 and "zero-thickness" in err
+    code, _, err = run(capsys, "cspace", "--scene", "nowhere.yaml")
+    assert code == 2 and "cannot read scene file" in err
+
+
+def test_bench_cspace_small(tmp_path):
+    from armplan.bench.cspace import CSpaceBenchConfig, run_cspace_benchmark
+
+    record = run_cspace_benchmark(
+        CSpaceBenchConfig(
+            scenes=("segment",),
+            resolutions=(3.0,),
+            repeats=1,
+            radii=(0.05,),
+            thick_resolution=3.0,
+            checks=200,
+        )
+    )
+    row = record["scenes"][0]
+    assert row["iou"] == 1.0 and row["analytic_checks"] < row["sampled_checks"]
+    thick = record["thick_links"][0]
+    assert thick["k_cells"] >= 1 and 0 <= thick["wasted_free_fraction"] < 1
+    assert record["collision_rate"]["batched_checks_per_s"] > 0

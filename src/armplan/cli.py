@@ -152,6 +152,20 @@ def cmd_ik(args: argparse.Namespace) -> int:
 def cmd_bench(args: argparse.Namespace) -> int:
     from .bench import report
 
+    if args.bench == "cspace":
+        from .bench.cspace import CSpaceBenchConfig, format_cspace_report, run_cspace_benchmark
+
+        record = run_cspace_benchmark(
+            CSpaceBenchConfig(
+                scene_dir=args.scene_dir or "",
+                repeats=args.repeats,
+                resolutions=tuple(args.resolutions),
+            )
+        )
+        print(format_cspace_report(record))
+        if args.json:
+            print(f"wrote {report.write_json_atomic(args.json, record)}")
+        return 0
     robot = load_robot(args.robot)
     if args.bench == "ik":
         from .bench.ik import IKBenchConfig, format_ik_report, run_ik_benchmark
@@ -178,6 +192,71 @@ def cmd_bench(args: argparse.Namespace) -> int:
     if args.json:
         print(f"wrote {report.write_json_atomic(args.json, record)}")
     return 130 if record.get("interrupted") else 0
+
+
+def cmd_cspace(args: argparse.Namespace) -> int:
+    from .collision import CollisionWorld, load_scene
+    from .cspace.scene_cspace import build_cspace, iou
+
+    scene = load_scene(args.scene)
+    world = scene.world
+    if args.link_radius is not None:
+        world = CollisionWorld(
+            scene.robot, scene.obstacles, scene.frames, link_radius=args.link_radius
+        )
+    result = build_cspace(scene, args.method, args.resolution, world)
+    record: dict[str, Any] = {
+        "scene": args.scene,
+        "method": result.method,
+        "shape": list(result.occupied.shape),
+        "resolution_deg": args.resolution,
+        "occupied_fraction": result.occupied_fraction,
+        "time_s": result.time_s,
+        "collision_checks": result.checks,
+    }
+    if args.compare:
+        other = build_cspace(
+            scene, "sampled" if args.method == "analytic" else "analytic", args.resolution, world
+        )
+        record["iou"] = iou(result.occupied, other.occupied)
+        record["other_time_s"] = other.time_s
+    if args.npy:
+        _save_npy(args.npy, result.occupied)
+    if args.png:
+        from .plots.cspace import save_cspace_figure
+
+        save_cspace_figure(scene, args.png, args.method, args.resolution)
+    if args.json:
+        print(json.dumps(record))
+    else:
+        print(
+            f"{args.scene}: {result.method} C-space {result.occupied.shape} at "
+            f"{args.resolution:g}°, {100 * result.occupied_fraction:.2f} % occupied, "
+            f"{1e3 * result.time_s:.1f} ms, {result.checks} collision checks"
+        )
+        if args.compare:
+            print(
+                f"  IoU with the other method: {record['iou']:.4f} "
+                f"({1e3 * record['other_time_s']:.1f} ms)"
+            )
+    return 0
+
+
+def _save_npy(path: str, grid: np.ndarray) -> None:
+    import os
+    import tempfile
+    from pathlib import Path
+
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".npy", dir=target.parent)
+    os.close(fd)
+    try:
+        np.save(tmp, grid)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
@@ -272,12 +351,29 @@ def build_parser() -> argparse.ArgumentParser:
     b = bsub.add_parser("fk", help="FK per call and batched, vs raw Pinocchio")
     b.add_argument("--n", type=_positive, default=10_000)
     b.add_argument("--repeats", type=_positive, default=7)
-    for b in bsub.choices.values():
+    for b in list(bsub.choices.values()):
         b.add_argument("--robot", default="irb120")
         b.add_argument("--seed", type=int, default=0)
         b.add_argument("--json", metavar="FILE", help="write the record here")
         b.add_argument("--quiet", action="store_true", help="no progress on stderr")
         b.set_defaults(func=cmd_bench)
+    b = bsub.add_parser("cspace", help="analytic vs sampled C-spaces, thick links, check rates")
+    b.add_argument("--scene-dir", help="folder of the figure scenes (default examples/scenes)")
+    b.add_argument("--repeats", type=_positive, default=5)
+    b.add_argument("--resolutions", type=float, nargs="+", default=[1.0, 0.5])
+    b.add_argument("--json", metavar="FILE")
+    b.set_defaults(func=cmd_bench)
+
+    s = sub.add_parser("cspace", help="the C-space of a planar 2R scene (analytic or sampled)")
+    s.add_argument("--scene", required=True, help="scene file (.yaml/.yml/.json)")
+    s.add_argument("--method", default="analytic", choices=["analytic", "sampled"])
+    s.add_argument("--resolution", type=float, default=1.0, metavar="DEG")
+    s.add_argument("--link-radius", type=float, metavar="R", help="thick links [m] (sampled)")
+    s.add_argument("--compare", action="store_true", help="also build the other method: IoU")
+    s.add_argument("--png", metavar="FILE", help="workspace | C-space figure")
+    s.add_argument("--npy", metavar="FILE", help="boolean grid [i1, i2]")
+    s.add_argument("--json", action="store_true")
+    s.set_defaults(func=cmd_cspace)
 
     s = sub.add_parser("demo", help="FK and IK of the IRB 120 on built-in defaults")
     s.add_argument("--seed", type=int, default=0)

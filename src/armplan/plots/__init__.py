@@ -1,5 +1,6 @@
 """Figures (matplotlib, imported lazily: ``pip install armplan[plot]``)."""
 
+from .cspace import save_cspace_figure
 from .ik import plot_ghost_arms, plot_uncertainty, save_ik_figure
 
-__all__ = ["plot_ghost_arms", "plot_uncertainty", "save_ik_figure"]
+__all__ = ["plot_ghost_arms", "plot_uncertainty", "save_cspace_figure", "save_ik_figure"]

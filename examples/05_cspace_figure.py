@@ -1,0 +1,39 @@
+"""Workspace | C-space figure of a planar 2R scene (analytic construction, checked by coal).
+
+Run:  python examples/05_cspace_figure.py [--headless] [--scene FILE] [--png out/cspace.png]
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from armplan.collision import load_scene
+from armplan.cspace import build_cspace
+from armplan.cspace.scene_cspace import iou
+from armplan.plots.cspace import save_cspace_figure
+
+DEFAULT_SCENE = Path(__file__).parent / "scenes" / "five_obstacles.yaml"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--headless", action="store_true", help="no windows (figure to file)")
+    parser.add_argument("--scene", default=str(DEFAULT_SCENE))
+    parser.add_argument("--png", default="out/05_cspace.png")
+    parser.add_argument("--resolution", type=float, default=1.0)
+    args = parser.parse_args(argv)
+    scene = load_scene(args.scene)
+    analytic = build_cspace(scene, "analytic", args.resolution)
+    sampled = build_cspace(scene, "sampled", args.resolution)
+    print(
+        f"analytic: {1e3 * analytic.time_s:.1f} ms, {analytic.checks} checks; sampled: "
+        f"{1e3 * sampled.time_s:.1f} ms, {sampled.checks} checks; IoU "
+        f"{iou(analytic.occupied, sampled.occupied):.4f}"
+    )
+    print(f"figure: {save_cspace_figure(scene, args.png, 'analytic', args.resolution)}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

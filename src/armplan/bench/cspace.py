@@ -1,0 +1,199 @@
+"""``armplan bench cspace``: analytic vs sampled C-spaces, collision-check rates, thick links.
+
+* per figure scene and resolution: the analytic construction time (median of ``repeats``
+  after one warm-up), the sampled one (one run), their IoU and the speed-up;
+* collision checks per second for the IRB 120 with 3 boxes, one by one and batched;
+* thick links: for each link radius r, the coal ground truth (capsule links) against the
+  zero-thickness analytic C-space dilated uniformly by k cells: the smallest k that covers it,
+  the free space it then wastes, and the prediction ``k = ceil(asin(r / ρ) / res)`` with ρ the
+  distance from the base of the obstacle point nearest to it (link 1's lever).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..collision import Box, CollisionWorld, load_scene
+from ..collision.scene import Scene
+from ..cspace.morphology import dilate
+from ..cspace.scene_cspace import build_cspace, iou
+from ..pose import Pose
+from ..robot.loaders import load_robot
+from .report import format_table, run_metadata
+
+__all__ = ["FIGURE_SCENES", "CSpaceBenchConfig", "format_cspace_report", "run_cspace_benchmark"]
+
+FIGURE_SCENES = ("point", "segment", "triangle", "rectangle", "nonconvex", "five_obstacles")
+
+
+def default_scene_dir() -> Path:
+    return Path(__file__).resolve().parents[3] / "examples" / "scenes"
+
+
+@dataclass(frozen=True)
+class CSpaceBenchConfig:
+    scene_dir: str = ""
+    scenes: Sequence[str] = FIGURE_SCENES
+    resolutions: Sequence[float] = (1.0, 0.5)
+    repeats: int = 5
+    radii: Sequence[float] = (0.02, 0.05, 0.1)
+    thick_resolution: float = 1.0
+    checks: int = 5000
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+def _median_time(fn: Any, repeats: int) -> tuple[Any, float]:
+    out = fn()
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return out, float(np.median(times))
+
+
+def _nearest_obstacle_distance(scene: Scene, samples: int = 200) -> float:
+    """Distance from the base of the nearest obstacle point in the arm's plane."""
+    from ..cspace.analytic import _planar_edges
+
+    best = math.inf
+    for obstacle in scene.obstacles:
+        shape = _planar_edges(obstacle, scene.frames.get(obstacle.frame, Pose.identity()))
+        if isinstance(shape, np.ndarray):
+            best = min(best, float(np.hypot(*shape)))
+            continue
+        for a, b in shape:
+            t = np.linspace(0, 1, samples)[:, None]
+            best = min(best, float(np.min(np.linalg.norm(a + t * (b - a), axis=1))))
+    return best
+
+
+def run_cspace_benchmark(config: CSpaceBenchConfig) -> dict[str, Any]:
+    folder = Path(config.scene_dir) if config.scene_dir else default_scene_dir()
+    rows = []
+    for name in config.scenes:
+        scene = load_scene(folder / f"{name}.yaml")
+        for res in config.resolutions:
+            analytic, t_a = _median_time(
+                lambda s=scene, r=res: build_cspace(s, "analytic", r), config.repeats
+            )
+            sampled = build_cspace(scene, "sampled", res)
+            rows.append(
+                {
+                    "scene": name,
+                    "resolution_deg": res,
+                    "analytic_s": t_a,
+                    "sampled_s": sampled.time_s,
+                    "speedup": sampled.time_s / t_a,
+                    "iou": iou(analytic.occupied, sampled.occupied),
+                    "occupied_fraction": analytic.occupied_fraction,
+                    "analytic_checks": analytic.checks,
+                    "sampled_checks": sampled.checks,
+                }
+            )
+    thick = []
+    for name in config.scenes:
+        scene = load_scene(folder / f"{name}.yaml")
+        base = build_cspace(scene, "analytic", config.thick_resolution).occupied
+        rho = _nearest_obstacle_distance(scene)
+        res_rad = math.radians(config.thick_resolution)
+        for r in config.radii:
+            world = CollisionWorld(scene.robot, scene.obstacles, scene.frames, link_radius=r)
+            truth = build_cspace(scene, "sampled", config.thick_resolution, world).occupied
+            k, cover = 0, base
+            while not np.all(cover | ~truth) and k < 180:
+                k += 1
+                cover = dilate(base, 1) if k == 1 else dilate(cover, 1)
+            free = np.count_nonzero(~truth)
+            waste = np.count_nonzero(cover & ~truth) / free if free else 0.0
+            predicted = math.ceil(math.asin(min(1.0, r / rho)) / res_rad) if rho > 0 else None
+            thick.append(
+                {
+                    "scene": name,
+                    "radius_m": r,
+                    "k_cells": k,
+                    "wasted_free_fraction": waste,
+                    "nearest_obstacle_m": rho,
+                    "k_predicted_link1": predicted,
+                }
+            )
+    irb = load_robot("irb120")
+    boxes = [
+        Box(size=(0.2, 0.2, 0.2), pose=Pose.from_rpy(p, [0, 0, 0]))
+        for p in ([0.45, 0.0, 0.3], [0.0, 0.4, 0.5], [-0.3, -0.3, 0.2])
+    ]
+    world = CollisionWorld(irb, boxes)
+    Q = irb.random_configurations(config.checks, 0)
+    _, t_single = _median_time(lambda: [world.in_collision(q) for q in Q], 1)
+    _, t_batch = _median_time(lambda: world.in_collision_batch(Q), 3)
+    return {
+        "benchmark": "cspace",
+        "inputs": {
+            "scenes": list(config.scenes),
+            "resolutions": list(config.resolutions),
+            "repeats": config.repeats,
+            "radii": list(config.radii),
+        },
+        "scenes": rows,
+        "thick_links": thick,
+        "collision_rate": {
+            "robot": "irb120",
+            "boxes": 3,
+            "configurations": config.checks,
+            "single_checks_per_s": config.checks / t_single,
+            "batched_checks_per_s": config.checks / t_batch,
+        },
+        **run_metadata(),
+    }
+
+
+def format_cspace_report(record: dict[str, Any]) -> str:
+    rows = [
+        [
+            r["scene"],
+            r["resolution_deg"],
+            1e3 * r["analytic_s"],
+            1e3 * r["sampled_s"],
+            f"{r['speedup']:.1f}x",
+            f"{r['iou']:.4f}",
+            f"{100 * r['occupied_fraction']:.2f}%",
+        ]
+        for r in record["scenes"]
+    ]
+    out = [
+        "C-space benchmark (analytic: median of repeats; zero-thickness links)",
+        format_table(
+            rows, ["scene", "res deg", "analytic ms", "sampled ms", "speed-up", "IoU", "occupied"]
+        ),
+    ]
+    thick = [
+        [
+            t["scene"],
+            t["radius_m"],
+            t["k_cells"],
+            f"{100 * t['wasted_free_fraction']:.1f}%",
+            f"{t['nearest_obstacle_m']:.3f}",
+            t["k_predicted_link1"],
+        ]
+        for t in record["thick_links"]
+    ]
+    out += [
+        "Thick links: zero-thickness analytic dilated by k cells vs coal capsules",
+        format_table(
+            thick, ["scene", "r m", "k needed", "free wasted", "nearest ρ m", "asin(r/ρ)/res"]
+        ),
+    ]
+    c = record["collision_rate"]
+    out.append(
+        f"Collision checks, IRB 120 + 3 boxes: {c['single_checks_per_s']:.0f}/s one by "
+        f"one, {c['batched_checks_per_s']:.0f}/s batched ({record['machine']['cpu_count']}"
+        " cores)"
+    )
+    return "\n".join(out)

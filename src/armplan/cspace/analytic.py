@@ -1,0 +1,321 @@
+"""The explicit C-space of a planar 2R arm with zero-thickness links, built analytically.
+
+For a point obstacle p at distance d from the base and direction φ:
+
+* link 2 touches p where a point of link 2 at distance s from the elbow lies on p; for each
+  s in [|d − l1|, min(l2, l1 + d)] the triangle (l1, s, d) gives the angle α at the base by the
+  law of cosines, hence both elbow branches θ1 = φ ∓ α, and θ1 + θ2 is the direction from the
+  elbow to p;
+* if d ≤ l1 link 1 touches p on the whole line θ1 = φ, for every θ2.
+
+Rotating p about the base shifts its C-obstacle along θ1 (point translation). A segment's
+C-obstacle is the union of its points' (set union); its boundary comes from the full s sweep
+at the two end points and the s = smin, smax boundaries of the interior points, plus the
+columns θ1 = φ of the part within reach of link 1. A polygon is the union of its edges, and by
+set containment its C-obstacle's interior is enclosed by theirs. Samples are densified until
+neighbours are at most half a cell apart, rasterised, the boundary closed (morphological
+closing on the torus) and every enclosed region decided by testing one configuration of it
+exactly against the obstacles.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..collision.obstacles import Box, ConvexMesh, Obstacle, Point, Polygon, Segment
+from ..errors import InvalidArgumentError
+from .grid import CGrid
+from .morphology import close, erode, label
+
+__all__ = ["analytic_cspace", "point_curve", "segment_boundary"]
+
+TWO_PI = 2.0 * math.pi
+REACH_TOL = 1e-9  # [m] a point this close outside a reach circle counts as on it
+
+
+def _wrap(x: NDArray[np.float64]) -> NDArray[np.float64]:
+    return (x + math.pi) % TWO_PI - math.pi
+
+
+def _branches(p: NDArray[np.float64], s: NDArray[np.float64], l1: float) -> NDArray[np.float64]:
+    """(θ1, θ2) of both elbow branches (2m, 2) putting the point at distance s (m,) along
+    link 2 on p — one point (2,) or one point per s (m, 2)."""
+    P = np.broadcast_to(np.asarray(p, dtype=np.float64), (len(s), 2))
+    d = np.hypot(P[:, 0], P[:, 1])
+    phi = np.arctan2(P[:, 1], P[:, 0])
+    with np.errstate(divide="ignore", invalid="ignore"):  # d = 0 rows are masked by callers
+        cos_a = np.clip((l1 * l1 + d * d - s * s) / (2.0 * l1 * d), -1.0, 1.0)
+    alpha = np.arccos(cos_a)
+    out = []
+    for sign in (-1.0, 1.0):
+        t1 = phi + sign * alpha
+        t12 = np.arctan2(P[:, 1] - l1 * np.sin(t1), P[:, 0] - l1 * np.cos(t1))
+        out.append(np.stack([t1, t12 - t1], axis=1))
+    return np.concatenate(out)
+
+
+def _densify(
+    f: Callable[[NDArray[np.float64]], NDArray[np.float64]],
+    lo: float,
+    hi: float,
+    step: float,
+    n0: int = 16,
+) -> NDArray[np.float64]:
+    """Samples of the curve(s) ``f(t)`` for t in [lo, hi], refined until consecutive samples
+    are within ``step`` on the torus (f returns 2 branches stacked, (2m, 2))."""
+    t = np.linspace(lo, hi, n0)
+    for _ in range(20):
+        pts = f(t)
+        m = len(t)
+        gaps = np.zeros(m - 1, dtype=bool)
+        for branch in (pts[:m], pts[m:]):
+            jump = np.abs(_wrap(np.diff(branch, axis=0)))
+            gaps |= np.any(jump > step, axis=1)
+        if not gaps.any():
+            return pts
+        mids = 0.5 * (t[:-1][gaps] + t[1:][gaps])
+        t = np.sort(np.concatenate([t, mids]))
+    return f(t)
+
+
+def _alpha_branches(
+    p: NDArray[np.float64], alpha: NDArray[np.float64], l1: float
+) -> NDArray[np.float64]:
+    """(θ1, θ2) of both branches (2m, 2) for base angles α (m,) between link 1 and p: the
+    elbow is at φ ∓ α and link 2 points from the elbow to p. Smooth in α, unlike in s."""
+    phi = math.atan2(p[1], p[0])
+    out = []
+    for sign in (-1.0, 1.0):
+        t1 = phi + sign * alpha
+        t12 = np.arctan2(p[1] - l1 * np.sin(t1), p[0] - l1 * np.cos(t1))
+        out.append(np.stack([t1, t12 - t1], axis=1))
+    return np.concatenate(out)
+
+
+def point_curve(
+    p: NDArray[np.float64], l1: float, l2: float, step: float, s_range: str = "full"
+) -> NDArray[np.float64]:
+    """C-points (m, 2) where link 2 passes through p; ``s_range`` "full", or "ends" for only
+    s = smin and s = smax (the boundary contribution of interior points of a segment).
+
+    The sweep over s is parametrised by the base angle α of the triangle (l1, s, d), which
+    keeps the samples evenly spread (ds/dα vanishes where the triangle degenerates)."""
+    d = math.hypot(p[0], p[1])
+    s_lo, s_hi = abs(d - l1), min(l2, l1 + d)
+    if d < 1e-12 or s_lo > s_hi + REACH_TOL:
+        return np.empty((0, 2))
+    s_lo = min(s_lo, s_hi)
+    if s_range == "ends":
+        return _branches(p, np.array([s_lo, s_hi]), l1)
+
+    def alpha_of(s: float) -> float:
+        return math.acos(max(-1.0, min(1.0, (l1 * l1 + d * d - s * s) / (2.0 * l1 * d))))
+
+    a_lo, a_hi = alpha_of(s_lo), alpha_of(s_hi)
+    n0 = int(math.ceil(abs(a_hi - a_lo) / step)) + 2
+    return _densify(lambda a: _alpha_branches(p, a, l1), a_lo, a_hi, step, n0)
+
+
+def _circle_crossings(
+    a: NDArray[np.float64], b: NDArray[np.float64], radius: float
+) -> NDArray[np.float64]:
+    """Parameters t in [0, 1] where a + t (b - a) crosses the circle of ``radius`` about 0."""
+    d = b - a
+    A, B, C = float(d @ d), 2.0 * float(a @ d), float(a @ a) - radius * radius
+    disc = B * B - 4 * A * C
+    if A == 0 or disc < 0:
+        return np.empty(0)
+    roots = (-B + np.array([-1.0, 1.0]) * math.sqrt(disc)) / (2 * A)
+    return roots[(roots >= 0) & (roots <= 1)]
+
+
+def segment_boundary(
+    a: NDArray[np.float64], b: NDArray[np.float64], l1: float, l2: float, step: float
+) -> NDArray[np.float64]:
+    """Boundary C-points of a segment obstacle's link-2 C-obstacle (see the module doc)."""
+    parts = [point_curve(a, l1, l2, step), point_curve(b, l1, l2, step)]
+
+    def ends(t: NDArray[np.float64]) -> NDArray[np.float64]:
+        """(4, m, 2): s = smin and s = smax, both branches, for the points a + t (b - a);
+        NaN where the point is out of reach of link 2."""
+        pts = a[None, :] + t[:, None] * (b - a)[None, :]
+        d = np.hypot(pts[:, 0], pts[:, 1])
+        s_lo, s_hi = np.abs(d - l1), np.minimum(l2, l1 + d)
+        # at the reach circles s_lo = s_hi up to rounding: keep those samples (curve ends)
+        bad = (s_lo > s_hi + REACH_TOL) | (d < 1e-12)
+        s_lo = np.minimum(s_lo, s_hi)
+        lo = _branches(pts, s_lo, l1).reshape(2, len(t), 2)
+        hi = _branches(pts, s_hi, l1).reshape(2, len(t), 2)
+        out = np.concatenate([lo, hi])
+        out[:, bad] = np.nan
+        return out
+
+    # the curves end where the edge leaves the reachable annulus |l1 - l2| <= d <= l1 + l2:
+    # put those parameters in the sample set, or the band would stop short of the ends
+    t = np.concatenate(
+        [
+            np.linspace(0.0, 1.0, 16),
+            _circle_crossings(a, b, l1 + l2),
+            _circle_crossings(a, b, abs(l1 - l2)),
+        ]
+    )
+    t = np.unique(np.clip(t, 0.0, 1.0))
+    for _ in range(20):
+        pts = ends(t)
+        jump = np.abs(_wrap(np.diff(pts, axis=1)))
+        gaps = np.any(np.nan_to_num(jump, nan=0.0) > step, axis=(0, 2))
+        if not gaps.any():
+            break
+        t = np.sort(np.concatenate([t, 0.5 * (t[:-1][gaps] + t[1:][gaps])]))
+    interior = ends(t).reshape(-1, 2)
+    parts.append(interior[~np.isnan(interior).any(axis=1)])
+    return np.concatenate(parts)
+
+
+def _link1_columns(
+    a: NDArray[np.float64], b: NDArray[np.float64], l1: float, grid: CGrid, step: float
+) -> NDArray[np.float64]:
+    """θ1 values [rad] of the segment's points within reach of link 1 (their whole columns are
+    occupied), sampled finer than a cell."""
+    length = float(np.linalg.norm(b - a))
+    n = max(2, int(math.ceil(length / max(step * 0.25 * l1, 1e-9))) + 1)
+    t = np.unique(np.concatenate([np.linspace(0, 1, n), _circle_crossings(a, b, l1)]))
+    pts = a[None, :] + t[:, None] * (b - a)[None, :]
+    near = np.hypot(pts[:, 0], pts[:, 1]) <= l1 * (1 + 1e-12)
+    return np.arctan2(pts[near, 1], pts[near, 0])
+
+
+def _corners(obstacle: Box | ConvexMesh) -> NDArray[np.float64]:
+    if isinstance(obstacle, Box):
+        h = np.array(obstacle.size) / 2
+        return np.array(
+            [[x, y, z] for x in (-h[0], h[0]) for y in (-h[1], h[1]) for z in (-h[2], h[2])]
+        )
+    return np.asarray(obstacle.vertices)
+
+
+def _plane_section(obstacle: Box | ConvexMesh, T) -> NDArray[np.float64] | None:
+    """The convex polygon (k, 2) where the convex solid meets the plane z = 0 (base frame):
+    the hull of the crossings of every vertex pair's segment, or None if it misses the plane."""
+    V = T.transform_points(_corners(obstacle))
+    z = V[:, 2]
+    pts = [V[i, :2] for i in range(len(V)) if abs(z[i]) < 1e-12]
+    for i in range(len(V)):
+        for j in range(i + 1, len(V)):
+            if z[i] * z[j] < 0:
+                t = z[i] / (z[i] - z[j])
+                pts.append(V[i, :2] + t * (V[j, :2] - V[i, :2]))
+    if len(pts) < 3:
+        return None
+    from scipy.spatial import ConvexHull, QhullError
+
+    P = np.array(pts)
+    try:
+        hull = ConvexHull(P)
+    except QhullError:
+        return None  # degenerate (the solid only touches the plane)
+    return P[hull.vertices]
+
+
+def _planar_edges(obstacle: Obstacle, frame_pose) -> list[tuple[NDArray, NDArray]] | NDArray:
+    """The obstacle in the arm's plane (base frame): a point (2,) or a list of edges."""
+    T = frame_pose @ obstacle.pose
+    if isinstance(obstacle, Point):
+        return T.transform_points(obstacle.position)[:2]
+    if isinstance(obstacle, Segment):
+        pts = T.transform_points(obstacle.points)[:, :2]
+        return [(pts[0], pts[1])]
+    if isinstance(obstacle, Polygon):
+        v = T.transform_points(np.c_[obstacle.vertices, np.zeros(len(obstacle.vertices))])[:, :2]
+        return [(v[i], v[(i + 1) % len(v)]) for i in range(len(v))]
+    if isinstance(obstacle, Box | ConvexMesh):
+        section = _plane_section(obstacle, T)
+        if section is None:
+            return []  # does not reach the arm's plane
+        return [(section[i], section[(i + 1) % len(section)]) for i in range(len(section))]
+    raise InvalidArgumentError(
+        f"the analytic C-space handles point, segment, polygon, box and convex-mesh obstacles, not "
+        f"{type(obstacle).__name__.lower()} (use the sampled method)"
+    )
+
+
+def analytic_cspace(
+    obstacles: Sequence[Obstacle],
+    l1: float,
+    l2: float,
+    grid: CGrid,
+    frames: dict | None = None,
+    check: Callable[[NDArray[np.float64]], NDArray[np.bool_]] | None = None,
+) -> NDArray[np.bool_]:
+    """Occupancy (n1, n2) of the C-obstacles of ``obstacles`` for a 2R arm with links l1, l2.
+
+    ``check(Q) -> (m,) bool`` is an exact collision test of configurations (m, 2) (e.g.
+    :meth:`CollisionWorld.in_collision_batch`). With it, every enclosed region is decided by
+    one configuration, and the cells of the boundary band by their centres, so the result is
+    the set of cells whose centre collides — the same definition as the sampled C-space — at
+    the cost of checking the band only. Without it, the closed boundary band is returned.
+    Point obstacles with zero-thickness links have a C-obstacle of measure zero (a curve): it
+    is kept as the cells the curve passes through.
+    """
+    from ..pose import Pose
+
+    frames = frames or {}
+    step = 0.5 * float(np.min(grid.cell_size()))
+    edge_samples: list[NDArray[np.float64]] = []
+    curve_samples: list[NDArray[np.float64]] = []
+    columns: list[NDArray[np.float64]] = []
+    for obstacle in obstacles:
+        frame_pose = (
+            Pose.identity() if obstacle.frame in ("base", "world") else frames[obstacle.frame]
+        )
+        shape = _planar_edges(obstacle, frame_pose)
+        if isinstance(shape, np.ndarray):
+            d = math.hypot(shape[0], shape[1])
+            if d < 1e-12:
+                return np.ones(grid.shape, dtype=bool)  # the base lies on link 1 everywhere
+            curve_samples.append(point_curve(shape, l1, l2, step))
+            if d <= l1:
+                curve_samples.append(
+                    np.stack(
+                        [np.full(grid.shape[1], math.atan2(shape[1], shape[0])), grid.centres()[1]],
+                        axis=1,
+                    )
+                )
+            continue
+        for a, b in shape:
+            edge_samples.append(segment_boundary(a, b, l1, l2, step))
+            columns.append(_link1_columns(a, b, l1, grid, step))
+    curves = grid.rasterize(np.concatenate(curve_samples) if curve_samples else np.empty((0, 2)))
+    band = grid.rasterize(np.concatenate(edge_samples) if edge_samples else np.empty((0, 2)))
+    cols = np.concatenate(columns) if columns else np.empty(0)
+    if len(cols):
+        idx = np.unique(grid.rasterize(np.stack([cols, np.zeros_like(cols)], 1)).nonzero()[0])
+        band[idx, :] = True
+    band = close(band, 1, grid.torus)
+    if check is None:
+        return band | curves
+    c1, c2 = grid.centres()
+    occupied = np.zeros(grid.shape, dtype=bool)
+    labels, n = label(~band, grid.torus)
+    if n:
+        # one configuration per region, away from the band where possible: the first cell
+        # of each region whose neighbours are all in the region
+        inner = labels * erode(labels > 0, 1, grid.torus)
+        flat_inner, flat_all = inner.ravel(), labels.ravel()
+        first = np.zeros(n + 1, dtype=np.intp)
+        regions, where = np.unique(flat_all, return_index=True)
+        first[regions] = where
+        regions, where = np.unique(flat_inner, return_index=True)
+        first[regions[regions > 0]] = where[regions > 0]
+        i, j = np.unravel_index(first[1:], labels.shape)
+        reps = np.stack([c1[i], c2[j]], axis=1)
+        inside = np.asarray(check(reps), dtype=bool)
+        occupied |= np.concatenate([[False], inside])[labels]
+    bi, bj = band.nonzero()
+    if len(bi):
+        occupied[bi, bj] = check(np.stack([c1[bi], c2[bj]], axis=1))
+    return occupied | curves

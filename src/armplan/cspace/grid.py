@@ -1,0 +1,103 @@
+"""A regular grid over the configuration space of a 2-joint arm: the torus [-π, π)², or a box
+of joint limits without wrap-around.
+
+Cell ``i`` of an axis covers ``[lo + i·res, lo + (i+1)·res)``; arrays are indexed
+``[i1, i2]`` for (θ1, θ2). On the torus, angles are wrapped before they are binned.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import InvalidArgumentError
+
+__all__ = ["CGrid"]
+
+
+@dataclass(frozen=True)
+class CGrid:
+    """``resolution_deg`` per cell; ``lower``/``upper`` [rad] give a box without wrap, else
+    the torus [-π, π)² with wrap-around."""
+
+    resolution_deg: float = 1.0
+    lower: tuple[float, float] | None = None
+    upper: tuple[float, float] | None = None
+
+    def __post_init__(self) -> None:
+        res = float(self.resolution_deg)
+        if not math.isfinite(res) or res <= 0 or res > 90:
+            raise InvalidArgumentError(f"resolution_deg must be in (0, 90], got {res}")
+        if (self.lower is None) != (self.upper is None):
+            raise InvalidArgumentError("give both lower and upper limits, or neither")
+        if (
+            self.lower is not None
+            and self.upper is not None
+            and any(lo >= hi for lo, hi in zip(self.lower, self.upper, strict=True))
+        ):
+            raise InvalidArgumentError(f"lower {self.lower} must be below upper {self.upper}")
+
+    @property
+    def torus(self) -> bool:
+        return self.lower is None
+
+    @property
+    def res(self) -> float:
+        """Cell size [rad]."""
+        return math.radians(self.resolution_deg)
+
+    @property
+    def origin(self) -> NDArray[np.float64]:
+        return np.array([-math.pi, -math.pi]) if self.lower is None else np.array(self.lower)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        if self.torus:
+            n = int(round(2 * math.pi / self.res))
+            return n, n
+        assert self.lower is not None and self.upper is not None
+        return tuple(
+            int(math.ceil((hi - lo) / self.res - 1e-9))
+            for lo, hi in zip(self.lower, self.upper, strict=True)
+        )  # type: ignore
+
+    def cell_size(self) -> NDArray[np.float64]:
+        """Cell sizes [rad] per axis (exactly 2π/n on the torus)."""
+        if self.torus:
+            return np.full(2, 2 * math.pi / self.shape[0])
+        return np.full(2, self.res)
+
+    def centres(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Cell-centre angles per axis (n1,), (n2,)."""
+        size = self.cell_size()
+        c1 = self.origin[0] + (np.arange(self.shape[0]) + 0.5) * size[0]
+        c2 = self.origin[1] + (np.arange(self.shape[1]) + 0.5) * size[1]
+        return c1, c2
+
+    def configurations(self) -> NDArray[np.float64]:
+        """All cell centres (n1·n2, 2), row-major ``[i1, i2]``."""
+        c1, c2 = self.centres()
+        return np.stack(np.meshgrid(c1, c2, indexing="ij"), axis=-1).reshape(-1, 2)
+
+    def rasterize(self, theta: NDArray[np.float64]) -> NDArray[np.bool_]:
+        """Occupancy (n1, n2) of the cells holding the points ``theta`` (m, 2) [rad]."""
+        grid = np.zeros(self.shape, dtype=bool)
+        if len(theta) == 0:
+            return grid
+        size = self.cell_size()
+        t = np.asarray(theta, dtype=np.float64)
+        if self.torus:
+            t = (t + math.pi) % (2 * math.pi) - math.pi
+        idx = np.floor((t - self.origin) / size).astype(np.intp)
+        n1, n2 = self.shape
+        if self.torus:
+            idx[:, 0] %= n1
+            idx[:, 1] %= n2
+        else:
+            ok = (idx[:, 0] >= 0) & (idx[:, 0] < n1) & (idx[:, 1] >= 0) & (idx[:, 1] < n2)
+            idx = idx[ok]
+        grid[idx[:, 0], idx[:, 1]] = True
+        return grid

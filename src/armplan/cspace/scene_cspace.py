@@ -1,0 +1,85 @@
+"""C-spaces of scenes: pick the method, time the construction, compare methods."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..collision.scene import Scene
+from ..collision.world import CollisionWorld
+from ..errors import InvalidArgumentError
+from ..robot.model import Robot
+from .analytic import analytic_cspace
+from .grid import CGrid
+from .sampled import sampled_cspace
+
+__all__ = ["METHODS", "CSpaceResult", "build_cspace", "iou", "planar_lengths"]
+
+METHODS = ("analytic", "sampled")
+
+
+@dataclass(frozen=True)
+class CSpaceResult:
+    """An occupancy grid ``[i1, i2]`` and how it was made."""
+
+    occupied: NDArray[np.bool_]
+    grid: CGrid
+    method: str
+    time_s: float
+    checks: int
+
+    @property
+    def occupied_fraction(self) -> float:
+        return float(self.occupied.mean())
+
+
+def planar_lengths(robot: Robot) -> tuple[float, float]:
+    """(l1, l2) [m] of a planar 2R arm built by :func:`armplan.robot.planar.planar_arm_urdf`:
+    the offset of joint 2 and of the end-effector frame."""
+    joints = robot.chain.joints
+    if robot.dof != 2 or any(abs(j.axis[2]) != 1.0 for j in joints):
+        raise InvalidArgumentError(
+            f"the analytic C-space needs a planar 2R arm with z axes; "
+            f"{robot.name!r} has {robot.dof} joints"
+        )
+    l1 = float(np.linalg.norm(joints[1].placement_translation))
+    ee = robot.model.frames[robot.ee_frame_id]
+    return l1, float(np.linalg.norm(np.asarray(ee.placement.translation)))
+
+
+def iou(a: NDArray[np.bool_], b: NDArray[np.bool_]) -> float:
+    """Intersection over union of two occupancy grids (1 when both are empty)."""
+    union = np.count_nonzero(a | b)
+    return 1.0 if union == 0 else np.count_nonzero(a & b) / union
+
+
+def build_cspace(
+    scene: Scene,
+    method: str = "analytic",
+    resolution_deg: float = 1.0,
+    world: CollisionWorld | None = None,
+) -> CSpaceResult:
+    """The C-space of ``scene`` by ``method`` ("analytic": planar 2R arms, zero-thickness
+    links; "sampled": any 2- or 3-joint arm) on a torus grid of ``resolution_deg``."""
+    if method not in METHODS:
+        raise InvalidArgumentError(f"method {method!r} is not one of {', '.join(METHODS)}")
+    world = world or scene.world
+    grid = CGrid(resolution_deg)
+    before = world.checks
+    start = time.perf_counter()
+    if method == "sampled":
+        occupied = sampled_cspace(world, grid)
+    else:
+        if world.link_radius not in (0.0, None) or scene.link_radius not in (0.0, None):
+            raise InvalidArgumentError(
+                "the analytic C-space is for zero-thickness links (link_radius 0); use the "
+                "sampled method for thick links"
+            )
+        l1, l2 = planar_lengths(scene.robot)
+        occupied = analytic_cspace(
+            scene.obstacles, l1, l2, grid, dict(scene.frames), world.in_collision_batch
+        )
+    return CSpaceResult(occupied, grid, method, time.perf_counter() - start, world.checks - before)

@@ -1,0 +1,120 @@
+"""Workspace | C-space figures of a planar 2R scene, obstacles in matching colours."""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..collision.obstacles import Box, ConvexMesh, Point, Polygon, Segment
+from ..collision.scene import Scene
+from ..collision.world import CollisionWorld
+from ..cspace.scene_cspace import build_cspace
+from ..pose import Pose
+from ._mpl import pyplot
+
+__all__ = ["save_cspace_figure"]
+
+
+def _draw_obstacle(ax: Any, obstacle: Any, frame: Pose, color: Any) -> None:
+    T = frame @ obstacle.pose
+    if isinstance(obstacle, Point):
+        p = T.transform_points(obstacle.position)
+        ax.plot(p[0], p[1], "o", color=color, ms=6)
+    elif isinstance(obstacle, Segment):
+        p = T.transform_points(obstacle.points)
+        ax.plot(p[:, 0], p[:, 1], "-", color=color, lw=3)
+    elif isinstance(obstacle, Polygon):
+        v = T.transform_points(np.c_[obstacle.vertices, np.zeros(len(obstacle.vertices))])
+        ax.fill(v[:, 0], v[:, 1], color=color, alpha=0.8)
+    elif isinstance(obstacle, Box | ConvexMesh):
+        from ..cspace.analytic import _plane_section
+
+        section = _plane_section(obstacle, T)
+        if section is not None:
+            ax.fill(section[:, 0], section[:, 1], color=color, alpha=0.8)
+
+
+def save_cspace_figure(
+    scene: Scene,
+    path: str | os.PathLike[str],
+    method: str = "analytic",
+    resolution_deg: float = 1.0,
+    q: ArrayLike | None = None,
+) -> Path:
+    """Workspace (obstacles, the arm at ``q`` [rad]) beside the C-space (each obstacle's
+    C-obstacle in its colour, ``q`` marked), written atomically as PNG."""
+    plt = pyplot()
+    q = np.array([0.6, -0.9]) if q is None else np.asarray(q, dtype=float)
+    colors = plt.cm.tab10(np.arange(max(len(scene.obstacles), 1)) % 10)
+    fig, (ax_w, ax_c) = plt.subplots(1, 2, figsize=(12, 5.6))
+    reach = sum(
+        float(np.linalg.norm(j.placement_translation)) for j in scene.robot.chain.joints[1:]
+    ) + float(
+        np.linalg.norm(scene.robot.model.frames[scene.robot.ee_frame_id].placement.translation)
+    )
+    ax_w.add_patch(plt.Circle((0, 0), reach, fill=False, ls="--", color="0.7"))
+    for obstacle, color in zip(scene.obstacles, colors, strict=False):
+        frame = scene.frames.get(obstacle.frame, Pose.identity())
+        _draw_obstacle(ax_w, obstacle, frame, color)
+    frames = scene.robot.fk_frames(q)
+    pts = np.array(
+        [[0.0, 0.0]]
+        + [frames[n].position[:2] for n in scene.robot.joint_names[1:]]
+        + [frames[scene.robot.ee_frame].position[:2]]
+    )
+    ax_w.plot(pts[:, 0], pts[:, 1], "-o", color="k", lw=3, ms=5)
+    ax_w.set_aspect("equal")
+    ax_w.set_xlim(-reach * 1.1, reach * 1.1)
+    ax_w.set_ylim(-reach * 1.1, reach * 1.1)
+    ax_w.set_title(f"workspace, q = ({math.degrees(q[0]):.0f}°, {math.degrees(q[1]):.0f}°)")
+    ax_w.set_xlabel("x [m]")
+    ax_w.set_ylabel("y [m]")
+    image = np.ones((*build_cspace_shape(resolution_deg), 4))
+    for obstacle, color in zip(scene.obstacles, colors, strict=False):
+        sub = Scene(
+            scene.robot,
+            CollisionWorld(
+                scene.robot, [obstacle], scene.frames, link_radius=scene.world.link_radius
+            ),
+            (obstacle,),
+            scene.frames,
+            scene.link_radius,
+            scene.source,
+        )
+        occ = build_cspace(sub, method, resolution_deg).occupied
+        image[occ] = color
+    ax_c.imshow(
+        np.transpose(image, (1, 0, 2)),
+        origin="lower",
+        extent=(-180, 180, -180, 180),
+        interpolation="nearest",
+    )
+    ax_c.plot(*np.degrees((np.asarray(q) + math.pi) % (2 * math.pi) - math.pi), "k*", ms=14)
+    ax_c.set_xlabel("θ1 [deg]")
+    ax_c.set_ylabel("θ2 [deg]")
+    ax_c.set_title(f"C-space ({method}, {resolution_deg:g}° cells, torus)")
+    fig.tight_layout()
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".png", dir=target.parent)
+    os.close(fd)
+    try:
+        fig.savefig(tmp, dpi=100)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    finally:
+        plt.close(fig)
+    return target
+
+
+def build_cspace_shape(resolution_deg: float) -> tuple[int, int]:
+    n = int(round(360.0 / resolution_deg))
+    return n, n
