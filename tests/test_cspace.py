@@ -25,7 +25,7 @@ def arm():
 def _compare(arm, obstacles, res=2.0):
     world = CollisionWorld(arm, obstacles, link_radius=0.0)
     grid = CGrid(res)
-    A = analytic_cspace(obstacles, L1, L2, grid, check=world.in_collision_batch)
+    A = analytic_cspace(obstacles, L1, L2, grid)  # closed-form checks: independent of coal
     S = sampled_cspace(world, grid)
     return A, S, world, grid
 
@@ -143,3 +143,22 @@ def test_cspace_errors(arm):
     irb = armplan.load_robot("irb120")
     with pytest.raises(armplan.InvalidArgumentError, match="2- or 3-joint"):
         sampled_cspace(CollisionWorld(irb, []))
+
+
+@pytest.mark.parametrize("radius", [0.05, 0.1])
+def test_minkowski_grown_obstacles_match_coal_capsules(arm, radius):
+    from armplan.cspace.thick import grow_obstacles
+
+    obstacles = [
+        Segment(points=[[0.6, 0.9], [1.3, 0.2]]),
+        Polygon(vertices=[[-0.3, 0.7], [0.3, 0.7], [0.3, 1.0], [-0.3, 1.0]]),
+        Point(position=(-1.2, -0.6)),
+    ]
+    grid = CGrid(2.0)
+    B = analytic_cspace(grow_obstacles(obstacles, {}, radius), L1, L2, grid)
+    thick = CollisionWorld(arm, obstacles, link_radius=radius)
+    C = sampled_cspace(thick, grid)
+    assert not np.any(C & ~B)  # the circumscribed disk polygon is conservative
+    assert iou(B, C) >= 0.99
+    with pytest.raises(armplan.InvalidArgumentError, match="radius must be > 0"):
+        grow_obstacles(obstacles, {}, 0.0)

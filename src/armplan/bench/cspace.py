@@ -3,10 +3,11 @@
 * per figure scene and resolution: the analytic construction time (median of ``repeats``
   after one warm-up), the sampled one (one run), their IoU and the speed-up;
 * collision checks per second for the IRB 120 with 3 boxes, one by one and batched;
-* thick links: for each link radius r, the coal ground truth (capsule links) against the
-  zero-thickness analytic C-space dilated uniformly by k cells: the smallest k that covers it,
-  the free space it then wastes, and the prediction ``k = ceil(asin(r / ρ) / res)`` with ρ the
-  distance from the base of the obstacle point nearest to it (link 1's lever).
+* thick links: for each link radius r, the coal ground truth (c, capsule links) against
+  (a) the zero-thickness analytic C-space dilated uniformly by k cells: the smallest k that
+  covers it, the free space it then wastes, and the prediction ``k = ceil(asin(r / ρ) / res)``
+  with ρ the distance from the base of the nearest obstacle point (link 1's lever); and (b) the
+  analytic C-space of the obstacles grown by r (:mod:`armplan.cspace.thick`): IoU and misses.
 """
 
 from __future__ import annotations

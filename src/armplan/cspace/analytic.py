@@ -30,6 +30,7 @@ from ..collision.obstacles import Box, ConvexMesh, Obstacle, Point, Polygon, Seg
 from ..errors import InvalidArgumentError
 from .grid import CGrid
 from .morphology import close, erode, label
+from .planar_check import PlanarScene
 
 __all__ = ["analytic_cspace", "point_curve", "segment_boundary"]
 
@@ -134,10 +135,17 @@ def _circle_crossings(
 
 
 def segment_boundary(
-    a: NDArray[np.float64], b: NDArray[np.float64], l1: float, l2: float, step: float
+    a: NDArray[np.float64],
+    b: NDArray[np.float64],
+    l1: float,
+    l2: float,
+    step: float,
+    endpoints: bool = True,
 ) -> NDArray[np.float64]:
-    """Boundary C-points of a segment obstacle's link-2 C-obstacle (see the module doc)."""
-    parts = [point_curve(a, l1, l2, step), point_curve(b, l1, l2, step)]
+    """Boundary C-points of a segment obstacle's link-2 C-obstacle (see the module doc);
+    ``endpoints=False`` leaves out the end points' sweeps (a polygon sweeps each vertex once
+    for its two edges)."""
+    parts = [point_curve(a, l1, l2, step), point_curve(b, l1, l2, step)] if endpoints else []
 
     def ends(t: NDArray[np.float64]) -> NDArray[np.float64]:
         """(4, m, 2): s = smin and s = smax, both branches, for the points a + t (b - a);
@@ -253,11 +261,12 @@ def analytic_cspace(
 ) -> NDArray[np.bool_]:
     """Occupancy (n1, n2) of the C-obstacles of ``obstacles`` for a 2R arm with links l1, l2.
 
-    ``check(Q) -> (m,) bool`` is an exact collision test of configurations (m, 2) (e.g.
-    :meth:`CollisionWorld.in_collision_batch`). With it, every enclosed region is decided by
-    one configuration, and the cells of the boundary band by their centres, so the result is
-    the set of cells whose centre collides — the same definition as the sampled C-space — at
-    the cost of checking the band only. Without it, the closed boundary band is returned.
+    ``check(Q) -> (m,) bool`` is an exact collision test of configurations (m, 2); by default
+    the closed-form planar test of :mod:`armplan.cspace.planar_check` (independent of coal;
+    :meth:`CollisionWorld.in_collision_batch` also fits). Every enclosed region is decided by
+    one configuration and the cells of the boundary band by their centres, so the result is
+    the set of cells whose centre collides — the definition of the sampled C-space — at the
+    cost of checking the band only. ``check=False`` returns the closed boundary band.
     Point obstacles with zero-thickness links have a C-obstacle of measure zero (a curve): it
     is kept as the cells the curve passes through.
     """
@@ -265,6 +274,9 @@ def analytic_cspace(
 
     frames = frames or {}
     step = 0.5 * float(np.min(grid.cell_size()))
+    planar_points: list[NDArray[np.float64]] = []
+    planar_edges: list[tuple] = []
+    planar_polygons: list[NDArray[np.float64]] = []
     edge_samples: list[NDArray[np.float64]] = []
     curve_samples: list[NDArray[np.float64]] = []
     columns: list[NDArray[np.float64]] = []
@@ -274,6 +286,7 @@ def analytic_cspace(
         )
         shape = _planar_edges(obstacle, frame_pose)
         if isinstance(shape, np.ndarray):
+            planar_points.append(shape)
             d = math.hypot(shape[0], shape[1])
             if d < 1e-12:
                 return np.ones(grid.shape, dtype=bool)  # the base lies on link 1 everywhere
@@ -286,21 +299,39 @@ def analytic_cspace(
                     )
                 )
             continue
+        planar_edges.extend(shape)
+        if len(shape) >= 3:
+            planar_polygons.append(np.array([a for a, _ in shape]))
+        for vertex in {tuple(a) for a, _ in shape} | {tuple(b) for _, b in shape}:
+            edge_samples.append(point_curve(np.array(vertex), l1, l2, step))
         for a, b in shape:
-            edge_samples.append(segment_boundary(a, b, l1, l2, step))
+            edge_samples.append(segment_boundary(a, b, l1, l2, step, endpoints=False))
             columns.append(_link1_columns(a, b, l1, grid, step))
     curves = grid.rasterize(np.concatenate(curve_samples) if curve_samples else np.empty((0, 2)))
     band = grid.rasterize(np.concatenate(edge_samples) if edge_samples else np.empty((0, 2)))
     cols = np.concatenate(columns) if columns else np.empty(0)
+    solid = np.zeros(grid.shape[0], dtype=bool)  # columns link 1 crosses for every θ2
     if len(cols):
-        idx = np.unique(grid.rasterize(np.stack([cols, np.zeros_like(cols)], 1)).nonzero()[0])
-        band[idx, :] = True
-    band = close(band, 1, grid.torus)
+        hit = np.zeros(grid.shape[0], dtype=bool)
+        hit[np.unique(grid.rasterize(np.stack([cols, np.zeros_like(cols)], 1)).nonzero()[0])] = True
+        # a column whose neighbours are hit too lies strictly inside the swept θ1 range: its
+        # centre angle crosses the obstacle, so it is occupied for every θ2 without a check;
+        # the edge columns join the band
+        left, right = (
+            (np.roll(hit, 1), np.roll(hit, -1))
+            if grid.torus
+            else (np.r_[False, hit[:-1]], np.r_[hit[1:], False])
+        )
+        solid = hit & left & right
+        band[hit & ~solid, :] = True
+    band = close(band, 1, grid.torus) & ~solid[:, None]
+    if check is False:
+        return band | curves | solid[:, None]
     if check is None:
-        return band | curves
+        check = PlanarScene(planar_points, planar_edges, planar_polygons, l1, l2).check
     c1, c2 = grid.centres()
     occupied = np.zeros(grid.shape, dtype=bool)
-    labels, n = label(~band, grid.torus)
+    labels, n = label(~band & ~solid[:, None], grid.torus)
     if n:
         # one configuration per region, away from the band where possible: the first cell
         # of each region whose neighbours are all in the region
@@ -318,4 +349,4 @@ def analytic_cspace(
     bi, bj = band.nonzero()
     if len(bi):
         occupied[bi, bj] = check(np.stack([c1[bi], c2[bj]], axis=1))
-    return occupied | curves
+    return occupied | curves | solid[:, None]

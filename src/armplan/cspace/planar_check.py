@@ -1,0 +1,110 @@
+"""Exact collision test of a zero-thickness planar 2R arm against points, segments and
+polygons, vectorised over configurations — closed-form 2-D geometry, independent of coal.
+
+Link 1 runs from the base to the elbow, link 2 from the elbow to the tip. A link meets an
+edge when the two segments intersect (orientation tests, touching included), and meets a
+polygon when it meets an edge or lies inside (its start point inside, by ray casting).
+A point obstacle is hit when it lies on a link (distance below ``tol``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["PlanarScene", "links"]
+
+
+def links(
+    Q: NDArray[np.float64], l1: float, l2: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Base (m, 2) zeros, elbows (m, 2) and tips (m, 2) of configurations Q (m, 2)."""
+    elbow = l1 * np.stack([np.cos(Q[:, 0]), np.sin(Q[:, 0])], axis=1)
+    t12 = Q[:, 0] + Q[:, 1]
+    tip = elbow + l2 * np.stack([np.cos(t12), np.sin(t12)], axis=1)
+    return np.zeros_like(elbow), elbow, tip
+
+
+def _orient(a, b, c):
+    return (b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (
+        c[..., 0] - a[..., 0]
+    )
+
+
+def _on_segment(a, b, c, tol):
+    return (
+        (np.minimum(a[..., 0], b[..., 0]) - tol <= c[..., 0])
+        & (c[..., 0] <= np.maximum(a[..., 0], b[..., 0]) + tol)
+        & (np.minimum(a[..., 1], b[..., 1]) - tol <= c[..., 1])
+        & (c[..., 1] <= np.maximum(a[..., 1], b[..., 1]) + tol)
+    )
+
+
+def segments_intersect(p1, p2, q1, q2, tol: float = 1e-12) -> NDArray[np.bool_]:
+    """Whether segments p1p2 and q1q2 intersect (broadcasting over leading axes)."""
+    d1, d2 = _orient(q1, q2, p1), _orient(q1, q2, p2)
+    d3, d4 = _orient(p1, p2, q1), _orient(p1, p2, q2)
+    proper = (((d1 > tol) & (d2 < -tol)) | ((d1 < -tol) & (d2 > tol))) & (
+        ((d3 > tol) & (d4 < -tol)) | ((d3 < -tol) & (d4 > tol))
+    )
+    touch = (
+        ((np.abs(d1) <= tol) & _on_segment(q1, q2, p1, tol))
+        | ((np.abs(d2) <= tol) & _on_segment(q1, q2, p2, tol))
+        | ((np.abs(d3) <= tol) & _on_segment(p1, p2, q1, tol))
+        | ((np.abs(d4) <= tol) & _on_segment(p1, p2, q2, tol))
+    )
+    return proper | touch
+
+
+def _inside(points: NDArray[np.float64], poly: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """Ray casting: points (m, 2) strictly inside the simple polygon (k, 2)."""
+    inside = np.zeros(len(points), dtype=bool)
+    x, y = points[:, 0], points[:, 1]
+    for i in range(len(poly)):
+        (ax, ay), (bx, by) = poly[i], poly[(i + 1) % len(poly)]
+        crosses = (ay > y) != (by > y)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xs = ax + (y - ay) * (bx - ax) / (by - ay)
+        inside ^= crosses & (x < xs)
+    return inside
+
+
+class PlanarScene:
+    """Points (n, 2), edges (each (2, 2)) and polygons ((k, 2) each) in the arm's plane."""
+
+    def __init__(
+        self,
+        points: list[NDArray[np.float64]],
+        edges: list[tuple],
+        polygons: list[NDArray[np.float64]],
+        l1: float,
+        l2: float,
+        point_tol: float = 1e-12,
+    ) -> None:
+        self.points = np.array(points).reshape(-1, 2)
+        self.edges = np.array([[a, b] for a, b in edges]).reshape(-1, 2, 2)
+        self.polygons = polygons
+        self.l1, self.l2, self.point_tol = l1, l2, point_tol
+
+    def check(self, Q: NDArray[np.float64]) -> NDArray[np.bool_]:
+        """(m,) collision of each configuration of Q (m, 2)."""
+        Q = np.asarray(Q, dtype=np.float64)
+        base, elbow, tip = links(Q, self.l1, self.l2)
+        hit = np.zeros(len(Q), dtype=bool)
+        for a, b in ((base, elbow), (elbow, tip)):
+            if len(self.edges):
+                hit |= np.any(
+                    segments_intersect(
+                        a[:, None], b[:, None], self.edges[None, :, 0], self.edges[None, :, 1]
+                    ),
+                    axis=1,
+                )
+            for p in self.points:
+                ab = b - a
+                t = np.clip(
+                    np.einsum("ij,ij->i", p - a, ab) / np.einsum("ij,ij->i", ab, ab), 0.0, 1.0
+                )
+                hit |= np.linalg.norm(p - (a + t[:, None] * ab), axis=1) <= self.point_tol
+        for poly in self.polygons:
+            hit |= _inside(base, poly) | _inside(elbow, poly)  # a link lying inside
+        return hit
