@@ -310,3 +310,21 @@ def test_bench_cspace_small(tmp_path):
     thick = record["thick_links"][0]
     assert thick["k_cells"] >= 1 and 0 <= thick["wasted_free_fraction"] < 1
     assert record["collision_rate"]["batched_checks_per_s"] > 0
+
+
+def test_bench_cspace_reports_the_minkowski_method():
+    from armplan.bench.cspace import CSpaceBenchConfig, format_cspace_report, run_cspace_benchmark
+
+    record = run_cspace_benchmark(
+        CSpaceBenchConfig(
+            scenes=("triangle",),
+            resolutions=(4.0,),
+            repeats=1,
+            radii=(0.1,),
+            thick_resolution=4.0,
+            checks=100,
+        )
+    )
+    thick = record["thick_links"][0]
+    assert thick["iou_minkowski_vs_coal"] >= 0.99 and thick["minkowski_misses"] == 0
+    assert "(b) IoU" in format_cspace_report(record)
