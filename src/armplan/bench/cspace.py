@@ -23,8 +23,11 @@ import numpy as np
 
 from ..collision import Box, CollisionWorld, load_scene
 from ..collision.scene import Scene
+from ..cspace.analytic import analytic_cspace
+from ..cspace.grid import CGrid
 from ..cspace.morphology import dilate
-from ..cspace.scene_cspace import build_cspace, iou
+from ..cspace.scene_cspace import build_cspace, iou, planar_lengths
+from ..cspace.thick import grow_obstacles
 from ..pose import Pose
 from ..robot.loaders import load_robot
 from .report import format_table, run_metadata
@@ -115,6 +118,11 @@ def run_cspace_benchmark(config: CSpaceBenchConfig) -> dict[str, Any]:
             free = np.count_nonzero(~truth)
             waste = np.count_nonzero(cover & ~truth) / free if free else 0.0
             predicted = math.ceil(math.asin(min(1.0, r / rho)) / res_rad) if rho > 0 else None
+            t0 = time.perf_counter()
+            grown = grow_obstacles(scene.obstacles, dict(scene.frames), r)
+            lengths = planar_lengths(scene.robot)
+            minkowski = analytic_cspace(grown, *lengths, CGrid(config.thick_resolution))
+            t_b = time.perf_counter() - t0
             thick.append(
                 {
                     "scene": name,
@@ -123,6 +131,9 @@ def run_cspace_benchmark(config: CSpaceBenchConfig) -> dict[str, Any]:
                     "wasted_free_fraction": waste,
                     "nearest_obstacle_m": rho,
                     "k_predicted_link1": predicted,
+                    "iou_minkowski_vs_coal": iou(minkowski, truth),
+                    "minkowski_misses": int(np.count_nonzero(truth & ~minkowski)),
+                    "minkowski_s": t_b,
                 }
             )
     irb = load_robot("irb120")
@@ -182,13 +193,26 @@ def format_cspace_report(record: dict[str, Any]) -> str:
             f"{100 * t['wasted_free_fraction']:.1f}%",
             f"{t['nearest_obstacle_m']:.3f}",
             t["k_predicted_link1"],
+            f"{t['iou_minkowski_vs_coal']:.5f}",
+            t["minkowski_misses"],
         ]
         for t in record["thick_links"]
     ]
     out += [
-        "Thick links: zero-thickness analytic dilated by k cells vs coal capsules",
+        "Thick links vs coal capsules (c): (a) the zero-thickness analytic C-space dilated by "
+        "k cells; (b) the analytic C-space of the obstacles grown by r",
         format_table(
-            thick, ["scene", "r m", "k needed", "free wasted", "nearest ρ m", "asin(r/ρ)/res"]
+            thick,
+            [
+                "scene",
+                "r m",
+                "(a) k",
+                "(a) free wasted",
+                "nearest ρ m",
+                "asin(r/ρ)/res",
+                "(b) IoU",
+                "(b) misses",
+            ],
         ),
     ]
     c = record["collision_rate"]
