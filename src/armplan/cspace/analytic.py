@@ -164,9 +164,12 @@ def segment_boundary(
 
     # the curves end where the edge leaves the reachable annulus |l1 - l2| <= d <= l1 + l2:
     # put those parameters in the sample set, or the band would stop short of the ends
+    # start dense enough that one or two refinement rounds suffice: angles move by about
+    # ds / ρ along the edge, with ρ >= 0.1 m for most of it
+    n0 = max(16, min(2000, int(math.ceil(float(np.linalg.norm(b - a)) / (0.1 * step)))))
     t = np.concatenate(
         [
-            np.linspace(0.0, 1.0, 16),
+            np.linspace(0.0, 1.0, n0),
             _circle_crossings(a, b, l1 + l2),
             _circle_crossings(a, b, abs(l1 - l2)),
         ]
@@ -336,12 +339,12 @@ def analytic_cspace(
         # one configuration per region, away from the band where possible: the first cell
         # of each region whose neighbours are all in the region
         inner = labels * erode(labels > 0, 1, grid.torus)
-        flat_inner, flat_all = inner.ravel(), labels.ravel()
+        order = np.arange(labels.size)[::-1]
         first = np.zeros(n + 1, dtype=np.intp)
-        regions, where = np.unique(flat_all, return_index=True)
-        first[regions] = where
-        regions, where = np.unique(flat_inner, return_index=True)
-        first[regions[regions > 0]] = where[regions > 0]
+        first[labels.ravel()[::-1]] = order  # the last write wins: the first cell per label
+        inner_first = np.full(n + 1, -1, dtype=np.intp)
+        inner_first[inner.ravel()[::-1]] = order
+        first = np.where(inner_first[:] >= 0, inner_first, first)
         i, j = np.unravel_index(first[1:], labels.shape)
         reps = np.stack([c1[i], c2[j]], axis=1)
         inside = np.asarray(check(reps), dtype=bool)
