@@ -243,20 +243,9 @@ def cmd_cspace(args: argparse.Namespace) -> int:
 
 
 def _save_npy(path: str, grid: np.ndarray) -> None:
-    import os
-    import tempfile
-    from pathlib import Path
+    from ._files import atomic_write
 
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".npy", dir=target.parent)
-    os.close(fd)
-    try:
-        np.save(tmp, grid)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    atomic_write(path, lambda tmp: np.save(tmp, grid), ".npy")
 
 
 def cmd_demo(args: argparse.Namespace) -> int:

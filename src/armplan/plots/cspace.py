@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .._files import atomic_write
 from ..collision.obstacles import Box, ConvexMesh, Point, Polygon, Segment
 from ..collision.scene import Scene
 from ..collision.world import CollisionWorld
@@ -100,19 +100,10 @@ def save_cspace_figure(
     ax_c.set_ylabel("θ2 [deg]")
     ax_c.set_title(f"C-space ({method}, {resolution_deg:g}° cells, torus)")
     fig.tight_layout()
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".png", dir=target.parent)
-    os.close(fd)
     try:
-        fig.savefig(tmp, dpi=100)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+        return atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=100, format="png"), ".png")
     finally:
         plt.close(fig)
-    return target
 
 
 def build_cspace_shape(resolution_deg: float) -> tuple[int, int]:

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from .._files import atomic_write
 from ..ik.base import IKResult
 from ..robot.model import Robot
 from ._mpl import pyplot
@@ -89,16 +89,7 @@ def save_ik_figure(robot: Robot, result: IKResult, path: str | os.PathLike[str])
     if result.levels:
         plot_uncertainty(result, fig.add_subplot(1, 2, 2))
     fig.tight_layout()
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".png", dir=target.parent)
-    os.close(fd)
     try:
-        fig.savefig(tmp, dpi=110)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+        return atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=110, format="png"), ".png")
     finally:
         plt.close(fig)
-    return target

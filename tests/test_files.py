@@ -1,0 +1,28 @@
+"""Atomic output: an interrupted write leaves nothing behind and never a partial target."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from armplan._files import atomic_write
+
+
+def test_interrupted_write_leaves_nothing(tmp_path: Path):
+    target = tmp_path / "sub" / "out.json"
+
+    def fail(tmp: str) -> None:
+        Path(tmp).write_text("{half")
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        atomic_write(target, fail, ".json")
+    assert not target.exists() and list(target.parent.iterdir()) == []
+
+
+def test_existing_target_is_replaced_whole(tmp_path: Path):
+    target = tmp_path / "out.txt"
+    target.write_text("old")
+    atomic_write(target, lambda tmp: Path(tmp).write_text("new"))
+    assert target.read_text() == "new" and [p.name for p in tmp_path.iterdir()] == ["out.txt"]
