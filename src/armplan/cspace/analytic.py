@@ -42,21 +42,25 @@ def _wrap(x: NDArray[np.float64]) -> NDArray[np.float64]:
     return (x + math.pi) % TWO_PI - math.pi
 
 
-def _branches(p: NDArray[np.float64], s: NDArray[np.float64], l1: float) -> NDArray[np.float64]:
-    """(θ1, θ2) of both elbow branches (2m, 2) putting the point at distance s (m,) along
-    link 2 on p — one point (2,) or one point per s (m, 2)."""
-    P = np.broadcast_to(np.asarray(p, dtype=np.float64), (len(s), 2))
-    d = np.hypot(P[:, 0], P[:, 1])
-    phi = np.arctan2(P[:, 1], P[:, 0])
-    with np.errstate(divide="ignore", invalid="ignore"):  # d = 0 rows are masked by callers
-        cos_a = np.clip((l1 * l1 + d * d - s * s) / (2.0 * l1 * d), -1.0, 1.0)
-    alpha = np.arccos(cos_a)
-    out = []
-    for sign in (-1.0, 1.0):
-        t1 = phi + sign * alpha
-        t12 = np.arctan2(P[:, 1] - l1 * np.sin(t1), P[:, 0] - l1 * np.cos(t1))
-        out.append(np.stack([t1, t12 - t1], axis=1))
-    return np.concatenate(out)
+def _refine(
+    f: Callable[[NDArray[np.float64]], NDArray[np.float64]], t: NDArray[np.float64], step: float
+) -> NDArray[np.float64]:
+    """Samples ``f(t)`` (curves, m, 2) of parametrised curves, with parameters inserted
+    midway wherever consecutive samples are more than ``step`` apart on the torus (NaN
+    samples, outside the curves' domain, never count as gaps). Only new parameters are
+    evaluated in each round."""
+    pts = f(t)
+    for _ in range(24):
+        jump = np.abs(_wrap(np.diff(pts, axis=1)))
+        gaps = np.any(np.nan_to_num(jump, nan=0.0) > step, axis=(0, 2))
+        if not gaps.any():
+            break
+        mids = 0.5 * (t[:-1][gaps] + t[1:][gaps])
+        t_all = np.concatenate([t, mids])
+        order = np.argsort(t_all, kind="stable")
+        t = t_all[order]
+        pts = np.concatenate([pts, f(mids)], axis=1)[:, order]
+    return pts
 
 
 def _densify(
@@ -66,21 +70,29 @@ def _densify(
     step: float,
     n0: int = 16,
 ) -> NDArray[np.float64]:
-    """Samples of the curve(s) ``f(t)`` for t in [lo, hi], refined until consecutive samples
-    are within ``step`` on the torus (f returns 2 branches stacked, (2m, 2))."""
-    t = np.linspace(lo, hi, n0)
-    for _ in range(20):
-        pts = f(t)
-        m = len(t)
-        gaps = np.zeros(m - 1, dtype=bool)
-        for branch in (pts[:m], pts[m:]):
-            jump = np.abs(_wrap(np.diff(branch, axis=0)))
-            gaps |= np.any(jump > step, axis=1)
-        if not gaps.any():
-            return pts
-        mids = 0.5 * (t[:-1][gaps] + t[1:][gaps])
-        t = np.sort(np.concatenate([t, mids]))
-    return f(t)
+    """Samples (2m, 2) of the two branches ``f(t)`` (2m, 2) for t in [lo, hi], refined until
+    consecutive samples are within ``step`` on the torus."""
+
+    def curves(t: NDArray[np.float64]) -> NDArray[np.float64]:
+        return f(t).reshape(2, len(t), 2)
+
+    return _refine(curves, np.linspace(lo, hi, n0), step).reshape(-1, 2)
+
+
+def _two_branches(
+    P: NDArray[np.float64], alpha: NDArray[np.float64], l1: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """(θ1, θ2) arrays (2, ...) of both elbow branches for points P (..., 2) seen at base
+    angles α (...) from link 1."""
+    phi = np.arctan2(P[..., 1], P[..., 0])
+    t1 = np.stack([phi - alpha, phi + alpha])
+    t12 = np.arctan2(P[..., 1] - l1 * np.sin(t1), P[..., 0] - l1 * np.cos(t1))
+    return t1, t12 - t1
+
+
+def _alpha(d: NDArray[np.float64], s: NDArray[np.float64], l1: float) -> NDArray[np.float64]:
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.arccos(np.clip((l1 * l1 + d * d - s * s) / (2.0 * l1 * d), -1.0, 1.0))
 
 
 def _alpha_branches(
@@ -88,20 +100,12 @@ def _alpha_branches(
 ) -> NDArray[np.float64]:
     """(θ1, θ2) of both branches (2m, 2) for base angles α (m,) between link 1 and p: the
     elbow is at φ ∓ α and link 2 points from the elbow to p. Smooth in α, unlike in s."""
-    phi = math.atan2(p[1], p[0])
-    out = []
-    for sign in (-1.0, 1.0):
-        t1 = phi + sign * alpha
-        t12 = np.arctan2(p[1] - l1 * np.sin(t1), p[0] - l1 * np.cos(t1))
-        out.append(np.stack([t1, t12 - t1], axis=1))
-    return np.concatenate(out)
+    t1, t2 = _two_branches(np.asarray(p, dtype=np.float64), alpha, l1)
+    return np.stack([t1, t2], axis=-1).reshape(-1, 2)
 
 
-def point_curve(
-    p: NDArray[np.float64], l1: float, l2: float, step: float, s_range: str = "full"
-) -> NDArray[np.float64]:
-    """C-points (m, 2) where link 2 passes through p; ``s_range`` "full", or "ends" for only
-    s = smin and s = smax (the boundary contribution of interior points of a segment).
+def point_curve(p: NDArray[np.float64], l1: float, l2: float, step: float) -> NDArray[np.float64]:
+    """C-points (m, 2) where link 2 passes through p, for every s in [smin, smax].
 
     The sweep over s is parametrised by the base angle α of the triangle (l1, s, d), which
     keeps the samples evenly spread (ds/dα vanishes where the triangle degenerates)."""
@@ -109,14 +113,7 @@ def point_curve(
     s_lo, s_hi = abs(d - l1), min(l2, l1 + d)
     if d < 1e-12 or s_lo > s_hi + REACH_TOL:
         return np.empty((0, 2))
-    s_lo = min(s_lo, s_hi)
-    if s_range == "ends":
-        return _branches(p, np.array([s_lo, s_hi]), l1)
-
-    def alpha_of(s: float) -> float:
-        return math.acos(max(-1.0, min(1.0, (l1 * l1 + d * d - s * s) / (2.0 * l1 * d))))
-
-    a_lo, a_hi = alpha_of(s_lo), alpha_of(s_hi)
+    a_lo, a_hi = (float(v) for v in _alpha(np.full(2, d), np.array([min(s_lo, s_hi), s_hi]), l1))
     n0 = int(math.ceil(abs(a_hi - a_lo) / step)) + 2
     return _densify(lambda a: _alpha_branches(p, a, l1), a_lo, a_hi, step, n0)
 
@@ -134,6 +131,47 @@ def _circle_crossings(
     return roots[(roots >= 0) & (roots <= 1)]
 
 
+def edges_boundary(
+    A: NDArray[np.float64], B: NDArray[np.float64], l1: float, l2: float, step: float
+) -> NDArray[np.float64]:
+    """The s = smin and s = smax boundary C-points (m, 2) of the interior points of the
+    edges A[i]B[i] (E, 2), refined on a shared edge parameter t (one edge at a time is
+    fastest: a shared t over-refines the others)."""
+    A, B = np.asarray(A, dtype=np.float64).reshape(-1, 2), np.asarray(B, np.float64).reshape(-1, 2)
+    if len(A) == 0:
+        return np.empty((0, 2))
+
+    def ends(t: NDArray[np.float64]) -> NDArray[np.float64]:
+        pts = A[:, None, :] + t[None, :, None] * (B - A)[:, None, :]
+        d = np.hypot(pts[..., 0], pts[..., 1])
+        s_lo, s_hi = np.abs(d - l1), np.minimum(l2, l1 + d)
+        # at the reach circles s_lo = s_hi up to rounding: keep those samples (curve ends)
+        bad = (s_lo > s_hi + REACH_TOL) | (d < 1e-12)
+        s_lo = np.minimum(s_lo, s_hi)
+        out = []
+        for s_val in (s_lo, s_hi):
+            t1, t2 = _two_branches(pts, _alpha(d, s_val, l1), l1)
+            c = np.stack([t1, t2], axis=-1)  # (2, E, m, 2)
+            c[:, bad] = np.nan
+            out.append(c.reshape(-1, len(t), 2))
+        return np.concatenate(out)
+
+    # the curves end where an edge leaves the reachable annulus |l1 - l2| <= d <= l1 + l2: put
+    # those parameters in the shared sample set, or the band would stop short of the ends;
+    # start dense enough that one or two refinement rounds suffice (angles move by about
+    # ds / ρ along an edge, with ρ >= 0.1 m for most of it)
+    longest = float(np.max(np.linalg.norm(B - A, axis=1)))
+    n0 = max(16, min(2000, int(math.ceil(longest / (0.1 * step)))))
+    crossings = [
+        _circle_crossings(a, b, r)
+        for a, b in zip(A, B, strict=True)
+        for r in (l1 + l2, abs(l1 - l2))
+    ]
+    t = np.unique(np.clip(np.concatenate([np.linspace(0.0, 1.0, n0), *crossings]), 0.0, 1.0))
+    pts = _refine(ends, t, step).reshape(-1, 2)
+    return pts[~np.isnan(pts).any(axis=1)]
+
+
 def segment_boundary(
     a: NDArray[np.float64],
     b: NDArray[np.float64],
@@ -143,47 +181,9 @@ def segment_boundary(
     endpoints: bool = True,
 ) -> NDArray[np.float64]:
     """Boundary C-points of a segment obstacle's link-2 C-obstacle (see the module doc);
-    ``endpoints=False`` leaves out the end points' sweeps (a polygon sweeps each vertex once
-    for its two edges)."""
+    ``endpoints=False`` leaves out the end points' sweeps."""
     parts = [point_curve(a, l1, l2, step), point_curve(b, l1, l2, step)] if endpoints else []
-
-    def ends(t: NDArray[np.float64]) -> NDArray[np.float64]:
-        """(4, m, 2): s = smin and s = smax, both branches, for the points a + t (b - a);
-        NaN where the point is out of reach of link 2."""
-        pts = a[None, :] + t[:, None] * (b - a)[None, :]
-        d = np.hypot(pts[:, 0], pts[:, 1])
-        s_lo, s_hi = np.abs(d - l1), np.minimum(l2, l1 + d)
-        # at the reach circles s_lo = s_hi up to rounding: keep those samples (curve ends)
-        bad = (s_lo > s_hi + REACH_TOL) | (d < 1e-12)
-        s_lo = np.minimum(s_lo, s_hi)
-        lo = _branches(pts, s_lo, l1).reshape(2, len(t), 2)
-        hi = _branches(pts, s_hi, l1).reshape(2, len(t), 2)
-        out = np.concatenate([lo, hi])
-        out[:, bad] = np.nan
-        return out
-
-    # the curves end where the edge leaves the reachable annulus |l1 - l2| <= d <= l1 + l2:
-    # put those parameters in the sample set, or the band would stop short of the ends
-    # start dense enough that one or two refinement rounds suffice: angles move by about
-    # ds / ρ along the edge, with ρ >= 0.1 m for most of it
-    n0 = max(16, min(2000, int(math.ceil(float(np.linalg.norm(b - a)) / (0.1 * step)))))
-    t = np.concatenate(
-        [
-            np.linspace(0.0, 1.0, n0),
-            _circle_crossings(a, b, l1 + l2),
-            _circle_crossings(a, b, abs(l1 - l2)),
-        ]
-    )
-    t = np.unique(np.clip(t, 0.0, 1.0))
-    for _ in range(20):
-        pts = ends(t)
-        jump = np.abs(_wrap(np.diff(pts, axis=1)))
-        gaps = np.any(np.nan_to_num(jump, nan=0.0) > step, axis=(0, 2))
-        if not gaps.any():
-            break
-        t = np.sort(np.concatenate([t, 0.5 * (t[:-1][gaps] + t[1:][gaps])]))
-    interior = ends(t).reshape(-1, 2)
-    parts.append(interior[~np.isnan(interior).any(axis=1)])
+    parts.append(edges_boundary(np.array([a]), np.array([b]), l1, l2, step))
     return np.concatenate(parts)
 
 

@@ -41,19 +41,24 @@ def _on_segment(a, b, c, tol):
 
 
 def segments_intersect(p1, p2, q1, q2, tol: float = 1e-12) -> NDArray[np.bool_]:
-    """Whether segments p1p2 and q1q2 intersect (broadcasting over leading axes)."""
+    """Whether segments p1p2 and q1q2 intersect (broadcasting over leading axes). Proper
+    crossings from the signs of four orientations; the touching cases (an orientation within
+    ``tol`` of 0, measure zero for cell centres) are resolved only where they occur."""
     d1, d2 = _orient(q1, q2, p1), _orient(q1, q2, p2)
     d3, d4 = _orient(p1, p2, q1), _orient(p1, p2, q2)
-    proper = (((d1 > tol) & (d2 < -tol)) | ((d1 < -tol) & (d2 > tol))) & (
-        ((d3 > tol) & (d4 < -tol)) | ((d3 < -tol) & (d4 > tol))
-    )
-    touch = (
-        ((np.abs(d1) <= tol) & _on_segment(q1, q2, p1, tol))
-        | ((np.abs(d2) <= tol) & _on_segment(q1, q2, p2, tol))
-        | ((np.abs(d3) <= tol) & _on_segment(p1, p2, q1, tol))
-        | ((np.abs(d4) <= tol) & _on_segment(p1, p2, q2, tol))
-    )
-    return proper | touch
+    hit = (d1 * d2 < 0) & (d3 * d4 < 0)
+    near = (np.abs(d1) <= tol) | (np.abs(d2) <= tol) | (np.abs(d3) <= tol) | (np.abs(d4) <= tol)
+    if np.any(near):
+        P1, P2, Q1, Q2 = (np.broadcast_to(x, (*near.shape, 2))[near] for x in (p1, p2, q1, q2))
+        e1, e2, e3, e4 = d1[near], d2[near], d3[near], d4[near]
+        touch = (
+            ((np.abs(e1) <= tol) & _on_segment(Q1, Q2, P1, tol))
+            | ((np.abs(e2) <= tol) & _on_segment(Q1, Q2, P2, tol))
+            | ((np.abs(e3) <= tol) & _on_segment(P1, P2, Q1, tol))
+            | ((np.abs(e4) <= tol) & _on_segment(P1, P2, Q2, tol))
+        )
+        hit[near] |= touch
+    return hit
 
 
 def _inside(points: NDArray[np.float64], poly: NDArray[np.float64]) -> NDArray[np.bool_]:
