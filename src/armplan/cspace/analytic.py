@@ -159,9 +159,9 @@ def edges_boundary(
     # the curves end where an edge leaves the reachable annulus |l1 - l2| <= d <= l1 + l2: put
     # those parameters in the shared sample set, or the band would stop short of the ends;
     # start dense enough that one or two refinement rounds suffice (angles move by about
-    # ds / ρ along an edge, with ρ >= 0.1 m for most of it)
+    # ds / ρ along an edge, with ρ >= 0.3 m for most of it; the rest is refined)
     longest = float(np.max(np.linalg.norm(B - A, axis=1)))
-    n0 = max(16, min(2000, int(math.ceil(longest / (0.1 * step)))))
+    n0 = max(16, min(2000, int(math.ceil(longest / (0.3 * step)))))
     crossings = [
         _circle_crossings(a, b, r)
         for a, b in zip(A, B, strict=True)
