@@ -162,3 +162,17 @@ def test_minkowski_grown_obstacles_match_coal_capsules(arm, radius):
     assert iou(B, C) >= 0.99
     with pytest.raises(armplan.InvalidArgumentError, match="radius must be > 0"):
         grow_obstacles(obstacles, {}, 0.0)
+
+
+def test_morphology_wraps_around_the_torus():
+    from armplan.cspace import close, erode
+
+    g = np.zeros((8, 8), dtype=bool)
+    g[0, 0] = True
+    d = dilate(g, 1)
+    assert d[7, 7] and d[1, 1] and d.sum() == 9  # the neighbours across both seams
+    assert not dilate(g, 1, wrap=False)[7, 7]
+    assert erode(d, 1).sum() == 1 and erode(d, 1)[0, 0]
+    gap = np.zeros((8, 8), dtype=bool)
+    gap[:, 2] = gap[:, 4] = True  # two walls with a one-cell gap between
+    assert close(gap, 1)[:, 3].all()

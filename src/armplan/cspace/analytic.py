@@ -13,9 +13,10 @@ C-obstacle is the union of its points' (set union); its boundary comes from the 
 at the two end points and the s = smin, smax boundaries of the interior points, plus the
 columns θ1 = φ of the part within reach of link 1. A polygon is the union of its edges, and by
 set containment its C-obstacle's interior is enclosed by theirs. Samples are densified until
-neighbours are at most half a cell apart, rasterised, the boundary closed (morphological
-closing on the torus) and every enclosed region decided by testing one configuration of it
-exactly against the obstacles.
+neighbours are at most half a cell apart, so each rasterised curve is 8-connected — which
+separates 4-connected regions, the connectivity the labelling uses (no morphological closing
+is needed; it would only widen the band) — and every enclosed region is decided by testing one
+configuration of it, every cell of the band by its centre, exactly against the obstacles.
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ from numpy.typing import NDArray
 from ..collision.obstacles import Box, ConvexMesh, Obstacle, Point, Polygon, Segment
 from ..errors import InvalidArgumentError
 from .grid import CGrid
-from .morphology import close, erode, label
+from .morphology import erode, label
 from .planar_check import PlanarScene
 
 __all__ = ["analytic_cspace", "point_curve", "segment_boundary"]
@@ -269,7 +270,7 @@ def analytic_cspace(
     :meth:`CollisionWorld.in_collision_batch` also fits). Every enclosed region is decided by
     one configuration and the cells of the boundary band by their centres, so the result is
     the set of cells whose centre collides — the definition of the sampled C-space — at the
-    cost of checking the band only. ``check=False`` returns the closed boundary band.
+    cost of checking the band only. ``check=False`` returns the boundary band.
     Point obstacles with zero-thickness links have a C-obstacle of measure zero (a curve): it
     is kept as the cells the curve passes through.
     """
@@ -327,7 +328,7 @@ def analytic_cspace(
         )
         solid = hit & left & right
         band[hit & ~solid, :] = True
-    band = close(band, 1, grid.torus) & ~solid[:, None]
+    band = band & ~solid[:, None]
     if check is False:
         return band | curves | solid[:, None]
     if check is None:
