@@ -115,7 +115,7 @@ def point_curve(p: NDArray[np.float64], l1: float, l2: float, step: float) -> ND
     if d < 1e-12 or s_lo > s_hi + REACH_TOL:
         return np.empty((0, 2))
     a_lo, a_hi = (float(v) for v in _alpha(np.full(2, d), np.array([min(s_lo, s_hi), s_hi]), l1))
-    n0 = int(math.ceil(abs(a_hi - a_lo) / step)) + 2
+    n0 = int(math.ceil(3.0 * abs(a_hi - a_lo) / step)) + 2
     return _densify(lambda a: _alpha_branches(p, a, l1), a_lo, a_hi, step, n0)
 
 

@@ -96,14 +96,13 @@ class PlanarScene:
         Q = np.asarray(Q, dtype=np.float64)
         base, elbow, tip = links(Q, self.l1, self.l2)
         hit = np.zeros(len(Q), dtype=bool)
+        if len(self.edges):
+            q1, q2 = self.edges[:, 0], self.edges[:, 1]
+            e = q2 - q1  # (E, 2); orient(q1, q2, p) = e × p - e × q1
+            eq1 = e[:, 0] * q1[:, 1] - e[:, 1] * q1[:, 0]
         for a, b in ((base, elbow), (elbow, tip)):
             if len(self.edges):
-                hit |= np.any(
-                    segments_intersect(
-                        a[:, None], b[:, None], self.edges[None, :, 0], self.edges[None, :, 1]
-                    ),
-                    axis=1,
-                )
+                hit |= self._crosses(a, b, q1, q2, e, eq1)
             for p in self.points:
                 ab = b - a
                 t = np.clip(
@@ -112,4 +111,22 @@ class PlanarScene:
                 hit |= np.linalg.norm(p - (a + t[:, None] * ab), axis=1) <= self.point_tol
         for poly in self.polygons:
             hit |= _inside(base, poly) | _inside(elbow, poly)  # a link lying inside
+        return hit
+
+    @staticmethod
+    def _crosses(a, b, q1, q2, e, eq1) -> NDArray[np.bool_]:
+        """Whether link a→b (m, 2) meets any edge q1→q2 (E, 2): orientations with the edge
+        terms precomputed; near-zero products (touching) resolved exactly where they occur."""
+        d1 = e[None, :, 0] * a[:, None, 1] - e[None, :, 1] * a[:, None, 0] - eq1[None, :]
+        d2 = e[None, :, 0] * b[:, None, 1] - e[None, :, 1] * b[:, None, 0] - eq1[None, :]
+        r = b - a  # orient(a, b, q) = r × q - r × a
+        ra = (r[:, 0] * a[:, 1] - r[:, 1] * a[:, 0])[:, None]
+        d3 = r[:, None, 0] * q1[None, :, 1] - r[:, None, 1] * q1[None, :, 0] - ra
+        d4 = r[:, None, 0] * q2[None, :, 1] - r[:, None, 1] * q2[None, :, 0] - ra
+        p12, p34 = d1 * d2, d3 * d4
+        hit = np.any((p12 < 0) & (p34 < 0), axis=1)
+        near = (np.abs(p12) <= 1e-12) | (np.abs(p34) <= 1e-12)
+        if np.any(near):
+            rows, cols = np.nonzero(near)
+            np.logical_or.at(hit, rows, segments_intersect(a[rows], b[rows], q1[cols], q2[cols]))
         return hit
