@@ -292,19 +292,23 @@ def test_cspace_command(capsys, tmp_path):
     assert code == 2 and "cannot read scene file" in err
 
 
-def test_bench_cspace_small(tmp_path):
+def _small_cspace_bench(scene: str, res: float, radius: float) -> dict:
     from armplan.bench.cspace import CSpaceBenchConfig, run_cspace_benchmark
 
-    record = run_cspace_benchmark(
+    return run_cspace_benchmark(
         CSpaceBenchConfig(
-            scenes=("segment",),
-            resolutions=(3.0,),
+            scenes=(scene,),
+            resolutions=(res,),
             repeats=1,
-            radii=(0.05,),
-            thick_resolution=3.0,
+            radii=(radius,),
+            thick_resolution=res,
             checks=200,
         )
     )
+
+
+def test_bench_cspace_small():
+    record = _small_cspace_bench("segment", 3.0, 0.05)
     row = record["scenes"][0]
     assert row["iou"] == 1.0 and row["analytic_checks"] < row["sampled_checks"]
     thick = record["thick_links"][0]
@@ -313,18 +317,9 @@ def test_bench_cspace_small(tmp_path):
 
 
 def test_bench_cspace_reports_the_minkowski_method():
-    from armplan.bench.cspace import CSpaceBenchConfig, format_cspace_report, run_cspace_benchmark
+    from armplan.bench.cspace import format_cspace_report
 
-    record = run_cspace_benchmark(
-        CSpaceBenchConfig(
-            scenes=("triangle",),
-            resolutions=(4.0,),
-            repeats=1,
-            radii=(0.1,),
-            thick_resolution=4.0,
-            checks=100,
-        )
-    )
+    record = _small_cspace_bench("triangle", 4.0, 0.1)
     thick = record["thick_links"][0]
     assert thick["iou_minkowski_vs_coal"] >= 0.99 and thick["minkowski_misses"] == 0
     assert "(b) IoU" in format_cspace_report(record)

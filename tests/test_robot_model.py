@@ -33,6 +33,21 @@ IRB120_TABLE = {  # IRB120.md: lower, upper [rad], max velocity [rad/s]
 }
 
 
+KINDS_XML = """<robot name="kinds">
+      <link name="a"/><link name="b"/><link name="c"/><link name="d"/><link name="e"/>
+      <joint name="slide" type="prismatic"><parent link="a"/><child link="b"/>
+        <origin xyz="0.1 0.2 0.3" rpy="0.1 0.2 0.3"/><axis xyz="0.3 0.5 0.8"/>
+        <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+      <joint name="tilted" type="revolute"><parent link="b"/><child link="c"/>
+        <origin xyz="0.1 0 0.3" rpy="0.4 0.2 0.3"/><axis xyz="0.3 -0.5 0.8"/>
+        <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+      <joint name="spin" type="continuous"><parent link="c"/><child link="d"/>
+        <origin xyz="0.1 0.5 0.3" rpy="0.4 0.2 0.3"/><axis xyz="0 0 1"/></joint>
+      <joint name="tip" type="fixed"><parent link="d"/><child link="e"/>
+        <origin xyz="0.2 0 0" rpy="0 1 0"/></joint>
+    </robot>"""  # prismatic, unaligned revolute, continuous and fixed joints
+
+
 def dh_fk(q: np.ndarray) -> np.ndarray:
     T = np.eye(4)
     for i in range(6):
@@ -116,20 +131,7 @@ def test_fk_batch_equals_fk_row_by_row(robots, name):
 
 
 def test_fk_batch_other_frames_and_joint_kinds():
-    xml = """<robot name="kinds">
-      <link name="a"/><link name="b"/><link name="c"/><link name="d"/><link name="e"/>
-      <joint name="slide" type="prismatic"><parent link="a"/><child link="b"/>
-        <origin xyz="0.1 0.2 0.3" rpy="0.1 0.2 0.3"/><axis xyz="0.3 0.5 0.8"/>
-        <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
-      <joint name="tilted" type="revolute"><parent link="b"/><child link="c"/>
-        <origin xyz="0.1 0 0.3" rpy="0.4 0.2 0.3"/><axis xyz="0.3 -0.5 0.8"/>
-        <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
-      <joint name="spin" type="continuous"><parent link="c"/><child link="d"/>
-        <origin xyz="0.1 0.5 0.3" rpy="0.4 0.2 0.3"/><axis xyz="0 0 1"/></joint>
-      <joint name="tip" type="fixed"><parent link="d"/><child link="e"/>
-        <origin xyz="0.2 0 0" rpy="0 1 0"/></joint>
-    </robot>"""
-    robot = armplan.load_robot(xml)
+    robot = armplan.load_robot(KINDS_XML)
     assert robot.dof == 3 and robot.model.nq == 4  # the continuous joint is (cos, sin)
     assert robot.lower[2] == -np.inf and robot.upper[2] == np.inf
     Q = robot.random_configurations(200, seed=1)
@@ -301,17 +303,8 @@ def test_jacobian_batch_equals_pinocchio(robots, name):
         assert np.abs(batch.position[i] - robot.fk(q).position).max() < 1e-12
 
 
-def test_jacobian_batch_prismatic_and_unaligned():
-    xml = """<robot name="kinds">
-      <link name="a"/><link name="b"/><link name="c"/>
-      <joint name="slide" type="prismatic"><parent link="a"/><child link="b"/>
-        <origin xyz="0.1 0.2 0.3" rpy="0.1 0.2 0.3"/><axis xyz="0.3 0.5 0.8"/>
-        <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
-      <joint name="tilted" type="revolute"><parent link="b"/><child link="c"/>
-        <origin xyz="0.1 0 0.3" rpy="0.4 0.2 0.3"/><axis xyz="0.3 -0.5 0.8"/>
-        <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
-    </robot>"""
-    robot = armplan.load_robot(xml)
+def test_jacobian_batch_prismatic_unaligned_and_continuous():
+    robot = armplan.load_robot(KINDS_XML)
     Q = robot.random_configurations(20, seed=2)
     _, J = robot.jacobian_batch(Q)
     for i, q in enumerate(Q):

@@ -14,6 +14,7 @@ from .._files import atomic_write
 from ..collision.obstacles import Box, ConvexMesh, Point, Polygon, Segment
 from ..collision.scene import Scene
 from ..collision.world import CollisionWorld
+from ..cspace.grid import CGrid
 from ..cspace.scene_cspace import build_cspace
 from ..pose import Pose
 from ._mpl import pyplot
@@ -75,7 +76,7 @@ def save_cspace_figure(
     ax_w.set_title(f"workspace, q = ({math.degrees(q[0]):.0f}°, {math.degrees(q[1]):.0f}°)")
     ax_w.set_xlabel("x [m]")
     ax_w.set_ylabel("y [m]")
-    image = np.ones((*build_cspace_shape(resolution_deg), 4))
+    image = np.ones((*CGrid(resolution_deg).shape, 4))
     for obstacle, color in zip(scene.obstacles, colors, strict=False):
         sub = Scene(
             scene.robot,
@@ -104,8 +105,3 @@ def save_cspace_figure(
         return atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=100, format="png"), ".png")
     finally:
         plt.close(fig)
-
-
-def build_cspace_shape(resolution_deg: float) -> tuple[int, int]:
-    n = int(round(360.0 / resolution_deg))
-    return n, n
