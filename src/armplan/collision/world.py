@@ -9,7 +9,7 @@ grows the URDF's convex shapes by a swept-sphere radius (not meshes). Obstacles 
 universe joint, placed in the base frame or in a named frame (a camera, with its base←camera
 pose given in ``frames``). Only robot–obstacle and the robot's own self pairs are checked.
 
-Two pitfalls of the pinned wheels (pin 4.1 / coal 3.0.3), both switched off by
+Three pitfalls of the pinned wheels (pin 4.1 / coal 3.0.3), all switched off by
 :func:`reliable_requests` in every GeometryData armplan uses, the parallel pool's included:
 
 * Pinocchio creates its collision requests with ``enable_cached_gjk_guess = True``: GJK starts
@@ -20,6 +20,11 @@ Two pitfalls of the pinned wheels (pin 4.1 / coal 3.0.3), both switched off by
   cylinder–cylinder penetrations (link_4 against link_6 of the IRB 120, 2.4 cm deep, confirmed by
   sampling points of one cylinder inside the other) that ``coal.collide`` with contacts, and
   ``coal.distance``, report. With contacts on, collisions and the sign of the distance agree.
+* GJK stops at ``gjk_tolerance = 1e-6`` m by default, so contacts of zero-thickness links are
+  decided only to about a micrometre: a planar arm whose tip was 6.5e-7 m outside a triangle
+  was reported colliding. armplan asks for 1e-9 m (:data:`GJK_TOLERANCE`), which costs nothing
+  measurable (five-obstacle sampled C-space, IRB 120 batches) and makes coal agree with the
+  closed-form planar tests of :mod:`armplan.cspace.planar_check`.
 """
 
 from __future__ import annotations
@@ -41,6 +46,7 @@ from .obstacles import BASE, Obstacle
 __all__ = ["CollisionWorld", "DistanceResult", "reliable_requests"]
 
 OBSTACLE_PREFIX = "obstacle:"
+GJK_TOLERANCE = 1e-9  # [m] coal's default is 1e-6 (see the module doc)
 
 
 @dataclass(frozen=True)
@@ -54,7 +60,8 @@ class DistanceResult:
 
 
 def reliable_requests(gdata: pin.GeometryData) -> pin.GeometryData:
-    """Every collision request of ``gdata`` without GJK warm start and with contacts (see the
+    """Every collision request of ``gdata`` without GJK warm start, with contacts and GJK
+    tolerance :data:`GJK_TOLERANCE`, every distance request with that tolerance too (see the
     module doc); returns ``gdata``."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)  # the flag is marked deprecated
@@ -62,6 +69,9 @@ def reliable_requests(gdata: pin.GeometryData) -> pin.GeometryData:
             request.enable_cached_gjk_guess = False
             request.gjk_initial_guess = coal.GJKInitialGuess.DefaultGuess
             request.enable_contact = True
+            request.gjk_tolerance = GJK_TOLERANCE
+        for request in gdata.distanceRequests:
+            request.gjk_tolerance = GJK_TOLERANCE
     return gdata
 
 
@@ -220,6 +230,15 @@ class CollisionWorld:
             return np.zeros(0, dtype=bool)
         out = pin.computeCollisionsInParallel(threads, self._pool, np.asfortranarray(qs), True)
         return np.asarray(out, dtype=bool)
+
+    def pair_distances(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Signed distance [m] of every checked pair at ``q`` (order of
+        ``geometry.collisionPairs``), without naming them: for inner loops."""
+        self.distance_queries += 1
+        pin.computeDistances(
+            self.robot.model, self._data, self.geometry, self._gdata, self._pin_q(q)
+        )
+        return np.array([r.min_distance for r in self._gdata.distanceResults])
 
     def distance(self, q: ArrayLike) -> DistanceResult:
         """The closest checked pair at ``q`` (signed distance, names, nearest points)."""
