@@ -10,7 +10,7 @@ from pathlib import Path
 
 from armplan.collision import load_scene
 from armplan.cspace import build_cspace
-from armplan.cspace.scene_cspace import iou
+from armplan.cspace.scene_cspace import iou, reference_cspace
 from armplan.plots.cspace import save_cspace_figure
 
 DEFAULT_SCENE = Path(__file__).parent / "scenes" / "five_obstacles.yaml"
@@ -25,11 +25,14 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     scene = load_scene(args.scene)
     analytic = build_cspace(scene, "analytic", args.resolution)
-    sampled = build_cspace(scene, "sampled", args.resolution)
+    # coal's answer: every cell centre, plus the cells the point obstacles' curves pass through
+    reference = reference_cspace(scene, args.resolution)
+    sampled = reference.sampled
     print(
         f"analytic: {1e3 * analytic.time_s:.1f} ms, {analytic.checks} checks; sampled: "
-        f"{1e3 * sampled.time_s:.1f} ms, {sampled.checks} checks; IoU "
-        f"{iou(analytic.occupied, sampled.occupied):.4f}"
+        f"{1e3 * sampled.time_s:.1f} ms, {sampled.checks} checks "
+        f"(+ {reference.touched.sum()} curve cells in {reference.touched_s:.2f} s); IoU "
+        f"{iou(analytic.occupied, reference.occupied):.4f}"
     )
     print(f"figure: {save_cspace_figure(scene, args.png, 'analytic', args.resolution)}")
     return 0

@@ -8,11 +8,23 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from matplotlib.path import Path
 
 import armplan
 from armplan.collision import CollisionWorld, Point, Polygon, Segment, load_scene
 from armplan.cspace import CGrid, analytic_cspace, build_cspace, dilate, label, sampled_cspace
-from armplan.cspace.scene_cspace import iou
+from armplan.cspace.analytic import link1_intervals, point_curve
+from armplan.cspace.curves import (
+    Curves,
+    edge_curves,
+    point_curve_cells,
+    sample_curves,
+    sweep_curves,
+    wrap,
+)
+from armplan.cspace.planar_check import PlanarScene, links, segments_intersect
+from armplan.cspace.sampled import touched_cells
+from armplan.cspace.scene_cspace import iou, reference_cspace
 
 L1, L2 = 1.0, 0.8
 
@@ -60,35 +72,44 @@ def test_full_dimensional_obstacles_match_the_sampled_cspace_exactly(arm, obstac
     np.testing.assert_array_equal(A, S)
 
 
-def _arm_point_distance(Q: np.ndarray, p: np.ndarray) -> np.ndarray:
-    """Closed-form distance of point p to the two links for configurations Q (m, 2)."""
-    elbow = L1 * np.stack([np.cos(Q[:, 0]), np.sin(Q[:, 0])], 1)
-    tip = elbow + L2 * np.stack([np.cos(Q.sum(1)), np.sin(Q.sum(1))], 1)
-
-    def seg(a, b):
-        ab = b - a
-        t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.einsum("ij,ij->i", ab, ab), 0, 1)
-        return np.linalg.norm(p - (a + t[:, None] * ab), axis=1)
-
-    return np.minimum(seg(np.zeros_like(elbow), elbow), seg(elbow, tip))
-
-
 @settings(max_examples=25, deadline=None)
 @given(st.lists(st.tuples(coord, coord), min_size=1, max_size=3))
-def test_point_curves_are_confirmed_within_one_cell(arm, points):
+def test_point_curves_are_the_cells_coal_finds_on_them(arm, points):
+    """Points with zero-thickness links: the analytic curves' cells are exactly the closed cells
+    in which coal's distance reaches zero (minimised along the cell edges)."""
     obstacles = [Point(position=p) for p in points]
     grid = CGrid(2.0)
     A = analytic_cspace(obstacles, L1, L2, grid)
-    Q = grid.configurations()
-    h = grid.cell_size()[0] / 2
-    dist = np.min([_arm_point_distance(Q, np.array(p)) for p in points], axis=0)
-    # every occupied cell holds a configuration touching a point: the arm at the centre is
-    # within the cell's sweep (reach × h for θ1, l2 × h for θ2)
-    assert np.all(dist[A.ravel()] <= (L1 + L2) * h + L2 * h + 1e-12)
-    # and vice versa: where the arm passes within 1 mm of a point, the cell or a neighbour
-    # is occupied
-    near = dist <= 1e-3
-    assert np.all(dilate(A, 1).ravel()[near])
+    T = touched_cells(CollisionWorld(arm, obstacles, link_radius=0.0), grid)
+    if any(math.hypot(*p) < 1e-12 for p in points):
+        assert A.all()  # the base: link 1 everywhere (coal's distance has no zero to find)
+    else:
+        np.testing.assert_array_equal(A, T)
+
+
+@pytest.mark.parametrize(
+    "obstacles",
+    [
+        # the elbow circle crossing an edge: link 2 touches it for every θ2 (s = 0)
+        [
+            Segment(points=[[0.0, -0.001], [0.1, -0.001]]),
+            Polygon(
+                vertices=[
+                    [0.2309975, 1.00649999],
+                    [0.15532736, 1.04890589],
+                    [0.15692397, 0.96217826],
+                ]
+            ),
+        ],
+        # link 1 at a cell centre (45°) exactly through an edge's end
+        [Segment(points=[[0.01, 0.01], [0.11, 0.01]])],
+        # the tip 6.5e-7 m outside a triangle at a cell centre (coal's GJK tolerance)
+        [Polygon(vertices=[[0.248, 0.248], [-0.12520183, 0.46207592], [-0.12158468, 0.03184921]])],
+    ],
+)
+def test_cases_hypothesis_found(arm, obstacles):
+    A, S, _, _ = _compare(arm, obstacles)
+    np.testing.assert_array_equal(A, S)
 
 
 def test_segment_leaving_the_reach_circle(arm):
@@ -125,13 +146,107 @@ def test_wrap_around_is_one_region(arm):
     assert flat[0, j] != flat[-1, j]  # two without the identification
 
 
-def test_figure_scene_matches_at_fine_resolution():
-    scene = load_scene("examples/scenes/five_obstacles.yaml")
+@pytest.mark.parametrize("name", ["point", "five_obstacles"])
+def test_figure_scenes_match_the_reference_at_fine_resolution(name):
+    """The targets: IoU >= 0.99 at 1°, >= 0.995 at 0.5° (measured: exactly 1). The reference
+    is the sampled grid plus the cells coal finds on the point obstacles' curves."""
+    scene = load_scene(f"examples/scenes/{name}.yaml")
     for res in (1.0, 0.5):
         a = build_cspace(scene, "analytic", res)
-        s = build_cspace(scene, "sampled", res)
-        assert iou(a.occupied, s.occupied) >= (0.99 if res == 1.0 else 0.995)
-        assert a.checks < s.checks / 10
+        reference = reference_cspace(scene, res)
+        assert iou(a.occupied, reference.occupied) >= (0.99 if res == 1.0 else 0.995)
+        assert reference.touched.sum() > 100  # the point's curve: centre sampling misses it
+        assert a.checks < reference.sampled.checks / 10
+
+
+def test_coal_decides_zero_thickness_contacts_to_a_nanometre(arm):
+    """Regression (found by hypothesis): with coal's default GJK tolerance (1e-6 m) a tip
+    6.5e-7 m outside a triangle was reported colliding; armplan asks for 1e-9 m."""
+    triangle = Polygon(
+        vertices=[[0.248, 0.248], [-0.12520183, 0.46207592], [-0.12158468, 0.03184921]]
+    )
+    world = CollisionWorld(arm, [triangle], link_radius=0.0)
+    q = np.radians([1.0, 163.0])
+    assert not world.in_collision(q)
+    assert world.distance(q).distance == pytest.approx(6.463e-7, rel=1e-3)
+    scene = PlanarScene([], [], [triangle.vertices], L1, L2)
+    assert not scene.check(q[None])[0]
+
+
+def test_planar_check_prunes_nothing_it_needs():
+    """The pruned closed-form check against every link–edge pair tested directly."""
+    rng = np.random.default_rng(7)
+    Q = rng.uniform(-math.pi, math.pi, (4000, 2))
+    base, elbow, tip = links(Q, L1, L2)
+    for _ in range(20):
+        centre = rng.uniform(-1.8, 1.8, 2)
+        poly = centre + rng.uniform(0.05, 0.6) * np.stack(
+            [np.cos(a := np.sort(rng.uniform(0, 2 * math.pi, 4))), np.sin(a)], axis=1
+        )
+        edges = [(poly[i], poly[(i + 1) % 4]) for i in range(4)]
+        hit = PlanarScene([], edges, [poly], L1, L2).check(Q)
+        brute = np.zeros(len(Q), dtype=bool)
+        for a, b in edges:
+            for p, q in ((base, elbow), (elbow, tip)):
+                brute |= segments_intersect(p, q, a, b)
+        inside = Path(poly).contains_points(elbow) | Path(poly).contains_points(base)
+        np.testing.assert_array_equal(hit, brute | inside)
+
+
+def test_link1_intervals_are_where_link1_crosses(arm):
+    rng = np.random.default_rng(3)
+    c1 = np.linspace(-math.pi, math.pi, 3601)
+    for _ in range(30):
+        a, b = rng.uniform(-1.3, 1.3, 2), rng.uniform(-1.3, 1.3, 2)
+        starts, widths, _ = link1_intervals(a[None], b[None], L1)
+        elbow = L1 * np.stack([np.cos(c1), np.sin(c1)], axis=1)
+        crossing = segments_intersect(np.zeros_like(elbow), elbow, a, b)
+        inside = ((c1[:, None] - starts[None]) % (2 * math.pi) <= widths[None]).any(axis=1)
+        # equal away from the interval ends (rounding at the two tangent angles)
+        ends = np.r_[starts, starts + widths]
+        far = np.min(np.abs(wrap(c1[:, None] - ends[None])), axis=1, initial=1.0) > 1e-9
+        np.testing.assert_array_equal(inside[far], crossing[far])
+
+
+def test_curve_samples_are_within_half_a_cell():
+    step = 0.5 * math.radians(1.0)
+    A, B = np.array([[-0.4, 1.2], [0.9, -0.9]]), np.array([[0.5, 1.35], [1.4, -0.7]])
+    sweeps = sweep_curves(np.array([[1.45, 0.35], [0.3, -0.2], [-1.1, 0.1]]), L1, L2, step)
+    curves = Curves.concat([sweeps, edge_curves(A, B, L1, L2, step)])
+    samples = sample_curves(curves, L1, L2, step)
+    order = np.lexsort((samples.u, samples.ids))
+    pts, ids = samples.points[order], samples.ids[order]
+    same = (ids[1:] == ids[:-1]) & np.isfinite(pts[1:, 0]) & np.isfinite(pts[:-1, 0])
+    assert np.abs(wrap(np.diff(pts, axis=0)[same])).max() <= step
+    # the samples lie on the curves: link 2 passes through each sweep's point
+    on_sweep = samples.ids < len(sweeps)
+    _, elbow, tip = links(samples.points[on_sweep], L1, L2)
+    P = curves.A[samples.ids[on_sweep]]
+    cross = (tip - elbow)[:, 0] * (P - elbow)[:, 1] - (tip - elbow)[:, 1] * (P - elbow)[:, 0]
+    assert np.abs(cross).max() < 1e-12
+
+
+@pytest.mark.parametrize(
+    "p", [(1.45, 0.35), (0.3, -0.2), (0.054, 0.388), (-0.999, 0.04), (1.79, 0.0)]
+)
+def test_point_curve_cells_hold_the_law_of_cosines_samples(p):
+    """The closed-form cells of a point's curve (graph θ2 = g(θ1)) against the s sweep of
+    the law of cosines, sampled finely: every sample in a cell, every cell near a sample."""
+    grid = CGrid(2.0)
+    cells = point_curve_cells(grid, np.array(p), L1, L2)
+    samples = point_curve(np.array(p), L1, L2, 0.01 * grid.res)
+    hit = grid.rasterize(samples)
+    assert cells.any() and np.all(cells[hit])
+    assert np.all(dilate(hit, 1)[cells])
+
+
+def test_touched_cells_needs_points_and_stick_links(arm):
+    with pytest.raises(armplan.InvalidArgumentError, match="point obstacles"):
+        touched_cells(
+            CollisionWorld(arm, [Segment(points=[[1, 0], [1, 1]])], link_radius=0.0), CGrid(5.0)
+        )
+    with pytest.raises(armplan.InvalidArgumentError, match="stick links"):
+        touched_cells(CollisionWorld(arm, [Point(position=(1, 0))]), CGrid(5.0))
 
 
 def test_cspace_errors(arm):

@@ -196,7 +196,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 def cmd_cspace(args: argparse.Namespace) -> int:
     from .collision import CollisionWorld, load_scene
-    from .cspace.scene_cspace import build_cspace, iou
+    from .cspace.scene_cspace import build_cspace, iou, reference_cspace
 
     scene = load_scene(args.scene)
     world = scene.world
@@ -215,11 +215,19 @@ def cmd_cspace(args: argparse.Namespace) -> int:
         "collision_checks": result.checks,
     }
     if args.compare:
-        other = build_cspace(
-            scene, "sampled" if args.method == "analytic" else "analytic", args.resolution, world
-        )
-        record["iou"] = iou(result.occupied, other.occupied)
-        record["other_time_s"] = other.time_s
+        # the analytic grid is scored against the sampled one plus the cells of measure-zero
+        # C-obstacles (points with zero-thickness links), which centre sampling cannot see
+        if args.method == "analytic":
+            reference = reference_cspace(scene, args.resolution, world)
+            analytic, other_time = result.occupied, reference.sampled.time_s
+        else:
+            reference = reference_cspace(scene, args.resolution, world, sampled=result)
+            other = build_cspace(scene, "analytic", args.resolution, world)
+            analytic, other_time = other.occupied, other.time_s
+        record["iou"] = iou(analytic, reference.occupied)
+        record["other_time_s"] = other_time
+        record["touched_cells"] = int(np.count_nonzero(reference.touched))
+        record["touched_time_s"] = reference.touched_s
     if args.npy:
         _save_npy(args.npy, result.occupied)
     if args.png:
@@ -358,7 +366,12 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--method", default="analytic", choices=["analytic", "sampled"])
     s.add_argument("--resolution", type=float, default=1.0, metavar="DEG")
     s.add_argument("--link-radius", type=float, metavar="R", help="thick links [m] (sampled)")
-    s.add_argument("--compare", action="store_true", help="also build the other method: IoU")
+    s.add_argument(
+        "--compare",
+        action="store_true",
+        help="also build the other method: IoU of the analytic grid with the sampled one plus "
+        "the cells of point obstacles' curves (zero-thickness links), found with coal",
+    )
     s.add_argument("--png", metavar="FILE", help="workspace | C-space figure")
     s.add_argument("--npy", metavar="FILE", help="boolean grid [i1, i2]")
     s.add_argument("--json", action="store_true")

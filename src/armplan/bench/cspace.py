@@ -1,7 +1,10 @@
 """``armplan bench cspace``: analytic vs sampled C-spaces, collision-check rates, thick links.
 
 * per figure scene and resolution: the analytic construction time (median of ``repeats``
-  after one warm-up), the sampled one (one run), their IoU and the speed-up;
+  after one warm-up), the sampled one (cell centres, one run) and the speed-up; the IoU of the
+  analytic grid with the reference (the sampled grid plus the cells coal finds on the curves of
+  point obstacles, :func:`armplan.cspace.scene_cspace.reference_cspace`) and, for the record,
+  with the sampled grid alone;
 * collision checks per second for the IRB 120 with 3 boxes, one by one and batched;
 * thick links: for each link radius r, the coal ground truth (c, capsule links) against
   (a) the zero-thickness analytic C-space dilated uniformly by k cells: the smallest k that
@@ -26,7 +29,7 @@ from ..collision.scene import Scene
 from ..cspace.analytic import analytic_cspace
 from ..cspace.grid import CGrid
 from ..cspace.morphology import dilate
-from ..cspace.scene_cspace import build_cspace, iou, planar_lengths
+from ..cspace.scene_cspace import build_cspace, iou, planar_lengths, reference_cspace
 from ..cspace.thick import grow_obstacles
 from ..pose import Pose
 from ..robot.loaders import load_robot
@@ -65,11 +68,11 @@ def _median_time(fn: Any, repeats: int) -> tuple[Any, float]:
 
 def _nearest_obstacle_distance(scene: Scene, samples: int = 200) -> float:
     """Distance from the base of the nearest obstacle point in the arm's plane."""
-    from ..cspace.analytic import _planar_edges
+    from ..cspace.section import planar_shape
 
     best = math.inf
     for obstacle in scene.obstacles:
-        shape = _planar_edges(obstacle, scene.frames.get(obstacle.frame, Pose.identity()))
+        shape = planar_shape(obstacle, scene.frames.get(obstacle.frame, Pose.identity()))
         if isinstance(shape, np.ndarray):
             best = min(best, float(np.hypot(*shape)))
             continue
@@ -88,7 +91,8 @@ def run_cspace_benchmark(config: CSpaceBenchConfig) -> dict[str, Any]:
             analytic, t_a = _median_time(
                 lambda s=scene, r=res: build_cspace(s, "analytic", r), config.repeats
             )
-            sampled = build_cspace(scene, "sampled", res)
+            reference = reference_cspace(scene, res)
+            sampled = reference.sampled
             rows.append(
                 {
                     "scene": name,
@@ -96,7 +100,10 @@ def run_cspace_benchmark(config: CSpaceBenchConfig) -> dict[str, Any]:
                     "analytic_s": t_a,
                     "sampled_s": sampled.time_s,
                     "speedup": sampled.time_s / t_a,
-                    "iou": iou(analytic.occupied, sampled.occupied),
+                    "iou": iou(analytic.occupied, reference.occupied),
+                    "iou_centres_only": iou(analytic.occupied, sampled.occupied),
+                    "touched_cells": int(np.count_nonzero(reference.touched)),
+                    "touched_s": reference.touched_s,
                     "occupied_fraction": analytic.occupied_fraction,
                     "analytic_checks": analytic.checks,
                     "sampled_checks": sampled.checks,
@@ -175,14 +182,27 @@ def format_cspace_report(record: dict[str, Any]) -> str:
             1e3 * r["sampled_s"],
             f"{r['speedup']:.1f}x",
             f"{r['iou']:.4f}",
+            r["touched_cells"],
             f"{100 * r['occupied_fraction']:.2f}%",
         ]
         for r in record["scenes"]
     ]
     out = [
-        "C-space benchmark (analytic: median of repeats; zero-thickness links)",
+        "C-space benchmark (analytic: median of repeats; sampled: cell centres, one run; IoU "
+        "against the sampled grid plus the cells coal finds on point obstacles' curves; "
+        "zero-thickness links)",
         format_table(
-            rows, ["scene", "res deg", "analytic ms", "sampled ms", "speed-up", "IoU", "occupied"]
+            rows,
+            [
+                "scene",
+                "res deg",
+                "analytic ms",
+                "sampled ms",
+                "speed-up",
+                "IoU",
+                "curve cells",
+                "occupied",
+            ],
         ),
     ]
     thick = [

@@ -5,172 +5,69 @@ For a point obstacle p at distance d from the base and direction φ:
 * link 2 touches p where a point of link 2 at distance s from the elbow lies on p; for each
   s in [|d − l1|, min(l2, l1 + d)] the triangle (l1, s, d) gives the angle α at the base by the
   law of cosines, hence both elbow branches θ1 = φ ∓ α, and θ1 + θ2 is the direction from the
-  elbow to p;
+  elbow to p (:mod:`armplan.cspace.curves`);
 * if d ≤ l1 link 1 touches p on the whole line θ1 = φ, for every θ2.
 
-Rotating p about the base shifts its C-obstacle along θ1 (point translation). A segment's
-C-obstacle is the union of its points' (set union); its boundary comes from the full s sweep
-at the two end points and the s = smin, smax boundaries of the interior points, plus the
-columns θ1 = φ of the part within reach of link 1. A polygon is the union of its edges, and by
-set containment its C-obstacle's interior is enclosed by theirs. Samples are densified until
-neighbours are at most half a cell apart, so each rasterised curve is 8-connected — which
-separates 4-connected regions, the connectivity the labelling uses (no morphological closing
-is needed; it would only widen the band) — and every enclosed region is decided by testing one
-configuration of it, every cell of the band by its centre, exactly against the obstacles.
+Rotating p about the base shifts its C-obstacle along θ1 (point translation): the curves are
+computed in the point's own direction φ. A segment's C-obstacle is the union of its points'
+(set union); its boundary comes from the full s sweep at the two end points and the s = smin,
+smax boundaries of the interior points. A polygon is the union of its edges, and by set
+containment its C-obstacle's interior is enclosed by theirs. Where an edge is within reach of
+link 1, link 1 crosses it for every θ2 on an interval of θ1 — the angle the edge's part inside
+the circle of radius l1 subtends at the base — so those columns are solid, in closed form.
+
+All curves of a scene are sampled in one batch, refined until neighbours are at most half a
+cell apart, so each rasterised curve is 8-connected — which separates 4-connected regions, the
+connectivity the labelling uses (no morphological closing is needed; it would only widen the
+band). Every enclosed region is decided by testing one configuration of it, every cell of the
+band by its centre, exactly against the obstacles.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ..collision.obstacles import Box, ConvexMesh, Obstacle, Point, Polygon, Segment
-from ..errors import InvalidArgumentError
+from ..collision.obstacles import Obstacle
+from ..pose import Pose
+from .curves import (
+    Curves,
+    circle_crossings,
+    edge_curves,
+    point_curve_cells,
+    sample_curves,
+    sweep_curves,
+    wrap,
+)
 from .grid import CGrid
 from .morphology import erode, label
 from .planar_check import PlanarScene
+from .section import planar_shape
 
-__all__ = ["analytic_cspace", "point_curve", "segment_boundary"]
+__all__ = [
+    "AnalyticCSpace",
+    "analytic_cspace",
+    "build_analytic",
+    "link1_intervals",
+    "point_curve",
+    "segment_boundary",
+]
 
 TWO_PI = 2.0 * math.pi
-REACH_TOL = 1e-9  # [m] a point this close outside a reach circle counts as on it
-
-
-def _wrap(x: NDArray[np.float64]) -> NDArray[np.float64]:
-    return (x + math.pi) % TWO_PI - math.pi
-
-
-def _refine(
-    f: Callable[[NDArray[np.float64]], NDArray[np.float64]], t: NDArray[np.float64], step: float
-) -> NDArray[np.float64]:
-    """Samples ``f(t)`` (curves, m, 2) of parametrised curves, with parameters inserted
-    midway wherever consecutive samples are more than ``step`` apart on the torus (NaN
-    samples, outside the curves' domain, never count as gaps). Only new parameters are
-    evaluated in each round."""
-    pts = f(t)
-    for _ in range(24):
-        jump = np.abs(_wrap(np.diff(pts, axis=1)))
-        gaps = np.any(np.nan_to_num(jump, nan=0.0) > step, axis=(0, 2))
-        if not gaps.any():
-            break
-        mids = 0.5 * (t[:-1][gaps] + t[1:][gaps])
-        t_all = np.concatenate([t, mids])
-        order = np.argsort(t_all, kind="stable")
-        t = t_all[order]
-        pts = np.concatenate([pts, f(mids)], axis=1)[:, order]
-    return pts
-
-
-def _densify(
-    f: Callable[[NDArray[np.float64]], NDArray[np.float64]],
-    lo: float,
-    hi: float,
-    step: float,
-    n0: int = 16,
-) -> NDArray[np.float64]:
-    """Samples (2m, 2) of the two branches ``f(t)`` (2m, 2) for t in [lo, hi], refined until
-    consecutive samples are within ``step`` on the torus."""
-
-    def curves(t: NDArray[np.float64]) -> NDArray[np.float64]:
-        return f(t).reshape(2, len(t), 2)
-
-    return _refine(curves, np.linspace(lo, hi, n0), step).reshape(-1, 2)
-
-
-def _two_branches(
-    P: NDArray[np.float64], alpha: NDArray[np.float64], l1: float
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """(θ1, θ2) arrays (2, ...) of both elbow branches for points P (..., 2) seen at base
-    angles α (...) from link 1."""
-    phi = np.arctan2(P[..., 1], P[..., 0])
-    t1 = np.stack([phi - alpha, phi + alpha])
-    t12 = np.arctan2(P[..., 1] - l1 * np.sin(t1), P[..., 0] - l1 * np.cos(t1))
-    return t1, t12 - t1
-
-
-def _alpha(d: NDArray[np.float64], s: NDArray[np.float64], l1: float) -> NDArray[np.float64]:
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.arccos(np.clip((l1 * l1 + d * d - s * s) / (2.0 * l1 * d), -1.0, 1.0))
-
-
-def _alpha_branches(
-    p: NDArray[np.float64], alpha: NDArray[np.float64], l1: float
-) -> NDArray[np.float64]:
-    """(θ1, θ2) of both branches (2m, 2) for base angles α (m,) between link 1 and p: the
-    elbow is at φ ∓ α and link 2 points from the elbow to p. Smooth in α, unlike in s."""
-    t1, t2 = _two_branches(np.asarray(p, dtype=np.float64), alpha, l1)
-    return np.stack([t1, t2], axis=-1).reshape(-1, 2)
+BASE_TOL = 1e-12  # [m] an obstacle this close to the base touches link 1 everywhere
+ANGLE_TOL = 1e-12  # [rad] rounding of angles computed two ways
+THIN_TOL = 1e-9  # [rad, m] a measure-zero curve this close to a grid line touches both sides
 
 
 def point_curve(p: NDArray[np.float64], l1: float, l2: float, step: float) -> NDArray[np.float64]:
-    """C-points (m, 2) where link 2 passes through p, for every s in [smin, smax].
-
-    The sweep over s is parametrised by the base angle α of the triangle (l1, s, d), which
-    keeps the samples evenly spread (ds/dα vanishes where the triangle degenerates)."""
-    d = math.hypot(p[0], p[1])
-    s_lo, s_hi = abs(d - l1), min(l2, l1 + d)
-    if d < 1e-12 or s_lo > s_hi + REACH_TOL:
-        return np.empty((0, 2))
-    a_lo, a_hi = (float(v) for v in _alpha(np.full(2, d), np.array([min(s_lo, s_hi), s_hi]), l1))
-    n0 = int(math.ceil(3.0 * abs(a_hi - a_lo) / step)) + 2
-    return _densify(lambda a: _alpha_branches(p, a, l1), a_lo, a_hi, step, n0)
-
-
-def _circle_crossings(
-    a: NDArray[np.float64], b: NDArray[np.float64], radius: float
-) -> NDArray[np.float64]:
-    """Parameters t in [0, 1] where a + t (b - a) crosses the circle of ``radius`` about 0."""
-    d = b - a
-    A, B, C = float(d @ d), 2.0 * float(a @ d), float(a @ a) - radius * radius
-    disc = B * B - 4 * A * C
-    if A == 0 or disc < 0:
-        return np.empty(0)
-    roots = (-B + np.array([-1.0, 1.0]) * math.sqrt(disc)) / (2 * A)
-    return roots[(roots >= 0) & (roots <= 1)]
-
-
-def edges_boundary(
-    A: NDArray[np.float64], B: NDArray[np.float64], l1: float, l2: float, step: float
-) -> NDArray[np.float64]:
-    """The s = smin and s = smax boundary C-points (m, 2) of the interior points of the
-    edges A[i]B[i] (E, 2), refined on a shared edge parameter t (one edge at a time is
-    fastest: a shared t over-refines the others)."""
-    A, B = np.asarray(A, dtype=np.float64).reshape(-1, 2), np.asarray(B, np.float64).reshape(-1, 2)
-    if len(A) == 0:
-        return np.empty((0, 2))
-
-    def ends(t: NDArray[np.float64]) -> NDArray[np.float64]:
-        pts = A[:, None, :] + t[None, :, None] * (B - A)[:, None, :]
-        d = np.hypot(pts[..., 0], pts[..., 1])
-        s_lo, s_hi = np.abs(d - l1), np.minimum(l2, l1 + d)
-        # at the reach circles s_lo = s_hi up to rounding: keep those samples (curve ends)
-        bad = (s_lo > s_hi + REACH_TOL) | (d < 1e-12)
-        s_lo = np.minimum(s_lo, s_hi)
-        out = []
-        for s_val in (s_lo, s_hi):
-            t1, t2 = _two_branches(pts, _alpha(d, s_val, l1), l1)
-            c = np.stack([t1, t2], axis=-1)  # (2, E, m, 2)
-            c[:, bad] = np.nan
-            out.append(c.reshape(-1, len(t), 2))
-        return np.concatenate(out)
-
-    # the curves end where an edge leaves the reachable annulus |l1 - l2| <= d <= l1 + l2: put
-    # those parameters in the shared sample set, or the band would stop short of the ends;
-    # start dense enough that one or two refinement rounds suffice (angles move by about
-    # ds / ρ along an edge, with ρ >= 0.3 m for most of it; the rest is refined)
-    longest = float(np.max(np.linalg.norm(B - A, axis=1)))
-    n0 = max(16, min(2000, int(math.ceil(longest / (0.3 * step)))))
-    crossings = [
-        _circle_crossings(a, b, r)
-        for a, b in zip(A, B, strict=True)
-        for r in (l1 + l2, abs(l1 - l2))
-    ]
-    t = np.unique(np.clip(np.concatenate([np.linspace(0.0, 1.0, n0), *crossings]), 0.0, 1.0))
-    pts = _refine(ends, t, step).reshape(-1, 2)
-    return pts[~np.isnan(pts).any(axis=1)]
+    """C-points (m, 2) where link 2 passes through p, for every s in [smin, smax], sampled
+    at most ``step`` [rad] apart."""
+    samples = sample_curves(sweep_curves(np.asarray(p, np.float64), l1, l2, step), l1, l2, step)
+    return samples.points
 
 
 def segment_boundary(
@@ -183,76 +80,74 @@ def segment_boundary(
 ) -> NDArray[np.float64]:
     """Boundary C-points of a segment obstacle's link-2 C-obstacle (see the module doc);
     ``endpoints=False`` leaves out the end points' sweeps."""
-    parts = [point_curve(a, l1, l2, step), point_curve(b, l1, l2, step)] if endpoints else []
-    parts.append(edges_boundary(np.array([a]), np.array([b]), l1, l2, step))
-    return np.concatenate(parts)
+    parts = [edge_curves(np.array([a]), np.array([b]), l1, l2, step)]
+    if endpoints:
+        parts.append(sweep_curves(np.array([a, b]), l1, l2, step))
+    pts = sample_curves(Curves.concat(parts), l1, l2, step).points
+    return pts[np.isfinite(pts[:, 0])]
 
 
-def _link1_columns(
-    a: NDArray[np.float64], b: NDArray[np.float64], l1: float, grid: CGrid, step: float
-) -> NDArray[np.float64]:
-    """θ1 values [rad] of the segment's points within reach of link 1 (their whole columns are
-    occupied), sampled finer than a cell."""
-    length = float(np.linalg.norm(b - a))
-    n = max(2, int(math.ceil(length / max(step * 0.25 * l1, 1e-9))) + 1)
-    t = np.unique(np.concatenate([np.linspace(0, 1, n), _circle_crossings(a, b, l1)]))
-    pts = a[None, :] + t[:, None] * (b - a)[None, :]
-    near = np.hypot(pts[:, 0], pts[:, 1]) <= l1 * (1 + 1e-12)
-    return np.arctan2(pts[near, 1], pts[near, 0])
+def link1_intervals(
+    A: NDArray[np.float64], B: NDArray[np.float64], l1: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]] | None:
+    """θ1 intervals (start (k,), width (k,) [rad]) on which link 1 crosses the edges
+    A[i]→B[i] — the angle subtended at the base by each edge's part within the circle of
+    radius l1 — and the directions [rad] of the edges' crossings of that circle. None if an
+    edge passes through the base (link 1 then touches it everywhere)."""
+    starts, widths = [], []
+    crossings: list[float] = []
+    for a, b in zip(A, B, strict=True):
+        inside = np.hypot(*a) <= l1, np.hypot(*b) <= l1
+        t = circle_crossings(a, b, l1)
+        crossings.extend(math.atan2(*(a + tk * (b - a))[::-1]) for tk in t)
+        lo = 0.0 if inside[0] else (float(t.min()) if len(t) else None)
+        hi = 1.0 if inside[1] else (float(t.max()) if len(t) else None)
+        if lo is None or hi is None or lo > hi:
+            continue  # the edge stays outside the circle
+        p, q = a + lo * (b - a), a + hi * (b - a)
+        pq = q - p
+        denom = float(pq @ pq)
+        s = 0.0 if denom == 0 else min(1.0, max(0.0, -float(p @ pq) / denom))
+        if np.hypot(*(p + s * pq)) <= BASE_TOL:
+            return None
+        phi_p, phi_q = math.atan2(p[1], p[0]), math.atan2(q[1], q[0])
+        w = float(wrap(np.array(phi_q - phi_p)))  # a segment off the base subtends < π
+        starts.append(phi_p if w >= 0 else phi_q)
+        widths.append(abs(w))
+    return np.array(starts), np.array(widths), np.array(crossings)
 
 
-def _corners(obstacle: Box | ConvexMesh) -> NDArray[np.float64]:
-    if isinstance(obstacle, Box):
-        h = np.array(obstacle.size) / 2
-        return np.array(
-            [[x, y, z] for x in (-h[0], h[0]) for y in (-h[1], h[1]) for z in (-h[2], h[2])]
-        )
-    return np.asarray(obstacle.vertices)
+def _columns(grid: CGrid, theta1: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """(n1, 1): the columns holding the angles ``theta1`` [rad]."""
+    cells = grid.rasterize(np.stack([theta1, np.zeros_like(theta1)], axis=1))
+    return np.asarray(np.any(cells, axis=1))[:, None]
 
 
-def _plane_section(obstacle: Box | ConvexMesh, T) -> NDArray[np.float64] | None:
-    """The convex polygon (k, 2) where the convex solid meets the plane z = 0 (base frame):
-    the hull of the crossings of every vertex pair's segment, or None if it misses the plane."""
-    V = T.transform_points(_corners(obstacle))
-    z = V[:, 2]
-    pts = [V[i, :2] for i in range(len(V)) if abs(z[i]) < 1e-12]
-    for i in range(len(V)):
-        for j in range(i + 1, len(V)):
-            if z[i] * z[j] < 0:
-                t = z[i] / (z[i] - z[j])
-                pts.append(V[i, :2] + t * (V[j, :2] - V[i, :2]))
-    if len(pts) < 3:
-        return None
-    from scipy.spatial import ConvexHull, QhullError
-
-    P = np.array(pts)
-    try:
-        hull = ConvexHull(P)
-    except QhullError:
-        return None  # degenerate (the solid only touches the plane)
-    return P[hull.vertices]
+def _solid_columns(
+    c1: NDArray[np.float64], starts: NDArray[np.float64], widths: NDArray[np.float64]
+) -> NDArray[np.bool_]:
+    """Columns whose centre angle lies in one of the closed intervals (to ``ANGLE_TOL``: link 1
+    touching an edge's end collides, and a centre computed as exactly that angle may round
+    to either side)."""
+    if len(starts) == 0:
+        return np.zeros(len(c1), dtype=bool)
+    offset = (c1[:, None] - starts[None, :] + ANGLE_TOL) % TWO_PI
+    return np.any(offset <= widths[None, :] + 2 * ANGLE_TOL, axis=1)
 
 
-def _planar_edges(obstacle: Obstacle, frame_pose) -> list[tuple[NDArray, NDArray]] | NDArray:
-    """The obstacle in the arm's plane (base frame): a point (2,) or a list of edges."""
-    T = frame_pose @ obstacle.pose
-    if isinstance(obstacle, Point):
-        return T.transform_points(obstacle.position)[:2]
-    if isinstance(obstacle, Segment):
-        pts = T.transform_points(obstacle.points)[:, :2]
-        return [(pts[0], pts[1])]
-    if isinstance(obstacle, Polygon):
-        v = T.transform_points(np.c_[obstacle.vertices, np.zeros(len(obstacle.vertices))])[:, :2]
-        return [(v[i], v[(i + 1) % len(v)]) for i in range(len(v))]
-    if isinstance(obstacle, Box | ConvexMesh):
-        section = _plane_section(obstacle, T)
-        if section is None:
-            return []  # does not reach the arm's plane
-        return [(section[i], section[(i + 1) % len(section)]) for i in range(len(section))]
-    raise InvalidArgumentError(
-        f"the analytic C-space handles point, segment, polygon, box and convex-mesh obstacles, not "
-        f"{type(obstacle).__name__.lower()} (use the sampled method)"
-    )
+@dataclass(frozen=True)
+class AnalyticCSpace:
+    """The analytic construction's result: ``occupied`` (n1, n2), and its parts — the boundary
+    ``band`` (cells decided by their centres), the ``thin`` cells of measure-zero C-obstacles,
+    the ``solid`` columns of link 1 (n1,) — the number of enclosed ``regions`` and of
+    configurations checked."""
+
+    occupied: NDArray[np.bool_]
+    band: NDArray[np.bool_]
+    thin: NDArray[np.bool_]
+    solid: NDArray[np.bool_]
+    regions: int
+    checks: int
 
 
 def analytic_cspace(
@@ -263,79 +158,85 @@ def analytic_cspace(
     frames: dict | None = None,
     check: Callable[[NDArray[np.float64]], NDArray[np.bool_]] | None = None,
 ) -> NDArray[np.bool_]:
-    """Occupancy (n1, n2) of the C-obstacles of ``obstacles`` for a 2R arm with links l1, l2.
+    """Occupancy (n1, n2) of the C-obstacles of ``obstacles`` for a 2R arm with links l1, l2
+    (the ``occupied`` grid of :func:`build_analytic`, which documents the arguments)."""
+    return build_analytic(obstacles, l1, l2, grid, frames, check).occupied
+
+
+def build_analytic(
+    obstacles: Sequence[Obstacle],
+    l1: float,
+    l2: float,
+    grid: CGrid,
+    frames: dict | None = None,
+    check: Callable[[NDArray[np.float64]], NDArray[np.bool_]] | None = None,
+) -> AnalyticCSpace:
+    """The C-obstacles of ``obstacles`` (frames: base←frame poses) for a 2R arm with links
+    l1, l2 on ``grid``.
 
     ``check(Q) -> (m,) bool`` is an exact collision test of configurations (m, 2); by default
     the closed-form planar test of :mod:`armplan.cspace.planar_check` (independent of coal;
     :meth:`CollisionWorld.in_collision_batch` also fits). Every enclosed region is decided by
     one configuration and the cells of the boundary band by their centres, so the result is
     the set of cells whose centre collides — the definition of the sampled C-space — at the
-    cost of checking the band only. ``check=False`` returns the boundary band.
-    Point obstacles with zero-thickness links have a C-obstacle of measure zero (a curve): it
-    is kept as the cells the curve passes through.
-    """
-    from ..pose import Pose
+    cost of checking the band only.
 
+    Point obstacles with zero-thickness links have a C-obstacle of measure zero (a curve, and
+    the column θ1 = φ if d ≤ l1): it is kept as every closed cell the curve meets, in closed
+    form (:func:`armplan.cspace.curves.point_curve_cells`), since no cell centre lies on it —
+    :func:`armplan.cspace.sampled.touched_cells` is its ground truth.
+    """
     frames = frames or {}
     step = 0.5 * float(np.min(grid.cell_size()))
-    planar_points: list[NDArray[np.float64]] = []
-    planar_edges: list[tuple] = []
-    planar_polygons: list[NDArray[np.float64]] = []
-    edge_samples: list[NDArray[np.float64]] = []
-    curve_samples: list[NDArray[np.float64]] = []
-    columns: list[NDArray[np.float64]] = []
-    for obstacle in obstacles:
-        frame_pose = (
-            Pose.identity() if obstacle.frame in ("base", "world") else frames[obstacle.frame]
-        )
-        shape = _planar_edges(obstacle, frame_pose)
-        if isinstance(shape, np.ndarray):
-            planar_points.append(shape)
-            d = math.hypot(shape[0], shape[1])
-            if d < 1e-12:
-                return np.ones(grid.shape, dtype=bool)  # the base lies on link 1 everywhere
-            curve_samples.append(point_curve(shape, l1, l2, step))
-            if d <= l1:
-                curve_samples.append(
-                    np.stack(
-                        [np.full(grid.shape[1], math.atan2(shape[1], shape[0])), grid.centres()[1]],
-                        axis=1,
-                    )
-                )
-            continue
-        planar_edges.extend(shape)
-        if len(shape) >= 3:
-            planar_polygons.append(np.array([a for a, _ in shape]))
-        for vertex in {tuple(a) for a, _ in shape} | {tuple(b) for _, b in shape}:
-            edge_samples.append(point_curve(np.array(vertex), l1, l2, step))
-        for a, b in shape:
-            edge_samples.append(segment_boundary(a, b, l1, l2, step, endpoints=False))
-            columns.append(_link1_columns(a, b, l1, grid, step))
-    curves = grid.rasterize(np.concatenate(curve_samples) if curve_samples else np.empty((0, 2)))
-    band = grid.rasterize(np.concatenate(edge_samples) if edge_samples else np.empty((0, 2)))
-    cols = np.concatenate(columns) if columns else np.empty(0)
-    solid = np.zeros(grid.shape[0], dtype=bool)  # columns link 1 crosses for every θ2
-    if len(cols):
-        hit = np.zeros(grid.shape[0], dtype=bool)
-        hit[np.unique(grid.rasterize(np.stack([cols, np.zeros_like(cols)], 1)).nonzero()[0])] = True
-        # a column whose neighbours are hit too lies strictly inside the swept θ1 range: its
-        # centre angle crosses the obstacle, so it is occupied for every θ2 without a check;
-        # the edge columns join the band
-        left, right = (
-            (np.roll(hit, 1), np.roll(hit, -1))
-            if grid.torus
-            else (np.r_[False, hit[:-1]], np.r_[hit[1:], False])
-        )
-        solid = hit & left & right
-        band[hit & ~solid, :] = True
-    band = band & ~solid[:, None]
-    if check is False:
-        return band | curves | solid[:, None]
-    if check is None:
-        check = PlanarScene(planar_points, planar_edges, planar_polygons, l1, l2).check
     c1, c2 = grid.centres()
+    points: list[NDArray[np.float64]] = []
+    edges: list[tuple[NDArray[np.float64], NDArray[np.float64]]] = []
+    polygons: list[NDArray[np.float64]] = []
+    vertices: list[NDArray[np.float64]] = []
+    for obstacle in obstacles:
+        frame = Pose.identity() if obstacle.frame in ("base", "world") else frames[obstacle.frame]
+        shape = planar_shape(obstacle, frame)
+        if isinstance(shape, np.ndarray):
+            if math.hypot(shape[0], shape[1]) <= BASE_TOL:
+                return _everything(grid)  # the base lies on link 1 everywhere
+            points.append(shape)
+            continue
+        edges.extend(shape)
+        if len(shape) >= 3:
+            polygons.append(np.array([a for a, _ in shape]))
+        vertices.extend(np.unique(np.array([v for e in shape for v in e]), axis=0))
+    P = np.array(points).reshape(-1, 2)
+    A = np.array([a for a, _ in edges]).reshape(-1, 2)
+    B = np.array([b for _, b in edges]).reshape(-1, 2)
+    intervals = link1_intervals(A, B, l1)
+    if intervals is None:
+        return _everything(grid)  # an edge through the base
+
+    vertex_sweeps = sweep_curves(np.array(vertices).reshape(-1, 2), l1, l2, step)
+    samples = sample_curves(
+        Curves.concat([vertex_sweeps, edge_curves(A, B, l1, l2, step)]), l1, l2, step
+    )
+    band = grid.rasterize(samples.points[np.isfinite(samples.points[:, 0])])
+    thin = np.zeros(grid.shape, dtype=bool)
+    for p in P:
+        thin |= point_curve_cells(grid, p, l1, l2, THIN_TOL)
+    near = np.hypot(P[:, 0], P[:, 1]) <= l1  # link 1 passes through these on a line θ1 = φ
+    if near.any():
+        phi = np.arctan2(P[near, 1], P[near, 0])
+        phi = np.concatenate([phi - THIN_TOL, phi + THIN_TOL])  # on a grid line: both columns
+        thin |= _columns(grid, phi)
+    starts, widths, crossings = intervals
+    solid = _solid_columns(c1, starts, widths)[:, None]  # link 1 crosses an edge for every θ2
+    if len(crossings):
+        # with the elbow where an edge crosses its circle (s = 0 on the s = smin curve) link 2
+        # touches the edge for every θ2: a line θ1 = φ that no sampling of that singular
+        # curve resolves, so its columns join the band
+        band |= _columns(grid, crossings)
+    band &= ~solid
+    if check is None:
+        check = PlanarScene(points, edges, polygons, l1, l2).check
     occupied = np.zeros(grid.shape, dtype=bool)
-    labels, n = label(~band & ~solid[:, None], grid.torus)
+    labels, n = label(~band & ~solid, grid.torus)
     if n:
         # one configuration per region, away from the band where possible: the first cell
         # of each region whose neighbours are all in the region
@@ -345,12 +246,16 @@ def analytic_cspace(
         first[labels.ravel()[::-1]] = order  # the last write wins: the first cell per label
         inner_first = np.full(n + 1, -1, dtype=np.intp)
         inner_first[inner.ravel()[::-1]] = order
-        first = np.where(inner_first[:] >= 0, inner_first, first)
+        first = np.where(inner_first >= 0, inner_first, first)
         i, j = np.unravel_index(first[1:], labels.shape)
-        reps = np.stack([c1[i], c2[j]], axis=1)
-        inside = np.asarray(check(reps), dtype=bool)
+        inside = np.asarray(check(np.stack([c1[i], c2[j]], axis=1)), dtype=bool)
         occupied |= np.concatenate([[False], inside])[labels]
     bi, bj = band.nonzero()
     if len(bi):
         occupied[bi, bj] = check(np.stack([c1[bi], c2[bj]], axis=1))
-    return occupied | curves | solid[:, None]
+    return AnalyticCSpace(occupied | thin | solid, band, thin, solid[:, 0], n, n + len(bi))
+
+
+def _everything(grid: CGrid) -> AnalyticCSpace:
+    full, empty = np.ones(grid.shape, dtype=bool), np.zeros(grid.shape, dtype=bool)
+    return AnalyticCSpace(full, empty, empty, np.ones(grid.shape[0], dtype=bool), 0, 0)

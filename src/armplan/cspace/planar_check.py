@@ -74,8 +74,21 @@ def _inside(points: NDArray[np.float64], poly: NDArray[np.float64]) -> NDArray[n
     return inside
 
 
+def _distance_to_base(q1: NDArray[np.float64], q2: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Distance (E,) from the base to each segment q1→q2 (E, 2)."""
+    e = q2 - q1
+    ee = np.einsum("ij,ij->i", e, e)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.where(ee > 0, np.clip(-np.einsum("ij,ij->i", q1, e) / ee, 0.0, 1.0), 0.0)
+    return np.hypot(*(q1 + t[:, None] * e).T)
+
+
 class PlanarScene:
-    """Points (n, 2), edges (each (2, 2)) and polygons ((k, 2) each) in the arm's plane."""
+    """Points (n, 2), edges (each (2, 2)) and polygons ((k, 2) each) in the arm's plane.
+
+    Each link is tested only against what it can reach: link 1 against the edges and points
+    within l1 of the base, link 2 within l1 + l2; a polygon can hold link 2 (its elbow) only if
+    it meets the elbow circle, and one holding the base collides everywhere."""
 
     def __init__(
         self,
@@ -90,27 +103,46 @@ class PlanarScene:
         self.edges = np.array([[a, b] for a, b in edges]).reshape(-1, 2, 2)
         self.polygons = polygons
         self.l1, self.l2, self.point_tol = l1, l2, point_tol
+        margin = 1e-9  # [m] keep what is this close to a reach circle
+        d_edge = _distance_to_base(self.edges[:, 0], self.edges[:, 1])
+        d_point = np.hypot(self.points[:, 0], self.points[:, 1])
+        self._edges = (self.edges[d_edge <= l1 + margin], self.edges[d_edge <= l1 + l2 + margin])
+        self._points = (
+            self.points[d_point <= l1 + margin],
+            self.points[d_point <= l1 + l2 + margin],
+        )
+        origin = np.zeros((1, 2))
+        self.base_inside = any(bool(_inside(origin, poly)[0]) for poly in polygons)
+        self._elbow_polygons = [
+            poly
+            for poly in polygons
+            if np.max(np.hypot(poly[:, 0], poly[:, 1])) >= l1 - margin
+            and np.min(_distance_to_base(poly, np.roll(poly, -1, axis=0))) <= l1 + margin
+        ]
 
     def check(self, Q: NDArray[np.float64]) -> NDArray[np.bool_]:
         """(m,) collision of each configuration of Q (m, 2)."""
         Q = np.asarray(Q, dtype=np.float64)
+        if self.base_inside:
+            return np.ones(len(Q), dtype=bool)
         base, elbow, tip = links(Q, self.l1, self.l2)
         hit = np.zeros(len(Q), dtype=bool)
-        if len(self.edges):
-            q1, q2 = self.edges[:, 0], self.edges[:, 1]
-            e = q2 - q1  # (E, 2); orient(q1, q2, p) = e × p - e × q1
-            eq1 = e[:, 0] * q1[:, 1] - e[:, 1] * q1[:, 0]
-        for a, b in ((base, elbow), (elbow, tip)):
-            if len(self.edges):
+        for (a, b), edges, points in zip(
+            ((base, elbow), (elbow, tip)), self._edges, self._points, strict=True
+        ):
+            if len(edges):
+                q1, q2 = edges[:, 0], edges[:, 1]
+                e = q2 - q1  # (E, 2); orient(q1, q2, p) = e × p - e × q1
+                eq1 = e[:, 0] * q1[:, 1] - e[:, 1] * q1[:, 0]
                 hit |= self._crosses(a, b, q1, q2, e, eq1)
-            for p in self.points:
+            for p in points:
                 ab = b - a
                 t = np.clip(
                     np.einsum("ij,ij->i", p - a, ab) / np.einsum("ij,ij->i", ab, ab), 0.0, 1.0
                 )
                 hit |= np.linalg.norm(p - (a + t[:, None] * ab), axis=1) <= self.point_tol
-        for poly in self.polygons:
-            hit |= _inside(base, poly) | _inside(elbow, poly)  # a link lying inside
+        for poly in self._elbow_polygons:
+            hit |= _inside(elbow, poly)  # link 2 lying inside (link 1 inside: base inside)
         return hit
 
     @staticmethod

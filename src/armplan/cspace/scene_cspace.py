@@ -8,15 +8,24 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..collision.obstacles import Point
 from ..collision.scene import Scene
 from ..collision.world import CollisionWorld
 from ..errors import InvalidArgumentError
 from ..robot.model import Robot
-from .analytic import analytic_cspace
+from .analytic import build_analytic
 from .grid import CGrid
-from .sampled import sampled_cspace
+from .sampled import sampled_cspace, touched_cells
 
-__all__ = ["METHODS", "CSpaceResult", "build_cspace", "iou", "planar_lengths"]
+__all__ = [
+    "METHODS",
+    "CSpaceResult",
+    "Reference",
+    "build_cspace",
+    "iou",
+    "planar_lengths",
+    "reference_cspace",
+]
 
 METHODS = ("analytic", "sampled")
 
@@ -72,6 +81,7 @@ def build_cspace(
     start = time.perf_counter()
     if method == "sampled":
         occupied = sampled_cspace(world, grid)
+        checks = world.checks - before
     else:
         if world.link_radius not in (0.0, None) or scene.link_radius not in (0.0, None):
             raise InvalidArgumentError(
@@ -79,7 +89,42 @@ def build_cspace(
                 "sampled method for thick links"
             )
         l1, l2 = planar_lengths(scene.robot)
-        occupied = analytic_cspace(
-            scene.obstacles, l1, l2, grid, dict(scene.frames), world.in_collision_batch
-        )
-    return CSpaceResult(occupied, grid, method, time.perf_counter() - start, world.checks - before)
+        analytic = build_analytic(scene.obstacles, l1, l2, grid, dict(scene.frames))
+        occupied, checks = analytic.occupied, analytic.checks
+    return CSpaceResult(occupied, grid, method, time.perf_counter() - start, checks)
+
+
+@dataclass(frozen=True)
+class Reference:
+    """The ground truth the analytic C-space is scored against: the ``sampled`` C-space (cell
+    centres) plus the ``touched`` cells of C-obstacles of measure zero — point obstacles with
+    zero-thickness links, whose curves hold no cell centre (:func:`touched_cells`; an empty
+    grid when there are none) — found in ``touched_s``."""
+
+    sampled: CSpaceResult
+    touched: NDArray[np.bool_]
+    touched_s: float
+
+    @property
+    def occupied(self) -> NDArray[np.bool_]:
+        return self.sampled.occupied | self.touched
+
+
+def reference_cspace(
+    scene: Scene,
+    resolution_deg: float = 1.0,
+    world: CollisionWorld | None = None,
+    sampled: CSpaceResult | None = None,
+) -> Reference:
+    """The sampled C-space of ``scene`` (or ``sampled``, already built) and, with
+    zero-thickness links, the cells its point obstacles' curves pass through (coal distances
+    minimised along the cell edges)."""
+    world = world or scene.world
+    sampled = sampled or build_cspace(scene, "sampled", resolution_deg, world)
+    points = [o for o in world.obstacles if isinstance(o, Point)]
+    start = time.perf_counter()
+    touched = np.zeros(sampled.grid.shape, dtype=bool)
+    if points and world.link_radius == 0.0 and world.robot.dof == 2:
+        only_points = CollisionWorld(world.robot, points, world.frames, link_radius=0.0)
+        touched = touched_cells(only_points, sampled.grid)
+    return Reference(sampled, touched, time.perf_counter() - start)

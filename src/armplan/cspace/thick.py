@@ -31,7 +31,7 @@ def _disk(r: float, sides: int) -> NDArray[np.float64]:
 
 def _planar_pieces(obstacle: Obstacle, frame: Pose) -> list[NDArray[np.float64]]:
     """Convex point sets (k, 2) in the base frame's plane whose union is the obstacle."""
-    from .analytic import _plane_section
+    from .section import plane_section
 
     T = frame @ obstacle.pose
     if isinstance(obstacle, Point):
@@ -41,7 +41,7 @@ def _planar_pieces(obstacle: Obstacle, frame: Pose) -> list[NDArray[np.float64]]
     if isinstance(obstacle, Polygon):
         return [T.transform_points(np.c_[p, np.zeros(len(p))])[:, :2] for p in obstacle.pieces()]
     if isinstance(obstacle, Box | ConvexMesh):
-        section = _plane_section(obstacle, T)
+        section = plane_section(obstacle, T)
         return [] if section is None else [section]
     raise InvalidArgumentError(f"cannot grow a {type(obstacle).__name__.lower()} obstacle")
 

@@ -34,9 +34,9 @@ def _draw_obstacle(ax: Any, obstacle: Any, frame: Pose, color: Any) -> None:
         v = T.transform_points(np.c_[obstacle.vertices, np.zeros(len(obstacle.vertices))])
         ax.fill(v[:, 0], v[:, 1], color=color, alpha=0.8)
     elif isinstance(obstacle, Box | ConvexMesh):
-        from ..cspace.analytic import _plane_section
+        from ..cspace.section import plane_section
 
-        section = _plane_section(obstacle, T)
+        section = plane_section(obstacle, T)
         if section is not None:
             ax.fill(section[:, 0], section[:, 1], color=color, alpha=0.8)
 

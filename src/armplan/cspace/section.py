@@ -1,0 +1,71 @@
+"""Obstacles seen in the plane of a planar arm (z = 0 of the base frame): a point, or the edges
+of a segment, a polygon, or the section of a convex solid (box, convex mesh) by that plane."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..collision.obstacles import Box, ConvexMesh, Obstacle, Point, Polygon, Segment
+from ..errors import InvalidArgumentError
+from ..pose import Pose
+
+__all__ = ["Edges", "planar_shape", "plane_section"]
+
+Edges = list[tuple[NDArray[np.float64], NDArray[np.float64]]]
+
+
+def _corners(obstacle: Box | ConvexMesh) -> NDArray[np.float64]:
+    if isinstance(obstacle, Box):
+        h = np.array(obstacle.size) / 2
+        return np.array(
+            [[x, y, z] for x in (-h[0], h[0]) for y in (-h[1], h[1]) for z in (-h[2], h[2])]
+        )
+    return np.asarray(obstacle.vertices)
+
+
+def plane_section(obstacle: Box | ConvexMesh, T: Pose) -> NDArray[np.float64] | None:
+    """The convex polygon (k, 2) where the convex solid placed at ``T`` (base frame) meets the
+    plane z = 0: the hull of the crossings of every vertex pair's segment, or None if it misses
+    the plane or only touches it."""
+    V = T.transform_points(_corners(obstacle))
+    z = V[:, 2]
+    pts = [V[i, :2] for i in range(len(V)) if abs(z[i]) < 1e-12]
+    for i in range(len(V)):
+        for j in range(i + 1, len(V)):
+            if z[i] * z[j] < 0:
+                t = z[i] / (z[i] - z[j])
+                pts.append(V[i, :2] + t * (V[j, :2] - V[i, :2]))
+    if len(pts) < 3:
+        return None
+    from scipy.spatial import ConvexHull, QhullError
+
+    P = np.array(pts)
+    try:
+        hull = ConvexHull(P)
+    except QhullError:
+        return None  # degenerate (the solid only touches the plane)
+    return P[hull.vertices]
+
+
+def planar_shape(obstacle: Obstacle, frame_pose: Pose) -> NDArray[np.float64] | Edges:
+    """The obstacle in the arm's plane (base frame), its frame at ``frame_pose``: a point (2,),
+    or its edges (a polygon's in order, closed)."""
+    T = frame_pose @ obstacle.pose
+    if isinstance(obstacle, Point):
+        return T.transform_points(obstacle.position)[:2]
+    if isinstance(obstacle, Segment):
+        pts = T.transform_points(obstacle.points)[:, :2]
+        return [(pts[0], pts[1])]
+    if isinstance(obstacle, Polygon):
+        v = T.transform_points(np.c_[obstacle.vertices, np.zeros(len(obstacle.vertices))])[:, :2]
+        return [(v[i], v[(i + 1) % len(v)]) for i in range(len(v))]
+    if isinstance(obstacle, Box | ConvexMesh):
+        section = plane_section(obstacle, T)
+        if section is None:
+            return []  # does not reach the arm's plane
+        return [(section[i], section[(i + 1) % len(section)]) for i in range(len(section))]
+    raise InvalidArgumentError(
+        f"the analytic C-space handles point, segment, polygon, box and convex-mesh obstacles, not "
+        f"{type(obstacle).__name__.lower()} (use the sampled method)"
+    )
