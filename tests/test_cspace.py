@@ -291,3 +291,19 @@ def test_morphology_wraps_around_the_torus():
     gap = np.zeros((8, 8), dtype=bool)
     gap[:, 2] = gap[:, 4] = True  # two walls with a one-cell gap between
     assert close(gap, 1)[:, 3].all()
+
+
+def test_first_order_dilation_against_closed_forms(arm):
+    from armplan.bench.cspace import first_order_k
+
+    res = math.radians(1.0)
+    # link 1 passing Δ beside a point at d = 0.5, link 2 turned away: σ = d sin Δ, ∇σ = (d cos Δ, 0)
+    world = CollisionWorld(arm, [Point(position=(0.5, 0.0))], link_radius=0.0)
+    delta = 0.05
+    assert first_order_k(world, np.array([[delta, math.pi / 2]]), res) == math.ceil(
+        math.tan(delta) / res
+    )
+    # the stretched arm pointing at a point beyond its reach: the clearance is stationary, no
+    # dilation of the (empty) thin C-obstacle reaches it
+    beyond = CollisionWorld(arm, [Point(position=(2.0, 0.0))], link_radius=0.0)
+    assert first_order_k(beyond, np.array([[0.0, 0.0]]), res) is None

@@ -8,9 +8,15 @@
 * collision checks per second for the IRB 120 with 3 boxes, one by one and batched;
 * thick links: for each link radius r, the coal ground truth (c, capsule links) against
   (a) the zero-thickness analytic C-space dilated uniformly by k cells: the smallest k that
-  covers it, the free space it then wastes, and the prediction ``k = ceil(asin(r / ρ) / res)``
-  with ρ the distance from the base of the nearest obstacle point (link 1's lever); and (b) the
-  analytic C-space of the obstacles grown by r (:mod:`armplan.cspace.thick`): IoU and misses.
+  covers it, the free space it then wastes, and two predictions of k — the simple one
+  ``ceil(asin(r / ρ) / res)`` with ρ the distance from the base of the nearest obstacle point
+  (link 1's lever), and the first-order relation of :func:`first_order_k`: a configuration
+  whose thin arm clears the obstacles by σ ≤ r lies σ / ‖∇σ‖₁ (Chebyshev) from the thin
+  C-obstacle, so k = max σ / (‖∇σ‖₁ · res) over the cells only thick links hit (at a link-2
+  contact ‖∇σ‖₁ = |p·u2| + s, p's projection on link 2 plus its lever from the elbow; at a tip
+  on the obstacle the tip's retraction speed) — a huge value flags contacts the thin arm never
+  makes, where no uniform dilation is local; and (b) the analytic C-space of the obstacles
+  grown by r (:mod:`armplan.cspace.thick`): IoU and misses.
 """
 
 from __future__ import annotations
@@ -23,6 +29,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ..collision import Box, CollisionWorld, load_scene
 from ..collision.scene import Scene
@@ -82,6 +89,29 @@ def _nearest_obstacle_distance(scene: Scene, samples: int = 200) -> float:
     return best
 
 
+def first_order_k(
+    thin: CollisionWorld, Q: NDArray[np.float64], res_rad: float, h: float = 1e-6
+) -> int | None:
+    """The dilation (cells) the relation predicts for the configurations Q (m, 2) that collide
+    only with thick links: the thin arm's clearance σ(q) [m] over the 1-norm of its gradient
+    (central differences, coal distances) is, to first order, the Chebyshev distance [rad] from
+    q to the thin C-obstacle (the dual of the Chebyshev norm is the 1-norm); the largest over
+    Q, in cells. None where the gradient vanishes (a contact the thin arm never makes)."""
+
+    def clearance(q: NDArray[np.float64]) -> float:
+        return float(np.min(thin.pair_distances(q)))
+
+    worst = 0.0
+    for q in Q:
+        sigma = clearance(q)
+        grad = [(clearance(q + h * e) - clearance(q - h * e)) / (2 * h) for e in np.eye(2)]
+        norm = abs(grad[0]) + abs(grad[1])
+        if norm < 1e-9:
+            return None
+        worst = max(worst, sigma / norm)
+    return math.ceil(worst / res_rad - 1e-9)
+
+
 def run_cspace_benchmark(config: CSpaceBenchConfig) -> dict[str, Any]:
     folder = Path(config.scene_dir) if config.scene_dir else default_scene_dir()
     rows = []
@@ -125,6 +155,9 @@ def run_cspace_benchmark(config: CSpaceBenchConfig) -> dict[str, Any]:
             free = np.count_nonzero(~truth)
             waste = np.count_nonzero(cover & ~truth) / free if free else 0.0
             predicted = math.ceil(math.asin(min(1.0, r / rho)) / res_rad) if rho > 0 else None
+            grid = CGrid(config.thick_resolution)
+            only_thick = grid.configurations()[(truth & ~base).ravel()]
+            first_order = first_order_k(scene.world, only_thick, res_rad)
             t0 = time.perf_counter()
             grown = grow_obstacles(scene.obstacles, dict(scene.frames), r)
             lengths = planar_lengths(scene.robot)
@@ -138,6 +171,7 @@ def run_cspace_benchmark(config: CSpaceBenchConfig) -> dict[str, Any]:
                     "wasted_free_fraction": waste,
                     "nearest_obstacle_m": rho,
                     "k_predicted_link1": predicted,
+                    "k_first_order": first_order,
                     "iou_minkowski_vs_coal": iou(minkowski, truth),
                     "minkowski_misses": int(np.count_nonzero(truth & ~minkowski)),
                     "minkowski_s": t_b,
@@ -213,6 +247,7 @@ def format_cspace_report(record: dict[str, Any]) -> str:
             f"{100 * t['wasted_free_fraction']:.1f}%",
             f"{t['nearest_obstacle_m']:.3f}",
             t["k_predicted_link1"],
+            "-" if t["k_first_order"] is None else t["k_first_order"],
             f"{t['iou_minkowski_vs_coal']:.5f}",
             t["minkowski_misses"],
         ]
@@ -230,6 +265,7 @@ def format_cspace_report(record: dict[str, Any]) -> str:
                 "(a) free wasted",
                 "nearest ρ m",
                 "asin(r/ρ)/res",
+                "σ/|∇σ|₁/res",
                 "(b) IoU",
                 "(b) misses",
             ],

@@ -124,8 +124,9 @@ def sweep_curves(points: NDArray[np.float64], l1: float, l2: float, step: float)
     ok = (d >= 1e-12) & (s_lo <= s_hi + REACH_TOL)
     P, d, s_lo, s_hi = P[ok], d[ok], s_lo[ok], s_hi[ok]
     a_lo, a_hi = _alpha(d, np.minimum(s_lo, s_hi), l1), _alpha(d, s_hi, l1)
-    # three samples per step of α to start: θ2 moves up to a few times faster than α
-    n0 = np.ceil(3.0 * np.abs(a_hi - a_lo) / step).astype(int) + 2
+    # two samples per step of α to start: θ2 moves faster than α near the reach circles (the
+    # refinement splits what is still too far apart; a coarser start measured no faster)
+    n0 = np.ceil(2.0 * np.abs(a_hi - a_lo) / step).astype(int) + 2
     u0 = tuple(np.linspace(0.0, 1.0, n) for n in n0 for _ in (1, -1))
     return Curves(
         np.repeat(P, 2, axis=0),
@@ -160,10 +161,10 @@ def edge_curves(
     B = np.asarray(B, dtype=np.float64).reshape(-1, 2)
     u0 = []
     for a, b in zip(A, B, strict=True):
-        # angles move by about ds / ρ along an edge, with ρ >= 0.3 m for most of it (the rest
+        # angles move by about ds / ρ along an edge, with ρ >= 0.6 m for most of it (the rest
         # is refined); the curves end where the edge leaves the reachable annulus, so those
         # parameters are samples too, or the band would stop short of the ends
-        n0 = max(16, min(2000, math.ceil(float(np.linalg.norm(b - a)) / (0.3 * step))))
+        n0 = max(16, min(2000, math.ceil(float(np.linalg.norm(b - a)) / (0.6 * step))))
         ends = [circle_crossings(a, b, r) for r in (l1 + l2, abs(l1 - l2))]
         u = np.unique(np.clip(np.concatenate([np.linspace(0.0, 1.0, n0), *ends]), 0.0, 1.0))
         u0.extend([u] * 4)
