@@ -16,10 +16,13 @@ containment its C-obstacle's interior is enclosed by theirs. Where an edge is wi
 link 1, link 1 crosses it for every θ2 on an interval of θ1 — the angle the edge's part inside
 the circle of radius l1 subtends at the base — so those columns are solid, in closed form.
 
-All curves of a scene are sampled in one batch, refined until neighbours are at most half a
-cell apart, so each rasterised curve is 8-connected — which separates 4-connected regions, the
-connectivity the labelling uses (no morphological closing is needed; it would only widen the
-band). Every enclosed region is decided by testing one configuration of it, every cell of the
+A point obstacle's C-obstacle has measure zero (a curve): it is rasterised exactly, every
+closed cell it meets, from its closed form as a graph θ2 = g(θ1)
+(:func:`armplan.cspace.curves.point_curve_cells`). The boundary curves of segments and polygons
+are sampled in one batch, refined until neighbours are at most half a cell apart, so each
+rasterised curve is 8-connected — which separates 4-connected regions, the connectivity the
+labelling uses (no morphological closing is needed; it would only widen the band). Every
+enclosed region is decided by testing one configuration of it, every cell of the
 band by its centre, exactly against the obstacles.
 """
 
