@@ -307,3 +307,23 @@ def test_first_order_dilation_against_closed_forms(arm):
     # dilation of the (empty) thin C-obstacle reaches it
     beyond = CollisionWorld(arm, [Point(position=(2.0, 0.0))], link_radius=0.0)
     assert first_order_k(beyond, np.array([[0.0, 0.0]]), res) is None
+
+
+def test_morphology_matches_scipy_on_the_tiled_torus():
+    from scipy import ndimage
+
+    from armplan.cspace import erode
+
+    rng = np.random.default_rng(1)
+    for _ in range(30):
+        m = rng.random((40, 37)) > 0.7
+        k = int(rng.integers(1, 4))
+        square = np.ones((2 * k + 1, 2 * k + 1), dtype=bool)
+        tiled = np.tile(m, (3, 3))  # the torus, unrolled: the middle copy sees its wrap
+        middle = (slice(40, 80), slice(37, 74))
+        np.testing.assert_array_equal(dilate(m, k), ndimage.binary_dilation(tiled, square)[middle])
+        np.testing.assert_array_equal(erode(m, k), ndimage.binary_erosion(tiled, square)[middle])
+        np.testing.assert_array_equal(dilate(m, k, wrap=False), ndimage.binary_dilation(m, square))
+        np.testing.assert_array_equal(
+            erode(m, k, wrap=False), ndimage.binary_erosion(m, square, border_value=1)
+        )
