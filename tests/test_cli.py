@@ -300,6 +300,7 @@ def _small_cspace_bench(scene: str, res: float, radius: float) -> dict:
             scenes=(scene,),
             resolutions=(res,),
             repeats=1,
+            sampled_repeats=1,
             radii=(radius,),
             thick_resolution=res,
             checks=200,
@@ -323,3 +324,16 @@ def test_bench_cspace_reports_the_minkowski_method():
     thick = record["thick_links"][0]
     assert thick["iou_minkowski_vs_coal"] >= 0.99 and thick["minkowski_misses"] == 0
     assert "(b) IoU" in format_cspace_report(record)
+
+
+def test_bench_cspace_keeps_finished_rows_on_ctrl_c(monkeypatch):
+    import armplan.bench.cspace as bench
+
+    def interrupt(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(bench, "_thick_row", interrupt)
+    record = _small_cspace_bench("segment", 6.0, 0.05)
+    assert record["interrupted"] and len(record["scenes"]) == 1 and record["thick_links"] == []
+    assert record["collision_rate"] is None
+    assert "interrupted" in bench.format_cspace_report(record)

@@ -160,12 +160,13 @@ def cmd_bench(args: argparse.Namespace) -> int:
                 scene_dir=args.scene_dir or "",
                 repeats=args.repeats,
                 resolutions=tuple(args.resolutions),
-            )
+            ),
+            progress=not args.quiet,
         )
         print(format_cspace_report(record))
         if args.json:
             print(f"wrote {report.write_json_atomic(args.json, record)}")
-        return 0
+        return 130 if record["interrupted"] else 0
     robot = load_robot(args.robot)
     if args.bench == "ik":
         from .bench.ik import IKBenchConfig, format_ik_report, run_ik_benchmark
@@ -359,6 +360,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--repeats", type=_positive, default=5)
     b.add_argument("--resolutions", type=float, nargs="+", default=[1.0, 0.5])
     b.add_argument("--json", metavar="FILE")
+    b.add_argument("--quiet", action="store_true", help="no progress on stderr")
     b.set_defaults(func=cmd_bench)
 
     s = sub.add_parser("cspace", help="the C-space of a planar 2R scene (analytic or sampled)")

@@ -1,7 +1,8 @@
 """``armplan bench cspace``: analytic vs sampled C-spaces, collision-check rates, thick links.
 
 * per figure scene and resolution: the analytic construction time (median of ``repeats``
-  after one warm-up), the sampled one (cell centres, one run) and the speed-up; the IoU of the
+  after one warm-up), the sampled one (cell centres, median of ``sampled_repeats`` after one
+  warm-up, which builds coal's thread pool) and the speed-up; the IoU of the
   analytic grid with the reference (the sampled grid plus the cells coal finds on the curves of
   point obstacles, :func:`armplan.cspace.scene_cspace.reference_cspace`) and, for the record,
   with the sampled grid alone;
@@ -40,7 +41,7 @@ from ..cspace.scene_cspace import build_cspace, iou, planar_lengths, reference_c
 from ..cspace.thick import grow_obstacles
 from ..pose import Pose
 from ..robot.loaders import load_robot
-from .report import format_table, run_metadata
+from .report import Progress, format_table, run_metadata
 
 __all__ = ["FIGURE_SCENES", "CSpaceBenchConfig", "format_cspace_report", "run_cspace_benchmark"]
 
@@ -57,6 +58,7 @@ class CSpaceBenchConfig:
     scenes: Sequence[str] = FIGURE_SCENES
     resolutions: Sequence[float] = (1.0, 0.5)
     repeats: int = 5
+    sampled_repeats: int = 3
     radii: Sequence[float] = (0.02, 0.05, 0.1)
     thick_resolution: float = 1.0
     checks: int = 5000
@@ -112,97 +114,117 @@ def first_order_k(
     return math.ceil(worst / res_rad - 1e-9)
 
 
-def run_cspace_benchmark(config: CSpaceBenchConfig) -> dict[str, Any]:
-    folder = Path(config.scene_dir) if config.scene_dir else default_scene_dir()
-    rows = []
-    for name in config.scenes:
-        scene = load_scene(folder / f"{name}.yaml")
-        for res in config.resolutions:
-            analytic, t_a = _median_time(
-                lambda s=scene, r=res: build_cspace(s, "analytic", r), config.repeats
-            )
-            reference = reference_cspace(scene, res)
-            sampled = reference.sampled
-            rows.append(
-                {
-                    "scene": name,
-                    "resolution_deg": res,
-                    "analytic_s": t_a,
-                    "sampled_s": sampled.time_s,
-                    "speedup": sampled.time_s / t_a,
-                    "iou": iou(analytic.occupied, reference.occupied),
-                    "iou_centres_only": iou(analytic.occupied, sampled.occupied),
-                    "touched_cells": int(np.count_nonzero(reference.touched)),
-                    "touched_s": reference.touched_s,
-                    "occupied_fraction": analytic.occupied_fraction,
-                    "analytic_checks": analytic.checks,
-                    "sampled_checks": sampled.checks,
-                }
-            )
-    thick = []
-    for name in config.scenes:
-        scene = load_scene(folder / f"{name}.yaml")
-        base = build_cspace(scene, "analytic", config.thick_resolution).occupied
-        rho = _nearest_obstacle_distance(scene)
-        res_rad = math.radians(config.thick_resolution)
-        for r in config.radii:
-            world = CollisionWorld(scene.robot, scene.obstacles, scene.frames, link_radius=r)
-            truth = build_cspace(scene, "sampled", config.thick_resolution, world).occupied
-            k, cover = 0, base
-            while not np.all(cover | ~truth) and k < 180:
-                k += 1
-                cover = dilate(base, 1) if k == 1 else dilate(cover, 1)
-            free = np.count_nonzero(~truth)
-            waste = np.count_nonzero(cover & ~truth) / free if free else 0.0
-            predicted = math.ceil(math.asin(min(1.0, r / rho)) / res_rad) if rho > 0 else None
-            grid = CGrid(config.thick_resolution)
-            only_thick = grid.configurations()[(truth & ~base).ravel()]
-            first_order = first_order_k(scene.world, only_thick, res_rad)
-            t0 = time.perf_counter()
-            grown = grow_obstacles(scene.obstacles, dict(scene.frames), r)
-            lengths = planar_lengths(scene.robot)
-            minkowski = analytic_cspace(grown, *lengths, CGrid(config.thick_resolution))
-            t_b = time.perf_counter() - t0
-            thick.append(
-                {
-                    "scene": name,
-                    "radius_m": r,
-                    "k_cells": k,
-                    "wasted_free_fraction": waste,
-                    "nearest_obstacle_m": rho,
-                    "k_predicted_link1": predicted,
-                    "k_first_order": first_order,
-                    "iou_minkowski_vs_coal": iou(minkowski, truth),
-                    "minkowski_misses": int(np.count_nonzero(truth & ~minkowski)),
-                    "minkowski_s": t_b,
-                }
-            )
+def _scene_row(scene: Scene, name: str, res: float, config: CSpaceBenchConfig) -> dict[str, Any]:
+    """Analytic vs sampled on one figure scene at one resolution."""
+    analytic, t_a = _median_time(lambda: build_cspace(scene, "analytic", res), config.repeats)
+    sampled, t_s = _median_time(lambda: build_cspace(scene, "sampled", res), config.sampled_repeats)
+    reference = reference_cspace(scene, res, sampled=sampled)
+    return {
+        "scene": name,
+        "resolution_deg": res,
+        "analytic_s": t_a,
+        "sampled_s": t_s,
+        "speedup": t_s / t_a,
+        "iou": iou(analytic.occupied, reference.occupied),
+        "iou_centres_only": iou(analytic.occupied, sampled.occupied),
+        "touched_cells": int(np.count_nonzero(reference.touched)),
+        "touched_s": reference.touched_s,
+        "occupied_fraction": analytic.occupied_fraction,
+        "analytic_checks": analytic.checks,
+        "sampled_checks": sampled.checks,
+    }
+
+
+def _thick_row(scene: Scene, name: str, r: float, config: CSpaceBenchConfig) -> dict[str, Any]:
+    """Thick links of radius r on one figure scene: (a) dilation k, (b) Minkowski, (c) coal."""
+    res_rad = math.radians(config.thick_resolution)
+    grid = CGrid(config.thick_resolution)
+    base = build_cspace(scene, "analytic", config.thick_resolution).occupied
+    rho = _nearest_obstacle_distance(scene)
+    world = CollisionWorld(scene.robot, scene.obstacles, scene.frames, link_radius=r)
+    truth = build_cspace(scene, "sampled", config.thick_resolution, world).occupied
+    k, cover = 0, base
+    while not np.all(cover | ~truth) and k < 180:
+        k += 1
+        cover = dilate(cover, 1)
+    free = np.count_nonzero(~truth)
+    waste = np.count_nonzero(cover & ~truth) / free if free else 0.0
+    predicted = math.ceil(math.asin(min(1.0, r / rho)) / res_rad) if rho > 0 else None
+    only_thick = grid.configurations()[(truth & ~base).ravel()]
+    t0 = time.perf_counter()
+    grown = grow_obstacles(scene.obstacles, dict(scene.frames), r)
+    minkowski = analytic_cspace(grown, *planar_lengths(scene.robot), grid)
+    t_b = time.perf_counter() - t0
+    return {
+        "scene": name,
+        "radius_m": r,
+        "k_cells": k,
+        "wasted_free_fraction": waste,
+        "nearest_obstacle_m": rho,
+        "k_predicted_link1": predicted,
+        "k_first_order": first_order_k(scene.world, only_thick, res_rad),
+        "iou_minkowski_vs_coal": iou(minkowski, truth),
+        "minkowski_misses": int(np.count_nonzero(truth & ~minkowski)),
+        "minkowski_s": t_b,
+    }
+
+
+def _collision_rate(checks: int) -> dict[str, Any]:
+    """Checks per second, IRB 120 among 3 boxes, one by one and batched."""
     irb = load_robot("irb120")
     boxes = [
         Box(size=(0.2, 0.2, 0.2), pose=Pose.from_rpy(p, [0, 0, 0]))
         for p in ([0.45, 0.0, 0.3], [0.0, 0.4, 0.5], [-0.3, -0.3, 0.2])
     ]
     world = CollisionWorld(irb, boxes)
-    Q = irb.random_configurations(config.checks, 0)
+    Q = irb.random_configurations(checks, 0)
     _, t_single = _median_time(lambda: [world.in_collision(q) for q in Q], 1)
     _, t_batch = _median_time(lambda: world.in_collision_batch(Q), 3)
+    return {
+        "robot": "irb120",
+        "boxes": 3,
+        "configurations": checks,
+        "single_checks_per_s": checks / t_single,
+        "batched_checks_per_s": checks / t_batch,
+    }
+
+
+def run_cspace_benchmark(config: CSpaceBenchConfig, progress: bool = False) -> dict[str, Any]:
+    """All three parts; progress on stderr, and on Ctrl-C the finished rows are returned
+    (``interrupted: true``)."""
+    folder = Path(config.scene_dir) if config.scene_dir else default_scene_dir()
+    scenes = {name: load_scene(folder / f"{name}.yaml") for name in config.scenes}
+    tasks = [("scene", n, res) for n in config.scenes for res in config.resolutions]
+    tasks += [("thick", n, r) for n in config.scenes for r in config.radii]
+    bar = Progress(len(tasks) + 1, "bench cspace", progress)
+    rows: list[dict[str, Any]] = []
+    thick: list[dict[str, Any]] = []
+    rate: dict[str, Any] | None = None
+    interrupted = False
+    try:
+        for done, (kind, name, value) in enumerate(tasks, 1):
+            if kind == "scene":
+                rows.append(_scene_row(scenes[name], name, value, config))
+            else:
+                thick.append(_thick_row(scenes[name], name, value, config))
+            bar.update(done)
+        rate = _collision_rate(config.checks)
+        bar.update(len(tasks) + 1)
+    except KeyboardInterrupt:
+        interrupted = True
     return {
         "benchmark": "cspace",
         "inputs": {
             "scenes": list(config.scenes),
             "resolutions": list(config.resolutions),
             "repeats": config.repeats,
+            "sampled_repeats": config.sampled_repeats,
             "radii": list(config.radii),
         },
+        "interrupted": interrupted,
         "scenes": rows,
         "thick_links": thick,
-        "collision_rate": {
-            "robot": "irb120",
-            "boxes": 3,
-            "configurations": config.checks,
-            "single_checks_per_s": config.checks / t_single,
-            "batched_checks_per_s": config.checks / t_batch,
-        },
+        "collision_rate": rate,
         **run_metadata(),
     }
 
@@ -222,7 +244,7 @@ def format_cspace_report(record: dict[str, Any]) -> str:
         for r in record["scenes"]
     ]
     out = [
-        "C-space benchmark (analytic: median of repeats; sampled: cell centres, one run; IoU "
+        "C-space benchmark (medians after a warm-up; sampled: cell centres; IoU "
         "against the sampled grid plus the cells coal finds on point obstacles' curves; "
         "zero-thickness links)",
         format_table(
@@ -272,6 +294,9 @@ def format_cspace_report(record: dict[str, Any]) -> str:
         ),
     ]
     c = record["collision_rate"]
+    if c is None:
+        out.append("(interrupted: collision-check rates not measured)")
+        return "\n".join(out)
     out.append(
         f"Collision checks, IRB 120 + 3 boxes: {c['single_checks_per_s']:.0f}/s one by "
         f"one, {c['batched_checks_per_s']:.0f}/s batched ({record['machine']['cpu_count']}"
