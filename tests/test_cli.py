@@ -284,10 +284,22 @@ def test_cspace_command(capsys, tmp_path):
     assert grid.shape == (180, 180) and grid.dtype == bool
     assert abs(grid.mean() - data["occupied_fraction"]) < 1e-12
     assert png.stat().st_size > 10_000
-    code, _, err = run(
-        capsys, "cspace", "--scene", "examples/scenes/segment.yaml", "--link-radius", "0.05"
+    # thick links: the analytic C-space of the grown obstacles against coal's capsules
+    code, out, _ = run(
+        capsys,
+        "cspace",
+        "--scene",
+        "examples/scenes/segment.yaml",
+        "--link-radius",
+        "0.05",
+        "--resolution",
+        "2",
+        "--compare",
+        "--json",
     )
-    assert code == 2 and "zero-thickness" in err
+    thick = json.loads(out)
+    assert code == 0 and thick["iou"] >= 0.99
+    assert thick["occupied_fraction"] > data["occupied_fraction"]
     code, _, err = run(capsys, "cspace", "--scene", "nowhere.yaml")
     assert code == 2 and "cannot read scene file" in err
 

@@ -234,7 +234,9 @@ def cmd_cspace(args: argparse.Namespace) -> int:
     if args.png:
         from .plots.cspace import save_cspace_figure
 
-        save_cspace_figure(scene, args.png, args.method, args.resolution)
+        save_cspace_figure(
+            scene, args.png, args.method, args.resolution, link_radius=args.link_radius
+        )
     if args.json:
         print(json.dumps(record))
     else:
@@ -367,7 +369,12 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--scene", required=True, help="scene file (.yaml/.yml/.json)")
     s.add_argument("--method", default="analytic", choices=["analytic", "sampled"])
     s.add_argument("--resolution", type=float, default=1.0, metavar="DEG")
-    s.add_argument("--link-radius", type=float, metavar="R", help="thick links [m] (sampled)")
+    s.add_argument(
+        "--link-radius",
+        type=float,
+        metavar="R",
+        help="thick links [m] (analytic: obstacles grown by R)",
+    )
     s.add_argument(
         "--compare",
         action="store_true",

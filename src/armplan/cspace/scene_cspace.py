@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ..collision.obstacles import Point
+from ..collision.obstacles import Obstacle, Point
 from ..collision.scene import Scene
 from ..collision.world import CollisionWorld
 from ..errors import InvalidArgumentError
@@ -16,6 +17,7 @@ from ..robot.model import Robot
 from .analytic import build_analytic
 from .grid import CGrid
 from .sampled import sampled_cspace, touched_cells
+from .thick import grow_obstacles
 
 __all__ = [
     "METHODS",
@@ -28,6 +30,7 @@ __all__ = [
 ]
 
 METHODS = ("analytic", "sampled")
+THICK_SIDES = 24  # sides of the polygon circumscribing the link's disk (analytic, thick links)
 
 
 @dataclass(frozen=True)
@@ -71,8 +74,13 @@ def build_cspace(
     resolution_deg: float = 1.0,
     world: CollisionWorld | None = None,
 ) -> CSpaceResult:
-    """The C-space of ``scene`` by ``method`` ("analytic": planar 2R arms, zero-thickness
-    links; "sampled": any 2- or 3-joint arm) on a torus grid of ``resolution_deg``."""
+    """The C-space of ``scene`` by ``method`` ("analytic": planar 2R arms; "sampled": any 2-
+    or 3-joint arm) on a torus grid of ``resolution_deg``. With thick links (the world's
+    ``link_radius`` r > 0) the analytic method builds the C-space of the obstacles grown by r
+    (:func:`armplan.cspace.thick.grow_obstacles`: exact for capsule links up to the
+    circumscribed :data:`THICK_SIDES`-gon of the disk, so conservative by at most 0.9 % of
+    r; its time grows with the vertices — five obstacles, r = 0.05 m, 1°: 16 sides 122 ms,
+    IoU with coal 0.9975; 24 sides 190 ms, 0.9989; 48 sides 501 ms, 0.9997; no cell missed)."""
     if method not in METHODS:
         raise InvalidArgumentError(f"method {method!r} is not one of {', '.join(METHODS)}")
     world = world or scene.world
@@ -83,13 +91,18 @@ def build_cspace(
         occupied = sampled_cspace(world, grid)
         checks = world.checks - before
     else:
-        if world.link_radius not in (0.0, None) or scene.link_radius not in (0.0, None):
+        if world.link_radius is None:
             raise InvalidArgumentError(
-                "the analytic C-space is for zero-thickness links (link_radius 0); use the "
-                "sampled method for thick links"
+                "the analytic C-space needs stick links (a scene or world with link_radius); "
+                "this world checks the URDF's collision shapes: use the sampled method"
             )
         l1, l2 = planar_lengths(scene.robot)
-        analytic = build_analytic(scene.obstacles, l1, l2, grid, dict(scene.frames))
+        obstacles: Sequence[Obstacle] = scene.obstacles
+        frames = dict(scene.frames)
+        if world.link_radius > 0:
+            obstacles = grow_obstacles(obstacles, frames, world.link_radius, THICK_SIDES)
+            frames = {}
+        analytic = build_analytic(obstacles, l1, l2, grid, frames)
         occupied, checks = analytic.occupied, analytic.checks
     return CSpaceResult(occupied, grid, method, time.perf_counter() - start, checks)
 

@@ -47,9 +47,12 @@ def save_cspace_figure(
     method: str = "analytic",
     resolution_deg: float = 1.0,
     q: ArrayLike | None = None,
+    link_radius: float | None = None,
 ) -> Path:
     """Workspace (obstacles, the arm at ``q`` [rad]) beside the C-space (each obstacle's
-    C-obstacle in its colour, ``q`` marked), written atomically as PNG."""
+    C-obstacle in its colour, ``q`` marked), written atomically as PNG; ``link_radius``
+    [m] overrides the scene's (thick links)."""
+    radius = scene.world.link_radius if link_radius is None else link_radius
     plt = pyplot()
     q = np.array([0.6, -0.9]) if q is None else np.asarray(q, dtype=float)
     colors = plt.cm.tab10(np.arange(max(len(scene.obstacles), 1)) % 10)
@@ -69,7 +72,8 @@ def save_cspace_figure(
         + [frames[n].position[:2] for n in scene.robot.joint_names[1:]]
         + [frames[scene.robot.ee_frame].position[:2]]
     )
-    ax_w.plot(pts[:, 0], pts[:, 1], "-o", color="k", lw=3, ms=5)
+    width = 3 if not radius else max(3.0, 2 * radius * 72 * 5.6 / (2.2 * reach))
+    ax_w.plot(pts[:, 0], pts[:, 1], "-o", color="k", lw=width, ms=5, solid_capstyle="round")
     ax_w.set_aspect("equal")
     ax_w.set_xlim(-reach * 1.1, reach * 1.1)
     ax_w.set_ylim(-reach * 1.1, reach * 1.1)
@@ -80,9 +84,7 @@ def save_cspace_figure(
     for obstacle, color in zip(scene.obstacles, colors, strict=False):
         sub = Scene(
             scene.robot,
-            CollisionWorld(
-                scene.robot, [obstacle], scene.frames, link_radius=scene.world.link_radius
-            ),
+            CollisionWorld(scene.robot, [obstacle], scene.frames, link_radius=radius),
             (obstacle,),
             scene.frames,
             scene.link_radius,
@@ -99,7 +101,8 @@ def save_cspace_figure(
     ax_c.plot(*np.degrees((np.asarray(q) + math.pi) % (2 * math.pi) - math.pi), "k*", ms=14)
     ax_c.set_xlabel("θ1 [deg]")
     ax_c.set_ylabel("θ2 [deg]")
-    ax_c.set_title(f"C-space ({method}, {resolution_deg:g}° cells, torus)")
+    thick = f", links r = {radius:g} m" if radius else ""
+    ax_c.set_title(f"C-space ({method}, {resolution_deg:g}° cells, torus{thick})")
     fig.tight_layout()
     try:
         return atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=100, format="png"), ".png")
