@@ -238,24 +238,21 @@ def build_analytic(
     band &= ~solid
     if check is None:
         check = PlanarScene(points, edges, polygons, l1, l2).check
-    occupied = np.zeros(grid.shape, dtype=bool)
     labels, n = label(~band & ~solid, grid.torus)
-    if n:
-        # one configuration per region, away from the band where possible: the first cell
-        # of each region whose neighbours are all in the region
-        inner = labels * erode(labels > 0, 1, grid.torus)
-        order = np.arange(labels.size)[::-1]
-        first = np.zeros(n + 1, dtype=np.intp)
-        first[labels.ravel()[::-1]] = order  # the last write wins: the first cell per label
-        inner_first = np.full(n + 1, -1, dtype=np.intp)
-        inner_first[inner.ravel()[::-1]] = order
-        first = np.where(inner_first >= 0, inner_first, first)
-        i, j = np.unravel_index(first[1:], labels.shape)
-        inside = np.asarray(check(np.stack([c1[i], c2[j]], axis=1)), dtype=bool)
-        occupied |= np.concatenate([[False], inside])[labels]
+    # one configuration per region, away from the band where possible: the first cell of each
+    # region whose neighbours are all in the region
+    inner = labels * erode(labels > 0, 1, grid.torus)
+    order = np.arange(labels.size)[::-1]
+    first = np.zeros(n + 1, dtype=np.intp)
+    first[labels.ravel()[::-1]] = order  # the last write wins: the first cell per label
+    inner_first = np.full(n + 1, -1, dtype=np.intp)
+    inner_first[inner.ravel()[::-1]] = order
+    ri, rj = np.unravel_index(np.where(inner_first >= 0, inner_first, first)[1:], labels.shape)
     bi, bj = band.nonzero()
-    if len(bi):
-        occupied[bi, bj] = check(np.stack([c1[bi], c2[bj]], axis=1))
+    # the regions' configurations and the band's centres, checked in one call
+    hit = np.asarray(check(np.stack([c1[np.r_[ri, bi]], c2[np.r_[rj, bj]]], axis=1)), dtype=bool)
+    occupied = np.concatenate([[False], hit[:n]])[labels]
+    occupied[bi, bj] = hit[n:]
     return AnalyticCSpace(occupied | thin | solid, band, thin, solid[:, 0], n, n + len(bi))
 
 

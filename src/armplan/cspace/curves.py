@@ -156,7 +156,8 @@ def edge_curves(
     A: NDArray[np.float64], B: NDArray[np.float64], l1: float, l2: float, step: float
 ) -> Curves:
     """The s = smin and s = smax curves, both branches, of the interior points of the edges
-    A[i]→B[i] (E, 2): four curves per edge."""
+    A[i]→B[i] (E, 2): three curves per edge — s = smin = |d − l1| makes the triangle flat
+    (α = 0), so both of its branches are one curve: the elbow on the ray to the point."""
     A = np.asarray(A, dtype=np.float64).reshape(-1, 2)
     B = np.asarray(B, dtype=np.float64).reshape(-1, 2)
     u0 = []
@@ -167,16 +168,16 @@ def edge_curves(
         n0 = max(16, min(2000, math.ceil(float(np.linalg.norm(b - a)) / (0.6 * step))))
         ends = [circle_crossings(a, b, r) for r in (l1 + l2, abs(l1 - l2))]
         u = np.unique(np.clip(np.concatenate([np.linspace(0.0, 1.0, n0), *ends]), 0.0, 1.0))
-        u0.extend([u] * 4)
-    kind = np.tile(np.array([S_MIN, S_MIN, S_MAX, S_MAX], dtype=np.intp), len(A))
+        u0.extend([u] * 3)
+    kind = np.tile(np.array([S_MIN, S_MAX, S_MAX], dtype=np.intp), len(A))
     zeros = np.zeros(len(kind))
     return Curves(
-        np.repeat(A, 4, axis=0),
-        np.repeat(B, 4, axis=0),
+        np.repeat(A, 3, axis=0),
+        np.repeat(B, 3, axis=0),
         kind,
         zeros,
         zeros,
-        np.tile([1.0, -1.0, 1.0, -1.0], len(A)),
+        np.tile([1.0, 1.0, -1.0], len(A)),
         tuple(u0),
     )
 
