@@ -24,7 +24,7 @@ from armplan.cspace.curves import (
 )
 from armplan.cspace.planar_check import PlanarScene, links, segments_intersect
 from armplan.cspace.sampled import touched_cells
-from armplan.cspace.scene_cspace import iou, reference_cspace
+from armplan.cspace.scene_cspace import cspace_grid, iou, reference_cspace
 
 L1, L2 = 1.0, 0.8
 
@@ -327,3 +327,38 @@ def test_morphology_matches_scipy_on_the_tiled_torus():
         np.testing.assert_array_equal(
             erode(m, k, wrap=False), ndimage.binary_erosion(m, square, border_value=1)
         )
+
+
+def test_joint_limits_give_a_box_grid_without_wrap():
+    scene = load_scene("examples/scenes/limited.yaml")
+    np.testing.assert_allclose(scene.robot.upper, np.radians([150, 160]))
+    assert cspace_grid(load_scene("examples/scenes/point.yaml").robot).torus
+    for res in (2.0, 0.9):  # 0.9° does not divide the spans: the cells shrink to tile them
+        a = build_cspace(scene, "analytic", res)
+        grid = a.grid
+        assert not grid.torus and grid.shape == (
+            math.ceil(300 / res),
+            math.ceil(320 / res),
+        )
+        c1, c2 = grid.centres()
+        assert c1[-1] < math.radians(150) and c2[-1] < math.radians(160)
+        reference = reference_cspace(scene, res)
+        np.testing.assert_array_equal(a.occupied, reference.occupied)
+        assert reference.touched.any() and a.occupied.any()
+    # at 2° the box's cells are the torus's: the box is the torus C-space cut at the limits
+    box = build_cspace(scene, "analytic", 2.0).occupied
+    torus = analytic_cspace(scene.obstacles, L1, L2, CGrid(2.0))
+    np.testing.assert_array_equal(box, torus[15:165, 10:170])
+    assert torus[:15].any() and not np.array_equal(torus[15:165], torus[:150])
+
+
+def test_scene_limits_are_checked(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(
+        "robot: {name: planar2r, limits: [[1, 0], [-1, 1]]}\nobstacles: []\n", encoding="utf-8"
+    )
+    with pytest.raises(armplan.ArmplanError, match="limits"):
+        load_scene(bad)
+    bad.write_text("robot: {name: planar2r, limits: [1, 2, 3]}\nobstacles: []\n", encoding="utf-8")
+    with pytest.raises(armplan.ArmplanError, match="robot.limits"):
+        load_scene(bad)

@@ -14,9 +14,10 @@
 Obstacle types: point, segment, polygon (simple; non-convex ones are triangulated), box,
 sphere, cylinder, capsule, convex_mesh. A pose is ``{position: [x, y, z]}`` plus at most one of
 ``quaternion_wxyz``, ``rpy`` or ``matrix`` (4×4), with ``degrees: true`` for angles in degrees.
-Planar arms take their link lengths as ``l1, l2[, l3]`` or ``lengths: [...]`` and a
-``link_radius`` [m] (0 = segments); other robots may take ``inflation`` [m]. Errors name the
-file, the entry and the field.
+Planar arms take their link lengths as ``l1, l2[, l3]`` or ``lengths: [...]``, a
+``link_radius`` [m] (0 = segments) and optional joint ``limits: [[lower, upper], ...]`` [rad,
+or degrees with ``degrees: true``; ±π by default]; other robots may take ``inflation`` [m].
+Errors name the file, the entry and the field.
 """
 
 from __future__ import annotations
@@ -193,8 +194,21 @@ def _robot(spec: Any, source: str) -> tuple[Robot, float | None, float]:
                 source, "robot.lengths", f"{name} needs {n} link lengths, got {len(lengths)}"
             )
         planar_radius = _number(spec, "link_radius", source, "robot", 0.0)
+        limits: list[tuple[float, float]] | None = None
+        if spec.get("limits") is not None:
+            try:
+                pairs = np.asarray(spec["limits"], dtype=float).reshape(n, 2)
+            except (TypeError, ValueError):
+                raise _fail(
+                    source,
+                    "robot.limits",
+                    f"needs {n} [lower, upper] pairs, got {spec['limits']!r}",
+                ) from None
+            if spec.get("degrees"):
+                pairs = np.radians(pairs)
+            limits = [(float(lo), float(hi)) for lo, hi in pairs]
         try:
-            robot = Robot.planar(lengths, planar_radius, name=name)
+            robot = Robot.planar(lengths, planar_radius, name=name, limits=limits)
         except ArmplanError as exc:
             raise _fail(source, "robot", str(exc)) from None
         return robot, planar_radius, 0.0

@@ -20,8 +20,8 @@ __all__ = ["CGrid"]
 
 @dataclass(frozen=True)
 class CGrid:
-    """``resolution_deg`` per cell; ``lower``/``upper`` [rad] give a box without wrap, else
-    the torus [-π, π)² with wrap-around."""
+    """Cells of at most ``resolution_deg`` that tile the torus [-π, π)² with wrap-around, or,
+    with ``lower``/``upper`` [rad], the box of those limits without wrap."""
 
     resolution_deg: float = 1.0
     lower: tuple[float, float] | None = None
@@ -65,10 +65,13 @@ class CGrid:
         )  # type: ignore
 
     def cell_size(self) -> NDArray[np.float64]:
-        """Cell sizes [rad] per axis (exactly 2π/n on the torus)."""
+        """Cell sizes [rad] per axis: the span over the number of cells (2π/n on the torus,
+        (upper − lower)/n in a box), so the cells tile it exactly, at most ``res`` wide."""
         if self.torus:
             return np.full(2, 2 * math.pi / self.shape[0])
-        return np.full(2, self.res)
+        assert self.lower is not None and self.upper is not None
+        span = np.asarray(self.upper, dtype=np.float64) - np.asarray(self.lower, dtype=np.float64)
+        return span / np.asarray(self.shape, dtype=np.float64)
 
     def centres(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Cell-centre angles per axis (n1,), (n2,)."""
@@ -83,14 +86,15 @@ class CGrid:
         return np.stack(np.meshgrid(c1, c2, indexing="ij"), axis=-1).reshape(-1, 2)
 
     def rasterize(self, theta: NDArray[np.float64]) -> NDArray[np.bool_]:
-        """Occupancy (n1, n2) of the cells holding the points ``theta`` (m, 2) [rad]."""
+        """Occupancy (n1, n2) of the cells holding the points ``theta`` (m, 2) [rad]. Angles are
+        taken modulo 2π: on a box grid, each lands on its turn starting at the lower limit
+        (joint ranges beyond a full turn see one copy)."""
         grid = np.zeros(self.shape, dtype=bool)
         if len(theta) == 0:
             return grid
         size = self.cell_size()
         t = np.asarray(theta, dtype=np.float64)
-        if self.torus:
-            t = (t + math.pi) % (2 * math.pi) - math.pi
+        t = self.origin + (t - self.origin) % (2 * math.pi)
         idx = np.floor((t - self.origin) / size).astype(np.intp)
         n1, n2 = self.shape
         if self.torus:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -24,12 +25,14 @@ __all__ = [
     "CSpaceResult",
     "Reference",
     "build_cspace",
+    "cspace_grid",
     "iou",
     "planar_lengths",
     "reference_cspace",
 ]
 
 METHODS = ("analytic", "sampled")
+TWO_PI = 2.0 * math.pi
 THICK_SIDES = 24  # sides of the polygon circumscribing the link's disk (analytic, thick links)
 
 
@@ -68,6 +71,17 @@ def iou(a: NDArray[np.bool_], b: NDArray[np.bool_]) -> float:
     return 1.0 if union == 0 else np.count_nonzero(a & b) / union
 
 
+def cspace_grid(robot: Robot, resolution_deg: float = 1.0) -> CGrid:
+    """The torus grid when every joint's limits span the full turn (±π: angles wrap), else the
+    box of the limits without wrap."""
+    lower, upper = np.asarray(robot.lower, float), np.asarray(robot.upper, float)
+    if robot.dof != 2 or np.all(upper - lower >= TWO_PI - 1e-9):
+        return CGrid(resolution_deg)
+    return CGrid(
+        resolution_deg, (float(lower[0]), float(lower[1])), (float(upper[0]), float(upper[1]))
+    )
+
+
 def build_cspace(
     scene: Scene,
     method: str = "analytic",
@@ -84,7 +98,7 @@ def build_cspace(
     if method not in METHODS:
         raise InvalidArgumentError(f"method {method!r} is not one of {', '.join(METHODS)}")
     world = world or scene.world
-    grid = CGrid(resolution_deg)
+    grid = cspace_grid(scene.robot, resolution_deg)
     before = world.checks
     start = time.perf_counter()
     if method == "sampled":

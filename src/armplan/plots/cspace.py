@@ -14,8 +14,7 @@ from .._files import atomic_write
 from ..collision.obstacles import Box, ConvexMesh, Point, Polygon, Segment
 from ..collision.scene import Scene
 from ..collision.world import CollisionWorld
-from ..cspace.grid import CGrid
-from ..cspace.scene_cspace import build_cspace
+from ..cspace.scene_cspace import build_cspace, cspace_grid
 from ..pose import Pose
 from ._mpl import pyplot
 
@@ -80,7 +79,8 @@ def save_cspace_figure(
     ax_w.set_title(f"workspace, q = ({math.degrees(q[0]):.0f}°, {math.degrees(q[1]):.0f}°)")
     ax_w.set_xlabel("x [m]")
     ax_w.set_ylabel("y [m]")
-    image = np.ones((*CGrid(resolution_deg).shape, 4))
+    grid = cspace_grid(scene.robot, resolution_deg)
+    image = np.ones((*grid.shape, 4))
     for obstacle, color in zip(scene.obstacles, colors, strict=False):
         sub = Scene(
             scene.robot,
@@ -92,17 +92,20 @@ def save_cspace_figure(
         )
         occ = build_cspace(sub, method, resolution_deg).occupied
         image[occ] = color
+    lo = grid.origin
+    hi = lo + grid.cell_size() * np.asarray(grid.shape)
     ax_c.imshow(
         np.transpose(image, (1, 0, 2)),
         origin="lower",
-        extent=(-180, 180, -180, 180),
+        extent=(*np.degrees(lo[:1]), *np.degrees(hi[:1]), *np.degrees(lo[1:]), *np.degrees(hi[1:])),
         interpolation="nearest",
     )
-    ax_c.plot(*np.degrees((np.asarray(q) + math.pi) % (2 * math.pi) - math.pi), "k*", ms=14)
+    ax_c.plot(*np.degrees(lo + (np.asarray(q) - lo) % (2 * math.pi)), "k*", ms=14)
     ax_c.set_xlabel("θ1 [deg]")
     ax_c.set_ylabel("θ2 [deg]")
     thick = f", links r = {radius:g} m" if radius else ""
-    ax_c.set_title(f"C-space ({method}, {resolution_deg:g}° cells, torus{thick})")
+    kind = "torus" if grid.torus else "joint limits"
+    ax_c.set_title(f"C-space ({method}, {resolution_deg:g}° cells, {kind}{thick})")
     fig.tight_layout()
     try:
         return atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=100, format="png"), ".png")

@@ -115,12 +115,14 @@ class Robot:
         link_lengths: Sequence[float] = (1.0, 0.8),
         link_radius: float = 0.0,
         name: str | None = None,
+        limits: Sequence[tuple[float, float]] | None = None,
     ) -> Robot:
-        """A planar arm (see :mod:`armplan.robot.planar`); tool frame ``tool0`` at the tip."""
+        """A planar arm (see :mod:`armplan.robot.planar`); tool frame ``tool0`` at the tip;
+        joint ``limits`` (lower, upper) [rad] per joint, ±π by default."""
         from .loaders import robot_from_xml
         from .planar import planar_arm_urdf
 
-        xml = planar_arm_urdf(link_lengths, link_radius, name)
+        xml = planar_arm_urdf(link_lengths, link_radius, name, limits=limits)
         return robot_from_xml(xml, name=name or f"planar{len(link_lengths)}r")
 
     def _default_ee_frame(self) -> str:

@@ -29,11 +29,14 @@ def planar_arm_urdf(
     link_radius: float = 0.0,
     name: str | None = None,
     velocity_limit: float = 2.0,
+    limits: Sequence[tuple[float, float]] | None = None,
 ) -> str:
-    """URDF text of a planar arm with ``link_lengths`` [m] and capsule links of ``link_radius`` [m].
+    """URDF text of a planar arm with ``link_lengths`` [m] and capsule links of ``link_radius`` [m];
+    joint ``limits`` (lower, upper) [rad] per joint, ±π by default.
 
     Raises:
-        InvalidArgumentError: no links, a length that is not positive, a negative radius.
+        InvalidArgumentError: no links, a length that is not positive, a negative radius, limits
+            not one finite (lower < upper) pair per joint.
     """
     lengths = [float(v) for v in link_lengths]
     if not lengths:
@@ -43,6 +46,13 @@ def planar_arm_urdf(
     if not math.isfinite(link_radius) or link_radius < 0:
         raise InvalidArgumentError(f"link_radius must be finite and >= 0 m, got {link_radius}")
     n = len(lengths)
+    bounds = [(-math.pi, math.pi)] * n if limits is None else [tuple(map(float, b)) for b in limits]
+    if len(bounds) != n or any(
+        len(b) != 2 or not all(map(math.isfinite, b)) or b[0] >= b[1] for b in bounds
+    ):
+        raise InvalidArgumentError(
+            f"limits must be {n} finite (lower, upper) pairs with lower < upper [rad], got {limits}"
+        )
     body = [
         link("base_link", [Geometry("cylinder", 'radius="0.06" length="0.04"')], material="base")
     ]
@@ -66,8 +76,8 @@ def planar_arm_urdf(
                 (joint_x, 0, 0),
                 (0, 0, 0),
                 (0, 0, 1),
-                -math.pi,
-                math.pi,
+                bounds[i - 1][0],
+                bounds[i - 1][1],
                 velocity_limit,
             )
         )
