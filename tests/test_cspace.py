@@ -362,3 +362,17 @@ def test_scene_limits_are_checked(tmp_path):
     bad.write_text("robot: {name: planar2r, limits: [1, 2, 3]}\nobstacles: []\n", encoding="utf-8")
     with pytest.raises(armplan.ArmplanError, match="robot.limits"):
         load_scene(bad)
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    st.lists(st.one_of(segments(), triangles()), min_size=1, max_size=2),
+    st.tuples(*[st.integers(30, 180) for _ in range(4)]),
+)
+def test_box_grids_match_the_sampled_cspace_exactly(arm, obstacles, limits_deg):
+    lower = (-math.radians(limits_deg[0]), -math.radians(limits_deg[1]))
+    upper = (math.radians(limits_deg[2]), math.radians(limits_deg[3]))
+    grid = CGrid(3.0, lower, upper)
+    A = analytic_cspace(obstacles, L1, L2, grid)
+    S = sampled_cspace(CollisionWorld(arm, obstacles, link_radius=0.0), grid)
+    np.testing.assert_array_equal(A, S)
