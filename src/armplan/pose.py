@@ -65,7 +65,7 @@ class Pose:
     @classmethod
     def identity(cls) -> Pose:
         """The identity pose."""
-        return cls(np.zeros(3), np.eye(3))
+        return cls._trusted(np.zeros(3), np.eye(3))
 
     @classmethod
     def from_quaternion(cls, position: ArrayLike, wxyz: ArrayLike, normalize: bool = False) -> Pose:

@@ -250,7 +250,8 @@ def build_analytic(
     ri, rj = np.unravel_index(np.where(inner_first >= 0, inner_first, first)[1:], labels.shape)
     bi, bj = band.nonzero()
     # the regions' configurations and the band's centres, checked in one call
-    hit = np.asarray(check(np.stack([c1[np.r_[ri, bi]], c2[np.r_[rj, bj]]], axis=1)), dtype=bool)
+    Q = np.stack([c1[np.concatenate([ri, bi])], c2[np.concatenate([rj, bj])]], axis=1)
+    hit = np.asarray(check(Q), dtype=bool)
     occupied = np.concatenate([[False], hit[:n]])[labels]
     occupied[bi, bj] = hit[n:]
     return AnalyticCSpace(occupied | thin | solid, band, thin, solid[:, 0], n, n + len(bi))

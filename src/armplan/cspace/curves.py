@@ -215,7 +215,7 @@ def sample_curves(curves: Curves, l1: float, l2: float, step: float) -> CurveSam
         all_pts.append(pm)
         all_ids.append(cid)
         all_u.append(um)
-        cid, uL, uR = np.r_[cid, cid], np.r_[uL, um], np.r_[um, uR]
+        cid, uL, uR = np.concatenate([cid, cid]), np.concatenate([uL, um]), np.concatenate([um, uR])
         pL, pR = np.concatenate([pL, pm]), np.concatenate([pm, pR])
     return CurveSamples(np.concatenate(all_pts), np.concatenate(all_ids), np.concatenate(all_u))
 
