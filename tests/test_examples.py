@@ -34,3 +34,15 @@ def test_example_helpers_compute_the_right_thing():
     spec.loader.exec_module(module)
     out = module.fk_ik_round_trip(seed=3)
     assert out["robot"].fk(out["solution"]).isclose(out["pose"])
+
+
+def test_cspace_example_draws_every_figure_scene(tmp_path: Path, capsys):
+    spec = importlib.util.spec_from_file_location(
+        "ex5", next(p for p in EXAMPLES if "05" in p.stem)
+    )
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    assert module.main(["--all", str(tmp_path), "--resolution", "3"]) == 0
+    names = {p.stem for p in tmp_path.glob("*.png")}
+    assert names == {"point", "segment", "triangle", "rectangle", "nonconvex", "five_obstacles"}
+    assert capsys.readouterr().out.count("IoU 1.0000") == 6

@@ -26,3 +26,12 @@ def test_existing_target_is_replaced_whole(tmp_path: Path):
     target.write_text("old")
     atomic_write(target, lambda tmp: Path(tmp).write_text("new"))
     assert target.read_text() == "new" and [p.name for p in tmp_path.iterdir()] == ["out.txt"]
+
+
+def test_written_files_get_the_permissions_of_a_plain_open(tmp_path: Path):
+    import os
+
+    plain = tmp_path / "plain.txt"
+    plain.write_text("x")
+    target = atomic_write(tmp_path / "atomic.txt", lambda tmp: Path(tmp).write_text("x"))
+    assert os.stat(target).st_mode & 0o777 == os.stat(plain).st_mode & 0o777

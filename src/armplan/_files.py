@@ -14,15 +14,23 @@ __all__ = ["atomic_write"]
 def atomic_write(
     path: str | os.PathLike[str], write: Callable[[str], None], suffix: str = ""
 ) -> Path:
-    """Call ``write(tmp_path)`` and move the result to ``path`` (parents created)."""
+    """Call ``write(tmp_path)`` and move the result to ``path`` (parents created), with the
+    permissions a plain ``open`` would give (mkstemp's file is private: 0600)."""
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=suffix, dir=target.parent)
     os.close(fd)
     try:
         write(tmp)
+        os.chmod(tmp, 0o666 & ~_umask())
         os.replace(tmp, target)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
     return target
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
