@@ -9,11 +9,16 @@ curve are needed (see :mod:`armplan.cspace.analytic`), all as P(u) = A + u (B �
 * ``SWEEP``: a fixed point (A = B) swept over every s in [|d − l1|, min(l2, l1 + d)],
   parametrised by α (evenly spread: ds/dα vanishes where the triangle degenerates);
 * ``S_MIN`` / ``S_MAX``: the point runs along an edge A→B with s = |d − l1| or min(l2, l1 + d),
-  the boundaries of the interior points' sweeps (NaN where P is out of reach).
+  the boundaries of the interior points' sweeps (NaN where P is out of reach); s = smin makes
+  the triangle flat (α = 0), so its two branches are one curve.
 
 :func:`sample_curves` refines every curve where consecutive samples are more than ``step``
 apart on the torus, splitting only those intervals, so one round evaluates the new samples of
 all curves together and no curve is refined for another's sake.
+
+A point obstacle's own curve is rasterised without sampling: for each θ1 link 2 meets the
+point at one θ2 only, so the curve is a graph θ2 = g(θ1), and :func:`point_curve_cells` finds
+every cell it meets from g's values at the columns' ends and its two critical angles.
 """
 
 from __future__ import annotations
