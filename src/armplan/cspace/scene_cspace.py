@@ -89,7 +89,8 @@ def build_cspace(
     world: CollisionWorld | None = None,
 ) -> CSpaceResult:
     """The C-space of ``scene`` by ``method`` ("analytic": planar 2R arms; "sampled": any 2-
-    or 3-joint arm) on a torus grid of ``resolution_deg``. With thick links (the world's
+    or 3-joint arm) on :func:`cspace_grid`'s grid of ``resolution_deg`` (the torus, or the box
+    of narrower joint limits). With thick links (the world's
     ``link_radius`` r > 0) the analytic method builds the C-space of the obstacles grown by r
     (:func:`armplan.cspace.thick.grow_obstacles`: exact for capsule links up to the
     circumscribed :data:`THICK_SIDES`-gon of the disk, so conservative by at most 0.9 % of
