@@ -238,16 +238,7 @@ def build_analytic(
     band &= ~solid
     if check is None:
         check = PlanarScene(points, edges, polygons, l1, l2).check
-    labels, n = label(~band & ~solid, grid.torus)
-    # one configuration per region, away from the band where possible: the first cell of each
-    # region whose neighbours are all in the region
-    inner = labels * erode(labels > 0, 1, grid.torus)
-    order = np.arange(labels.size)[::-1]
-    first = np.zeros(n + 1, dtype=np.intp)
-    first[labels.ravel()[::-1]] = order  # the last write wins: the first cell per label
-    inner_first = np.full(n + 1, -1, dtype=np.intp)
-    inner_first[inner.ravel()[::-1]] = order
-    ri, rj = np.unravel_index(np.where(inner_first >= 0, inner_first, first)[1:], labels.shape)
+    labels, n, ri, rj = _regions(~band & ~solid, grid.torus)
     bi, bj = band.nonzero()
     # the regions' configurations and the band's centres, checked in one call
     Q = np.stack([c1[np.concatenate([ri, bi])], c2[np.concatenate([rj, bj])]], axis=1)
@@ -255,6 +246,26 @@ def build_analytic(
     occupied = np.concatenate([[False], hit[:n]])[labels]
     occupied[bi, bj] = hit[n:]
     return AnalyticCSpace(occupied | thin | solid, band, thin, solid[:, 0], n, n + len(bi))
+
+
+def _regions(
+    free: NDArray[np.bool_], torus: bool
+) -> tuple[NDArray[np.intp], int, NDArray[np.intp], NDArray[np.intp]]:
+    """Labels (n1, n2) of the 4-connected regions of ``free`` (1..n), n, and one cell (i, j)
+    per region, away from the band where possible: the first cell of each region whose
+    neighbours are all in the region. A grid free everywhere (no band: points only) is one
+    region."""
+    if free.all():
+        return np.ones(free.shape, dtype=np.intp), 1, np.zeros(1, np.intp), np.zeros(1, np.intp)
+    labels, n = label(free, torus)
+    inner = labels * erode(labels > 0, 1, torus)
+    order = np.arange(labels.size)[::-1]
+    first = np.zeros(n + 1, dtype=np.intp)
+    first[labels.ravel()[::-1]] = order  # the last write wins: the first cell per label
+    inner_first = np.full(n + 1, -1, dtype=np.intp)
+    inner_first[inner.ravel()[::-1]] = order
+    ri, rj = np.unravel_index(np.where(inner_first >= 0, inner_first, first)[1:], labels.shape)
+    return labels, n, ri, rj
 
 
 def _everything(grid: CGrid) -> AnalyticCSpace:
