@@ -376,3 +376,21 @@ def test_box_grids_match_the_sampled_cspace_exactly(arm, obstacles, limits_deg):
     A = analytic_cspace(obstacles, L1, L2, grid)
     S = sampled_cspace(CollisionWorld(arm, obstacles, link_radius=0.0), grid)
     np.testing.assert_array_equal(A, S)
+
+
+@settings(max_examples=20, deadline=None)
+@given(
+    st.lists(st.one_of(segments(), triangles()), min_size=1, max_size=2),
+    st.lists(st.tuples(coord, coord), min_size=1, max_size=2),
+)
+def test_mixed_scenes_match_centres_plus_curve_cells(arm, shapes, points):
+    """Points among full-dimensional obstacles: the analytic grid is the sampled grid plus the
+    cells coal finds on the points' curves."""
+    if any(math.hypot(*p) < 1e-12 for p in points):
+        points = [(p[0] + 0.5, p[1]) for p in points]  # the base point fills everything
+    pins = [Point(position=p) for p in points]
+    grid = CGrid(3.0)
+    A = analytic_cspace([*shapes, *pins], L1, L2, grid)
+    S = sampled_cspace(CollisionWorld(arm, [*shapes, *pins], link_radius=0.0), grid)
+    T = touched_cells(CollisionWorld(arm, pins, link_radius=0.0), grid)
+    np.testing.assert_array_equal(A, S | T)
