@@ -11,7 +11,16 @@ from hypothesis import strategies as st
 from matplotlib.path import Path
 
 import armplan
-from armplan.collision import CollisionWorld, Point, Polygon, Segment, load_scene
+from armplan.collision import (
+    Capsule,
+    CollisionWorld,
+    Cylinder,
+    Point,
+    Polygon,
+    Segment,
+    Sphere,
+    load_scene,
+)
 from armplan.cspace import CGrid, analytic_cspace, build_cspace, dilate, label, sampled_cspace
 from armplan.cspace.analytic import link1_intervals, point_curve
 from armplan.cspace.curves import (
@@ -25,6 +34,7 @@ from armplan.cspace.curves import (
 from armplan.cspace.planar_check import PlanarScene, links, segments_intersect
 from armplan.cspace.sampled import touched_cells
 from armplan.cspace.scene_cspace import cspace_grid, iou, reference_cspace
+from armplan.pose import Pose
 
 L1, L2 = 1.0, 0.8
 
@@ -273,8 +283,7 @@ def test_minkowski_grown_obstacles_match_coal_capsules(arm, radius):
     B = analytic_cspace(grow_obstacles(obstacles, {}, radius), L1, L2, grid)
     thick = CollisionWorld(arm, obstacles, link_radius=radius)
     C = sampled_cspace(thick, grid)
-    assert not np.any(C & ~B)  # the circumscribed disk polygon is conservative
-    assert iou(B, C) >= 0.99
+    np.testing.assert_array_equal(B, C)  # the growth is exact
     with pytest.raises(armplan.InvalidArgumentError, match="radius must be > 0"):
         grow_obstacles(obstacles, {}, 0.0)
 
@@ -394,3 +403,30 @@ def test_mixed_scenes_match_centres_plus_curve_cells(arm, shapes, points):
     S = sampled_cspace(CollisionWorld(arm, [*shapes, *pins], link_radius=0.0), grid)
     T = touched_cells(CollisionWorld(arm, pins, link_radius=0.0), grid)
     np.testing.assert_array_equal(A, S | T)
+
+
+@st.composite
+def disks(draw):
+    c = [draw(coord), draw(coord)]
+    r = draw(st.integers(10, 600)) / 1000.0
+    kind = draw(st.sampled_from(["sphere", "cylinder", "capsule"]))
+    if kind == "sphere":  # off the plane: its section is a smaller disk
+        z = draw(st.integers(-9, 9)) * r / 10
+        return Sphere(radius=r, pose=Pose(np.array([c[0], c[1], z])))
+    shape = Cylinder if kind == "cylinder" else Capsule
+    return shape(radius=r, length=0.2, pose=Pose(np.array([c[0], c[1], 0.05])))
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.one_of(disks(), segments(), triangles()), min_size=1, max_size=3))
+def test_round_obstacles_match_the_sampled_cspace_exactly(arm, obstacles):
+    """Spheres, and cylinders and capsules along z, cut the plane in disks: their C-obstacles
+    (arcs, and link 2 tangent to the circles) against coal."""
+    A, S, _, _ = _compare(arm, obstacles)
+    np.testing.assert_array_equal(A, S)
+
+
+def test_round_obstacles_need_their_axis_along_z(arm):
+    tilted = Cylinder(radius=0.1, length=0.3, pose=Pose.from_rpy([1.0, 0.0, 0.0], [0.3, 0, 0]))
+    with pytest.raises(armplan.InvalidArgumentError, match="axis along the base z"):
+        analytic_cspace([tilted], L1, L2, CGrid(5.0))

@@ -17,7 +17,7 @@
   contact ‖∇σ‖₁ = |p·u2| + s, p's projection on link 2 plus its lever from the elbow; at a tip
   on the obstacle the tip's retraction speed) — a huge value flags contacts the thin arm never
   makes, where no uniform dilation is local; and (b) the analytic C-space of the obstacles
-  grown by r (:mod:`armplan.cspace.thick`): IoU and misses.
+  grown by r (:mod:`armplan.cspace.thick`, exact): IoU and misses.
 """
 
 from __future__ import annotations
@@ -77,13 +77,16 @@ def _median_time(fn: Any, repeats: int) -> tuple[Any, float]:
 
 def _nearest_obstacle_distance(scene: Scene, samples: int = 200) -> float:
     """Distance from the base of the nearest obstacle point in the arm's plane."""
-    from ..cspace.section import planar_shape
+    from ..cspace.section import Disk, planar_shape
 
     best = math.inf
     for obstacle in scene.obstacles:
         shape = planar_shape(obstacle, scene.frames.get(obstacle.frame, Pose.identity()))
         if isinstance(shape, np.ndarray):
             best = min(best, float(np.hypot(*shape)))
+            continue
+        if isinstance(shape, Disk):
+            best = min(best, max(0.0, float(np.hypot(*shape.centre)) - shape.radius))
             continue
         for a, b in shape:
             t = np.linspace(0, 1, samples)[:, None]

@@ -16,6 +16,11 @@ containment its C-obstacle's interior is enclosed by theirs. Where an edge is wi
 link 1, link 1 crosses it for every θ2 on an interval of θ1 — the angle the edge's part inside
 the circle of radius l1 subtends at the base — so those columns are solid, in closed form.
 
+A disk (the section of a sphere, or of a cylinder or capsule along z) is bounded by a circle:
+the s = smin and s = smax curves run along it as along an edge, and since it has no vertices
+the envelope takes their place — link 2 tangent to the circle. Link 1 meets it on a θ1 interval
+in closed form (up to tangency, or to the elbow on the circle).
+
 A point obstacle's C-obstacle has measure zero (a curve): it is rasterised exactly, every
 closed cell it meets, from its closed form as a graph θ2 = g(θ1)
 (:func:`armplan.cspace.curves.point_curve_cells`). The boundary curves of segments and polygons
@@ -40,6 +45,7 @@ from ..pose import Pose
 from .curves import (
     Curves,
     circle_crossings,
+    disk_curves,
     edge_curves,
     point_curve_cells,
     sample_curves,
@@ -49,12 +55,13 @@ from .curves import (
 from .grid import CGrid
 from .morphology import erode, label
 from .planar_check import PlanarScene
-from .section import planar_shape
+from .section import Disk, planar_shape
 
 __all__ = [
     "AnalyticCSpace",
     "analytic_cspace",
     "build_analytic",
+    "disk_intervals",
     "link1_intervals",
     "point_curve",
     "segment_boundary",
@@ -118,6 +125,27 @@ def link1_intervals(
         starts.append(phi_p if w >= 0 else phi_q)
         widths.append(abs(w))
     return np.array(starts), np.array(widths), np.array(crossings)
+
+
+def disk_intervals(
+    C: NDArray[np.float64], R: NDArray[np.float64], l1: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """θ1 intervals (start (k,), width (k,) [rad]) on which link 1 meets the disks (centres
+    C (k, 2) off the base, radii R (k,)), and the directions [rad] where link 1's circle crosses
+    their boundaries. Link 1 reaches a disk up to the angle where it is tangent to it, if the
+    tangent point is within l1 of the base, else where the elbow lies on its circle."""
+    d = np.hypot(C[:, 0], C[:, 1])
+    phi = np.arctan2(C[:, 1], C[:, 0])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        tangent = np.arcsin(np.clip(R / d, -1.0, 1.0))
+        cos_elbow = (l1 * l1 + d * d - R * R) / (2.0 * l1 * d)
+        elbow = np.arccos(np.clip(cos_elbow, -1.0, 1.0))
+    reach = np.sqrt(np.maximum(d * d - R * R, 0.0)) <= l1
+    half = np.where(reach, tangent, elbow)
+    meets = d - R <= l1
+    on_circle = np.abs(cos_elbow) <= 1.0
+    crossings = np.concatenate([(phi - elbow)[on_circle], (phi + elbow)[on_circle]])
+    return (phi - half)[meets], (2 * half)[meets], crossings
 
 
 def _columns(grid: CGrid, theta1: NDArray[np.float64]) -> NDArray[np.bool_]:
@@ -196,9 +224,15 @@ def build_analytic(
     edges: list[tuple[NDArray[np.float64], NDArray[np.float64]]] = []
     polygons: list[NDArray[np.float64]] = []
     vertices: list[NDArray[np.float64]] = []
+    disks: list[Disk] = []
     for obstacle in obstacles:
         frame = Pose.identity() if obstacle.frame in ("base", "world") else frames[obstacle.frame]
         shape = planar_shape(obstacle, frame)
+        if isinstance(shape, Disk):
+            if math.hypot(*shape.centre) <= shape.radius + BASE_TOL:
+                return _everything(grid)  # the base inside the disk
+            disks.append(shape)
+            continue
         if isinstance(shape, np.ndarray):
             if math.hypot(shape[0], shape[1]) <= BASE_TOL:
                 return _everything(grid)  # the base lies on link 1 everywhere
@@ -214,12 +248,14 @@ def build_analytic(
     intervals = link1_intervals(A, B, l1)
     if intervals is None:
         return _everything(grid)  # an edge through the base
+    C = np.array([d.centre for d in disks]).reshape(-1, 2)
+    R = np.array([d.radius for d in disks])
+    disk_starts, disk_widths, disk_crossings = disk_intervals(C, R, l1)
 
     vertex_sweeps = sweep_curves(np.array(vertices).reshape(-1, 2), l1, l2, step)
-    samples = sample_curves(
-        Curves.concat([vertex_sweeps, edge_curves(A, B, l1, l2, step)]), l1, l2, step
-    )
-    band = grid.rasterize(samples.points[np.isfinite(samples.points[:, 0])])
+    curves = [vertex_sweeps, edge_curves(A, B, l1, l2, step), disk_curves(C, R, l1, l2, step)]
+    samples = sample_curves(Curves.concat(curves), l1, l2, step)
+    band = grid.rasterize(samples.points[np.isfinite(samples.points).all(axis=1)])
     thin = np.zeros(grid.shape, dtype=bool)
     for p in P:
         thin |= point_curve_cells(grid, p, l1, l2, THIN_TOL)
@@ -228,8 +264,11 @@ def build_analytic(
         phi = np.arctan2(P[near, 1], P[near, 0])
         phi = np.concatenate([phi - THIN_TOL, phi + THIN_TOL])  # on a grid line: both columns
         thin |= _columns(grid, phi)
-    starts, widths, crossings = intervals
-    solid = _solid_columns(c1, starts, widths)[:, None]  # link 1 crosses an edge for every θ2
+    starts, widths, crossings = (
+        np.concatenate(x)
+        for x in zip(intervals, (disk_starts, disk_widths, disk_crossings), strict=True)
+    )
+    solid = _solid_columns(c1, starts, widths)[:, None]  # link 1 meets an obstacle for every θ2
     if len(crossings):
         # with the elbow where an edge crosses its circle (s = 0 on the s = smin curve) link 2
         # touches the edge for every θ2: a line θ1 = φ that no sampling of that singular
@@ -237,7 +276,7 @@ def build_analytic(
         band |= _columns(grid, crossings)
     band &= ~solid
     if check is None:
-        check = PlanarScene(points, edges, polygons, l1, l2).check
+        check = PlanarScene(points, edges, polygons, l1, l2, disks=(C, R)).check
     labels, n, ri, rj = _regions(~band & ~solid, grid.torus)
     bi, bj = band.nonzero()
     # the regions' configurations and the band's centres, checked in one call

@@ -35,9 +35,11 @@ __all__ = [
     "SWEEP",
     "S_MAX",
     "S_MIN",
+    "TANGENT",
     "CurveSamples",
     "Curves",
     "circle_crossings",
+    "disk_curves",
     "edge_curves",
     "point_curve_cells",
     "sample_curves",
@@ -47,7 +49,7 @@ __all__ = [
 
 TWO_PI = 2.0 * math.pi
 REACH_TOL = 1e-9  # [m] a point this close outside a reach circle counts as on it
-SWEEP, S_MIN, S_MAX = 0, 1, 2
+SWEEP, S_MIN, S_MAX, TANGENT = 0, 1, 2, 3
 MAX_ROUNDS = 24  # refinement rounds (a curve through a singular point never closes its gap)
 
 
@@ -58,9 +60,11 @@ def wrap(x: NDArray[np.float64]) -> NDArray[np.float64]:
 
 @dataclass(frozen=True)
 class Curves:
-    """c curves: start A (c, 2) and end B (c, 2) of the point, ``kind`` (c,), base-angle range
-    ``a0``, ``a1`` (c,) of SWEEP curves, branch ``sign`` (c,) (+1: θ1 = φ − α), and the initial
-    parameters ``u0`` (one sorted array in [0, 1] per curve)."""
+    """c curves: start A (c, 2) and end B (c, 2) of the point, ``kind`` (c,), an angle range
+    ``a0``, ``a1`` (c,) — the base angle α of SWEEP curves, the arc's angles about A of curves
+    along a circle of ``radius`` (c,) > 0 (then P(u) = A + radius·(cos, sin)(a0 + u (a1 − a0))),
+    θ1 of TANGENT curves — the branch ``sign`` (c,) (+1: θ1 = φ − α; TANGENT: the side), and
+    the initial parameters ``u0`` (one sorted array in [0, 1] per curve)."""
 
     A: NDArray[np.float64]
     B: NDArray[np.float64]
@@ -69,6 +73,10 @@ class Curves:
     a1: NDArray[np.float64]
     sign: NDArray[np.float64]
     u0: tuple[NDArray[np.float64], ...]
+    radius: NDArray[np.float64] | None = None
+
+    def radii(self) -> NDArray[np.float64]:
+        return np.zeros(len(self.kind)) if self.radius is None else self.radius
 
     def __len__(self) -> int:
         return len(self.kind)
@@ -90,6 +98,7 @@ class Curves:
             cat("a1"),
             cat("sign"),
             tuple(u for p in parts for u in p.u0),
+            np.concatenate([p.radii() for p in parts]),
         )
 
 
@@ -104,19 +113,38 @@ def evaluate(
     """Configurations (m, 2) of curves ``ids`` (m,) at parameters ``u`` (m,); NaN rows where
     an edge point is out of reach."""
     A = curves.A[ids]
-    P = A + u[:, None] * (curves.B[ids] - A)
+    kind = curves.kind[ids]
+    radius = curves.radii()[ids]
+    a0 = curves.a0[ids]
+    angle = a0 + u * (curves.a1[ids] - a0)
+    on_arc = (radius > 0)[:, None]
+    P = np.where(
+        on_arc,
+        A + radius[:, None] * np.stack([np.cos(angle), np.sin(angle)], axis=1),
+        A + u[:, None] * (curves.B[ids] - A),
+    )
     x, y = P[:, 0], P[:, 1]
     d = np.hypot(x, y)
-    kind = curves.kind[ids]
     s_lo, s_hi = np.abs(d - l1), np.minimum(l2, l1 + d)
     # at the reach circles s_lo = s_hi up to rounding: keep those samples (the curves' ends)
     out_of_reach = (kind != SWEEP) & ((s_lo > s_hi + REACH_TOL) | (d < 1e-12))
     s = np.where(kind == S_MIN, np.minimum(s_lo, s_hi), s_hi)
-    a0 = curves.a0[ids]
-    alpha = np.where(kind == SWEEP, a0 + u * (curves.a1[ids] - a0), _alpha(d, s, l1))
+    alpha = np.where(kind == SWEEP, angle, _alpha(d, s, l1))
     alpha[out_of_reach] = np.nan
     t1 = np.arctan2(y, x) - curves.sign[ids] * alpha
     t12 = np.arctan2(y - l1 * np.sin(t1), x - l1 * np.cos(t1))
+    tangent = kind == TANGENT
+    if tangent.any():
+        # link 2 tangent to the circle (centre A, radius) seen from the elbow at θ1 = angle,
+        # the tangent point within the link
+        t1[tangent] = th = angle[tangent]
+        vx, vy = A[tangent, 0] - l1 * np.cos(th), A[tangent, 1] - l1 * np.sin(th)
+        dE, r = np.hypot(vx, vy), radius[tangent]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            side = np.arcsin(np.clip(r / dE, -1.0, 1.0))
+            reach = np.sqrt(np.maximum(dE * dE - r * r, 0.0))
+        ok = (dE >= r) & (reach <= l2 + REACH_TOL)
+        t12[tangent] = np.where(ok, np.arctan2(vy, vx) + curves.sign[ids][tangent] * side, np.nan)
     return np.stack([t1, t12 - t1], axis=1)
 
 
@@ -184,6 +212,56 @@ def edge_curves(
         zeros,
         np.tile([1.0, 1.0, -1.0], len(A)),
         tuple(u0),
+    )
+
+
+def disk_curves(
+    centres: NDArray[np.float64], radii: NDArray[np.float64], l1: float, l2: float, step: float
+) -> Curves:
+    """The boundary curves of disks (centres (k, 2), radii (k,)) for link 2: along each circle
+    the s = smin curve and both branches of the s = smax curve (as along an edge), and both
+    sides of link 2 tangent to it — the envelope a smooth boundary adds where a polygon has
+    vertex sweeps. Six curves per disk; the tangent ones are parametrised by θ1."""
+    C = np.asarray(centres, dtype=np.float64).reshape(-1, 2)
+    R = np.asarray(radii, dtype=np.float64).reshape(-1)
+    k = len(C)
+    # the arcs move the point by r dβ: sampled like an edge of length 2πr, plus where they
+    # cross the reach circles (the curves' ends); the tangents over a full turn of θ1, plus
+    # where the tangent point reaches the tip (their ends)
+    n_tan = max(16, math.ceil(2.0 * TWO_PI / step))
+    u0 = []
+    for c, r in zip(C, R, strict=True):
+        d, phi = float(np.hypot(*c)), math.atan2(c[1], c[0])
+        n = max(16, min(4000, math.ceil(TWO_PI * r / (0.6 * step))))
+        ends = [
+            phi + sign * math.acos(cos)
+            for rho in (l1 + l2, abs(l1 - l2))
+            if d > 0 and abs(cos := (rho * rho - d * d - r * r) / (2 * r * d)) <= 1
+            for sign in (-1.0, 1.0)
+        ]
+        arc = np.unique(np.r_[np.linspace(0.0, 1.0, n), np.mod(ends, TWO_PI) / TWO_PI])
+        tip = [
+            phi + sign * math.acos(cos)
+            if d > 0 and abs(cos := (d * d + l1 * l1 - l2 * l2 - r * r) / (2 * l1 * d)) <= 1
+            else math.nan
+            for sign in (-1.0, 1.0)
+        ]
+        tip = [t for t in tip if math.isfinite(t)]
+        tan = np.unique(
+            np.r_[np.linspace(0.0, 1.0, n_tan), (wrap(np.array(tip)) + math.pi) / TWO_PI]
+        )
+        u0.extend([arc] * 3)
+        u0.extend([tan] * 2)
+    kind = np.tile(np.array([S_MIN, S_MAX, S_MAX, TANGENT, TANGENT], dtype=np.intp), k)
+    return Curves(
+        np.repeat(C, 5, axis=0),
+        np.repeat(C, 5, axis=0),
+        kind,
+        np.tile([0.0, 0.0, 0.0, -math.pi, -math.pi], k),
+        np.tile([TWO_PI, TWO_PI, TWO_PI, math.pi, math.pi], k),
+        np.tile([1.0, 1.0, -1.0, 1.0, -1.0], k),
+        tuple(u0),
+        np.repeat(R, 5),
     )
 
 

@@ -1,10 +1,11 @@
-"""Exact collision test of a zero-thickness planar 2R arm against points, segments and
-polygons, vectorised over configurations — closed-form 2-D geometry, independent of coal.
+"""Exact collision test of a zero-thickness planar 2R arm against points, segments, polygons
+and disks, vectorised over configurations — closed-form 2-D geometry, independent of coal.
 
 Link 1 runs from the base to the elbow, link 2 from the elbow to the tip. A link meets an
 edge when the two segments intersect (orientation tests, touching included), and meets a
 polygon when it meets an edge or lies inside (its start point inside, by ray casting).
-A point obstacle is hit when it lies on a link (distance below ``tol``).
+A point obstacle is hit when it lies on a link (distance below ``tol``), a disk when a link
+comes within its radius of the centre.
 """
 
 from __future__ import annotations
@@ -83,8 +84,20 @@ def _distance_to_base(q1: NDArray[np.float64], q2: NDArray[np.float64]) -> NDArr
     return np.hypot(*(q1 + t[:, None] * e).T)
 
 
+def _segment_distance(
+    a: NDArray[np.float64], b: NDArray[np.float64], C: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """Distance (m, k) from each point C (k, 2) to each segment a→b (m, 2)."""
+    ab = b - a
+    rel = C[None, :, :] - a[:, None, :]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.clip(np.einsum("mkj,mj->mk", rel, ab) / np.einsum("mj,mj->m", ab, ab)[:, None], 0, 1)
+    return np.linalg.norm(rel - t[..., None] * ab[:, None, :], axis=2)
+
+
 class PlanarScene:
-    """Points (n, 2), edges (each (2, 2)) and polygons ((k, 2) each) in the arm's plane.
+    """Points (n, 2), edges (each (2, 2)), polygons ((k, 2) each) and disks (centres (k, 2),
+    radii (k,)) in the arm's plane.
 
     Each link is tested only against what it can reach: link 1 against the edges and points
     within l1 of the base, link 2 within l1 + l2; a polygon can hold link 2 (its elbow) only if
@@ -98,6 +111,7 @@ class PlanarScene:
         l1: float,
         l2: float,
         point_tol: float = 1e-12,
+        disks: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None,
     ) -> None:
         self.points = np.array(points).reshape(-1, 2)
         self.edges = np.array([[a, b] for a, b in edges]).reshape(-1, 2, 2)
@@ -111,6 +125,10 @@ class PlanarScene:
             self.points[d_point <= l1 + margin],
             self.points[d_point <= l1 + l2 + margin],
         )
+        C, R = (np.empty((0, 2)), np.empty(0)) if disks is None else disks
+        C, R = np.asarray(C, dtype=np.float64).reshape(-1, 2), np.asarray(R, dtype=np.float64)
+        gap = np.hypot(C[:, 0], C[:, 1]) - R  # from the base to each disk
+        self._disks = tuple((C[gap <= reach], R[gap <= reach]) for reach in (l1, l1 + l2))
         origin = np.zeros((1, 2))
         self.base_inside = any(bool(_inside(origin, poly)[0]) for poly in polygons)
         self._elbow_polygons = [
@@ -127,9 +145,11 @@ class PlanarScene:
             return np.ones(len(Q), dtype=bool)
         base, elbow, tip = links(Q, self.l1, self.l2)
         hit = np.zeros(len(Q), dtype=bool)
-        for (a, b), edges, points in zip(
-            ((base, elbow), (elbow, tip)), self._edges, self._points, strict=True
+        for (a, b), edges, points, (C, R) in zip(
+            ((base, elbow), (elbow, tip)), self._edges, self._points, self._disks, strict=True
         ):
+            if len(C):
+                hit |= np.any(_segment_distance(a, b, C) <= R[None, :] + self.point_tol, axis=1)
             if len(edges):
                 q1, q2 = edges[:, 0], edges[:, 1]
                 e = q2 - q1  # (E, 2); orient(q1, q2, p) = e × p - e × q1

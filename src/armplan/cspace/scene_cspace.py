@@ -33,7 +33,6 @@ __all__ = [
 
 METHODS = ("analytic", "sampled")
 TWO_PI = 2.0 * math.pi
-THICK_SIDES = 24  # sides of the polygon circumscribing the link's disk (analytic, thick links)
 
 
 @dataclass(frozen=True)
@@ -92,10 +91,7 @@ def build_cspace(
     or 3-joint arm) on :func:`cspace_grid`'s grid of ``resolution_deg`` (the torus, or the box
     of narrower joint limits). With thick links (the world's
     ``link_radius`` r > 0) the analytic method builds the C-space of the obstacles grown by r
-    (:func:`armplan.cspace.thick.grow_obstacles`: exact for capsule links up to the
-    circumscribed :data:`THICK_SIDES`-gon of the disk, so conservative by at most 0.9 % of
-    r; its time grows with the vertices — five obstacles, r = 0.05 m, 1°: 16 sides 122 ms,
-    IoU with coal 0.9975; 24 sides 190 ms, 0.9989; 48 sides 501 ms, 0.9997; no cell missed)."""
+    (:func:`armplan.cspace.thick.grow_obstacles`, exact for capsule links)."""
     if method not in METHODS:
         raise InvalidArgumentError(f"method {method!r} is not one of {', '.join(METHODS)}")
     world = world or scene.world
@@ -115,7 +111,7 @@ def build_cspace(
         obstacles: Sequence[Obstacle] = scene.obstacles
         frames = dict(scene.frames)
         if world.link_radius > 0:
-            obstacles = grow_obstacles(obstacles, frames, world.link_radius, THICK_SIDES)
+            obstacles = grow_obstacles(obstacles, frames, world.link_radius)
             frames = {}
         analytic = build_analytic(obstacles, l1, l2, grid, frames)
         occupied, checks = analytic.occupied, analytic.checks

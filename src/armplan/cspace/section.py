@@ -1,18 +1,62 @@
-"""Obstacles seen in the plane of a planar arm (z = 0 of the base frame): a point, or the edges
-of a segment, a polygon, or the section of a convex solid (box, convex mesh) by that plane."""
+"""Obstacles seen in the plane of a planar arm (z = 0 of the base frame): a point, the edges
+of a segment, a polygon, or the section of a convex solid (box, convex mesh) by that plane, or
+a disk — the section of a sphere, or of a cylinder or capsule whose axis is along z."""
 
 from __future__ import annotations
+
+import math
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ..collision.obstacles import Box, ConvexMesh, Obstacle, Point, Polygon, Segment
+from ..collision.obstacles import (
+    Box,
+    Capsule,
+    ConvexMesh,
+    Cylinder,
+    Obstacle,
+    Point,
+    Polygon,
+    Segment,
+    Sphere,
+)
 from ..errors import InvalidArgumentError
 from ..pose import Pose
 
-__all__ = ["Edges", "planar_shape", "plane_section"]
+__all__ = ["Disk", "Edges", "planar_shape", "plane_section"]
 
 Edges = list[tuple[NDArray[np.float64], NDArray[np.float64]]]
+
+
+@dataclass(frozen=True)
+class Disk:
+    """A closed disk in the plane: ``centre`` (2,) [m], ``radius`` [m] > 0."""
+
+    centre: NDArray[np.float64]
+    radius: float
+
+
+def _round_section(obstacle: Sphere | Cylinder | Capsule, T: Pose) -> Disk | None:
+    """The disk where the round solid placed at ``T`` meets z = 0 (None if it misses it or
+    only touches it). Cylinders and capsules need their axis along z."""
+    centre = T.position
+    if isinstance(obstacle, Sphere):
+        height = abs(float(centre[2]))
+    else:
+        axis = T.rotation[:, 2]
+        if abs(abs(float(axis[2])) - 1.0) > 1e-9:
+            raise InvalidArgumentError(
+                f"the analytic C-space takes a {type(obstacle).__name__.lower()} only with its "
+                "axis along the base z (its section is then a disk); use the sampled method"
+            )
+        beyond = abs(float(centre[2])) - obstacle.length / 2  # past the cylindrical part
+        if isinstance(obstacle, Cylinder):
+            return Disk(centre[:2].copy(), obstacle.radius) if beyond <= 0 else None
+        height = max(0.0, beyond)
+    if height >= obstacle.radius:
+        return None
+    return Disk(centre[:2].copy(), math.sqrt(obstacle.radius**2 - height**2))
 
 
 def _corners(obstacle: Box | ConvexMesh) -> NDArray[np.float64]:
@@ -48,9 +92,9 @@ def plane_section(obstacle: Box | ConvexMesh, T: Pose) -> NDArray[np.float64] | 
     return P[hull.vertices]
 
 
-def planar_shape(obstacle: Obstacle, frame_pose: Pose) -> NDArray[np.float64] | Edges:
+def planar_shape(obstacle: Obstacle, frame_pose: Pose) -> NDArray[np.float64] | Edges | Disk:
     """The obstacle in the arm's plane (base frame), its frame at ``frame_pose``: a point (2,),
-    or its edges (a polygon's in order, closed)."""
+    its edges (a polygon's in order, closed; none if it misses the plane) or a disk."""
     T = frame_pose @ obstacle.pose
     if isinstance(obstacle, Point):
         return T.transform_points(obstacle.position)[:2]
@@ -65,7 +109,14 @@ def planar_shape(obstacle: Obstacle, frame_pose: Pose) -> NDArray[np.float64] | 
         if section is None:
             return []  # does not reach the arm's plane
         return [(section[i], section[(i + 1) % len(section)]) for i in range(len(section))]
+    if isinstance(obstacle, Sphere | Cylinder | Capsule):
+        T = T @ obstacle.local_placement()
+        if isinstance(obstacle, Sphere) and obstacle.radius == 0:
+            return T.position[:2].copy() if abs(float(T.position[2])) < 1e-12 else []
+        disk = _round_section(obstacle, T)
+        return [] if disk is None else disk
     raise InvalidArgumentError(
-        f"the analytic C-space handles point, segment, polygon, box and convex-mesh obstacles, not "
+        f"the analytic C-space handles point, segment, polygon, box, convex-mesh, sphere, "
+        f"cylinder and capsule obstacles, not "
         f"{type(obstacle).__name__.lower()} (use the sampled method)"
     )

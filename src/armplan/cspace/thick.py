@@ -1,10 +1,11 @@
 """Thick links by Minkowski sum: a capsule link of radius r meets an obstacle exactly when the
-zero-thickness link meets the obstacle grown by a disk of radius r. Growing each convex piece
-(a point, a segment, a convex polygon or a solid's section in the arm's plane) by the disk and
-taking the analytic C-space of the grown pieces gives the thick-link C-space without coal.
+zero-thickness link meets the obstacle grown by a disk of radius r, so the analytic C-space of
+the grown obstacles is the thick-link C-space, without coal.
 
-The disk is replaced by a circumscribed regular polygon of ``sides`` sides, which contains it:
-the grown pieces over-reach by at most ``r (1/cos(π/sides) - 1)`` (0.2 % of r for 48 sides).
+The growth is exact: a point becomes a disk of radius r; a segment the rectangle of half-width
+r along it plus a disk at each end; a polygon (or a solid's section in the arm's plane)
+itself, plus that for each of its edges — every point within r of a region lies in it or
+within r of its boundary; a disk of radius R one of radius R + r.
 """
 
 from __future__ import annotations
@@ -14,50 +15,48 @@ from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.spatial import ConvexHull
 
-from ..collision.obstacles import Box, ConvexMesh, Obstacle, Point, Polygon, Segment
+from ..collision.obstacles import Obstacle, Polygon, Sphere
 from ..errors import InvalidArgumentError
 from ..pose import Pose
+from .section import Disk, planar_shape
 
 __all__ = ["grow_obstacles"]
 
 
-def _disk(r: float, sides: int) -> NDArray[np.float64]:
-    R = r / math.cos(math.pi / sides)
-    a = (np.arange(sides) + 0.5) * 2 * math.pi / sides
-    return R * np.stack([np.cos(a), np.sin(a)], axis=1)
+def _band(a: NDArray[np.float64], b: NDArray[np.float64], r: float, name: str) -> list[Obstacle]:
+    """The rectangle of half-width r along the segment a→b (none if it has no length)."""
+    length = float(np.linalg.norm(b - a))
+    if length <= 1e-12:
+        return []
+    n = r * np.array([a[1] - b[1], b[0] - a[0]]) / length
+    return [Polygon(vertices=np.array([a + n, b + n, b - n, a - n]), name=name)]
 
 
-def _planar_pieces(obstacle: Obstacle, frame: Pose) -> list[NDArray[np.float64]]:
-    """Convex point sets (k, 2) in the base frame's plane whose union is the obstacle."""
-    from .section import plane_section
-
-    T = frame @ obstacle.pose
-    if isinstance(obstacle, Point):
-        return [T.transform_points(obstacle.position)[None, :2]]
-    if isinstance(obstacle, Segment):
-        return [T.transform_points(obstacle.points)[:, :2]]
-    if isinstance(obstacle, Polygon):
-        return [T.transform_points(np.c_[p, np.zeros(len(p))])[:, :2] for p in obstacle.pieces()]
-    if isinstance(obstacle, Box | ConvexMesh):
-        section = plane_section(obstacle, T)
-        return [] if section is None else [section]
-    raise InvalidArgumentError(f"cannot grow a {type(obstacle).__name__.lower()} obstacle")
+def _disk(c: NDArray[np.float64], r: float, name: str) -> Sphere:
+    return Sphere(radius=r, pose=Pose(np.array([c[0], c[1], 0.0])), name=name)
 
 
 def grow_obstacles(
-    obstacles: Sequence[Obstacle], frames: dict[str, Pose], radius: float, sides: int = 48
-) -> list[Polygon]:
-    """Convex polygons (base frame) covering each obstacle grown by ``radius`` [m]."""
+    obstacles: Sequence[Obstacle], frames: dict[str, Pose], radius: float
+) -> list[Obstacle]:
+    """Obstacles in the base frame's plane (polygons and spheres centred on it, whose sections
+    are disks) whose union is ``obstacles`` grown by ``radius`` [m] > 0."""
     if not math.isfinite(radius) or radius <= 0:
         raise InvalidArgumentError(f"radius must be > 0 m, got {radius}")
-    disk = _disk(radius, sides)
-    out = []
+    out: list[Obstacle] = []
     for obstacle in obstacles:
-        frame = frames.get(obstacle.frame, Pose.identity())
-        for piece in _planar_pieces(obstacle, frame):
-            cloud = (piece[:, None, :] + disk[None, :, :]).reshape(-1, 2)
-            hull = ConvexHull(cloud)
-            out.append(Polygon(vertices=cloud[hull.vertices], name=f"{obstacle.name}+r"))
+        name = f"{obstacle.name}+r"
+        shape = planar_shape(obstacle, frames.get(obstacle.frame, Pose.identity()))
+        if isinstance(shape, Disk):
+            out.append(_disk(shape.centre, shape.radius + radius, name))
+        elif isinstance(shape, np.ndarray):
+            out.append(_disk(shape, radius, name))
+        else:
+            if len(shape) >= 3:
+                out.append(Polygon(vertices=np.array([a for a, _ in shape]), name=name))
+            ends = np.unique(np.array([v for edge in shape for v in edge]).reshape(-1, 2), axis=0)
+            out.extend(_disk(v, radius, name) for v in ends)
+            for a, b in shape:
+                out.extend(_band(a, b, radius, name))
     return out
