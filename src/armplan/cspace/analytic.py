@@ -70,6 +70,7 @@ __all__ = [
 TWO_PI = 2.0 * math.pi
 BASE_TOL = 1e-12  # [m] an obstacle this close to the base touches link 1 everywhere
 ANGLE_TOL = 1e-12  # [rad] rounding of angles computed two ways
+Check = Callable[[NDArray[np.float64]], NDArray[np.bool_]]  # configurations (m, 2) -> (m,) hit
 THIN_TOL = 1e-9  # [rad, m] a measure-zero curve this close to a grid line touches both sides
 
 
@@ -94,7 +95,7 @@ def segment_boundary(
     if endpoints:
         parts.append(sweep_curves(np.array([a, b]), l1, l2, step))
     pts = sample_curves(Curves.concat(parts), l1, l2, step).points
-    return pts[np.isfinite(pts[:, 0])]
+    return pts[np.isfinite(pts).all(axis=1)]
 
 
 def link1_intervals(
@@ -187,7 +188,7 @@ def analytic_cspace(
     l2: float,
     grid: CGrid,
     frames: dict | None = None,
-    check: Callable[[NDArray[np.float64]], NDArray[np.bool_]] | None = None,
+    check: Check | None = None,
 ) -> NDArray[np.bool_]:
     """Occupancy (n1, n2) of the C-obstacles of ``obstacles`` for a 2R arm with links l1, l2
     (the ``occupied`` grid of :func:`build_analytic`, which documents the arguments)."""
@@ -200,7 +201,7 @@ def build_analytic(
     l2: float,
     grid: CGrid,
     frames: dict | None = None,
-    check: Callable[[NDArray[np.float64]], NDArray[np.bool_]] | None = None,
+    check: Check | None = None,
 ) -> AnalyticCSpace:
     """The C-obstacles of ``obstacles`` (frames: base←frame poses) for a 2R arm with links
     l1, l2 on ``grid``.

@@ -73,10 +73,7 @@ class Curves:
     a1: NDArray[np.float64]
     sign: NDArray[np.float64]
     u0: tuple[NDArray[np.float64], ...]
-    radius: NDArray[np.float64] | None = None
-
-    def radii(self) -> NDArray[np.float64]:
-        return np.zeros(len(self.kind)) if self.radius is None else self.radius
+    radius: NDArray[np.float64]
 
     def __len__(self) -> int:
         return len(self.kind)
@@ -85,7 +82,7 @@ class Curves:
     def concat(parts: list[Curves]) -> Curves:
         if not parts:
             z2, z = np.empty((0, 2)), np.empty(0)
-            return Curves(z2, z2, np.empty(0, np.intp), z, z, z, ())
+            return Curves(z2, z2, np.empty(0, np.intp), z, z, z, (), z)
 
         def cat(field: str) -> NDArray:
             return np.concatenate([getattr(p, field) for p in parts])
@@ -98,7 +95,7 @@ class Curves:
             cat("a1"),
             cat("sign"),
             tuple(u for p in parts for u in p.u0),
-            np.concatenate([p.radii() for p in parts]),
+            cat("radius"),
         )
 
 
@@ -114,7 +111,7 @@ def evaluate(
     an edge point is out of reach."""
     A = curves.A[ids]
     kind = curves.kind[ids]
-    radius = curves.radii()[ids]
+    radius = curves.radius[ids]
     a0 = curves.a0[ids]
     angle = a0 + u * (curves.a1[ids] - a0)
     on_arc = (radius > 0)[:, None]
@@ -169,6 +166,7 @@ def sweep_curves(points: NDArray[np.float64], l1: float, l2: float, step: float)
         np.repeat(a_hi, 2),
         np.tile([1.0, -1.0], len(P)),
         u0,
+        np.zeros(2 * len(P)),
     )
 
 
@@ -212,6 +210,7 @@ def edge_curves(
         zeros,
         np.tile([1.0, 1.0, -1.0], len(A)),
         tuple(u0),
+        zeros,
     )
 
 
