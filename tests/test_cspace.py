@@ -430,3 +430,10 @@ def test_round_obstacles_need_their_axis_along_z(arm):
     tilted = Cylinder(radius=0.1, length=0.3, pose=Pose.from_rpy([1.0, 0.0, 0.0], [0.3, 0, 0]))
     with pytest.raises(armplan.InvalidArgumentError, match="axis along the base z"):
         analytic_cspace([tilted], L1, L2, CGrid(5.0))
+
+
+def test_analytic_needs_stick_links():
+    scene = load_scene("examples/scenes/segment.yaml")
+    urdf_shapes = CollisionWorld(scene.robot, scene.obstacles)  # no link_radius
+    with pytest.raises(armplan.InvalidArgumentError, match="needs stick links"):
+        build_cspace(scene, "analytic", 5.0, urdf_shapes)
