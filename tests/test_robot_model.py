@@ -215,7 +215,7 @@ def test_fk_frames_agree_with_fk(irb120):
 
 def test_irb120_collision_geometry_and_self_collision_pairs(irb120):
     geom = irb120.collision_model
-    assert geom.ngeoms == 12  # every primitive in IRB120.md parsed (none silently dropped)
+    assert geom.ngeoms == 14  # every primitive in IRB120.md parsed (none silently dropped)
     names = {
         geom.geometryObjects[p.first].name.rsplit("_", 1)[0]
         + "|"

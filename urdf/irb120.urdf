@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- ABB IRB 120 (3 kg / 0.58 m), written for armplan from the public kinematic data:
      joint table and limits as in the ROS-Industrial description (ABB data sheet ROB0149EN_D),
-     primitive collision shapes sized from the public mesh bounds. Metres, radians.
+     primitive collision shapes sized from the public mesh bounds (the forearm forked at the
+     wrist, as the real one is). Metres, radians.
      Self-collision: adjacent links are disabled in irb120.srdf beside this file. -->
 <robot name="abb_irb120">
   <material name="abb_orange"><color rgba="1.0 0.43 0.0 1.0"/></material>
@@ -34,8 +35,14 @@
     <collision><origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.05" length="0.116"/></geometry></collision>
   </link>
   <link name="link_4">
-    <visual><origin xyz="0.2455 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.065" length="0.193"/></geometry><material name="abb_orange"/></visual>
-    <collision><origin xyz="0.2455 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.065" length="0.193"/></geometry></collision>
+    <!-- forearm tube ending 0.062 m short of joint 5, then a fork whose prongs hold link_5:
+         the flange passes between them, so joint 5 swings through its whole range -->
+    <visual><origin xyz="0.1945 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.065" length="0.091"/></geometry><material name="abb_orange"/></visual>
+    <visual><origin xyz="0.290 0.045 0" rpy="0 0 0"/><geometry><box size="0.100 0.015 0.080"/></geometry><material name="abb_orange"/></visual>
+    <visual><origin xyz="0.290 -0.045 0" rpy="0 0 0"/><geometry><box size="0.100 0.015 0.080"/></geometry><material name="abb_orange"/></visual>
+    <collision><origin xyz="0.1945 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.065" length="0.091"/></geometry></collision>
+    <collision><origin xyz="0.290 0.045 0" rpy="0 0 0"/><geometry><box size="0.100 0.015 0.080"/></geometry></collision>
+    <collision><origin xyz="0.290 -0.045 0" rpy="0 0 0"/><geometry><box size="0.100 0.015 0.080"/></geometry></collision>
   </link>
   <link name="link_5">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.132 0.07 0.082"/></geometry><material name="abb_orange"/></visual>
