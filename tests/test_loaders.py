@@ -126,7 +126,7 @@ def test_locked_joint_reduces_dof():
     full = armplan.load_robot("irb120")
     q = np.array([0.1, 0.2, -0.3, 0.4, 0.5])
     assert robot.fk(q).isclose(full.fk(np.r_[q, 0.0]), 1e-15, 1e-15)
-    assert robot.collision_model.ngeoms == 12
+    assert robot.collision_model.ngeoms == 14
 
 
 def test_unreadable_file(tmp_path: Path):
@@ -134,3 +134,111 @@ def test_unreadable_file(tmp_path: Path):
     bad.write_bytes(b"<robot name='\xff\xfe'/>")
     with pytest.raises(URDFError, match=r"cannot read URDF file .*latin1\.urdf"):
         armplan.load_robot(bad)
+
+
+def _pair_names(robot: armplan.Robot) -> set[tuple[str, str]]:
+    geom = robot.collision_model
+    objs = geom.geometryObjects
+    return {tuple(sorted((objs[p.first].name, objs[p.second].name))) for p in geom.collisionPairs}
+
+
+def test_adjacent_pairs_removed_without_an_srdf(tmp_path: Path, irb120):
+    """Every adjacent pair goes (removal once skipped every other pair: the proxies into
+    Pinocchio's pair vector shift as pairs are removed), so an SRDF-less copy keeps exactly the
+    built-in robot's pairs (its SRDF lists only adjacent links) and q = 0 is free."""
+    copy = tmp_path / "irb120.urdf"
+    copy.write_text((builtin_urdf_dir() / "irb120.urdf").read_text())
+    bare = armplan.load_robot(copy)
+    assert bare.srdf_path is None
+    assert _pair_names(bare) == _pair_names(irb120)
+    assert len(bare.collision_model.collisionPairs) == 56
+    from armplan.collision import CollisionWorld
+
+    assert not CollisionWorld(bare).in_collision(np.zeros(6))
+
+
+def test_srdf_given_with_a_urdf_path():
+    share = erd_share_dir()
+    robots = share / "example-robot-data" / "robots"
+    urdf = robots / "panda_description/urdf/panda.urdf"
+    srdf = robots / "panda_description/srdf/panda.srdf"
+    bare = armplan.load_robot(urdf, package_dirs=[share])
+    given = armplan.load_robot(urdf, package_dirs=[share], srdf=srdf)
+    assert given.srdf_path == srdf
+    assert _pair_names(given) < _pair_names(bare)
+    # the SRDF's disabled pairs are exactly the ones that went
+    import xml.etree.ElementTree as ET
+
+    disabled = {
+        tuple(sorted((e.get("link1"), e.get("link2"))))
+        for e in ET.parse(srdf).getroot().iter("disable_collisions")
+    }
+    frames = given.model.frames
+    objs = bare.collision_model.geometryObjects
+    gone = _pair_names(bare) - _pair_names(given)
+    by_name = {o.name: frames[o.parentFrame].name for o in objs}
+    assert gone and all(tuple(sorted((by_name[a], by_name[b]))) in disabled for a, b in gone)
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        (None, "cannot read SRDF"),
+        ("<robot", "malformed XML"),
+        ("<srdf/>", "needs <robot>"),
+        ('<robot><disable_collisions link1="a" link2="gripper"/></robot>', "'gripper' is not a"),
+    ],
+)
+def test_bad_srdf(tmp_path: Path, text, words):
+    srdf = tmp_path / "robot.srdf"
+    if text is not None:
+        srdf.write_text(text)
+    with pytest.raises(armplan.SRDFError, match=words) as err:
+        armplan.load_robot(ONE_JOINT.format(geom=""), srdf=srdf)
+    assert isinstance(err.value, URDFError)
+    if "gripper" in words:
+        assert "links: a, b" in str(err.value)
+
+
+@pytest.mark.parametrize(
+    ("extra", "frame", "reason"),
+    [
+        ("", "c", "tip of the longest chain"),
+        (
+            '<link name="my_tcp"/><joint name="f" type="fixed"><parent link="b"/>'
+            '<child link="my_tcp"/></joint>',
+            "my_tcp",
+            "named like 'tcp'",
+        ),
+        (
+            '<link name="flange"/><joint name="f" type="fixed"><parent link="b"/>'
+            '<child link="flange"/></joint>',
+            "flange",
+            "named like 'flange'",
+        ),
+    ],
+)
+def test_default_end_effector(extra, frame, reason):
+    """A frame named like a tool wins; else the tip of the longest chain (here a → b → c,
+    with a shorter branch b' off a)."""
+    xml = f"""<robot name="tree">
+      <link name="a"/><link name="b"/><link name="c"/><link name="side"/>
+      <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+        <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+      <joint name="j2" type="revolute"><parent link="b"/><child link="c"/><axis xyz="0 0 1"/>
+        <origin xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+      <joint name="j3" type="revolute"><parent link="a"/><child link="side"/>
+        <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+      {extra}
+    </robot>"""
+    robot = armplan.load_robot(xml)
+    assert (robot.ee_frame, robot.ee_frame_reason) == (frame, reason)
+    assert f"ee_frame={frame!r} [{reason}]" in repr(robot)
+
+
+def test_panda_by_path_gets_its_tcp():
+    share = erd_share_dir()
+    urdf = share / "example-robot-data/robots/panda_description/urdf/panda.urdf"
+    robot = armplan.load_robot(urdf, package_dirs=[share])
+    assert robot.ee_frame == "panda_hand_tcp"
+    assert armplan.load_robot("irb120").ee_frame_reason == "given"

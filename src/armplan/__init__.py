@@ -14,6 +14,7 @@ from . import ik
 from ._version import __version__
 from .errors import (
     ArmplanError,
+    CollisionSetupError,
     InvalidArgumentError,
     JointLimitError,
     MissingMeshError,
@@ -21,6 +22,7 @@ from .errors import (
     QuaternionError,
     RotationError,
     ShapeError,
+    SRDFError,
     UnknownFrameError,
     UnknownRobotError,
     UnknownSolverError,
@@ -33,6 +35,7 @@ from .robot import FKBatch, Robot, available_robots, load_robot
 
 __all__ = [
     "ArmplanError",
+    "CollisionSetupError",
     "FKBatch",
     "IKResult",
     "IKStatus",
@@ -45,6 +48,7 @@ __all__ = [
     "QuaternionError",
     "Robot",
     "RotationError",
+    "SRDFError",
     "ShapeError",
     "URDFError",
     "UnknownFrameError",

@@ -8,12 +8,14 @@ from __future__ import annotations
 
 __all__ = [
     "ArmplanError",
+    "CollisionSetupError",
     "InvalidArgumentError",
     "JointLimitError",
     "MissingMeshError",
     "NonFiniteError",
     "QuaternionError",
     "RotationError",
+    "SRDFError",
     "ShapeError",
     "URDFError",
     "UnknownFrameError",
@@ -67,8 +69,16 @@ class URDFError(ArmplanError):
     """A URDF file or string could not be read or parsed (carries the parser's message)."""
 
 
+class SRDFError(URDFError):
+    """An SRDF file could not be read or names links the robot does not have."""
+
+
 class MissingMeshError(URDFError):
     """A mesh referenced by a URDF cannot be found in the file's folder or the package dirs."""
+
+
+class CollisionSetupError(ArmplanError):
+    """A collision world cannot be used as given (a fixed geometry overlaps an obstacle)."""
 
 
 class UnsupportedRobotError(ArmplanError):

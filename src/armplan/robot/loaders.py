@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from ..errors import MissingMeshError, UnknownRobotError, URDFError
+from ..errors import MissingMeshError, SRDFError, UnknownRobotError, URDFError
 from .model import Robot
 from .opw import IRB120_OPW, OPWParameters
 
@@ -34,6 +34,7 @@ __all__ = [
     "available_robots",
     "build_geometry",
     "builtin_urdf_dir",
+    "check_srdf",
     "erd_share_dir",
     "load_robot",
     "robot_from_xml",
@@ -128,6 +129,7 @@ def load_robot(
     ee_frame: str | None = None,
     package_dirs: Sequence[str | os.PathLike[str]] = (),
     locked_joints: Sequence[str] | None = None,
+    srdf: str | os.PathLike[str] | None = None,
 ) -> Robot:
     """Load a robot by built-in name (``irb120``, ``planar2r``, ``planar3r``), by
     example-robot-data name (``ur5``, ``panda``, ...), from a URDF file path, or from URDF XML.
@@ -138,23 +140,33 @@ def load_robot(
         package_dirs: extra folders for ``package://`` meshes.
         locked_joints: joints to remove (held at 0 or their nearest limit); named robots have
             defaults (e.g. the Panda's fingers).
+        srdf: an SRDF file whose ``<disable_collisions>`` pairs are not checked (for a named
+            robot it replaces the shipped one). Pairs on the same or on adjacent links are
+            never checked, SRDF or not.
 
     Raises:
         UnknownRobotError: not a known name, not a file, not XML.
         URDFError: the file cannot be read or parsed (with the parser's message).
         MissingMeshError: a referenced mesh does not exist.
+        SRDFError: the SRDF cannot be read or names links the robot does not have.
     """
     text = os.fspath(name_or_path)
     dirs = [os.fspath(d) for d in package_dirs]
+    srdf_path = None if srdf is None else Path(os.fspath(srdf)).expanduser()
     if text.lstrip().startswith("<"):
         return robot_from_xml(
-            text, name=None, package_dirs=dirs, ee_frame=ee_frame, locked_joints=locked_joints or ()
+            text,
+            name=None,
+            package_dirs=dirs,
+            ee_frame=ee_frame,
+            locked_joints=locked_joints or (),
+            srdf_path=srdf_path,
         )
     key = text.lower()
     if key in BUILTIN_ROBOTS:
         entry = BUILTIN_ROBOTS[key]
         folder = builtin_urdf_dir()
-        return _from_entry(key, entry, folder, folder, dirs, ee_frame, locked_joints)
+        return _from_entry(key, entry, folder, folder, dirs, ee_frame, locked_joints, srdf_path)
     if key in ERD_ROBOTS:
         share = erd_share_dir()
         if share is None:
@@ -163,11 +175,17 @@ def load_robot(
                 "(pip install example-robot-data)"
             )
         folder = share / "example-robot-data" / "robots"
-        return _from_entry(key, ERD_ROBOTS[key], folder, share, dirs, ee_frame, locked_joints)
+        return _from_entry(
+            key, ERD_ROBOTS[key], folder, share, dirs, ee_frame, locked_joints, srdf_path
+        )
     path = Path(text).expanduser()
     if path.is_file():
         return robot_from_file(
-            path, package_dirs=dirs, ee_frame=ee_frame, locked_joints=locked_joints or ()
+            path,
+            package_dirs=dirs,
+            ee_frame=ee_frame,
+            locked_joints=locked_joints or (),
+            srdf_path=srdf_path,
         )
     if path.suffix.lower() in (".urdf", ".xml") or os.sep in text:
         raise URDFError(f"URDF file {text!r} does not exist")
@@ -185,8 +203,11 @@ def _from_entry(
     dirs: list[str],
     ee_frame: str | None,
     locked: Sequence[str] | None,
+    srdf_path: Path | None,
 ) -> Robot:
     srdf = folder / entry.srdf if entry.srdf and (folder / entry.srdf).is_file() else None
+    if srdf_path is not None:
+        srdf = srdf_path
     robot = robot_from_file(
         folder / entry.urdf,
         name=name,
@@ -258,6 +279,8 @@ def robot_from_xml(
     if failure is not None:
         detail = " ".join("".join(captured).split()) or str(failure)
         raise URDFError(f"{source}: the URDF parser rejected it: {detail}")
+    if srdf_path is not None:
+        check_srdf(srdf_path, {link.get("name", "") for link in root.iter("link")})
     model = full
     locked = list(locked_joints)
     if locked:
@@ -334,11 +357,44 @@ def build_geometry(robot: Robot, kind: pin.GeometryType) -> pin.GeometryModel:
 
 
 def _remove_adjacent_pairs(model: pin.Model, geom: pin.GeometryModel) -> None:
+    """Keep only pairs of geometries more than one joint apart.
+
+    ``geom.collisionPairs`` hands out proxies into Pinocchio's vector, not copies: removing
+    while iterating them shifts every proxy to the next pair and skips every other one (an
+    SRDF-less IRB 120 kept base_link–link_1 and link_2–link_3). The kept pairs are copied out
+    as index tuples and the list is rebuilt.
+    """
     objects = geom.geometryObjects
-    for pair in list(geom.collisionPairs):
-        a, b = objects[pair.first].parentJoint, objects[pair.second].parentJoint
-        if a == b or model.parents[a] == b or model.parents[b] == a:
-            geom.removeCollisionPair(pair)
+    parents = [obj.parentJoint for obj in objects]
+    keep = []
+    for first, second in [(p.first, p.second) for p in geom.collisionPairs]:
+        a, b = parents[first], parents[second]
+        if not (a == b or model.parents[a] == b or model.parents[b] == a):
+            keep.append((first, second))
+    geom.removeAllCollisionPairs()
+    for first, second in keep:
+        geom.addCollisionPair(pin.CollisionPair(first, second))
+
+
+def check_srdf(path: Path, links: set[str]) -> None:
+    """Raise SRDFError unless ``path`` is a readable SRDF whose ``<disable_collisions>`` name
+    only links in ``links`` (Pinocchio skips unknown names silently)."""
+    try:
+        root = ET.fromstring(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SRDFError(f"cannot read SRDF file {str(path)!r}: {exc}") from None
+    except ET.ParseError as exc:
+        raise SRDFError(f"{path}: malformed XML: {exc}") from None
+    if root.tag != "robot":
+        raise SRDFError(f"{path}: the root element is <{root.tag}>, an SRDF needs <robot>")
+    for k, entry in enumerate(root.iter("disable_collisions")):
+        for key in ("link1", "link2"):
+            name = entry.get(key)
+            if name not in links:
+                raise SRDFError(
+                    f"{path}: disable_collisions[{k}].{key} = {name!r} is not a link of the "
+                    f"robot; links: {', '.join(sorted(links))}"
+                )
 
 
 @contextlib.contextmanager

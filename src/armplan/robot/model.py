@@ -8,6 +8,7 @@ All poses are of a frame in the robot's base (world) frame.
 from __future__ import annotations
 
 import functools
+import re
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Literal
@@ -30,7 +31,9 @@ _REFERENCES: dict[str, pin.ReferenceFrame] = {
     "local": pin.ReferenceFrame.LOCAL,
     "local_world_aligned": pin.ReferenceFrame.LOCAL_WORLD_ALIGNED,
 }
-EE_FRAME_PREFERENCE = ("tool0", "ee_link", "tcp")
+# Default end effector: the deepest frame named like one of these (whole name or one of its
+# "_"/"-"/"." separated words), in this order of preference; else the tip of the longest chain.
+EE_FRAME_PREFERENCE = ("tool0", "tcp", "ee", "eef", "end_effector", "flange", "hand", "tool")
 
 
 class Robot:
@@ -45,6 +48,8 @@ class Robot:
         srdf_path: SRDF with the disabled self-collision pairs, if known.
         package_dirs: folders that ``package://`` mesh paths resolve against.
         opw: OPW parameters of the chain base → ``tool0`` when known (analytic IK oracle).
+        ee_frame: the end-effector frame; ee_frame_reason says how it was chosen ("given",
+            "named like 'tcp'", "tip of the longest chain").
     """
 
     def __init__(
@@ -84,7 +89,10 @@ class Robot:
         self.upper = frozen(upper)
         self.velocity_limits = frozen(np.asarray(model.velocityLimit, dtype=np.float64))
         self.opw: OPWParameters | None = None  # set by the loader for robots that have them
-        self.ee_frame = self._default_ee_frame() if ee_frame is None else ee_frame
+        if ee_frame is None:
+            self.ee_frame, self.ee_frame_reason = self._default_ee_frame()
+        else:
+            self.ee_frame, self.ee_frame_reason = ee_frame, "given"
         self.ee_frame_id = self.frame_id(self.ee_frame)
 
     # construction helpers -------------------------------------------------------------------
@@ -125,17 +133,32 @@ class Robot:
         xml = planar_arm_urdf(link_lengths, link_radius, name, limits=limits)
         return robot_from_xml(xml, name=name or f"planar{len(link_lengths)}r")
 
-    def _default_ee_frame(self) -> str:
-        for preferred in EE_FRAME_PREFERENCE:
-            if preferred in self.frame_names:
-                return preferred
-        last_joint = self.model.njoints - 1
-        bodies = [
-            f.name
-            for f in self.model.frames
-            if f.parentJoint == last_joint and f.type == pin.FrameType.BODY
-        ]
-        return bodies[-1] if bodies else self.frame_names[-1]
+    def _default_ee_frame(self) -> tuple[str, str]:
+        """(frame, why): the deepest frame named like :data:`EE_FRAME_PREFERENCE`, else the tip
+        of the longest chain (most joints from the base, then most frames)."""
+        frames = list(self.model.frames)
+
+        def depth(fid: int) -> tuple[int, int]:
+            joint, joints = frames[fid].parentJoint, 0
+            while joint > 0:
+                joint, joints = self.model.parents[joint], joints + 1
+            hops = 0
+            while frames[fid].parentFrame != fid and hops < len(frames):
+                fid, hops = frames[fid].parentFrame, hops + 1
+            return joints, hops
+
+        moving = [k for k, f in enumerate(frames) if f.parentJoint > 0]
+        for pattern in EE_FRAME_PREFERENCE:
+            named = [
+                k
+                for k in moving
+                if frames[k].name.lower() == pattern
+                or pattern in re.split(r"[_\-.]+", frames[k].name.lower())
+            ]
+            if named:
+                return frames[max(named, key=depth)].name, f"named like {pattern!r}"
+        candidates = moving or list(range(len(frames)))
+        return frames[max(candidates, key=depth)].name, "tip of the longest chain"
 
     # checks ---------------------------------------------------------------------------------
     def frame_id(self, frame: str) -> int:
@@ -289,4 +312,7 @@ class Robot:
         return build_geometry(self, kind)
 
     def __repr__(self) -> str:
-        return f"Robot({self.name!r}, dof={self.dof}, ee_frame={self.ee_frame!r})"
+        return (
+            f"Robot({self.name!r}, dof={self.dof}, ee_frame={self.ee_frame!r} "
+            f"[{self.ee_frame_reason}])"
+        )
