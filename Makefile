@@ -31,6 +31,7 @@ bench: $(STAMP)
 	$(BIN)/armplan bench fk --robot irb120 --n 10000 --json out/bench/fk-irb120.json
 	$(BIN)/armplan bench fk --robot ur5 --n 10000 --json out/bench/fk-ur5.json
 	$(BIN)/armplan bench cspace --repeats 9 --json out/bench/cspace.json
+	$(BIN)/armplan bench collision --json out/bench/collision.json
 
 clean:
 	rm -rf $(VENV) out .pytest_cache .mypy_cache .ruff_cache

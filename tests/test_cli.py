@@ -315,7 +315,6 @@ def _small_cspace_bench(scene: str, res: float, radius: float) -> dict:
             sampled_repeats=1,
             radii=(radius,),
             thick_resolution=res,
-            checks=200,
         )
     )
 
@@ -326,7 +325,6 @@ def test_bench_cspace_small():
     assert row["iou"] == 1.0 and row["analytic_checks"] < row["sampled_checks"]
     thick = record["thick_links"][0]
     assert thick["k_cells"] >= 1 and 0 <= thick["wasted_free_fraction"] < 1
-    assert record["collision_rate"]["batched_checks_per_s"] > 0
 
 
 def test_bench_cspace_reports_the_minkowski_method():
@@ -347,5 +345,41 @@ def test_bench_cspace_keeps_finished_rows_on_ctrl_c(monkeypatch):
     monkeypatch.setattr(bench, "_thick_row", interrupt)
     record = _small_cspace_bench("segment", 6.0, 0.05)
     assert record["interrupted"] and len(record["scenes"]) == 1 and record["thick_links"] == []
-    assert record["collision_rate"] is None
     assert "interrupted" in bench.format_cspace_report(record)
+
+
+def test_bench_collision_small(tmp_path):
+    out = tmp_path / "collision.json"
+    code = main(
+        [
+            "bench",
+            "collision",
+            "--n",
+            "60",
+            "--self-rate-n",
+            "300",
+            "--repeats",
+            "1",
+            "--quiet",
+            "--json",
+            str(out),
+        ]
+    )
+    assert code == 0
+    record = json.loads(out.read_text())
+    irb, panda = record["scenes"]
+    for row in (irb, panda):
+        methods = {m["method"]: m for m in row["methods"]}
+        assert methods["pinocchio, changeable pairs"]["ratio_to_baseline"] == 1.0
+        assert all(m["mismatches"] == 0 for m in row["methods"] if "pinocchio" not in m["method"])
+        assert row["pairs_decided_at_construction"] > 0
+    assert irb["joint5_sweep_collisions"] == 0 and 0 < irb["self_collision_rate"] < 0.2
+    assert record["versions"]["coal"]
+
+
+def test_srdf_option_reaches_the_robot(tmp_path, capsys):
+    srdf = tmp_path / "bad.srdf"
+    srdf.write_text('<robot><disable_collisions link1="link_1" link2="gripper"/></robot>')
+    code = main(["fk", "--q", "0", "0", "0", "0", "0", "0", "--srdf", str(srdf)])
+    assert code == 2
+    assert "'gripper' is not a link of the robot" in capsys.readouterr().err

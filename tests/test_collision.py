@@ -22,6 +22,7 @@ from armplan.collision import (
     Sphere,
 )
 from armplan.collision.obstacles import triangulate
+from armplan.collision.world import FixedCollisionWarning
 
 
 def _links(q, l1=1.0, l2=0.8):
@@ -149,9 +150,24 @@ def test_camera_frame_obstacles_land_where_the_transform_says(arm):
     np.testing.assert_array_equal(world_cam.in_collision_batch(Q), world_base.in_collision_batch(Q))
 
 
-def test_irb120_collisions_agree_with_the_signed_distance(irb120):
+@pytest.fixture(scope="module")
+def long_tube(irb120):
+    """The IRB 120 as first described, link_4's tube running past joint 5 into link_6 (not
+    forked): its deep cylinder–cylinder penetrations showed the request pitfalls."""
+    xml = irb120.urdf_xml
+    start = xml.index('<link name="link_4">')
+    end = xml.index("</link>", start)
+    tube = (
+        '<link name="link_4"><collision><origin xyz="0.2455 0 0" rpy="0 1.5707963267948966 0"/>'
+        '<geometry><cylinder radius="0.065" length="0.193"/></geometry></collision>'
+    )
+    return armplan.load_robot(xml[:start] + tube + xml[end:], srdf=irb120.srdf_path)
+
+
+def test_irb120_collisions_agree_with_the_signed_distance(long_tube):
     """Regression for the two request pitfalls (see armplan.collision.world): with Pinocchio's
     default requests, 20 % of these configurations came out wrong."""
+    irb120 = long_tube
     world = CollisionWorld(
         irb120, [Box(size=(0.2, 0.2, 0.2), pose=Pose.from_rpy([0.4, 0.0, 0.3], [0, 0, 0]))]
     )
@@ -178,8 +194,9 @@ def test_irb120_collisions_agree_with_the_signed_distance(irb120):
     assert not world.in_collision(np.zeros(6))  # adjacent links touch, but are not checked
 
 
-def test_deep_cylinder_penetration_confirmed_by_sampling(irb120):
+def test_deep_cylinder_penetration_confirmed_by_sampling(long_tube):
     """link_4 and link_6 at this configuration: points of link_6's cylinder inside link_4's."""
+    irb120 = long_tube
     q = irb120.random_configurations(1000, seed=5)[91]
     frames = irb120.fk_frames(q)
     rng = np.random.default_rng(0)
@@ -215,9 +232,15 @@ def test_inflation_grows_convex_links_without_touching_the_robot(irb120):
     assert all(
         o.geometry.getSweptSphereRadius() == 0.0 for o in irb120.collision_model.geometryObjects
     )
-    # at q = 0, link_4 and link_6 are 19 mm apart along the forearm (IRB120.md shapes)
-    assert thin.distance(np.zeros(6)).distance == pytest.approx(0.019, abs=1e-9)
-    assert thick.distance(np.zeros(6)).distance == pytest.approx(0.019 - 0.06, abs=1e-9)
+    # at q = 0 the flange (link_6, ending at x 0.374) is 26 mm from the box's face at x 0.40
+    nearest = thin.distance(np.zeros(6))
+    assert nearest.pair == ("link_6_0", "obstacle:box#0")
+    assert nearest.distance == pytest.approx(0.026, abs=1e-9)
+    # inflated, a fork prong (ending at x 0.340, inner face y 0.0375) against the flange's rim
+    # (x 0.361, radius 0.02) comes first: both grow by 0.03
+    rim = thick.distance(np.zeros(6))
+    assert {rim.pair[0][:6], rim.pair[1][:6]} == {"link_4", "link_6"}
+    assert rim.distance == pytest.approx(math.hypot(0.021, 0.0175) - 0.06, abs=1e-9)
 
 
 def test_other_shapes(arm):
@@ -265,3 +288,111 @@ def test_world_errors(arm, ur5):
         CollisionWorld(ur5, [], inflation=0.01)
     with pytest.raises(armplan.InvalidArgumentError, match="no pairs"):
         CollisionWorld(arm, [], link_radius=0.0).distance([0, 0])
+
+
+def _per_pair(world: CollisionWorld, robot: armplan.Robot, Q, extra_pairs=()):
+    """Reference: every checked pair (plus ``extra_pairs``) decided one by one by the narrow
+    phase, no broad phase; returns (names of each pair, (N, pairs) bool)."""
+    geom = world.geometry.copy()
+    for a, b in extra_pairs:
+        geom.addCollisionPair(pin.CollisionPair(a, b))
+    from armplan.collision.world import reliable_requests
+
+    gdata = reliable_requests(geom.createData())
+    data = robot.model.createData()
+    objs = geom.geometryObjects
+    names = [(objs[p.first].name, objs[p.second].name) for p in geom.collisionPairs]
+    hits = np.zeros((len(Q), len(names)), dtype=bool)
+    for i, q in enumerate(Q):
+        pin.computeCollisions(robot.model, data, geom, gdata, robot.to_pinocchio(q), False)
+        hits[i] = [r.isCollision() for r in gdata.collisionResults]
+    return names, hits
+
+
+PANDA_SCENE = [
+    Box(size=(2, 2, 0.3), pose=Pose.from_rpy([0, 0, -0.151], [0, 0, 0]), name="ground"),
+    Sphere(radius=0.2, pose=Pose.from_rpy([0, 0.1, 1.1], [0, 0, 0]), name="ball"),
+    Box(size=(0.33, 0.33, 0.33), pose=Pose.from_rpy([-0.5, -0.5, 0.75], [0, 0, 0]), name="crate"),
+]
+
+
+def test_broad_phase_verdicts_equal_the_pair_by_pair_reference(panda):
+    world = CollisionWorld(panda, PANDA_SCENE)
+    assert world.broadphase and len(world.fixed_pairs) == 3  # panda_link0 × 3 obstacles
+    Q = panda.random_configurations(300, seed=3)
+    _, hits = _per_pair(world, panda, Q, world.fixed_pairs)
+    expected = hits.any(axis=1)
+    assert 0.1 < expected.mean() < 0.9
+    np.testing.assert_array_equal([world.in_collision(q) for q in Q], expected)
+    np.testing.assert_array_equal(world.in_collision_batch(Q), expected)
+
+
+def test_fixed_geometry_touching_an_obstacle_is_reported_at_construction(panda):
+    sunk = Box(size=(2, 2, 0.3), pose=Pose.from_rpy([0, 0, -0.14], [0, 0, 0]), name="ground")
+    with pytest.raises(armplan.CollisionSetupError, match=r"\('panda_link0', 'ground'\)"):
+        CollisionWorld(panda, [sunk])
+    with pytest.warns(FixedCollisionWarning, match="panda_link0"):
+        warned = CollisionWorld(panda, [sunk], on_fixed_collision="warn")
+    assert warned.fixed_collisions == (("panda_link0", "ground"),)
+    allowed = CollisionWorld(panda, [sunk], allowed=[("panda_link0", "ground")])
+    assert allowed.fixed_pairs == () and allowed.fixed_collisions == ()
+    q = panda.neutral()
+    assert not warned.in_collision(q) and not allowed.in_collision(q)
+    with pytest.raises(armplan.InvalidArgumentError, match="'error' or 'warn'"):
+        CollisionWorld(panda, [sunk], on_fixed_collision="ignore")
+
+
+def test_allowed_pair_changes_the_verdict_exactly_for_that_pair(panda):
+    world = CollisionWorld(panda, PANDA_SCENE)
+    allowed = CollisionWorld(panda, PANDA_SCENE, allowed=[("panda_hand", "ball")])
+    Q = panda.random_configurations(400, seed=4)
+    names, hits = _per_pair(world, panda, Q)
+    named = np.array([a.startswith("panda_hand") and b == "obstacle:ball#0" for a, b in names])
+    assert named.sum() == 1
+    only_named = hits[:, named].any(axis=1) & ~hits[:, ~named].any(axis=1)
+    assert only_named.any()  # some configurations collide only through that pair
+    for q in Q[only_named]:
+        assert world.in_collision(q) and not allowed.in_collision(q)
+    np.testing.assert_array_equal(allowed.in_collision_batch(Q), hits[:, ~named].any(axis=1))
+
+
+@pytest.mark.parametrize(
+    ("pair", "words"),
+    [
+        (("panda_hand", "balll"), "nothing named 'balll'"),
+        (("gripper", "ball"), "links: panda_link0"),
+    ],
+)
+def test_unknown_allowed_names_list_the_valid_ones(panda, pair, words):
+    with pytest.raises(armplan.InvalidArgumentError, match=words) as err:
+        CollisionWorld(panda, PANDA_SCENE, allowed=[pair])
+    assert "obstacles: ground, ball, crate" in str(err.value)
+
+
+def test_point_obstacles_are_checked_without_the_broad_phase(arm):
+    """coal leaves a zero-volume shape's AABB at the origin: the broad phase would miss it."""
+    world = CollisionWorld(arm, [Point(position=[1.3, 0.4])], link_radius=0.05)
+    assert not world.broadphase
+    q = np.array([0.91883352, -1.3900418])  # link 2 within 1.3 cm of the point
+    assert world.distance(q).distance < 0 and world.in_collision(q)
+    assert CollisionWorld(arm, [Sphere(radius=1e-9)], link_radius=0.05).broadphase
+    # the pitfall is still there: coal's broad phase misses this collision
+    from armplan.collision.world import reliable_requests
+
+    gdata = reliable_requests(world.geometry.createData())
+    manager = pin.BroadPhaseManager_SSaPCollisionManager(arm.model, world.geometry, gdata)
+    assert not pin.computeCollisions(arm.model, arm.model.createData(), manager, q, True)
+
+
+def test_irb120_forked_wrist(irb120):
+    """The fork lets joint 5 swing through its whole range at q = 0 (the flange passes
+    between the prongs, ~9 mm from them), and only a few random configurations self-collide
+    (the wrist folded onto the base): IRB120.md."""
+    world = CollisionWorld(irb120)
+    sweep = np.zeros((241, 6))
+    sweep[:, 4] = np.linspace(irb120.lower[4], irb120.upper[4], 241)
+    assert not world.in_collision_batch(sweep).any()
+    clearance = min(world.distance(q).distance for q in sweep[::10])
+    assert 0.005 < clearance < 0.015
+    rate = world.in_collision_batch(irb120.random_configurations(2000, seed=0)).mean()
+    assert 0.03 < rate < 0.12

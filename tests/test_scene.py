@@ -94,3 +94,50 @@ def test_malformed_files(tmp_path: Path):
         parse_scene({"robot": {"name": "planar2r"}, "obstacle": []}, "s.yaml")
     with pytest.raises(SceneError, match=r"robot\.l1: must be a finite number"):
         parse_scene({"robot": {"name": "planar2r", "l1": "long"}}, "s.yaml")
+
+
+def test_urdf_and_srdf_beside_the_scene_and_allowed_collisions(tmp_path: Path):
+    """Relative robot files are read beside the scene; allowed_collisions reach the world."""
+    from armplan.robot.loaders import builtin_urdf_dir
+
+    for name in ("irb120.urdf", "irb120.srdf"):
+        (tmp_path / name).write_text((builtin_urdf_dir() / name).read_text())
+    scene_file = tmp_path / "cell.yaml"
+    scene_file.write_text(
+        "robot: {urdf: irb120.urdf, srdf: irb120.srdf}\n"
+        "obstacles:\n"
+        "  - {type: box, name: table, size: [1, 1, 0.1], pose: {position: [0, 0, 0.0]}}\n"
+        "allowed_collisions: [[base_link, table]]\n"
+    )
+    scene = load_scene(scene_file)
+    assert scene.robot.srdf_path == tmp_path / "irb120.srdf"
+    assert scene.world.allowed == (("base_link", "table"),)
+    assert scene.world.fixed_pairs == ()  # base_link's two boxes against the table: allowed
+    scene_file.write_text(
+        scene_file.read_text().replace("allowed_collisions: [[base_link, table]]\n", "")
+    )
+    with pytest.raises(SceneError, match=r"obstacles: fixed to the world and overlapping"):
+        load_scene(scene_file)
+
+
+@pytest.mark.parametrize(
+    ("allowed", "words"),
+    [
+        ("base_link", r"allowed_collisions: must be a list of \[name, name\] pairs"),
+        ([["base_link"]], r"allowed_collisions: must be a list"),
+        ([["base_link", "tabel"]], r"allowed_collisions: .*nothing named 'tabel'"),
+    ],
+)
+def test_bad_allowed_collisions(allowed, words):
+    data = {"robot": {"name": "irb120"}, "obstacles": [], "allowed_collisions": allowed}
+    with pytest.raises(SceneError, match=words):
+        parse_scene(data, "s.yaml")
+
+
+def test_panda_scene_file_loads_with_its_fixed_pairs_decided():
+    scene = load_scene(Path(__file__).parents[1] / "examples/scenes/panda_pyroboplan.yaml")
+    assert scene.world.broadphase
+    assert len(scene.world.fixed_pairs) == 5  # panda_link0 against each obstacle, once
+    ready = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]  # the Panda's usual ready pose
+    assert scene.world.in_collision(scene.robot.neutral())  # upright, through sphere_1
+    assert not scene.world.in_collision(ready)

@@ -18,7 +18,7 @@ import numpy as np
 from . import ik
 from .errors import ArmplanError, InvalidArgumentError
 from .pose import Pose
-from .robot import available_robots, load_robot
+from .robot import Robot, available_robots, load_robot
 
 __all__ = ["main"]
 
@@ -74,8 +74,12 @@ def cmd_robots(args: argparse.Namespace) -> int:
     return 0
 
 
+def _robot(args: argparse.Namespace) -> Robot:
+    return load_robot(args.robot, srdf=args.srdf)
+
+
 def cmd_fk(args: argparse.Namespace) -> int:
-    robot = load_robot(args.robot)
+    robot = _robot(args)
     q = robot.check_q(_angles(args.q, args.degrees), "--q")
     pose = robot.fk(q, frame=args.frame)
     if args.json:
@@ -94,7 +98,7 @@ def cmd_fk(args: argparse.Namespace) -> int:
 
 
 def cmd_ik(args: argparse.Namespace) -> int:
-    robot = load_robot(args.robot)
+    robot = _robot(args)
     target = _target_pose(args)
     q_current = None if args.q_current is None else _angles(args.q_current, args.degrees)
     result = ik.solve(
@@ -167,7 +171,30 @@ def cmd_bench(args: argparse.Namespace) -> int:
         if args.json:
             print(f"wrote {report.write_json_atomic(args.json, record)}")
         return 130 if record["interrupted"] else 0
-    robot = load_robot(args.robot)
+    if args.bench == "collision":
+        from .bench.collision import (
+            CollisionBenchConfig,
+            format_collision_report,
+            run_collision_benchmark,
+        )
+
+        record = run_collision_benchmark(
+            CollisionBenchConfig(
+                scene_dir=args.scene_dir or "",
+                scenes=tuple(args.scenes),
+                n=args.n,
+                self_rate_n=args.self_rate_n,
+                repeats=args.repeats,
+                threads=args.threads,
+                seed=args.seed,
+            ),
+            progress=not args.quiet,
+        )
+        print(format_collision_report(record))
+        if args.json:
+            print(f"wrote {report.write_json_atomic(args.json, record)}")
+        return 130 if record["interrupted"] else 0
+    robot = _robot(args)
     if args.bench == "ik":
         from .bench.ik import IKBenchConfig, format_ik_report, run_ik_benchmark
 
@@ -307,8 +334,12 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--json", action="store_true", help="JSON in SI units")
     s.set_defaults(func=cmd_fk)
 
+    s.add_argument("--srdf", help="SRDF with the robot's disabled collision pairs")
+    s.set_defaults(func=cmd_fk)
+
     s = sub.add_parser("ik", help="inverse kinematics of one pose")
     s.add_argument("--robot", default="irb120")
+    s.add_argument("--srdf", help="SRDF with the robot's disabled collision pairs")
     s.add_argument("--solver", default="clik", choices=ik.available_solvers())
     s.add_argument("--position", type=float, nargs=3, required=True, metavar=("X", "Y", "Z"))
     s.add_argument("--quaternion", type=float, nargs=4, metavar=("W", "X", "Y", "Z"))
@@ -353,6 +384,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--repeats", type=_positive, default=7)
     for b in list(bsub.choices.values()):
         b.add_argument("--robot", default="irb120")
+        b.add_argument("--srdf", help="SRDF with the robot's disabled collision pairs")
         b.add_argument("--seed", type=int, default=0)
         b.add_argument("--json", metavar="FILE", help="write the record here")
         b.add_argument("--quiet", action="store_true", help="no progress on stderr")
@@ -361,6 +393,24 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--scene-dir", help="folder of the figure scenes (default examples/scenes)")
     b.add_argument("--repeats", type=_positive, default=5)
     b.add_argument("--resolutions", type=float, nargs="+", default=[1.0, 0.5])
+    b.add_argument("--json", metavar="FILE")
+    b.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    b.set_defaults(func=cmd_bench)
+
+    b = bsub.add_parser(
+        "collision", help="collision checks per second and verdicts, vs raw Pinocchio"
+    )
+    b.add_argument("--scene-dir", help="folder of the scenes (default examples/scenes)")
+    b.add_argument(
+        "--scenes", nargs="+", default=["irb120_boxes", "panda_pyroboplan"], metavar="NAME"
+    )
+    b.add_argument("--n", type=_positive, default=2000, help="configurations per scene")
+    b.add_argument(
+        "--self-rate-n", type=_positive, default=10_000, help="IRB 120 self-collision sample"
+    )
+    b.add_argument("--repeats", type=_positive, default=3)
+    b.add_argument("--threads", type=_positive, default=2)
+    b.add_argument("--seed", type=int, default=0)
     b.add_argument("--json", metavar="FILE")
     b.add_argument("--quiet", action="store_true", help="no progress on stderr")
     b.set_defaults(func=cmd_bench)

@@ -1,4 +1,5 @@
-"""``armplan bench cspace``: analytic vs sampled C-spaces, collision-check rates, thick links.
+"""``armplan bench cspace``: analytic vs sampled C-spaces and thick links (collision-check
+rates are ``armplan bench collision``'s).
 
 * per figure scene and resolution: the analytic construction time (median of ``repeats``
   after one warm-up), the sampled one (cell centres, median of ``sampled_repeats`` after one
@@ -6,7 +7,6 @@
   analytic grid with the reference (the sampled grid plus the cells coal finds on the curves of
   point obstacles, :func:`armplan.cspace.scene_cspace.reference_cspace`) and, for the record,
   with the sampled grid alone;
-* collision checks per second for the IRB 120 with 3 boxes, one by one and batched;
 * thick links: for each link radius r, the coal ground truth (c, capsule links) against
   (a) the zero-thickness analytic C-space dilated uniformly by k cells: the smallest k that
   covers it, the free space it then wastes, and two predictions of k — the simple one
@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..collision import Box, CollisionWorld, load_scene
+from ..collision import CollisionWorld, load_scene
 from ..collision.scene import Scene
 from ..cspace.analytic import analytic_cspace
 from ..cspace.grid import CGrid
@@ -40,7 +40,6 @@ from ..cspace.morphology import dilate
 from ..cspace.scene_cspace import build_cspace, iou, planar_lengths, reference_cspace
 from ..cspace.thick import grow_obstacles
 from ..pose import Pose
-from ..robot.loaders import load_robot
 from .report import Progress, format_table, run_metadata
 
 __all__ = ["FIGURE_SCENES", "CSpaceBenchConfig", "format_cspace_report", "run_cspace_benchmark"]
@@ -61,7 +60,6 @@ class CSpaceBenchConfig:
     sampled_repeats: int = 3
     radii: Sequence[float] = (0.02, 0.05, 0.1)
     thick_resolution: float = 1.0
-    checks: int = 5000
     extra: dict[str, Any] = field(default_factory=dict)
 
 
@@ -172,26 +170,6 @@ def _thick_row(scene: Scene, name: str, r: float, config: CSpaceBenchConfig) -> 
     }
 
 
-def _collision_rate(checks: int) -> dict[str, Any]:
-    """Checks per second, IRB 120 among 3 boxes, one by one and batched."""
-    irb = load_robot("irb120")
-    boxes = [
-        Box(size=(0.2, 0.2, 0.2), pose=Pose.from_rpy(p, [0, 0, 0]))
-        for p in ([0.45, 0.0, 0.3], [0.0, 0.4, 0.5], [-0.3, -0.3, 0.2])
-    ]
-    world = CollisionWorld(irb, boxes)
-    Q = irb.random_configurations(checks, 0)
-    _, t_single = _median_time(lambda: [world.in_collision(q) for q in Q], 1)
-    _, t_batch = _median_time(lambda: world.in_collision_batch(Q), 3)
-    return {
-        "robot": "irb120",
-        "boxes": 3,
-        "configurations": checks,
-        "single_checks_per_s": checks / t_single,
-        "batched_checks_per_s": checks / t_batch,
-    }
-
-
 def run_cspace_benchmark(config: CSpaceBenchConfig, progress: bool = False) -> dict[str, Any]:
     """All three parts; progress on stderr, and on Ctrl-C the finished rows are returned
     (``interrupted: true``)."""
@@ -199,10 +177,9 @@ def run_cspace_benchmark(config: CSpaceBenchConfig, progress: bool = False) -> d
     scenes = {name: load_scene(folder / f"{name}.yaml") for name in config.scenes}
     tasks = [("scene", n, res) for n in config.scenes for res in config.resolutions]
     tasks += [("thick", n, r) for n in config.scenes for r in config.radii]
-    bar = Progress(len(tasks) + 1, "bench cspace", progress)
+    bar = Progress(len(tasks), "bench cspace", progress)
     rows: list[dict[str, Any]] = []
     thick: list[dict[str, Any]] = []
-    rate: dict[str, Any] | None = None
     interrupted = False
     try:
         for done, (kind, name, value) in enumerate(tasks, 1):
@@ -211,8 +188,6 @@ def run_cspace_benchmark(config: CSpaceBenchConfig, progress: bool = False) -> d
             else:
                 thick.append(_thick_row(scenes[name], name, value, config))
             bar.update(done)
-        rate = _collision_rate(config.checks)
-        bar.update(len(tasks) + 1)
     except KeyboardInterrupt:
         interrupted = True
     return {
@@ -227,7 +202,6 @@ def run_cspace_benchmark(config: CSpaceBenchConfig, progress: bool = False) -> d
         "interrupted": interrupted,
         "scenes": rows,
         "thick_links": thick,
-        "collision_rate": rate,
         **run_metadata(),
     }
 
@@ -296,13 +270,6 @@ def format_cspace_report(record: dict[str, Any]) -> str:
             ],
         ),
     ]
-    c = record["collision_rate"]
-    if c is None:
-        out.append("(interrupted: collision-check rates not measured)")
-        return "\n".join(out)
-    out.append(
-        f"Collision checks, IRB 120 + 3 boxes: {c['single_checks_per_s']:.0f}/s one by "
-        f"one, {c['batched_checks_per_s']:.0f}/s batched ({record['machine']['cpu_count']}"
-        " cores)"
-    )
+    if record["interrupted"]:
+        out.append("(interrupted: the rows above are the finished ones)")
     return "\n".join(out)

@@ -2,7 +2,7 @@
 
 from .obstacles import Box, Capsule, ConvexMesh, Cylinder, Obstacle, Point, Polygon, Segment, Sphere
 from .scene import Scene, SceneError, load_scene, parse_scene
-from .world import CollisionWorld, DistanceResult
+from .world import CollisionWorld, DistanceResult, FixedCollisionWarning
 
 __all__ = [
     "Box",
@@ -11,6 +11,7 @@ __all__ = [
     "ConvexMesh",
     "Cylinder",
     "DistanceResult",
+    "FixedCollisionWarning",
     "Obstacle",
     "Point",
     "Polygon",

@@ -2,7 +2,8 @@
 
 ::
 
-    robot: {name: planar2r, l1: 1.0, l2: 0.8, link_radius: 0.0}   # or {name: irb120}, {urdf: f}
+    robot: {name: planar2r, l1: 1.0, l2: 0.8, link_radius: 0.0}   # or {name: irb120},
+                                                # {urdf: f, srdf: g} (paths beside the scene)
     frames:
       camera: {position: [0.5, -1.0, 1.2], rpy: [3.14159, 0, 0]}  # base←camera
     obstacles:
@@ -10,6 +11,7 @@
       - {type: segment, points: [[0.2, 1.1], [0.9, 1.3]]}
       - {type: polygon, vertices: [[1.0, -0.6], [1.4, -0.6], [1.2, -0.2]]}
       - {type: box, size: [0.2, 0.2, 0.2], pose: {position: [0.1, 0.1, 1.2]}, frame: camera}
+    allowed_collisions: [[panda_link0, ground]]   # pairs never checked (links, obstacles)
 
 Obstacle types: point, segment, polygon (simple; non-convex ones are triangulated), box,
 sphere, cylinder, capsule, convex_mesh. A pose is ``{position: [x, y, z]}`` plus at most one of
@@ -17,7 +19,9 @@ sphere, cylinder, capsule, convex_mesh. A pose is ``{position: [x, y, z]}`` plus
 Planar arms take their link lengths as ``l1, l2[, l3]`` or ``lengths: [...]``, a
 ``link_radius`` [m] (0 = segments) and optional joint ``limits: [[lower, upper], ...]`` [rad,
 or degrees with ``degrees: true``; ±π by default]; other robots may take ``inflation`` [m].
-Errors name the file, the entry and the field.
+Relative ``urdf``/``srdf`` paths are read from the scene file's folder. An obstacle overlapping
+a geometry fixed to the world (the base on a table it sinks into) is an error unless the pair is
+in ``allowed_collisions``. Errors name the file, the entry and the field.
 """
 
 from __future__ import annotations
@@ -51,6 +55,7 @@ from .world import CollisionWorld
 __all__ = ["OBSTACLE_TYPES", "Scene", "SceneError", "load_scene", "parse_scene"]
 
 PLANAR = {"planar2r": 2, "planar3r": 3}
+TOP_LEVEL_KEYS = ("robot", "frames", "obstacles", "allowed_collisions")
 
 
 class SceneError(ArmplanError, ValueError):
@@ -177,7 +182,18 @@ def _obstacle(entry: Any, index: int, frames: Mapping[str, Pose], source: str) -
         raise _fail(source, f"{where}.{field}", str(exc)) from None
 
 
-def _robot(spec: Any, source: str) -> tuple[Robot, float | None, float]:
+def _relative(value: Any, folder: Path | None, source: str, where: str) -> str:
+    if not isinstance(value, str):
+        raise _fail(source, where, f"must be a file path, got {value!r}")
+    path = Path(value).expanduser()
+    if folder is not None and not path.is_absolute() and not value.lstrip().startswith("<"):
+        beside = folder / path
+        if beside.exists():
+            return str(beside)
+    return value
+
+
+def _robot(spec: Any, source: str, folder: Path | None) -> tuple[Robot, float | None, float]:
     if not isinstance(spec, Mapping) or not ({"name", "urdf"} & set(spec)):
         raise _fail(source, "robot", "needs a mapping with 'name' (or 'urdf')")
     name = str(spec.get("name", "")).lower()
@@ -212,8 +228,12 @@ def _robot(spec: Any, source: str) -> tuple[Robot, float | None, float]:
         except ArmplanError as exc:
             raise _fail(source, "robot", str(exc)) from None
         return robot, planar_radius, 0.0
+    target = (
+        _relative(spec["urdf"], folder, source, "robot.urdf") if "urdf" in spec else spec["name"]
+    )
+    srdf = _relative(spec["srdf"], folder, source, "robot.srdf") if "srdf" in spec else None
     try:
-        robot = load_robot(spec.get("urdf") or spec["name"])
+        robot = load_robot(target, srdf=srdf)
     except ArmplanError as exc:
         raise _fail(source, "robot", str(exc)) from None
     extra_radius: float | None = None
@@ -222,18 +242,31 @@ def _robot(spec: Any, source: str) -> tuple[Robot, float | None, float]:
     return robot, extra_radius, _number(spec, "inflation", source, "robot", 0.0)
 
 
-def parse_scene(data: Any, source: str = "<scene>") -> Scene:
-    """Build a :class:`Scene` from parsed YAML/JSON data (see the module doc)."""
+def _allowed(raw: Any, source: str) -> list[tuple[str, str]]:
+    if raw is None:
+        return []
+    if not isinstance(raw, list) or not all(
+        isinstance(p, list) and len(p) == 2 and all(isinstance(n, str) for n in p) for p in raw
+    ):
+        raise _fail(
+            source, "allowed_collisions", f"must be a list of [name, name] pairs, got {raw!r}"
+        )
+    return [(a, b) for a, b in raw]
+
+
+def parse_scene(data: Any, source: str = "<scene>", folder: Path | None = None) -> Scene:
+    """Build a :class:`Scene` from parsed YAML/JSON data (see the module doc); relative robot
+    file paths are looked up in ``folder`` first."""
     if not isinstance(data, Mapping):
         raise _fail(source, "top level", "a scene must be a mapping with 'robot' and 'obstacles'")
-    unknown = set(data) - {"robot", "frames", "obstacles"}
+    unknown = set(data) - set(TOP_LEVEL_KEYS)
     if unknown:
         raise _fail(
             source,
             "top level",
-            f"unknown key(s) {sorted(unknown)}; valid: robot, frames, obstacles",
+            f"unknown key(s) {sorted(unknown)}; valid: {', '.join(TOP_LEVEL_KEYS)}",
         )
-    robot, link_radius, inflation = _robot(data.get("robot"), source)
+    robot, link_radius, inflation = _robot(data.get("robot"), source, folder)
     frames: dict[str, Pose] = {"base": Pose.identity()}
     raw_frames = data.get("frames") or {}
     if not isinstance(raw_frames, Mapping):
@@ -244,7 +277,14 @@ def parse_scene(data: Any, source: str = "<scene>") -> Scene:
     if not isinstance(raw, list):
         raise _fail(source, "obstacles", "must be a list")
     obstacles = tuple(_obstacle(e, i, frames, source) for i, e in enumerate(raw))
-    world = CollisionWorld(robot, obstacles, frames, link_radius=link_radius, inflation=inflation)
+    allowed = _allowed(data.get("allowed_collisions"), source)
+    try:
+        world = CollisionWorld(
+            robot, obstacles, frames, link_radius=link_radius, inflation=inflation, allowed=allowed
+        )
+    except ArmplanError as exc:
+        where = "allowed_collisions" if "allowed pair" in str(exc) else "obstacles"
+        raise _fail(source, where, str(exc)) from None
     return Scene(robot, world, obstacles, frames, link_radius, source)
 
 
@@ -264,4 +304,4 @@ def load_scene(path: str | Path) -> Scene:
             f"{p}: not valid {'JSON' if p.suffix == '.json' else 'YAML'}: "
             f"{' '.join(str(exc).split())}"
         ) from None
-    return parse_scene(data, str(p))
+    return parse_scene(data, str(p), p.parent)

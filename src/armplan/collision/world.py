@@ -9,6 +9,22 @@ grows the URDF's convex shapes by a swept-sphere radius (not meshes). Obstacles 
 universe joint, placed in the base frame or in a named frame (a camera, with its base←camera
 pose given in ``frames``). Only robot–obstacle and the robot's own self pairs are checked.
 
+Pairs whose answer never changes are decided once, when the world is built: a robot geometry
+fixed to the world (on the universe joint, like a base link) against an obstacle. One that
+collides is an error naming the pair (``on_fixed_collision="error"``, the default: such a world
+collides in every configuration), or a warning after which the pair is ignored
+(``"warn"``). ``allowed`` names further pairs never to check, by link, geometry or obstacle
+name. Queries go through coal's broad phase, so only pairs whose bounding boxes overlap reach
+the narrow phase: single configurations through a spatially sorted sweep-and-prune manager
+(SSaP; about twice as fast as the dynamic AABB tree on the IRB 120, 1.2× on the Panda scene),
+batches through Pinocchio's pool of dynamic AABB-tree managers (the only pool it binds). Both
+gave the narrow phase's verdicts on every configuration tried (see the benchmark); coal's plain
+sweep-and-prune and AABB-tree-array managers did not (1 and 329 of 2,000 Panda configurations
+wrong) and are not used. The broad phase leaves a bounding box without volume (a point
+obstacle, a zero-radius stick link) unplaced, at its local position, where it is paired with the
+wrong shapes: a world holding one is checked pair by pair (``broadphase`` is then False). Every
+step is measured by ``armplan bench collision``.
+
 Three pitfalls of the pinned wheels (pin 4.1 / coal 3.0.3), all switched off by
 :func:`reliable_requests` in every GeometryData armplan uses, the parallel pool's included:
 
@@ -30,20 +46,21 @@ Three pitfalls of the pinned wheels (pin 4.1 / coal 3.0.3), all switched off by
 from __future__ import annotations
 
 import warnings
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any, Literal
 
 import coal
 import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import InvalidArgumentError, UnknownFrameError
+from ..errors import CollisionSetupError, InvalidArgumentError, UnknownFrameError
 from ..pose import Pose
 from ..robot.model import Robot
 from .obstacles import BASE, Obstacle
 
-__all__ = ["CollisionWorld", "DistanceResult", "reliable_requests"]
+__all__ = ["CollisionWorld", "DistanceResult", "FixedCollisionWarning", "reliable_requests"]
 
 OBSTACLE_PREFIX = "obstacle:"
 GJK_TOLERANCE = 1e-9  # [m] coal's default is 1e-6 (see the module doc)
@@ -75,6 +92,18 @@ def reliable_requests(gdata: pin.GeometryData) -> pin.GeometryData:
     return gdata
 
 
+class FixedCollisionWarning(UserWarning):
+    """A geometry fixed to the world overlaps an obstacle; the pair is ignored from then on."""
+
+
+def _has_volume(shape: coal.CollisionGeometry) -> bool:
+    """Whether ``shape``'s bounding box has volume: coal's broad phase leaves a flat or empty
+    box (a point, a zero-radius capsule) where it was, unplaced (checked)."""
+    shape.computeLocalAABB()  # meshes from the URDF have none until asked
+    box = shape.aabb_local
+    return bool(np.all(np.asarray(box.max_) - np.asarray(box.min_) > 0))
+
+
 def _se3(pose: Pose) -> pin.SE3:
     return pin.SE3(pose.rotation, pose.position)
 
@@ -88,6 +117,16 @@ class CollisionWorld:
         frames: named frames, each the pose of that frame in the base frame (base←frame).
         link_radius: rebuild the robot as capsules of this radius [m] along its links.
         inflation: grow the URDF's convex collision shapes by this radius [m].
+        allowed: pairs never checked, each two names of links, robot geometries or obstacles
+            (see :meth:`geometry_names`); an unknown name is an InvalidArgumentError listing
+            the valid ones.
+        on_fixed_collision: a geometry fixed to the world overlapping an obstacle raises
+            CollisionSetupError (``"error"``) or warns FixedCollisionWarning and ignores the
+            pair (``"warn"``).
+
+    Attributes:
+        fixed_pairs: geometry id pairs decided at construction (never checked per query).
+        fixed_collisions: names of those pairs found colliding (only with ``"warn"``).
     """
 
     def __init__(
@@ -97,7 +136,13 @@ class CollisionWorld:
         frames: Mapping[str, Pose] | None = None,
         link_radius: float | None = None,
         inflation: float = 0.0,
+        allowed: Iterable[tuple[str, str]] = (),
+        on_fixed_collision: Literal["error", "warn"] = "error",
     ) -> None:
+        if on_fixed_collision not in ("error", "warn"):
+            raise InvalidArgumentError(
+                f"on_fixed_collision must be 'error' or 'warn', got {on_fixed_collision!r}"
+            )
         self.robot = robot
         self.frames = {BASE: Pose.identity(), "world": Pose.identity(), **dict(frames or {})}
         self.obstacles = tuple(obstacles)
@@ -113,27 +158,44 @@ class CollisionWorld:
             if inflation:
                 self._inflate(geom, inflation)
         robot_ids = list(range(geom.ngeoms))
-        self_pairs = (
+        pairs = (
             [(p.first, p.second) for p in robot.collision_model.collisionPairs]
             if link_radius is None
             else self._stick_self_pairs(geom)
         )
-        geom.removeAllCollisionPairs()
-        for a, b in self_pairs:
-            geom.addCollisionPair(pin.CollisionPair(a, b))
+        self._obstacle_ids: dict[str, list[int]] = {}
         for obstacle in self.obstacles:
             placement = self.frame_pose(obstacle.frame)
+            label = obstacle.name or type(obstacle).__name__.lower()
             for k, (shape, pose) in enumerate(obstacle.parts()):
-                name = f"{OBSTACLE_PREFIX}{obstacle.name or type(obstacle).__name__.lower()}#{k}"
                 oid = geom.addGeometryObject(
-                    pin.GeometryObject(name, 0, _se3(placement @ pose), shape)
+                    pin.GeometryObject(
+                        f"{OBSTACLE_PREFIX}{label}#{k}", 0, _se3(placement @ pose), shape
+                    )
                 )
-                for rid in robot_ids:
-                    geom.addCollisionPair(pin.CollisionPair(rid, oid))
+                self._obstacle_ids.setdefault(label, []).append(oid)
+                pairs.extend((rid, oid) for rid in robot_ids)
         self.geometry = geom
+        self.allowed = tuple((str(a), str(b)) for a, b in allowed)
+        skipped = self._allowed_pairs(self.allowed)
+        pairs = [p for p in pairs if p not in skipped]
+        self.fixed_pairs, self.fixed_collisions = self._decide_fixed(pairs, on_fixed_collision)
+        fixed = set(self.fixed_pairs)
+        geom.removeAllCollisionPairs()
+        for a, b in pairs:
+            if (a, b) not in fixed:
+                geom.addCollisionPair(pin.CollisionPair(a, b))
         self._data = robot.model.createData()
         self._gdata = reliable_requests(geom.createData())
-        self._pool: pin.GeometryPool | None = None
+        # coal's broad phase does not place zero-volume boxes (points, zero-radius capsules):
+        # such worlds are checked pair by pair
+        self.broadphase = all(_has_volume(o.geometry) for o in geom.geometryObjects)
+        self._manager = (
+            pin.BroadPhaseManager_SSaPCollisionManager(robot.model, geom, self._gdata)
+            if self.broadphase
+            else None
+        )
+        self._pool: Any = None
 
     # construction -----------------------------------------------------------------------------
     def frame_pose(self, frame: str) -> Pose:
@@ -143,6 +205,84 @@ class CollisionWorld:
                 f"unknown frame {frame!r} for an obstacle; frames: {', '.join(self.frames)}"
             )
         return self.frames[frame]
+
+    def geometry_names(self) -> dict[str, dict[str, list[int]]]:
+        """Names ``allowed`` accepts, by kind ("links", "geometries", "obstacles"), each with
+        its geometry ids: a link stands for all its geometries, an obstacle for all its parts."""
+        links: dict[str, list[int]] = {}
+        geometries: dict[str, list[int]] = {}
+        frames = self.robot.model.frames
+        obstacle_ids = {i for ids in self._obstacle_ids.values() for i in ids}
+        for gid, obj in enumerate(self.geometry.geometryObjects):
+            if gid in obstacle_ids:
+                continue
+            geometries[obj.name] = [gid]
+            if obj.parentFrame < len(frames):
+                links.setdefault(frames[obj.parentFrame].name, []).append(gid)
+        return {"links": links, "geometries": geometries, "obstacles": dict(self._obstacle_ids)}
+
+    def _label(self, gid: int) -> str:
+        """The name a user gives for geometry ``gid``: its obstacle's or its link's."""
+        for kind in ("obstacles", "links"):
+            for name, ids in self.geometry_names()[kind].items():
+                if gid in ids:
+                    return name
+        return str(self.geometry.geometryObjects[gid].name)
+
+    def _allowed_pairs(self, allowed: Sequence[tuple[str, str]]) -> set[tuple[int, int]]:
+        if not allowed:
+            return set()
+        by_kind = self.geometry_names()
+        names = {n: ids for kind in by_kind.values() for n, ids in kind.items()}
+        skipped: set[tuple[int, int]] = set()
+        for a, b in allowed:
+            for name in (a, b):
+                if name not in names:
+                    valid = "; ".join(f"{k}: {', '.join(v) or '-'}" for k, v in by_kind.items())
+                    raise InvalidArgumentError(
+                        f"allowed pair ({a!r}, {b!r}): nothing named {name!r}; {valid}"
+                    )
+            for i in names[a]:
+                for j in names[b]:
+                    skipped.update({(i, j), (j, i)})
+        return skipped
+
+    def _decide_fixed(
+        self, pairs: Sequence[tuple[int, int]], on_collision: str
+    ) -> tuple[tuple[tuple[int, int], ...], tuple[tuple[str, str], ...]]:
+        """Pairs of two geometries fixed to the world (the universe joint), checked once now,
+        and the names of those that collide (see the module doc)."""
+        objects = self.geometry.geometryObjects
+        fixed = tuple(
+            (a, b) for a, b in pairs if objects[a].parentJoint == 0 and objects[b].parentJoint == 0
+        )
+        colliding = []
+        request = coal.CollisionRequest()
+        request.enable_contact = True
+        request.gjk_tolerance = GJK_TOLERANCE
+        for a, b in fixed:
+            oa, ob = objects[a], objects[b]
+            result = coal.CollisionResult()
+            coal.collide(
+                oa.geometry,
+                coal.Transform3s(oa.placement.rotation, oa.placement.translation),
+                ob.geometry,
+                coal.Transform3s(ob.placement.rotation, ob.placement.translation),
+                request,
+                result,
+            )
+            if result.isCollision():
+                colliding.append((self._label(a), self._label(b)))
+        if colliding:
+            listed = ", ".join(f"({a!r}, {b!r})" for a, b in dict.fromkeys(colliding))
+            message = (
+                f"fixed to the world and overlapping: {listed}; every configuration would "
+                f"collide. Move the obstacle, or allow the pair: allowed=[{listed}]"
+            )
+            if on_collision == "error":
+                raise CollisionSetupError(message)
+            warnings.warn(f"{message}; ignoring these pairs", FixedCollisionWarning, stacklevel=3)
+        return fixed, tuple(colliding)
 
     def _stick_links(self, radius: float) -> pin.GeometryModel:
         """One capsule per link, joint i → joint i+1 (→ the end-effector frame)."""
@@ -207,28 +347,33 @@ class CollisionWorld:
     def in_collision(self, q: ArrayLike) -> bool:
         """Whether configuration ``q`` (dof,) collides (self or with an obstacle)."""
         self.checks += 1
-        return bool(
-            pin.computeCollisions(
-                self.robot.model, self._data, self.geometry, self._gdata, self._pin_q(q), True
+        if self._manager is None:
+            return bool(
+                pin.computeCollisions(
+                    self.robot.model, self._data, self.geometry, self._gdata, self._pin_q(q), True
+                )
             )
+        return bool(
+            pin.computeCollisions(self.robot.model, self._data, self._manager, self._pin_q(q), True)
         )
 
     def in_collision_batch(self, Q: ArrayLike, threads: int = 2) -> NDArray[np.bool_]:
         """Collision of every row of ``Q`` (N, dof), evaluated in parallel by Pinocchio."""
         Q = self.robot.check_batch(Q)
-        if self._pool is None or self._pool.size() < threads:
-            self._pool = pin.GeometryPool(self.robot.model, self.geometry, threads)
-            for gdata in self._pool.getGeometryDatas():
-                reliable_requests(gdata)
-        qs = (
-            np.column_stack([self.robot.chain.to_pinocchio(q) for q in Q])
-            if len(Q)
-            else np.zeros((self.robot.model.nq, 0))
-        )
         self.checks += len(Q)
         if len(Q) == 0:
             return np.zeros(0, dtype=bool)
-        out = pin.computeCollisionsInParallel(threads, self._pool, np.asfortranarray(qs), True)
+        if self._pool is None or self._pool.size() < threads:
+            pool_type = (
+                pin.BroadPhaseManagerPool_DynamicAABBTreeCollisionManager
+                if self.broadphase
+                else pin.GeometryPool
+            )
+            self._pool = pool_type(self.robot.model, self.geometry, threads)
+            for gdata in self._pool.getGeometryDatas():
+                reliable_requests(gdata)
+        qs = self.robot.chain.to_pinocchio_batch(Q)
+        out = pin.computeCollisionsInParallel(threads, self._pool, qs, True)
         return np.asarray(out, dtype=bool)
 
     def pair_distances(self, q: ArrayLike) -> NDArray[np.float64]:
@@ -267,5 +412,6 @@ class CollisionWorld:
     def __repr__(self) -> str:
         return (
             f"CollisionWorld({self.robot.name!r}, {len(self.obstacles)} obstacles, "
-            f"{len(self.geometry.collisionPairs)} pairs)"
+            f"{len(self.geometry.collisionPairs)} pairs checked, {len(self.fixed_pairs)} "
+            "decided at construction)"
         )

@@ -213,6 +213,18 @@ class Chain:
                 out[j.idx_q] = q[j.idx_v]
         return out
 
+    def to_pinocchio_batch(self, Q: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Pinocchio configurations (nq, N), Fortran-ordered as Pinocchio's parallel batch
+        calls want them, of armplan configurations ``Q`` (N, dof)."""
+        out = np.empty((self.model.nq, len(Q)), order="F")
+        for j in self.joints:
+            if j.unbounded:
+                out[j.idx_q] = np.cos(Q[:, j.idx_v])
+                out[j.idx_q + 1] = np.sin(Q[:, j.idx_v])
+            else:
+                out[j.idx_q] = Q[:, j.idx_v]
+        return out
+
     def frame_batch(self, Q: NDArray[np.float64], frame_id: int) -> FKBatch:
         """Poses in the base frame of frame ``frame_id`` for the configurations ``Q`` (N, dof).
 
