@@ -18,6 +18,9 @@ MODULES = [
     "armplan.pose",
     "armplan.errors",
     "armplan.planners",
+    "armplan.planners.grid_search",
+    "armplan.planning",
+    "armplan.collision",
 ]
 
 

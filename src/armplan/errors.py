@@ -13,12 +13,14 @@ __all__ = [
     "JointLimitError",
     "MissingMeshError",
     "NonFiniteError",
+    "PlanningError",
     "QuaternionError",
     "RotationError",
     "SRDFError",
     "ShapeError",
     "URDFError",
     "UnknownFrameError",
+    "UnknownPlannerError",
     "UnknownRobotError",
     "UnknownSolverError",
     "UnsupportedRobotError",
@@ -63,6 +65,15 @@ class UnknownFrameError(ArmplanError, LookupError):
 
 class UnknownSolverError(ArmplanError, LookupError):
     """An IK solver name is not registered (the message lists the registered ones)."""
+
+
+class UnknownPlannerError(ArmplanError, LookupError):
+    """A planner name is not registered (the message lists the registered ones)."""
+
+
+class PlanningError(InvalidArgumentError):
+    """A planning query cannot be posed: start or goal outside the limits or in collision
+    (the message names the joint or the colliding pair)."""
 
 
 class URDFError(ArmplanError):

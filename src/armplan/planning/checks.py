@@ -1,0 +1,156 @@
+"""Validity of states and motions for OMPL, from a :class:`~armplan.collision.CollisionWorld`.
+
+A motion between two configurations is checked at states close enough that no point of the
+robot moves more than ``max_step_m`` between two of them (the sweep bound of
+:mod:`armplan.planning.space`), all in one batched collision call: one Python callback per
+motion instead of one per interpolated state. With the default 5 mm, a board 2 cm thick can
+never be crossed between two checked states. Every path a planner returns is checked again
+(:func:`revalidate`) state by state and motion by motion at half that step, by a fresh
+single-configuration check, before it is handed out.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+from ompl import base as ob
+
+from ..collision import CollisionWorld
+from .space import JointSpace, sweep_radii
+
+__all__ = ["MAX_STEP_M", "CheckCounts", "MotionChecker", "PathCheck", "revalidate"]
+
+MAX_STEP_M = 0.005  # [m] the most any robot point moves between two checked states
+
+
+@dataclass
+class CheckCounts:
+    """Collision work of one query: single states, motions, and configurations checked."""
+
+    states: int = 0
+    motions: int = 0
+    configurations: int = 0
+
+
+@dataclass
+class MotionChecker:
+    """States and motions of ``world``'s robot; ``max_step_m`` as in the module doc."""
+
+    world: CollisionWorld
+    space: JointSpace
+    max_step_m: float = MAX_STEP_M
+    counts: CheckCounts = field(default_factory=CheckCounts)
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.max_step_m) and self.max_step_m > 0):
+            from ..errors import InvalidArgumentError
+
+            raise InvalidArgumentError(f"max_step_m must be > 0 m, got {self.max_step_m}")
+        self.radii = sweep_radii(self.world.robot, self.world.geometry)
+
+    def steps(self, a: NDArray[np.float64], b: NDArray[np.float64], max_step_m: float) -> int:
+        """Intervals a → b needs so that no robot point moves more than ``max_step_m``."""
+        sweep = float(np.abs(self.space.difference(a, b)) @ self.radii)
+        return max(1, math.ceil(sweep / max_step_m))
+
+    def state_free(self, q: NDArray[np.float64]) -> bool:
+        self.counts.states += 1
+        self.counts.configurations += 1
+        within = bool(np.all((q >= self.space.lower - 1e-12) & (q <= self.space.upper + 1e-12)))
+        return within and not self.world.in_collision(q)
+
+    def motion_free(self, a: NDArray[np.float64], b: NDArray[np.float64]) -> bool:
+        """Whether every checked state strictly between a and b (and b) is free; a is the
+        caller's (OMPL checks it as a state)."""
+        self.counts.motions += 1
+        Q = self.space.interpolate(a, b, self.steps(a, b, self.max_step_m))[1:]
+        # coarse to fine (bisection order), in growing batches: a blocked motion, the common
+        # case while a tree grows, is usually rejected by its first few states
+        order = _bisection_order(len(Q))
+        done = 0
+        for size in (8, 56, len(Q)):
+            chunk = Q[order[done : done + size]]
+            if not len(chunk):
+                break
+            self.counts.configurations += len(chunk)
+            threads = 2 if len(chunk) >= 64 else 1
+            if self.world.in_collision_batch(chunk, threads).any():
+                return False
+            done += size
+        return True
+
+    # OMPL adapters ----------------------------------------------------------------------------
+    def validity_function(self):
+        space = self.space
+
+        def valid(state: ob.State) -> bool:
+            return self.state_free(space.to_array(state))
+
+        return valid
+
+    def motion_validator(self, si: ob.SpaceInformation) -> ob.MotionValidator:
+        return _MotionValidator(si, self)
+
+
+def _bisection_order(n: int) -> NDArray[np.intp]:
+    """Indices 0..n-1 with the last (the motion's end) first, then by halving intervals."""
+    if n <= 2:
+        return np.arange(n)[::-1].copy()
+    # key: the trailing zeros of (i + 1) in binary, largest first: midpoints before quarters
+    i = np.arange(1, n + 1)
+    level = np.zeros(n, dtype=np.int64)
+    rest = i.copy()
+    while True:
+        even = (rest % 2 == 0) & (rest > 0)
+        if not even.any():
+            break
+        level[even] += 1
+        rest[even] //= 2
+    order = np.lexsort((i, -level))
+    last = n - 1
+    return np.concatenate([[last], order[order != last]]).astype(np.intp)
+
+
+class _MotionValidator(ob.MotionValidator):
+    """OMPL's motion checks answered by one batched collision call per motion."""
+
+    def __init__(self, si: ob.SpaceInformation, checker: MotionChecker) -> None:
+        super().__init__(si)
+        self._checker = checker
+
+    def checkMotion(self, s1: ob.State, s2: ob.State) -> bool:
+        space = self._checker.space
+        return self._checker.motion_free(space.to_array(s1), space.to_array(s2))
+
+
+@dataclass(frozen=True)
+class PathCheck:
+    """Outcome of :func:`revalidate`: the first bad state or motion, if any."""
+
+    valid: bool
+    configurations: int
+    bad_state: int | None = None
+    bad_motion: int | None = None
+
+
+def revalidate(checker: MotionChecker, path: NDArray[np.float64]) -> PathCheck:
+    """Check every state of ``path`` (k, dof) and every motion between consecutive states at
+    half the planning step, one configuration at a time (not the batch the planner used)."""
+    world, space = checker.world, checker.space
+    n = 0
+    for i, q in enumerate(path):
+        n += 1
+        if world.in_collision(q) or not np.all(
+            (q >= space.lower - 1e-9) & (q <= space.upper + 1e-9)
+        ):
+            return PathCheck(False, n, bad_state=i)
+    for i, (a, b) in enumerate(itertools.pairwise(path)):
+        for q in space.interpolate(a, b, checker.steps(a, b, checker.max_step_m / 2))[1:-1]:
+            n += 1
+            if world.in_collision(q):
+                return PathCheck(False, n, bad_motion=i)
+    return PathCheck(True, n)

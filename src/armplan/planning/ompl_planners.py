@@ -1,0 +1,81 @@
+"""OMPL's geometric planners by name, with their parameters set by name.
+
+``params()`` cannot be reached from Python in the ompl 2.0.1 wheel (its ParamSet is not bound),
+so a parameter ``name=value`` is applied through the planner's own setter: ``range`` →
+``setRange``, ``goal_bias`` → ``setGoalBias``, ``max_nearest_neighbors`` →
+``setMaxNearestNeighbors``; values are converted to the type the setter's getter returns.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from ompl import base as ob
+from ompl import geometric as og
+
+from ..errors import InvalidArgumentError, UnknownPlannerError
+
+__all__ = ["OMPL_PLANNERS", "make_ompl_planner"]
+
+OMPL_PLANNERS = (
+    "RRTConnect",
+    "RRT",
+    "PRM",
+    "PRMstar",
+    "RRTstar",
+    "InformedRRTstar",
+    "BITstar",
+    "FMT",
+    "KPIECE1",
+    "BKPIECE1",
+    "LBKPIECE1",
+)
+
+
+def _setter(name: str) -> str:
+    return "set" + "".join(part[:1].upper() + part[1:] for part in name.split("_"))
+
+
+def make_ompl_planner(
+    name: str, si: ob.SpaceInformation, params: Mapping[str, Any] | None = None
+) -> ob.Planner:
+    """The OMPL planner ``name`` on ``si`` with ``params`` applied (see the module doc)."""
+    if name not in OMPL_PLANNERS:
+        raise UnknownPlannerError(
+            f"unknown OMPL planner {name!r}; OMPL planners: {', '.join(OMPL_PLANNERS)}"
+        )
+    planner = getattr(og, name)(si)
+    for key, value in (params or {}).items():
+        setter = getattr(planner, _setter(key), None)
+        if setter is None:
+            settable = sorted(
+                _param_name(a) for a in dir(planner) if a.startswith("set") and _getter(planner, a)
+            )
+            raise InvalidArgumentError(
+                f"{name} has no parameter {key!r}; parameters: {', '.join(settable)}"
+            )
+        getter = _getter(planner, _setter(key))
+        current = getter() if getter is not None else None
+        try:
+            typed = type(current)(value) if isinstance(current, bool | int | float) else value
+            if isinstance(current, bool) and isinstance(value, str):
+                typed = value.lower() in ("1", "true", "yes", "on")
+            setter(typed)
+        except (TypeError, ValueError) as exc:
+            raise InvalidArgumentError(f"{name} parameter {key}={value!r}: {exc}") from None
+    return planner
+
+
+def _getter(planner: ob.Planner, setter_name: str):
+    base = setter_name[3:]
+    return getattr(planner, "get" + base, None) or getattr(planner, "is" + base, None)
+
+
+def _param_name(setter_name: str) -> str:
+    out: list[str] = []
+    for ch in setter_name[3:]:
+        if ch.isupper() and out:
+            out.append("_")
+        out.append(ch.lower())
+    return "".join(out)

@@ -1,0 +1,159 @@
+"""One planning query through OMPL: a start and a goal configuration in a collision world.
+
+The problem: :class:`~armplan.planning.space.JointSpace` (circle joints wrap), validity and
+motions from :class:`~armplan.planning.checks.MotionChecker`, OMPL's ``SimpleSetup`` and the
+planner by name. The answer is a :class:`PlanResult` whatever happens — solved, timed out,
+approximate — whose path has been re-checked state by state and motion by motion
+(:func:`~armplan.planning.checks.revalidate`). Bad queries raise: a start or goal of the
+wrong length, outside the limits (JointLimitError) or in collision (PlanningError naming the
+pair). OMPL objects live only inside one call, so nothing is left for nanobind to report as
+leaked at exit.
+"""
+
+from __future__ import annotations
+
+import gc
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from ompl import base as ob
+from ompl import geometric as og
+from ompl import util as ou
+
+from .._checks import frozen
+from ..collision import CollisionWorld
+from ..errors import PlanningError
+from .checks import MAX_STEP_M, MotionChecker, revalidate
+from .ompl_planners import make_ompl_planner
+from .space import JointSpace
+
+__all__ = ["PlanResult", "plan", "require_free"]
+
+ou.setLogLevel(ou.LOG_WARN)  # OMPL's Info/Debug lines off; callers may lower the level again
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """A planning query's outcome.
+
+    Attributes:
+        planner: the planner's name.
+        status: "solved", "approximate" (closest state reached, not the goal), "timeout"
+            (nothing within the time), "invalid_path" (re-validation failed; never expected).
+        path: (k, dof) [rad] from start to goal, empty (0, dof) unless solved.
+        length: joint-space length of ``path`` [rad].
+        time_s: planning time (simplification included) [s].
+        states_checked / motions_checked / configurations_checked: collision work.
+        revalidation_checks: configurations the re-validation checked.
+    """
+
+    planner: str
+    status: str
+    path: NDArray[np.float64]
+    length: float
+    time_s: float
+    states_checked: int
+    motions_checked: int
+    configurations_checked: int
+    revalidation_checks: int
+    simplified: bool
+
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+
+def require_free(world: CollisionWorld, q: ArrayLike, name: str) -> NDArray[np.float64]:
+    """``q`` checked for shape, finiteness and limits; PlanningError naming the colliding pair
+    if it collides."""
+    arr = world.robot.require_within_limits(q, name)
+    if world.in_collision(arr):
+        nearest = world.distance(arr)
+        raise PlanningError(
+            f"{name} is in collision: {nearest.pair[0]} against {nearest.pair[1]} "
+            f"({-nearest.distance:.4g} m deep)"
+        )
+    return arr
+
+
+def plan(
+    world: CollisionWorld,
+    start: ArrayLike,
+    goal: ArrayLike,
+    *,
+    planner: str = "RRTConnect",
+    time_limit: float = 1.0,
+    seed: int = 0,
+    simplify: bool = False,
+    params: Mapping[str, Any] | None = None,
+    max_step_m: float = MAX_STEP_M,
+) -> PlanResult:
+    """Plan from ``start`` to ``goal`` (dof,) [rad] among ``world``'s obstacles with the OMPL
+    planner ``planner`` for at most ``time_limit`` seconds; ``seed`` seeds OMPL's random
+    generator (see :func:`seed_ompl`)."""
+    q0 = require_free(world, start, "start")
+    q1 = require_free(world, goal, "goal")
+    space = JointSpace(world.robot)
+    checker = MotionChecker(world, space, max_step_m)
+    seed_ompl(seed)
+    setup = og.SimpleSetup(space.space)
+    si = setup.getSpaceInformation()
+    setup.setStateValidityChecker(checker.validity_function())
+    si.setMotionValidator(checker.motion_validator(si))
+    setup.setStartAndGoalStates(space.new_state(q0), space.new_state(q1))
+    setup.setPlanner(make_ompl_planner(planner, si, params))
+    t0 = time.perf_counter()
+    outcome = setup.solve(float(time_limit))
+    status = _status(outcome, setup)
+    path = np.zeros((0, world.robot.dof))
+    if status == "solved":
+        if simplify:
+            setup.simplifySolution()
+        geometric = setup.getSolutionPath()
+        path = np.array(
+            [space.to_array(geometric.getState(i)) for i in range(geometric.getStateCount())]
+        )
+    elapsed = time.perf_counter() - t0
+    del setup, si
+    gc.collect()
+    checked = 0
+    if status == "solved":
+        verdict = revalidate(checker, path)
+        checked = verdict.configurations
+        if not verdict.valid:
+            status = "invalid_path"
+    return PlanResult(
+        planner=planner,
+        status=status,
+        path=frozen(path if status == "solved" else np.zeros((0, world.robot.dof))),
+        length=space.length(path) if status == "solved" else float("nan"),
+        time_s=elapsed,
+        states_checked=checker.counts.states,
+        motions_checked=checker.counts.motions,
+        configurations_checked=checker.counts.configurations,
+        revalidation_checks=checked,
+        simplified=simplify and status == "solved",
+    )
+
+
+def _status(outcome: ob.PlannerStatus, setup: og.SimpleSetup) -> str:
+    if not outcome:
+        return "timeout"
+    return "solved" if setup.haveExactSolutionPath() else "approximate"
+
+
+_SEEDED: list[int] = []
+
+
+def seed_ompl(seed: int) -> None:
+    """Seed OMPL's random generators. OMPL takes one seed per process, before its first
+    random number (later calls only print an error), so the first seed asked for holds for the
+    whole process: a process that runs the same queries in the same order repeats them. OMPL
+    refuses 0, so seed s is given to OMPL as s + 1."""
+    if not _SEEDED:
+        ou.RNG.setSeed(int(seed) + 1)
+        _SEEDED.append(int(seed))

@@ -1,0 +1,168 @@
+"""A robot's joint space as OMPL sees it, and the joint step that bounds how far the robot moves.
+
+Joints whose limits span the whole turn [-π, π] (or that are unbounded) are circles: OMPL
+``SO2StateSpace`` components, so interpolation and distance take the short way round; the
+others are bounded ``RealVectorStateSpace`` intervals (one of them for a robot without circles).
+Configurations cross this boundary as (dof,) arrays in armplan's joint order.
+
+Sweep bound: a point at distance ρ from a revolute joint's origin moves at most ρ·|Δθ| when
+that joint turns by Δθ, and a prismatic joint moves everything it carries by |Δd|. With R_j an
+upper bound of the distance from joint j's origin to any robot geometry it carries (the joint
+offsets beyond it plus each geometry's offset and bounding radius, by the triangle inequality),
+no point of the robot moves more than ``Σ_j R_j |Δq_j|`` along a straight joint-space motion.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+from ompl import base as ob
+
+from ..robot.model import Robot
+
+__all__ = ["JointSpace", "sweep_radii"]
+
+TWO_PI = 2.0 * math.pi
+
+
+def _is_circle(lower: float, upper: float) -> bool:
+    return not (math.isfinite(lower) and math.isfinite(upper)) or (
+        abs(lower + math.pi) < 1e-9 and abs(upper - math.pi) < 1e-9
+    )
+
+
+def sweep_radii(robot: Robot, geometry: Any = None) -> NDArray[np.float64]:
+    """R_j (dof,) [m per rad; 1 for prismatic joints]: see the module doc. ``geometry`` is the
+    Pinocchio GeometryModel whose shapes count (default: the robot's collision model)."""
+    model = robot.model
+    geom = robot.collision_model if geometry is None else geometry
+    joints = robot.chain.joints
+    radii = np.zeros(robot.dof)
+    for joint in joints:
+        if joint.kind != "revolute":
+            radii[joint.idx_v] = 1.0
+            continue
+        carried = {joint.index}
+        for k in range(joint.index + 1, model.njoints):
+            if model.parents[k] in carried:
+                carried.add(k)
+        reach = 0.0
+        for obj in geom.geometryObjects:
+            if obj.parentJoint not in carried:
+                continue
+            obj.geometry.computeLocalAABB()
+            offset = float(np.linalg.norm(obj.placement.translation))
+            lever = _chain_length(model, obj.parentJoint, joint.index)
+            reach = max(reach, lever + offset + float(obj.geometry.aabb_radius))
+        ee = model.frames[robot.ee_frame_id]
+        if ee.parentJoint in carried:
+            lever = _chain_length(model, ee.parentJoint, joint.index)
+            reach = max(reach, lever + float(np.linalg.norm(ee.placement.translation)))
+        radii[joint.idx_v] = reach
+    return radii
+
+
+def _chain_length(model: Any, joint: int, ancestor: int) -> float:
+    """Sum of the joint offsets from ``ancestor`` (exclusive) down to ``joint`` (inclusive)."""
+    total = 0.0
+    while joint != ancestor and joint > 0:
+        total += float(np.linalg.norm(model.jointPlacements[joint].translation))
+        joint = model.parents[joint]
+    return total
+
+
+@dataclass
+class JointSpace:
+    """OMPL state space of ``robot``'s joints (see the module doc)."""
+
+    robot: Robot
+
+    def __post_init__(self) -> None:
+        lo, hi = self.robot.lower, self.robot.upper
+        self.circle = np.array([_is_circle(a, b) for a, b in zip(lo, hi, strict=True)])
+        self.lower = np.where(self.circle, -math.pi, lo)
+        self.upper = np.where(self.circle, math.pi, hi)
+        dof = self.robot.dof
+        if not self.circle.any():
+            space = ob.RealVectorStateSpace(dof)
+            bounds = ob.RealVectorBounds(dof)
+            for i in range(dof):
+                bounds.setLow(i, float(self.lower[i]))
+                bounds.setHigh(i, float(self.upper[i]))
+            space.setBounds(bounds)
+            self.compound = False
+        else:
+            space = ob.CompoundStateSpace()
+            for i in range(dof):
+                if self.circle[i]:
+                    space.addSubspace(ob.SO2StateSpace(), 1.0)
+                else:
+                    sub = ob.RealVectorStateSpace(1)
+                    sub.setBounds(float(self.lower[i]), float(self.upper[i]))
+                    space.addSubspace(sub, 1.0)
+            self.compound = True
+        self.space = space
+
+    # conversions ----------------------------------------------------------------------------
+    def to_array(self, state: ob.State) -> NDArray[np.float64]:
+        """(dof,) configuration of an OMPL state."""
+        if not self.compound:
+            return np.array(state[0 : self.robot.dof])
+        return np.array(
+            [state[i].value if self.circle[i] else state[i][0] for i in range(self.robot.dof)]
+        )
+
+    def fill(self, state: ob.State, q: NDArray[np.float64]) -> ob.State:
+        """Write configuration ``q`` (dof,) into ``state``; returns it."""
+        values = [float(v) for v in q]
+        if not self.compound:
+            state[0 : self.robot.dof] = values
+            return state
+        for i, v in enumerate(values):
+            if self.circle[i]:
+                state[i].value = _wrap(v)
+            else:
+                state[i][0] = v
+        return state
+
+    def new_state(self, q: NDArray[np.float64]) -> ob.State:
+        return self.fill(self.space.allocState(), q)
+
+    # geometry of motions ----------------------------------------------------------------------
+    def difference(self, a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
+        """b − a, the short way round on circle joints."""
+        d = np.asarray(b, dtype=np.float64) - np.asarray(a, dtype=np.float64)
+        if self.circle.any():
+            d = np.where(self.circle, np.remainder(d + math.pi, TWO_PI) - math.pi, d)
+        return d
+
+    def interpolate(
+        self, a: NDArray[np.float64], b: NDArray[np.float64], steps: int
+    ) -> NDArray[np.float64]:
+        """``steps + 1`` configurations (steps+1, dof) from a to b inclusive, circle joints
+        wrapped into [-π, π)."""
+        t = np.linspace(0.0, 1.0, steps + 1)[:, None]
+        out = a + t * self.difference(a, b)
+        return self.wrap(out)
+
+    def wrap(self, Q: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Circle joints of ``Q`` wrapped into [-π, π)."""
+        if not self.circle.any():
+            return Q
+        return np.where(self.circle, np.remainder(Q + math.pi, TWO_PI) - math.pi, Q)
+
+    def length(self, path: NDArray[np.float64]) -> float:
+        """Joint-space length [rad] of a (k, dof) path (short way round on circles)."""
+        if len(path) < 2:
+            return 0.0
+        steps = [self.difference(a, b) for a, b in itertools.pairwise(path)]
+        return float(sum(np.linalg.norm(s) for s in steps))
+
+
+def _wrap(v: float) -> float:
+    return (v + math.pi) % TWO_PI - math.pi

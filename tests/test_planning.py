@@ -1,0 +1,147 @@
+"""The planning layer: joint spaces, the sweep bound, motions that cannot tunnel, OMPL queries
+re-checked by the closed-form planar test, and every bad query's error."""
+
+from __future__ import annotations
+
+import itertools
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import armplan
+from armplan.collision import CollisionWorld, Polygon, load_scene
+from armplan.cspace.planar_check import PlanarScene
+from armplan.planning import JointSpace, MotionChecker, plan, revalidate, sweep_radii
+
+SCENES = Path(__file__).parents[1] / "examples" / "scenes"
+BOARD = np.array([[0.9, -0.01], [1.7, -0.01], [1.7, 0.01], [0.9, 0.01]])  # 2 cm thick
+
+
+def test_joint_space_circles_and_round_trip(planar2r, irb120):
+    torus, box = JointSpace(planar2r), JointSpace(irb120)
+    assert torus.compound and torus.circle.all()
+    assert not box.compound and not box.circle.any()
+    for space, robot in ((torus, planar2r), (box, irb120)):
+        for q in robot.random_configurations(5, seed=1):
+            np.testing.assert_allclose(space.to_array(space.new_state(q)), q, atol=1e-15)
+    # the short way round through ±π
+    d = torus.difference(np.array([3.0, 0.0]), np.array([-3.0, 0.0]))
+    assert d[0] == pytest.approx(2 * math.pi - 6.0)
+    path = torus.interpolate(np.array([3.0, 0.0]), np.array([-3.0, 0.0]), 4)
+    assert np.all(np.abs(path[:, 0]) >= 3.0 - 1e-12)  # never through 0
+
+
+@pytest.mark.parametrize("name", ["irb120", "panda", "planar2r"])
+def test_sweep_bound_holds_for_every_frame(robots, name):
+    """No frame origin moves further than Σ R_j |Δq_j| (FK by Pinocchio, independent)."""
+    robot = robots[name]
+    radii = sweep_radii(robot)
+    space = JointSpace(robot)
+    rng = np.random.default_rng(2)
+    A = robot.random_configurations(200, seed=3)
+    worst = 0.0
+    for a in A:
+        b = robot.clamp(a + rng.normal(0, 0.05, robot.dof))
+        bound = float(np.abs(space.difference(a, b)) @ radii)
+        fa, fb = robot.fk_frames(a), robot.fk_frames(b)
+        moved = max(float(np.linalg.norm(fa[k].position - fb[k].position)) for k in fa)
+        worst = max(worst, moved / bound)
+    assert 0.1 < worst <= 1.0  # a bound, and not a vacuous one
+
+
+def test_a_thin_board_is_never_crossed(planar2r):
+    world = CollisionWorld(planar2r, [Polygon(vertices=BOARD)], link_radius=0.0)
+    checker = MotionChecker(world, JointSpace(planar2r))
+    a, b = np.array([-0.3, 0.0]), np.array([0.3, 0.0])  # link 1 sweeps through the board
+    assert not world.in_collision(a) and not world.in_collision(b)
+    assert not checker.motion_free(a, b)
+    assert not revalidate(checker, np.array([a, b])).valid
+    coarse = MotionChecker(world, JointSpace(planar2r), max_step_m=2.0)  # one step: tunnels
+    assert coarse.motion_free(a, b)
+
+
+def _planar_truth(scene_file: Path):
+    scene = load_scene(scene_file)
+    polygons = [np.asarray(o.vertices, dtype=float)[:, :2] for o in scene.obstacles]
+    edges = [(p[i], p[(i + 1) % len(p)]) for p in polygons for i in range(len(p))]
+    return scene, PlanarScene([], edges, polygons, 1.0, 0.8)
+
+
+def test_paths_are_free_by_the_closed_form_check(tmp_path):
+    scene_file = tmp_path / "board.yaml"
+    scene_file.write_text(
+        "robot: {name: planar2r}\nobstacles:\n"
+        f"  - {{type: polygon, vertices: {BOARD.tolist()}}}\n"
+        "  - {type: polygon, vertices: [[-1.6, 0.4], [-1.2, 0.4], [-1.2, 0.8], [-1.6, 0.8]]}\n"
+    )
+    scene, truth = _planar_truth(scene_file)
+    start, goal = np.array([-0.3, 0.0]), np.array([0.3, 0.0])
+    for planner in ("RRTConnect", "RRT", "PRM"):
+        result = plan(scene.world, start, goal, planner=planner, time_limit=2.0)
+        assert result.solved, planner
+        np.testing.assert_allclose(result.path[[0, -1]], [start, goal], atol=1e-12)
+        space = JointSpace(scene.robot)
+        dense = np.vstack(
+            [space.interpolate(a, b, 400) for a, b in itertools.pairwise(result.path)]
+        )
+        assert not truth.check(dense).any(), planner
+        assert result.length >= float(np.linalg.norm(space.difference(start, goal)))
+        assert result.motions_checked > 0 and result.revalidation_checks > len(result.path)
+
+
+def test_irb120_query_is_solved_and_revalidated():
+    scene = load_scene(SCENES / "irb120_boxes.yaml")
+    free = [
+        q for q in scene.robot.random_configurations(40, seed=1) if not scene.world.in_collision(q)
+    ]
+    result = plan(scene.world, free[0], free[1], simplify=True)
+    assert result.solved and result.simplified
+    checker = MotionChecker(scene.world, JointSpace(scene.robot), max_step_m=0.001)
+    assert revalidate(checker, result.path).valid  # five times finer than the planner's
+
+
+def test_bad_queries(planar2r, irb120):
+    world = CollisionWorld(planar2r, [Polygon(vertices=BOARD)], link_radius=0.0)
+    free = np.array([-0.3, 0.0])
+    with pytest.raises(armplan.PlanningError, match="goal is in collision: link_1 against"):
+        plan(world, free, np.array([0.0, 0.0]))
+    with pytest.raises(armplan.JointLimitError, match=r"start\[1\]"):
+        plan(CollisionWorld(irb120), np.r_[0, 3.0, 0, 0, 0, 0], np.zeros(6))
+    with pytest.raises(armplan.ShapeError, match=r"shape \(2,\)"):
+        plan(world, [0.1], free)
+    with pytest.raises(armplan.UnknownPlannerError, match="RRTConnect, RRT, PRM"):
+        plan(world, free, np.array([0.3, 0.0]), planner="RRTx")
+    with pytest.raises(
+        armplan.InvalidArgumentError, match="no parameter 'rnage'; parameters:.*range"
+    ):
+        plan(world, free, np.array([0.3, 0.0]), params={"rnage": 0.3})
+    with pytest.raises(armplan.InvalidArgumentError, match="max_step_m must be > 0"):
+        MotionChecker(world, JointSpace(planar2r), max_step_m=0.0)
+
+
+def test_parameters_reach_the_planner(planar2r):
+    from ompl import base as ob
+
+    from armplan.planning import make_ompl_planner
+
+    si = ob.SpaceInformation(JointSpace(planar2r).space)
+    planner = make_ompl_planner("RRTConnect", si, {"range": "0.25"})
+    assert planner.getRange() == 0.25
+
+
+def test_no_nanobind_leak_messages_at_exit():
+    code = (
+        "import numpy as np, armplan\n"
+        "from armplan.collision import CollisionWorld\n"
+        "from armplan.planning import plan\n"
+        "arm = armplan.Robot.planar()\n"
+        "r = plan(CollisionWorld(arm, link_radius=0.0), np.zeros(2), np.ones(2))\n"
+        "print(r.status)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0 and done.stdout.strip() == "solved"
+    assert "leak" not in done.stderr and "Info:" not in done.stderr, done.stderr
