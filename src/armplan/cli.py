@@ -280,6 +280,50 @@ def cmd_cspace(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_plan(args: argparse.Namespace) -> int:
+    from .collision import load_scene
+    from .planning import plan
+
+    scene = load_scene(args.scene)
+    start = scene.robot.check_q(_angles(args.start, args.degrees), "--start")
+    goal = scene.robot.check_q(_angles(args.goal, args.degrees), "--goal")
+    result = plan(
+        scene.world,
+        start,
+        goal,
+        planner=args.planner,
+        time_limit=args.time,
+        seed=args.seed,
+        simplify=args.simplify,
+        params=dict(args.param or []),
+    )
+    record = {
+        "solved": result.solved,
+        "status": result.status,
+        "planner": result.planner,
+        "path": result.path.tolist(),
+        "length": result.length if result.solved else None,
+        "time_s": result.time_s,
+        "collision_checks": {
+            "states": result.states_checked,
+            "motions": result.motions_checked,
+            "configurations": result.configurations_checked,
+            "revalidation": result.revalidation_checks,
+        },
+    }
+    if args.json:
+        print(json.dumps(record))
+    else:
+        print(
+            f"{args.scene}: {result.planner} {result.status} in {1e3 * result.time_s:.1f} ms, "
+            f"{len(result.path)} states, length {result.length:.4f} rad, "
+            f"{result.configurations_checked} configurations checked"
+        )
+        for q in result.path:
+            print(f"  {_fmt_q(q, args.degrees)}")
+    return 0 if result.solved else 1
+
+
 def _save_npy(path: str, grid: np.ndarray) -> None:
     from ._files import atomic_write
 
@@ -435,6 +479,25 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--npy", metavar="FILE", help="boolean grid [i1, i2]")
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=cmd_cspace)
+
+    s = sub.add_parser("plan", help="a collision-free path between two configurations")
+    s.add_argument("--scene", required=True, help="scene file (.yaml/.yml/.json)")
+    s.add_argument("--planner", default="RRTConnect", help="OMPL planner (default RRTConnect)")
+    s.add_argument("--start", type=float, nargs="+", required=True, metavar="Q")
+    s.add_argument("--goal", type=float, nargs="+", required=True, metavar="Q")
+    s.add_argument("--time", type=float, default=1.0, help="time limit [s]")
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--simplify", action="store_true", help="simplify the path (OMPL)")
+    s.add_argument(
+        "--param",
+        type=_solver_option,
+        action="append",
+        metavar="NAME=VALUE",
+        help="planner parameter, e.g. range=0.3 (repeat)",
+    )
+    s.add_argument("--degrees", action="store_true", help="configurations in degrees")
+    s.add_argument("--json", action="store_true")
+    s.set_defaults(func=cmd_plan)
 
     s = sub.add_parser("demo", help="FK and IK of the IRB 120 on built-in defaults")
     s.add_argument("--seed", type=int, default=0)

@@ -73,9 +73,10 @@ def require_free(world: CollisionWorld, q: ArrayLike, name: str) -> NDArray[np.f
     arr = world.robot.require_within_limits(q, name)
     if world.in_collision(arr):
         nearest = world.distance(arr)
+        depth = -nearest.distance
+        how = f"{depth:.4g} m deep" if depth > 1e-12 else "touching"
         raise PlanningError(
-            f"{name} is in collision: {nearest.pair[0]} against {nearest.pair[1]} "
-            f"({-nearest.distance:.4g} m deep)"
+            f"{name} is in collision: {nearest.pair[0]} against {nearest.pair[1]} ({how})"
         )
     return arr
 
