@@ -386,47 +386,19 @@ def test_srdf_option_reaches_the_robot(tmp_path, capsys):
 
 
 def test_plan_command(capsys):
-    scene = "examples/scenes/five_obstacles.yaml"
-    code = main(
-        [
-            "plan",
-            "--scene",
-            scene,
-            "--start",
-            "10",
-            "-20",
-            "--goal",
-            "120",
-            "30",
-            "--degrees",
-            "--json",
-            "--param",
-            "range=0.5",
-        ]
+    query = (
+        "plan --scene examples/scenes/five_obstacles.yaml --start 10 -20 --goal 120 30 --degrees"
     )
+    code = main([*query.split(), "--json", "--param", "range=0.5"])
     out = json.loads(capsys.readouterr().out)
     assert code == 0 and out["solved"] and out["status"] == "solved"
     path = np.array(out["path"])
     np.testing.assert_allclose(np.rad2deg(path[[0, -1]]), [[10, -20], [120, 30]], atol=1e-9)
     assert out["collision_checks"]["motions"] > 0 and out["length"] > 0
+    scene = "examples/scenes/five_obstacles.yaml"
     code = main(["plan", "--scene", scene, "--start", "0", "0", "--goal", "1", "1"])
     assert code == 2 and "goal is in collision: link_2 against" in capsys.readouterr().err
     code = main(["plan", "--scene", scene, "--start", "0", "--goal", "1", "1"])
     assert code == 2 and "--start must have shape (2,)" in capsys.readouterr().err
-    code = main(
-        [
-            "plan",
-            "--scene",
-            scene,
-            "--start",
-            "10",
-            "-20",
-            "--goal",
-            "120",
-            "30",
-            "--degrees",
-            "--planner",
-            "A*",
-        ]
-    )
+    code = main([*query.split(), "--planner", "A*"])
     assert code == 2 and "unknown OMPL planner 'A*'" in capsys.readouterr().err
