@@ -29,7 +29,7 @@ from numpy.typing import NDArray
 from ..collision import CollisionWorld, load_scene
 from ..collision.world import reliable_requests
 from .cspace import default_scene_dir
-from .report import Progress, format_table, run_metadata
+from .report import format_table, run_interruptible, run_metadata
 
 __all__ = ["CollisionBenchConfig", "format_collision_report", "run_collision_benchmark"]
 
@@ -177,15 +177,13 @@ def run_collision_benchmark(config: CollisionBenchConfig, progress: bool = False
     """Every scene of ``config``; on Ctrl-C the finished scenes are returned
     (``interrupted: true``)."""
     folder = Path(config.scene_dir) if config.scene_dir else default_scene_dir()
-    bar = Progress(len(config.scenes), "bench collision", progress)
     rows: list[dict[str, Any]] = []
-    interrupted = False
-    try:
-        for done, name in enumerate(config.scenes, 1):
-            rows.append(_scene_row(name, folder, config))
-            bar.update(done)
-    except KeyboardInterrupt:
-        interrupted = True
+    interrupted = run_interruptible(
+        config.scenes,
+        lambda name: rows.append(_scene_row(name, folder, config)),
+        "bench collision",
+        progress,
+    )
     return {
         "benchmark": "collision",
         "inputs": {

@@ -40,7 +40,7 @@ from ..cspace.morphology import dilate
 from ..cspace.scene_cspace import build_cspace, iou, planar_lengths, reference_cspace
 from ..cspace.thick import grow_obstacles
 from ..pose import Pose
-from .report import Progress, format_table, run_metadata
+from .report import format_table, run_interruptible, run_metadata
 
 __all__ = ["FIGURE_SCENES", "CSpaceBenchConfig", "format_cspace_report", "run_cspace_benchmark"]
 
@@ -177,19 +177,17 @@ def run_cspace_benchmark(config: CSpaceBenchConfig, progress: bool = False) -> d
     scenes = {name: load_scene(folder / f"{name}.yaml") for name in config.scenes}
     tasks = [("scene", n, res) for n in config.scenes for res in config.resolutions]
     tasks += [("thick", n, r) for n in config.scenes for r in config.radii]
-    bar = Progress(len(tasks), "bench cspace", progress)
     rows: list[dict[str, Any]] = []
     thick: list[dict[str, Any]] = []
-    interrupted = False
-    try:
-        for done, (kind, name, value) in enumerate(tasks, 1):
-            if kind == "scene":
-                rows.append(_scene_row(scenes[name], name, value, config))
-            else:
-                thick.append(_thick_row(scenes[name], name, value, config))
-            bar.update(done)
-    except KeyboardInterrupt:
-        interrupted = True
+
+    def run(task: tuple[str, str, float]) -> None:
+        kind, name, value = task
+        if kind == "scene":
+            rows.append(_scene_row(scenes[name], name, value, config))
+        else:
+            thick.append(_thick_row(scenes[name], name, value, config))
+
+    interrupted = run_interruptible(tasks, run, "bench cspace", progress)
     return {
         "benchmark": "cspace",
         "inputs": {

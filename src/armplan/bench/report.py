@@ -7,7 +7,7 @@ import json
 import os
 import platform
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -16,7 +16,14 @@ import numpy as np
 
 from .._files import atomic_write
 
-__all__ = ["Progress", "format_table", "percentile", "run_metadata", "write_json_atomic"]
+__all__ = [
+    "Progress",
+    "format_table",
+    "percentile",
+    "run_interruptible",
+    "run_metadata",
+    "write_json_atomic",
+]
 
 _PACKAGES = ("armplan", "pin", "coal", "ompl", "numpy", "meshcat", "example-robot-data")
 
@@ -84,3 +91,18 @@ class Progress:
             print(f"\r{self.label}: {done}/{self.total}", end="", file=sys.stderr, flush=True)
             if done == self.total:
                 print(file=sys.stderr)
+
+
+def run_interruptible(
+    steps: Sequence[Any], run: Callable[[Any], None], label: str, progress: bool
+) -> bool:
+    """``run(step)`` for each step with progress on stderr; True when Ctrl-C stopped it (what
+    ``run`` kept of the finished steps stays kept)."""
+    bar = Progress(len(steps), label, progress)
+    try:
+        for done, step in enumerate(steps, 1):
+            run(step)
+            bar.update(done)
+    except KeyboardInterrupt:
+        return True
+    return False
