@@ -145,3 +145,106 @@ def test_no_nanobind_leak_messages_at_exit():
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0 and done.stdout.strip() == "solved"
     assert "leak" not in done.stderr and "Info:" not in done.stderr, done.stderr
+
+
+@pytest.fixture(scope="module")
+def five():
+    return load_scene(SCENES / "five_obstacles.yaml")
+
+
+def test_conservative_grid_contains_every_colliding_cell(five):
+    """Every cell holding a colliding configuration is blocked: the plain C-space at the
+    centres, and random configurations anywhere in the cells, checked by the closed form."""
+    from armplan.cspace.scene_cspace import build_cspace
+    from armplan.planning import conservative_grid
+
+    grid = conservative_grid(five.world, 2.0)
+    assert grid.method == "analytic" and all(grid.wrap)
+    assert not (build_cspace(five, "analytic", 2.0).occupied & ~grid.blocked).any()
+    Q = five.robot.random_configurations(20_000, seed=5)
+    hit = five.world.in_collision_batch(Q)
+    cells = np.array([grid.cell_of(q) for q in Q[hit]])
+    assert hit.any() and grid.blocked[tuple(cells.T)].all()
+    assert grid.blocked.mean() < 0.3  # conservative, not everything
+
+
+@pytest.mark.parametrize("method", ["astar", "ucs", "bfs", "greedy"])
+def test_grid_planners_give_free_paths(five, method):
+    _, truth = _planar_truth_of(five)
+    start, goal = np.radians([10, -20]), np.radians([120, 30])
+    result = plan(five.world, start, goal, planner=method, params={"resolution_deg": 2.0})
+    assert result.solved and result.explored > 0
+    np.testing.assert_allclose(result.path[[0, -1]], [start, goal], atol=1e-12)
+    space = JointSpace(five.robot)
+    dense = np.vstack([space.interpolate(a, b, 200) for a, b in itertools.pairwise(result.path)])
+    assert not truth.check(dense).any()
+
+
+def test_astar_is_shortest_on_the_grid_and_expands_least(five):
+    start, goal = np.radians([10, -20]), np.radians([120, 30])
+    runs = {
+        m: plan(five.world, start, goal, planner=m, params={"resolution_deg": 2.0})
+        for m in ("astar", "ucs")
+    }
+    # equal grid costs (test_grid_search); the spliced start and goal differ by under a cell
+    cell = math.radians(2.0) * math.sqrt(2)
+    assert runs["astar"].length == pytest.approx(runs["ucs"].length, abs=2 * cell)
+    assert runs["astar"].explored <= runs["ucs"].explored
+
+
+def test_grid_planner_reports_no_path_on_a_disconnected_space(planar2r):
+    walls = [
+        Polygon(vertices=[[0.5, -0.01], [3, -0.01], [3, 0.01], [0.5, 0.01]]),
+        Polygon(vertices=[[-3, -0.01], [-0.5, -0.01], [-0.5, 0.01], [-3, 0.01]]),
+    ]
+    world = CollisionWorld(planar2r, walls, link_radius=0.0)
+    result = plan(world, np.array([0.5, 0.0]), np.array([-2.5, 0.0]), planner="astar")
+    assert result.status == "no_path" and not result.solved and len(result.path) == 0
+
+
+def test_point_robot_plans_around_a_wall():
+    robot = armplan.Robot.point2d([[0, 10], [0, 6]])
+    assert [j.kind for j in robot.chain.joints] == ["prismatic", "prismatic"]
+    wall = Polygon(vertices=[[4, 0], [5, 0], [5, 5], [4, 5]])
+    world = CollisionWorld(robot, [wall], link_radius=0.0)
+    assert world.in_collision([4.5, 2.0]) and not world.in_collision([5.01, 2.0])
+    for planner in ("astar", "RRTConnect"):
+        result = plan(world, [1.0, 1.0], [9.0, 1.0], planner=planner, time_limit=2.0)
+        assert result.solved, planner
+        dense = np.vstack(
+            [JointSpace(robot).interpolate(a, b, 100) for a, b in itertools.pairwise(result.path)]
+        )
+        inside = (dense[:, 0] >= 4) & (dense[:, 0] <= 5) & (dense[:, 1] <= 5)
+        assert not inside.any() and dense[:, 1].max() > 5, planner
+
+
+def test_registry_lists_ours_and_ompls_and_rejects_bad_parameters(five):
+    from armplan.planning import available_planners
+
+    names = available_planners()
+    assert names[:4] == ("astar", "ucs", "bfs", "greedy") and "RRTConnect" in names
+    start, goal = np.radians([10, -20]), np.radians([120, 30])
+    with pytest.raises(armplan.InvalidArgumentError, match="parameters: resolution_deg"):
+        plan(five.world, start, goal, planner="astar", params={"range": 0.1})
+    with pytest.raises(armplan.UnknownPlannerError, match="planners: astar, ucs, bfs, greedy"):
+        plan(five.world, start, goal, planner="dijkstra")
+
+
+def _planar_truth_of(scene):
+    """The closed-form planar test of a 2R scene (independent of coal)."""
+    from armplan.cspace.section import Disk, planar_shape
+
+    points, edges, polygons, centres, radii = [], [], [], [], []
+    for obstacle in scene.obstacles:
+        shape = planar_shape(obstacle, scene.frames[obstacle.frame])
+        if isinstance(shape, Disk):
+            centres.append(shape.centre)
+            radii.append(shape.radius)
+        elif isinstance(shape, np.ndarray):
+            points.append(shape)
+        elif shape:
+            edges += shape
+            if len(shape) > 1:
+                polygons.append(np.array([a for a, _ in shape]))
+    disks = (np.array(centres).reshape(-1, 2), np.array(radii))
+    return scene, PlanarScene(points, edges, polygons, 1.0, 0.8, disks=disks)

@@ -141,3 +141,61 @@ def test_panda_scene_file_loads_with_its_fixed_pairs_decided():
     ready = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]  # the Panda's usual ready pose
     assert scene.world.in_collision(scene.robot.neutral())  # upright, through sphere_1
     assert not scene.world.in_collision(ready)
+
+
+def test_queries_and_the_point_robot():
+    data = {
+        "robot": {"name": "point2d", "bounds": [[0, 10], [0, 5]], "radius": 0.1},
+        "obstacles": [{"type": "polygon", "vertices": [[4, 0], [5, 0], [5, 4], [4, 4]]}],
+        "queries": [
+            {"name": "across", "start": [1, 1], "goal": [9, 1]},
+            {"name": "up", "start": [1, 1], "goal": [1, 4.5], "degrees": True},
+        ],
+    }
+    scene = parse_scene(data, "map.yaml")
+    assert scene.robot.dof == 2 and scene.link_radius == 0.1
+    assert scene.world.in_collision([4.5, 1.0]) and scene.world.in_collision([3.95, 1.0])
+    assert not scene.world.in_collision([3.85, 1.0])  # radius 0.1 from the wall's face at 4
+    np.testing.assert_array_equal(scene.query("up").goal, [1, 4.5])  # prismatic: no degrees
+    with pytest.raises(SceneError, match="no query 'down'; queries: across, up"):
+        scene.query("down")
+    arm = parse_scene(
+        {
+            "robot": {"name": "planar2r"},
+            "queries": [{"name": "q", "start": [90, 0], "goal": [0, 45], "degrees": True}],
+        },
+        "arm.yaml",
+    )
+    np.testing.assert_allclose(arm.query("q").start, [np.pi / 2, 0])
+
+
+@pytest.mark.parametrize(
+    ("queries", "words"),
+    [
+        ({"name": "a"}, r"queries: must be a list"),
+        ([{"name": "a", "start": [0, 0]}], r"queries\[0\]: a query needs field\(s\) \['goal'\]"),
+        ([{"name": "a", "start": [0], "goal": [0, 0]}], r"queries\[0\]\.start: needs 2 finite"),
+        ([{"name": "a", "start": [0, 0], "goal": [0, "x"]}], r"queries\[0\]\.goal: needs 2"),
+        ([{"name": "a", "start": [0, 0], "goal": [0, 9]}], r"queries\[0\]\.goal: goal\[1\]"),
+        ([{"name": "a", "start": [0, 0], "goal": [0, 0], "degree": True}], r"\['degree'\]"),
+        ([{"name": "a", "start": [0, 0], "goal": [0, 0], "degrees": "no"}], "true or false"),
+        ([{"name": "a", "start": [0, 0], "goal": [0, 0]}] * 2, "used by an earlier query"),
+    ],
+)
+def test_bad_queries_are_named(queries, words):
+    with pytest.raises(SceneError, match=words):
+        parse_scene({"robot": {"name": "planar2r"}, "queries": queries}, "s.yaml")
+
+
+@pytest.mark.parametrize(
+    ("robot", "words"),
+    [
+        ({"name": "point2d"}, "point2d needs 'bounds"),
+        ({"name": "point2d", "bounds": [[0, 1]]}, r"robot\.bounds: bounds must be two"),
+        ({"name": "point2d", "bounds": [[0, 1], [0, 1]], "size": 1}, r"unknown field\(s\)"),
+        ({"name": "point2d", "bounds": [[0, 1], [0, 1]], "radius": -1}, r"robot\.radius: must be >= 0"),
+    ],
+)
+def test_bad_point_robots(robot, words):
+    with pytest.raises(SceneError, match=words):
+        parse_scene({"robot": robot}, "s.yaml")

@@ -1,6 +1,7 @@
 """Collision checking with coal: world obstacles and the robot's own geometry."""
 
 from .obstacles import Box, Capsule, ConvexMesh, Cylinder, Obstacle, Point, Polygon, Segment, Sphere
+from .queries import Query
 from .scene import Scene, SceneError, load_scene, parse_scene
 from .world import CollisionWorld, DistanceResult, FixedCollisionWarning
 
@@ -15,6 +16,7 @@ __all__ = [
     "Obstacle",
     "Point",
     "Polygon",
+    "Query",
     "Scene",
     "SceneError",
     "Segment",

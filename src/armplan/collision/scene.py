@@ -12,16 +12,18 @@
       - {type: polygon, vertices: [[1.0, -0.6], [1.4, -0.6], [1.2, -0.2]]}
       - {type: box, size: [0.2, 0.2, 0.2], pose: {position: [0.1, 0.1, 1.2]}, frame: camera}
     allowed_collisions: [[panda_link0, ground]]   # pairs never checked (links, obstacles)
+    queries: [{name: q1, start: [0, 0], goal: [90, 45], degrees: true}]  # see .queries
 
-Obstacle types: point, segment, polygon (simple; non-convex ones are triangulated), box,
-sphere, cylinder, capsule, convex_mesh. A pose is ``{position: [x, y, z]}`` plus at most one of
+Obstacle types: point, segment, polygon (simple; non-convex ones are triangulated), box, sphere,
+cylinder, capsule, convex_mesh. A pose is ``{position: [x, y, z]}`` plus at most one of
 ``quaternion_wxyz``, ``rpy`` or ``matrix`` (4×4), with ``degrees: true`` for angles in degrees.
-Planar arms take their link lengths as ``l1, l2[, l3]`` or ``lengths: [...]``, a
-``link_radius`` [m] (0 = segments) and optional joint ``limits: [[lower, upper], ...]`` [rad,
-or degrees with ``degrees: true``; ±π by default]; other robots may take ``inflation`` [m].
-Relative ``urdf``/``srdf`` paths are read from the scene file's folder. An obstacle overlapping
-a geometry fixed to the world (the base on a table it sinks into) is an error unless the pair is
-in ``allowed_collisions``. Errors name the file, the entry and the field.
+Planar arms take their link lengths as ``l1, l2[, l3]`` or ``lengths: [...]``, a ``link_radius``
+[m] (0 = segments) and optional joint ``limits: [[lower, upper], ...]`` [rad, or degrees with
+``degrees: true``; ±π by default]; other robots may take ``inflation`` [m]. The point robot of
+the thesis's maps is ``robot: {name: point2d, bounds: [[xmin, xmax], [ymin, ymax]], radius:
+0}``. Relative ``urdf``/``srdf`` paths are read from the scene file's folder. An obstacle
+overlapping a geometry fixed to the world (the base on a table it sinks into) is an error unless
+the pair is in ``allowed_collisions``. Errors name the file, the entry and the field.
 """
 
 from __future__ import annotations
@@ -50,12 +52,14 @@ from .obstacles import (
     Segment,
     Sphere,
 )
+from .queries import Query, parse_queries
 from .world import CollisionWorld
 
 __all__ = ["OBSTACLE_TYPES", "Scene", "SceneError", "load_scene", "parse_scene"]
 
 PLANAR = {"planar2r": 2, "planar3r": 3}
-TOP_LEVEL_KEYS = ("robot", "frames", "obstacles", "allowed_collisions")
+POINT2D_KEYS = ("name", "bounds", "radius")
+TOP_LEVEL_KEYS = ("robot", "frames", "obstacles", "allowed_collisions", "queries")
 
 
 class SceneError(ArmplanError, ValueError):
@@ -72,6 +76,15 @@ class Scene:
     frames: Mapping[str, Pose]
     link_radius: float | None
     source: str
+    queries: tuple[Query, ...] = ()
+
+    def query(self, name: str) -> Query:
+        """The query ``name``; SceneError lists the scene's queries."""
+        for q in self.queries:
+            if q.name == name:
+                return q
+        names = ", ".join(q.name for q in self.queries) or "none"
+        raise SceneError(f"{self.source}: no query {name!r}; queries: {names}")
 
 
 def _fail(source: str, where: str, message: str) -> SceneError:
@@ -198,6 +211,22 @@ def _robot(spec: Any, source: str, folder: Path | None) -> tuple[Robot, float | 
         raise _fail(source, "robot", "needs a mapping with 'name' (or 'urdf')")
     name = str(spec.get("name", "")).lower()
     radius = spec.get("link_radius")
+    if name == "point2d":
+        unknown = sorted(set(spec) - set(POINT2D_KEYS))
+        if unknown:
+            raise _fail(
+                source, "robot", f"unknown field(s) {unknown}; valid: {', '.join(POINT2D_KEYS)}"
+            )
+        if "bounds" not in spec:
+            raise _fail(source, "robot", "point2d needs 'bounds: [[xmin, xmax], [ymin, ymax]]'")
+        point_radius = _number(spec, "radius", source, "robot", 0.0)
+        if point_radius < 0:
+            raise _fail(source, "robot.radius", f"must be >= 0 m, got {point_radius}")
+        try:
+            robot = Robot.point2d(spec["bounds"], point_radius)
+        except ArmplanError as exc:
+            raise _fail(source, "robot.bounds", str(exc)) from None
+        return robot, point_radius, 0.0
     if name in PLANAR:
         n = PLANAR[name]
         if "lengths" in spec:
@@ -285,7 +314,10 @@ def parse_scene(data: Any, source: str = "<scene>", folder: Path | None = None) 
     except ArmplanError as exc:
         where = "allowed_collisions" if "allowed pair" in str(exc) else "obstacles"
         raise _fail(source, where, str(exc)) from None
-    return Scene(robot, world, obstacles, frames, link_radius, source)
+    queries = parse_queries(
+        data.get("queries"), robot, lambda where, message: _fail(source, where, message)
+    )
+    return Scene(robot, world, obstacles, frames, link_radius, source, queries)
 
 
 def load_scene(path: str | Path) -> Scene:

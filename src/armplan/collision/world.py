@@ -1,13 +1,15 @@
 """The collision world: a robot's collision geometry plus world obstacles, checked by coal.
 
-Built on Pinocchio's GeometryModel. Robot geometry comes from the URDF (self-collision pairs
-on the same or adjacent links and the SRDF's disabled pairs are removed, see
+Built on Pinocchio's GeometryModel. Robot geometry comes from the URDF (self-collision pairs on
+the same or adjacent links and the SRDF's disabled pairs are removed, see
 :func:`armplan.robot.loaders.build_geometry`), or, with ``link_radius``, is rebuilt as one
 capsule per link along the segment from each joint to the next (to the end-effector frame for
-the last link): a radius of 0 gives true segments, exact for coal's GJK. ``inflation`` instead
-grows the URDF's convex shapes by a swept-sphere radius (not meshes). Obstacles sit on the
-universe joint, placed in the base frame or in a named frame (a camera, with its base←camera
-pose given in ``frames``). Only robot–obstacle and the robot's own self pairs are checked.
+the last link): a radius of 0 gives true segments, exact for coal's GJK; a chain without length
+(the point robot of :mod:`armplan.robot.point2d`) becomes a sphere, radius 0 a point.
+``inflation`` instead grows the URDF's convex shapes by a swept-sphere radius (not meshes).
+Obstacles sit on the universe joint, placed in the base frame or in a named frame (a camera,
+with its base←camera pose given in ``frames``). Only robot–obstacle and the robot's own self
+pairs are checked.
 
 Pairs whose answer never changes are decided once, when the world is built: a robot geometry
 fixed to the world (on the universe joint, like a base link) against an obstacle. One that
@@ -285,7 +287,8 @@ class CollisionWorld:
         return fixed, tuple(colliding)
 
     def _stick_links(self, radius: float) -> pin.GeometryModel:
-        """One capsule per link, joint i → joint i+1 (→ the end-effector frame)."""
+        """One capsule per link, joint i → joint i+1 (→ the end-effector frame); a chain
+        without length (the point robot's prismatic joints) is a sphere at the end effector."""
         model = self.robot.model
         geom = pin.GeometryModel()
         joints = self.robot.chain.joints
@@ -307,6 +310,10 @@ class CollisionWorld:
                 pin.GeometryObject(
                     f"link_{n + 1}", j.index, pin.SE3(R, tip / 2), coal.Capsule(radius, length)
                 )
+            )
+        if geom.ngeoms == 0 and joints:
+            geom.addGeometryObject(
+                pin.GeometryObject("point", ee.parentJoint, ee.placement, coal.Sphere(radius))
             )
         return geom
 

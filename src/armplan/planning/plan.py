@@ -28,7 +28,7 @@ from .._checks import frozen
 from ..collision import CollisionWorld
 from ..errors import PlanningError
 from .checks import MAX_STEP_M, MotionChecker, revalidate
-from .ompl_planners import make_ompl_planner
+from .registry import make_planner
 from .space import JointSpace
 
 __all__ = ["PlanResult", "plan", "require_free"]
@@ -43,12 +43,15 @@ class PlanResult:
     Attributes:
         planner: the planner's name.
         status: "solved", "approximate" (closest state reached, not the goal), "timeout"
-            (nothing within the time), "invalid_path" (re-validation failed; never expected).
+            (nothing within the time), "no_path" (a complete planner proved there is none),
+            "invalid_path" (re-validation failed; never expected).
         path: (k, dof) [rad] from start to goal, empty (0, dof) unless solved.
         length: joint-space length of ``path`` [rad].
         time_s: planning time (simplification included) [s].
         states_checked / motions_checked / configurations_checked: collision work.
         revalidation_checks: configurations the re-validation checked.
+        explored: states the planner explored (its graph's vertices; cells a grid search
+            expanded).
     """
 
     planner: str
@@ -61,6 +64,7 @@ class PlanResult:
     configurations_checked: int
     revalidation_checks: int
     simplified: bool
+    explored: int
 
     @property
     def solved(self) -> bool:
@@ -93,9 +97,9 @@ def plan(
     params: Mapping[str, Any] | None = None,
     max_step_m: float = MAX_STEP_M,
 ) -> PlanResult:
-    """Plan from ``start`` to ``goal`` (dof,) [rad] among ``world``'s obstacles with the OMPL
-    planner ``planner`` for at most ``time_limit`` seconds; ``seed`` seeds OMPL's random
-    generator (see :func:`seed_ompl`)."""
+    """Plan from ``start`` to ``goal`` (dof,) [rad] among ``world``'s obstacles with the planner
+    ``planner`` (a name of :func:`~armplan.planning.registry.available_planners`) for at most
+    ``time_limit`` seconds; ``seed`` seeds OMPL's random generator (see :func:`seed_ompl`)."""
     q0 = require_free(world, start, "start")
     q1 = require_free(world, goal, "goal")
     space = JointSpace(world.robot)
@@ -106,10 +110,12 @@ def plan(
     setup.setStateValidityChecker(checker.validity_function())
     si.setMotionValidator(checker.motion_validator(si))
     setup.setStartAndGoalStates(space.new_state(q0), space.new_state(q1))
-    setup.setPlanner(make_ompl_planner(planner, si, params))
+    chosen = make_planner(planner, si, world, params)
+    setup.setPlanner(chosen)
     t0 = time.perf_counter()
     outcome = setup.solve(float(time_limit))
     status = _status(outcome, setup)
+    explored = explored_states(chosen, si)
     path = np.zeros((0, world.robot.dof))
     if status == "solved":
         if simplify:
@@ -119,7 +125,7 @@ def plan(
             [space.to_array(geometric.getState(i)) for i in range(geometric.getStateCount())]
         )
     elapsed = time.perf_counter() - t0
-    del setup, si
+    del setup, si, chosen
     gc.collect()
     checked = 0
     if status == "solved":
@@ -138,10 +144,24 @@ def plan(
         configurations_checked=checker.counts.configurations,
         revalidation_checks=checked,
         simplified=simplify and status == "solved",
+        explored=explored,
     )
 
 
+def explored_states(planner: ob.Planner, si: ob.SpaceInformation) -> int:
+    """Cells a grid planner expanded (its ``expanded``), else the vertices of the planner's
+    graph (OMPL's ``getPlannerData``; a Python planner may not override it, see STACK-NOTES)."""
+    expanded = getattr(planner, "expanded", None)
+    if expanded is not None:
+        return len(expanded)
+    data = ob.PlannerData(si)
+    planner.getPlannerData(data)
+    return int(data.numVertices())
+
+
 def _status(outcome: ob.PlannerStatus, setup: og.SimpleSetup) -> str:
+    if outcome.getStatus() == ob.PlannerStatus.INFEASIBLE:
+        return "no_path"
     if not outcome:
         return "timeout"
     return "solved" if setup.haveExactSolutionPath() else "approximate"

@@ -133,6 +133,18 @@ class Robot:
         xml = planar_arm_urdf(link_lengths, link_radius, name, limits=limits)
         return robot_from_xml(xml, name=name or f"planar{len(link_lengths)}r")
 
+    @classmethod
+    def point2d(
+        cls, bounds: Sequence[Sequence[float]], radius: float = 0.0, name: str = "point2d"
+    ) -> Robot:
+        """A point (disk of ``radius`` [m]) in the map ``[[xmin, xmax], [ymin, ymax]]`` [m]:
+        two prismatic joints (see :mod:`armplan.robot.point2d`); its collision world takes
+        ``link_radius=radius``."""
+        from .loaders import robot_from_xml
+        from .point2d import point_robot_urdf
+
+        return robot_from_xml(point_robot_urdf(bounds, radius, name), name=name, ee_frame="tool0")
+
     def _default_ee_frame(self) -> tuple[str, str]:
         """(frame, why): the deepest frame named like :data:`EE_FRAME_PREFERENCE`, else the tip
         of the longest chain (most joints from the base, then most frames)."""

@@ -67,9 +67,11 @@ def revolute_joint(
     lower: float,
     upper: float,
     velocity: float,
+    kind: str = "revolute",
 ) -> str:
+    """A revolute (or, with ``kind="prismatic"``, prismatic) joint with limits."""
     return (
-        f'  <joint name="{name}" type="revolute">\n'
+        f'  <joint name="{name}" type="{kind}">\n'
         f'    <parent link="{parent}"/><child link="{child}"/>\n'
         f'    <origin xyz="{_num(xyz)}" rpy="{_num(rpy)}"/><axis xyz="{_num(axis)}"/>\n'
         f'    <limit lower="{float(lower)!r}" upper="{float(upper)!r}" effort="0" '
