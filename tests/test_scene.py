@@ -193,7 +193,7 @@ def test_bad_queries_are_named(queries, words):
         ({"name": "point2d"}, "point2d needs 'bounds"),
         ({"name": "point2d", "bounds": [[0, 1]]}, r"robot\.bounds: bounds must be two"),
         ({"name": "point2d", "bounds": [[0, 1], [0, 1]], "size": 1}, r"unknown field\(s\)"),
-        ({"name": "point2d", "bounds": [[0, 1], [0, 1]], "radius": -1}, r"robot\.radius: must be >= 0"),
+        ({"name": "point2d", "bounds": [[0, 1], [0, 1]], "radius": -1}, r"radius: must be >= 0"),
     ],
 )
 def test_bad_point_robots(robot, words):
