@@ -401,4 +401,21 @@ def test_plan_command(capsys):
     code = main(["plan", "--scene", scene, "--start", "0", "--goal", "1", "1"])
     assert code == 2 and "--start must have shape (2,)" in capsys.readouterr().err
     code = main([*query.split(), "--planner", "A*"])
-    assert code == 2 and "unknown OMPL planner 'A*'" in capsys.readouterr().err
+    assert code == 2 and "unknown planner 'A*'; planners: astar" in capsys.readouterr().err
+
+
+def test_plan_by_query_with_a_grid_planner(tmp_path, capsys):
+    scene = tmp_path / "map.yaml"
+    scene.write_text(
+        "robot: {name: point2d, bounds: [[0, 10], [0, 6]]}\n"
+        "obstacles: [{type: polygon, vertices: [[4, 0], [5, 0], [5, 5], [4, 5]]}]\n"
+        "queries: [{name: over, start: [1, 1], goal: [9, 1]}]\n"
+    )
+    code = main(["plan", "--scene", str(scene), "--query", "over", "--planner", "astar", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code == 0 and out["solved"] and out["explored"] > 0
+    assert max(y for _, y in out["path"]) > 5  # over the wall
+    code = main(["plan", "--scene", str(scene), "--query", "over", "--start", "1", "1"])
+    assert code == 2 and "not both" in capsys.readouterr().err
+    code = main(["plan", "--scene", str(scene), "--goal", "1", "1"])
+    assert code == 2 and "--query NAME" in capsys.readouterr().err

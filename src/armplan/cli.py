@@ -285,8 +285,16 @@ def cmd_plan(args: argparse.Namespace) -> int:
     from .planning import plan
 
     scene = load_scene(args.scene)
-    start = scene.robot.check_q(_angles(args.start, args.degrees), "--start")
-    goal = scene.robot.check_q(_angles(args.goal, args.degrees), "--goal")
+    if args.query is not None:
+        if args.start is not None or args.goal is not None:
+            raise InvalidArgumentError("give --query NAME or --start and --goal, not both")
+        query = scene.query(args.query)
+        start, goal = query.start, query.goal
+    elif args.start is None or args.goal is None:
+        raise InvalidArgumentError("give --start Q... and --goal Q..., or --query NAME")
+    else:
+        start = scene.robot.check_q(_angles(args.start, args.degrees), "--start")
+        goal = scene.robot.check_q(_angles(args.goal, args.degrees), "--goal")
     result = plan(
         scene.world,
         start,
@@ -304,6 +312,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
         "path": result.path.tolist(),
         "length": result.length if result.solved else None,
         "time_s": result.time_s,
+        "explored": result.explored,
         "collision_checks": {
             "states": result.states_checked,
             "motions": result.motions_checked,
@@ -316,8 +325,9 @@ def cmd_plan(args: argparse.Namespace) -> int:
     else:
         print(
             f"{args.scene}: {result.planner} {result.status} in {1e3 * result.time_s:.1f} ms, "
-            f"{len(result.path)} states, length {result.length:.4f} rad, "
-            f"{result.configurations_checked} configurations checked"
+            f"{len(result.path)} states, length {result.length:.4f}, "
+            f"{result.configurations_checked} configurations checked, {result.explored} "
+            "states explored"
         )
         for q in result.path:
             print(f"  {_fmt_q(q, args.degrees)}")
@@ -482,9 +492,15 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("plan", help="a collision-free path between two configurations")
     s.add_argument("--scene", required=True, help="scene file (.yaml/.yml/.json)")
-    s.add_argument("--planner", default="RRTConnect", help="OMPL planner (default RRTConnect)")
-    s.add_argument("--start", type=float, nargs="+", required=True, metavar="Q")
-    s.add_argument("--goal", type=float, nargs="+", required=True, metavar="Q")
+    s.add_argument(
+        "--planner",
+        default="RRTConnect",
+        help="astar, ucs, bfs, greedy (grid search, 2-3 joints) or an OMPL planner: "
+        "RRTConnect (default), RRT, PRM, PRMstar, RRTstar, BITstar, KPIECE1, ...",
+    )
+    s.add_argument("--start", type=float, nargs="+", metavar="Q")
+    s.add_argument("--goal", type=float, nargs="+", metavar="Q")
+    s.add_argument("--query", metavar="NAME", help="a query of the scene file instead")
     s.add_argument("--time", type=float, default=1.0, help="time limit [s]")
     s.add_argument("--seed", type=int, default=0)
     s.add_argument("--simplify", action="store_true", help="simplify the path (OMPL)")
