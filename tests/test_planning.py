@@ -248,3 +248,25 @@ def _planar_truth_of(scene):
                 polygons.append(np.array([a for a, _ in shape]))
     disks = (np.array(centres).reshape(-1, 2), np.array(radii))
     return scene, PlanarScene(points, edges, polygons, 1.0, 0.8, disks=disks)
+
+
+QUERY_SCENES = sorted(p.name for p in SCENES.glob("*.yaml") if "queries:" in p.read_text())
+
+
+def test_the_shipped_suite_has_queries_everywhere_planning_is_meant():
+    assert len(QUERY_SCENES) >= 12
+    assert {"irb120_table.yaml", "irb120_shelf.yaml", "irb120_opening.yaml"} <= set(QUERY_SCENES)
+    assert {"map_walls.yaml", "map_narrow.yaml"} <= set(QUERY_SCENES)
+
+
+@pytest.mark.parametrize("name", QUERY_SCENES)
+def test_every_shipped_query_is_free_and_solved(name):
+    """Starts and goals free; RRTConnect solves each query and its path re-validates (the
+    planner's own re-validation, then at 1 mm)."""
+    scene = load_scene(SCENES / name)
+    assert scene.queries
+    fine = MotionChecker(scene.world, JointSpace(scene.robot), max_step_m=0.001)
+    for query in scene.queries:
+        result = plan(scene.world, query.start, query.goal, time_limit=5.0)
+        assert result.solved, (name, query.name, result.status)
+        assert revalidate(fine, result.path).valid

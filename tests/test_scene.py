@@ -20,6 +20,8 @@ def test_yaml_and_json_describe_the_same_scene():
     Q = a.robot.random_configurations(400, seed=1)
     np.testing.assert_array_equal(a.world.in_collision_batch(Q), b.world.in_collision_batch(Q))
     assert a.link_radius == 0.0 and a.robot.dof == 2
+    assert [q.name for q in a.queries] == [q.name for q in b.queries] == ["q1", "q2", "q3"]
+    np.testing.assert_array_equal(a.query("q3").goal, b.query("q3").goal)
 
 
 def test_camera_frame_is_base_from_camera():

@@ -11,3 +11,7 @@ obstacles:
      vertices: [[-1.5, -0.6], [-0.9, -0.6], [-0.9, -0.45], [-1.3, -0.45], [-1.3, 0.2], [-1.5, 0.2]]}
   - {type: box, size: [0.3, 0.2, 0.5], pose: {position: [0.4, 1.0, 1.5]}, frame: camera,
      name: crate}
+queries:  # joint angles in degrees; the straight joint-space segment collides
+  - {name: q1, start: [-47.2, 4.1], goal: [58.6, -80.9], degrees: true}
+  - {name: q2, start: [-130.3, 103.7], goal: [61.3, 4.5], degrees: true}
+  - {name: q3, start: [10.0, -20.0], goal: [120.0, 30.0], degrees: true}

@@ -5,3 +5,6 @@ obstacles:
   - {type: polygon, name: crate, vertices: [[-1.3, -0.2], [-0.9, -0.2], [-0.9, 0.3], [-1.3, 0.3]]}
   - {type: segment, name: rail, points: [[0.6, 0.9], [1.3, 0.2]]}
   - {type: point, name: pin, position: [0.2, -1.2]}
+queries:  # joint angles in degrees; the straight joint-space segment collides
+  - {name: q1, start: [-105.6, 137.0], goal: [134.5, 39.0], degrees: true}
+  - {name: q2, start: [110.2, -118.8], goal: [-9.9, -71.3], degrees: true}
