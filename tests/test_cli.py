@@ -6,6 +6,7 @@ import json
 import math
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -419,3 +420,62 @@ def test_plan_by_query_with_a_grid_planner(tmp_path, capsys):
     assert code == 2 and "not both" in capsys.readouterr().err
     code = main(["plan", "--scene", str(scene), "--goal", "1", "1"])
     assert code == 2 and "--query NAME" in capsys.readouterr().err
+
+
+@pytest.fixture
+def small_suite(tmp_path):
+    suite = tmp_path / "suite"
+    suite.mkdir()
+    for name in ("segment.yaml", "map_walls.yaml"):
+        (suite / name).write_text((Path("examples/scenes") / name).read_text())
+    return suite
+
+
+def test_bench_plan_writes_logs_a_planner_arena_database_and_a_summary(small_suite, tmp_path):
+    import sqlite3
+
+    out = tmp_path / "out"
+    argv = f"bench plan --suite {small_suite} --planners RRTConnect,astar --runs 2 --time 2"
+    assert main([*argv.split(), "--out", str(out), "--quiet"]) == 0
+    record = json.loads((out / "summary.json").read_text())
+    assert len(record["inputs"]["problems"]) == 4 and len(record["logs"]) == 4
+    con = sqlite3.connect(out / "plan.db")
+    planners = {r[0] for r in con.execute("SELECT name FROM plannerConfigs")}
+    assert planners == {"geometric_RRTConnect", "geometric_astar"}
+    rows = con.execute(
+        "SELECT solved, configurations_checked, motions_checked, explored_states, revalidated "
+        "FROM runs"
+    ).fetchall()
+    con.close()
+    assert len(rows) == 4 * 2 * 2
+    assert all(solved == 1 and revalidated == 1 for solved, *_, revalidated in rows)
+    assert all(c > 0 and m > 0 and e > 0 for _, c, m, e, _ in rows)
+    assert {r["planner"] for r in record["rows"]} == {"RRTConnect", "astar"}
+    assert all(r["success"] == 1.0 and r["revalidated"] == r["solved"] for r in record["rows"])
+
+
+def test_bench_plan_keeps_finished_problems_on_ctrl_c(small_suite, tmp_path, monkeypatch):
+    import armplan.bench.plan as bench
+
+    real = bench._run_problem
+    calls = []
+
+    def once_then_interrupt(*args, **kwargs):
+        calls.append(1)
+        if len(calls) > 1:
+            raise KeyboardInterrupt
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(bench, "_run_problem", once_then_interrupt)
+    record = bench.run_plan_benchmark(
+        bench.PlanBenchConfig(str(small_suite), ("RRTConnect",), runs=1, out=str(tmp_path / "o"))
+    )
+    assert record["interrupted"] and len(record["logs"]) == 1 and len(record["rows"]) == 1
+    assert Path(record["database"]).is_file()
+
+
+def test_bench_plan_bad_input(small_suite, tmp_path, capsys):
+    code = main(["bench", "plan", "--suite", str(small_suite), "--planners", "RRTx"])
+    assert code == 2 and "unknown planner(s) ['RRTx']" in capsys.readouterr().err
+    code = main(["bench", "plan", "--suite", str(tmp_path / "nothing")])
+    assert code == 2 and "neither a folder nor a scene file" in capsys.readouterr().err

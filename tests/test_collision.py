@@ -4,6 +4,7 @@ GJK warm-start pitfall."""
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
@@ -396,3 +397,21 @@ def test_irb120_forked_wrist(irb120):
     assert 0.005 < clearance < 0.015
     rate = world.in_collision_batch(irb120.random_configurations(2000, seed=0)).mean()
     assert 0.03 < rate < 0.12
+
+
+@pytest.mark.parametrize("scene_name", ["panda_pyroboplan", "irb120_boxes", "map_walls"])
+def test_margin_collides_exactly_within_the_distance(scene_name):
+    """A configuration collides with ``margin`` m iff its closest checked pair is nearer than
+    that (coal's signed distances), one by one and batched, broad phase or not."""
+    from armplan.collision import load_scene
+
+    scene = load_scene(Path(__file__).parents[1] / "examples/scenes" / f"{scene_name}.yaml")
+    wide = scene.world.expanded(0.01)
+    assert wide.margin == 0.01 and wide.fixed_pairs == scene.world.fixed_pairs
+    Q = scene.robot.random_configurations(300, seed=8)
+    near = np.array([scene.world.pair_distances(q).min() < 0.01 for q in Q])
+    assert (near & ~scene.world.in_collision_batch(Q)).any()  # the margin changes verdicts
+    np.testing.assert_array_equal([wide.in_collision(q) for q in Q], near)
+    np.testing.assert_array_equal(wide.in_collision_batch(Q), near)
+    with pytest.raises(armplan.InvalidArgumentError, match="margin must be >= 0"):
+        CollisionWorld(scene.robot, margin=-0.1)

@@ -60,8 +60,8 @@ def test_a_thin_board_is_never_crossed(planar2r):
     assert not world.in_collision(a) and not world.in_collision(b)
     assert not checker.motion_free(a, b)
     assert not revalidate(checker, np.array([a, b])).valid
-    coarse = MotionChecker(world, JointSpace(planar2r), max_step_m=2.0)  # one step: tunnels
-    assert coarse.motion_free(a, b)
+    # sampling a few states alone tunnels: the board lies between them
+    assert not world.in_collision_batch(JointSpace(planar2r).interpolate(a, b, 3)).any()
 
 
 def _planar_truth(scene_file: Path):

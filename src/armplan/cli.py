@@ -11,6 +11,7 @@ import ast
 import json
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any, NoReturn
 
 import numpy as np
@@ -170,6 +171,24 @@ def cmd_bench(args: argparse.Namespace) -> int:
         print(format_cspace_report(record))
         if args.json:
             print(f"wrote {report.write_json_atomic(args.json, record)}")
+        return 130 if record["interrupted"] else 0
+    if args.bench == "plan":
+        from .bench.plan import PlanBenchConfig, format_plan_report, run_plan_benchmark
+
+        record = run_plan_benchmark(
+            PlanBenchConfig(
+                suite=args.suite,
+                planners=tuple(p for p in args.planners.split(",") if p),
+                runs=args.runs,
+                time_limit=args.time,
+                out=args.out,
+                seed=args.seed,
+                simplify=not args.no_simplify,
+            ),
+            progress=not args.quiet,
+        )
+        print(format_plan_report(record))
+        print(f"wrote {report.write_json_atomic(Path(args.out) / 'summary.json', record)}")
         return 130 if record["interrupted"] else 0
     if args.bench == "collision":
         from .bench.collision import (
@@ -466,6 +485,19 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--threads", type=_positive, default=2)
     b.add_argument("--seed", type=int, default=0)
     b.add_argument("--json", metavar="FILE")
+    b.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    b.set_defaults(func=cmd_bench)
+
+    b = bsub.add_parser("plan", help="planners on every query of a suite (OMPL Benchmark)")
+    b.add_argument("--suite", default="examples/scenes", help="folder of scene files, or one")
+    b.add_argument("--planners", default="RRTConnect,RRT,PRM,astar", help="comma-separated")
+    b.add_argument("--runs", type=_positive, default=10)
+    b.add_argument("--time", type=float, default=1.0, help="time limit per run [s]")
+    b.add_argument(
+        "--out", default="out/bench/plan", help="folder for logs/, plan.db, summary.json"
+    )
+    b.add_argument("--seed", type=int, default=0)
+    b.add_argument("--no-simplify", action="store_true", help="do not simplify the paths")
     b.add_argument("--quiet", action="store_true", help="no progress on stderr")
     b.set_defaults(func=cmd_bench)
 

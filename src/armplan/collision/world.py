@@ -78,10 +78,11 @@ class DistanceResult:
     points: tuple[NDArray[np.float64], NDArray[np.float64]]
 
 
-def reliable_requests(gdata: pin.GeometryData) -> pin.GeometryData:
+def reliable_requests(gdata: pin.GeometryData, margin: float = 0.0) -> pin.GeometryData:
     """Every collision request of ``gdata`` without GJK warm start, with contacts and GJK
     tolerance :data:`GJK_TOLERANCE`, every distance request with that tolerance too (see the
-    module doc); returns ``gdata``."""
+    module doc), and coal's security margin ``margin`` [m] (pairs closer than it collide);
+    returns ``gdata``."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)  # the flag is marked deprecated
         for request in gdata.collisionRequests:
@@ -89,6 +90,7 @@ def reliable_requests(gdata: pin.GeometryData) -> pin.GeometryData:
             request.gjk_initial_guess = coal.GJKInitialGuess.DefaultGuess
             request.enable_contact = True
             request.gjk_tolerance = GJK_TOLERANCE
+            request.security_margin = margin
         for request in gdata.distanceRequests:
             request.gjk_tolerance = GJK_TOLERANCE
     return gdata
@@ -125,6 +127,9 @@ class CollisionWorld:
         on_fixed_collision: a geometry fixed to the world overlapping an obstacle raises
             CollisionSetupError (``"error"``) or warns FixedCollisionWarning and ignores the
             pair (``"warn"``).
+        margin: security margin [m]: configurations closer than it to collision count as
+            colliding (coal's ``security_margin``, broad phase included; checked against
+            signed distances). Fixed pairs are decided without it; distances ignore it.
 
     Attributes:
         fixed_pairs: geometry id pairs decided at construction (never checked per query).
@@ -140,12 +145,18 @@ class CollisionWorld:
         inflation: float = 0.0,
         allowed: Iterable[tuple[str, str]] = (),
         on_fixed_collision: Literal["error", "warn"] = "error",
+        margin: float = 0.0,
     ) -> None:
         if on_fixed_collision not in ("error", "warn"):
             raise InvalidArgumentError(
                 f"on_fixed_collision must be 'error' or 'warn', got {on_fixed_collision!r}"
             )
+        if not (np.isfinite(margin) and margin >= 0):
+            raise InvalidArgumentError(f"margin must be >= 0 m, got {margin}")
         self.robot = robot
+        self.margin = float(margin)
+        self.inflation = float(inflation)
+        self.on_fixed_collision = on_fixed_collision
         self.frames = {BASE: Pose.identity(), "world": Pose.identity(), **dict(frames or {})}
         self.obstacles = tuple(obstacles)
         self.link_radius = link_radius
@@ -188,7 +199,7 @@ class CollisionWorld:
             if (a, b) not in fixed:
                 geom.addCollisionPair(pin.CollisionPair(a, b))
         self._data = robot.model.createData()
-        self._gdata = reliable_requests(geom.createData())
+        self._gdata = reliable_requests(geom.createData(), self.margin)
         # coal's broad phase does not place zero-volume boxes (points, zero-radius capsules):
         # such worlds are checked pair by pair
         self.broadphase = all(_has_volume(o.geometry) for o in geom.geometryObjects)
@@ -198,6 +209,20 @@ class CollisionWorld:
             else None
         )
         self._pool: Any = None
+
+    def expanded(self, margin: float) -> CollisionWorld:
+        """The same world with ``margin`` [m] more security margin: a configuration collides
+        when any checked pair is closer than the total. Fixed pairs stay decided as here."""
+        return CollisionWorld(
+            self.robot,
+            self.obstacles,
+            self.frames,
+            link_radius=self.link_radius,
+            inflation=self.inflation,
+            allowed=self.allowed,
+            on_fixed_collision=self.on_fixed_collision,
+            margin=self.margin + margin,
+        )
 
     # construction -----------------------------------------------------------------------------
     def frame_pose(self, frame: str) -> Pose:
@@ -378,7 +403,7 @@ class CollisionWorld:
             )
             self._pool = pool_type(self.robot.model, self.geometry, threads)
             for gdata in self._pool.getGeometryDatas():
-                reliable_requests(gdata)
+                reliable_requests(gdata, self.margin)
         qs = self.robot.chain.to_pinocchio_batch(Q)
         out = pin.computeCollisionsInParallel(threads, self._pool, qs, True)
         return np.asarray(out, dtype=bool)

@@ -2,11 +2,13 @@
 
 A motion between two configurations is checked at states close enough that no point of the
 robot moves more than ``max_step_m`` between two of them (the sweep bound of
-:mod:`armplan.planning.space`), all in one batched collision call: one Python callback per
-motion instead of one per interpolated state. With the default 5 mm, a board 2 cm thick can
-never be crossed between two checked states. Every path a planner returns is checked again
-(:func:`revalidate`) state by state and motion by motion at half that step, by a fresh
-single-configuration check, before it is handed out.
+:mod:`armplan.planning.space`), each with a security margin of ``max_step_m / 2``: every
+configuration of the motion lies within half a step of a checked state, so it moves no robot
+point more than that margin from where the check saw it free — the whole motion is free, not
+only its samples (no board of any thickness is crossed, no corner clipped). The states are
+checked coarse to fine in batched collision calls: one Python callback per motion instead of
+one per state. Every path a planner returns is checked again (:func:`revalidate`) state by
+state and motion by motion at half the step, without the margin, one configuration at a time.
 """
 
 from __future__ import annotations
@@ -51,6 +53,7 @@ class MotionChecker:
 
             raise InvalidArgumentError(f"max_step_m must be > 0 m, got {self.max_step_m}")
         self.radii = sweep_radii(self.world.robot, self.world.geometry)
+        self.swept = self.world.expanded(self.max_step_m / 2)
 
     def steps(self, a: NDArray[np.float64], b: NDArray[np.float64], max_step_m: float) -> int:
         """Intervals a → b needs so that no robot point moves more than ``max_step_m``."""
@@ -78,7 +81,7 @@ class MotionChecker:
                 break
             self.counts.configurations += len(chunk)
             threads = 2 if len(chunk) >= 64 else 1
-            if self.world.in_collision_batch(chunk, threads).any():
+            if self.swept.in_collision_batch(chunk, threads).any():
                 return False
             done += size
         return True

@@ -4,7 +4,8 @@ in it (closed) collides.
 A configuration within half a cell of a cell's centre on every joint moves every robot point by
 at most ``δ = Σ_j R_j · cell_j / 2`` from where it is at the centre (the sweep bound of
 :mod:`armplan.planning.space`). So the cell is free if the robot grown by δ is free at the
-centre: stick links become capsules of radius r + δ, URDF shapes are inflated by δ. The planar
+centre: checked with a security margin of δ (stick links of the planar arm: capsules of
+radius r + δ, for the analytic method). The planar
 2R arm's grid is the thesis's analytic C-space (:func:`armplan.cspace.build_cspace`, its thick-
 link method exact for capsules) on :func:`~armplan.cspace.scene_cspace.cspace_grid`; other
 robots of 2 or 3 joints (the point robot, the 3R arm) check every centre with coal. Joints that
@@ -102,7 +103,7 @@ def _build(world: CollisionWorld, resolution_deg: float, resolution_m: float) ->
     if robot.name in PLANAR and robot.dof == 2 and world.link_radius is not None:
         blocked, method, lower, cell = _analytic(world, resolution_deg, delta)
     else:
-        grown = _grown(world, delta)
+        grown = world.expanded(delta)
         lower = space.lower
         axes = [lower[j] + (np.arange(shape[j]) + 0.5) * cell[j] for j in range(robot.dof)]
         centres = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, robot.dof)
@@ -119,32 +120,19 @@ def _build(world: CollisionWorld, resolution_deg: float, resolution_m: float) ->
     )
 
 
-def _grown(world: CollisionWorld, delta: float) -> CollisionWorld:
-    if world.link_radius is not None:
-        return CollisionWorld(
-            world.robot,
-            world.obstacles,
-            world.frames,
-            link_radius=world.link_radius + delta,
-            allowed=world.allowed,
-            on_fixed_collision="warn",
-        )
-    return CollisionWorld(
-        world.robot,
-        world.obstacles,
-        world.frames,
-        inflation=delta,
-        allowed=world.allowed,
-        on_fixed_collision="warn",
-    )
-
-
 def _analytic(
     world: CollisionWorld, resolution_deg: float, delta: float
 ) -> tuple[NDArray[np.bool_], str, NDArray[np.float64], NDArray[np.float64]]:
     from ..cspace.scene_cspace import build_cspace
 
-    grown = _grown(world, delta)
+    grown = CollisionWorld(
+        world.robot,
+        world.obstacles,
+        world.frames,
+        link_radius=(world.link_radius or 0.0) + delta,
+        allowed=world.allowed,
+        on_fixed_collision=world.on_fixed_collision,
+    )
     scene = Scene(
         world.robot, grown, world.obstacles, world.frames, grown.link_radius, "<planning grid>"
     )

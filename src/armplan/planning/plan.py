@@ -31,7 +31,15 @@ from .checks import MAX_STEP_M, MotionChecker, revalidate
 from .registry import make_planner
 from .space import JointSpace
 
-__all__ = ["PlanResult", "plan", "require_free"]
+__all__ = [
+    "PlanResult",
+    "explored_states",
+    "make_setup",
+    "plan",
+    "require_free",
+    "seed_ompl",
+    "solution_array",
+]
 
 ou.setLogLevel(ou.LOG_WARN)  # OMPL's Info/Debug lines off; callers may lower the level again
 
@@ -102,14 +110,9 @@ def plan(
     ``time_limit`` seconds; ``seed`` seeds OMPL's random generator (see :func:`seed_ompl`)."""
     q0 = require_free(world, start, "start")
     q1 = require_free(world, goal, "goal")
-    space = JointSpace(world.robot)
-    checker = MotionChecker(world, space, max_step_m)
     seed_ompl(seed)
-    setup = og.SimpleSetup(space.space)
+    setup, space, checker = make_setup(world, q0, q1, max_step_m)
     si = setup.getSpaceInformation()
-    setup.setStateValidityChecker(checker.validity_function())
-    si.setMotionValidator(checker.motion_validator(si))
-    setup.setStartAndGoalStates(space.new_state(q0), space.new_state(q1))
     chosen = make_planner(planner, si, world, params)
     setup.setPlanner(chosen)
     t0 = time.perf_counter()
@@ -120,10 +123,7 @@ def plan(
     if status == "solved":
         if simplify:
             setup.simplifySolution()
-        geometric = setup.getSolutionPath()
-        path = np.array(
-            [space.to_array(geometric.getState(i)) for i in range(geometric.getStateCount())]
-        )
+        path = solution_array(setup, space)
     elapsed = time.perf_counter() - t0
     del setup, si, chosen
     gc.collect()
@@ -146,6 +146,30 @@ def plan(
         simplified=simplify and status == "solved",
         explored=explored,
     )
+
+
+def make_setup(
+    world: CollisionWorld,
+    start: NDArray[np.float64],
+    goal: NDArray[np.float64],
+    max_step_m: float = MAX_STEP_M,
+) -> tuple[og.SimpleSetup, JointSpace, MotionChecker]:
+    """OMPL's SimpleSetup for ``start`` → ``goal`` in ``world``: the joint space, the state
+    validity checker and the batched motion validator (no planner yet)."""
+    space = JointSpace(world.robot)
+    checker = MotionChecker(world, space, max_step_m)
+    setup = og.SimpleSetup(space.space)
+    si = setup.getSpaceInformation()
+    setup.setStateValidityChecker(checker.validity_function())
+    si.setMotionValidator(checker.motion_validator(si))
+    setup.setStartAndGoalStates(space.new_state(start), space.new_state(goal))
+    return setup, space, checker
+
+
+def solution_array(setup: og.SimpleSetup, space: JointSpace) -> NDArray[np.float64]:
+    """The setup's solution path as a (k, dof) array."""
+    path = setup.getSolutionPath()
+    return np.array([space.to_array(path.getState(i)) for i in range(path.getStateCount())])
 
 
 def explored_states(planner: ob.Planner, si: ob.SpaceInformation) -> int:

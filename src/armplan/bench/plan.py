@@ -1,0 +1,314 @@
+"""``armplan bench plan``: every query of a suite of scene files, every planner, many runs, on
+``ompl.tools.Benchmark`` — OMPL's log per problem and one Planner Arena SQLite database.
+
+A problem is one query of one scene file. Per problem, one ``Benchmark`` over the planners
+(armplan's grid planners only where the robot has 2 or 3 joints), ``runs`` runs each of at most
+``time_limit`` s, simplified as OMPL's benchmark does. armplan adds four columns to each run —
+``configurations checked``, ``motions checked``, ``explored states`` (grid cells expanded, else
+the planner graph's vertices) and ``revalidated`` (the returned path re-checked state by state
+and motion by motion at half the planning step) — by writing them into OMPL's log before it is
+parsed: keys a post-run event adds are lost, it receives a copy (STACK-NOTES). Logs and the
+database are written atomically; on Ctrl-C the finished problems are kept and the database is
+built from them. The summary (success, median and p95 time, median raw and simplified length,
+checks, explored states, re-validated runs) is computed from the database.
+"""
+
+from __future__ import annotations
+
+import gc
+import os
+import sqlite3
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from ompl import tools as ot
+
+from .._files import atomic_write
+from ..collision import Scene, load_scene
+from ..collision.queries import Query
+from ..errors import InvalidArgumentError
+from ..planning import available_planners, make_planner, revalidate
+from ..planning.plan import explored_states, make_setup, seed_ompl, solution_array
+from .report import format_table, percentile, run_interruptible, run_metadata
+
+__all__ = ["EXTRA_COLUMNS", "PlanBenchConfig", "format_plan_report", "run_plan_benchmark"]
+
+GRID_PLANNERS = ("astar", "ucs", "bfs", "greedy")
+EXTRA_COLUMNS = (
+    ("configurations checked", "INTEGER"),
+    ("motions checked", "INTEGER"),
+    ("explored states", "INTEGER"),
+    ("revalidated", "BOOLEAN"),
+)
+
+
+@dataclass(frozen=True)
+class PlanBenchConfig:
+    suite: str
+    planners: Sequence[str] = ("RRTConnect", "RRT", "PRM", "astar")
+    runs: int = 10
+    time_limit: float = 1.0
+    out: str = "out/bench/plan"
+    seed: int = 0
+    simplify: bool = True
+    params: dict[str, dict[str, Any]] = field(default_factory=dict)
+
+
+def suite_problems(suite: str) -> list[tuple[str, Scene, Query]]:
+    """(problem name, scene, query) for every query of the scene files in ``suite`` (a folder
+    or one file), in file-name order."""
+    path = Path(suite)
+    if path.is_dir():
+        files = sorted(p for p in path.iterdir() if p.suffix.lower() in (".yaml", ".yml", ".json"))
+    elif path.is_file():
+        files = [path]
+    else:
+        raise InvalidArgumentError(f"suite {suite!r} is neither a folder nor a scene file")
+    problems = []
+    seen: set[str] = set()
+    for file in files:
+        twin = file.suffix == ".json" and file.with_suffix(".yaml") in files
+        if twin or "queries" not in file.read_text(encoding="utf-8"):
+            continue  # a JSON twin of a YAML scene, or a scene without queries
+        scene = load_scene(file)
+        for query in scene.queries:
+            name = f"{file.stem}:{query.name}"
+            if name not in seen:
+                seen.add(name)
+                problems.append((name, scene, query))
+    if not problems:
+        raise InvalidArgumentError(f"suite {suite!r} holds no scene with queries")
+    return problems
+
+
+def _run_problem(
+    name: str, scene: Scene, query: Query, config: PlanBenchConfig, logs: Path
+) -> tuple[Path, list[str]]:
+    """One Benchmark; returns its log (with armplan's columns) and the planners skipped."""
+    world = scene.world
+    setup, space, checker = make_setup(world, query.start, query.goal)
+    si = setup.getSpaceInformation()
+    skipped = [p for p in config.planners if p in GRID_PLANNERS and world.robot.dof > 3]
+    bench = ot.Benchmark(setup, name)
+    planners = [
+        make_planner(p, si, world, config.params.get(p))
+        for p in config.planners
+        if p not in skipped
+    ]
+    for planner in planners:
+        bench.addPlanner(planner)
+    extra: dict[str, list[list[Any]]] = {}
+
+    def before(planner: Any) -> None:
+        checker.counts.__init__()  # type: ignore[misc]
+
+    def after(planner: Any, run: Any) -> None:
+        valid = False
+        if setup.haveExactSolutionPath():
+            valid = revalidate(checker, solution_array(setup, space)).valid
+        counts = checker.counts
+        extra.setdefault(planner.getName(), []).append(
+            [counts.configurations, counts.motions, explored_states(planner, si), int(valid)]
+        )
+
+    bench.setPreRunEvent(before)
+    bench.setPostRunEvent(after)
+    bench.benchmark(
+        ot.Request(config.time_limit, 4096.0, config.runs, 0.05, False, False, config.simplify)
+    )
+
+    def write(tmp: str) -> None:
+        bench.saveResultsToFile(tmp)
+        text = add_columns(Path(tmp).read_text(encoding="utf-8"), extra)
+        Path(tmp).write_text(text, encoding="utf-8")
+
+    log = atomic_write(logs / f"{name.replace(':', '__')}.log", write, ".log")
+    return log, skipped
+
+
+def add_columns(log: str, extra: dict[str, list[list[Any]]]) -> str:
+    """OMPL's benchmark log with :data:`EXTRA_COLUMNS` added to every planner's runs
+    (``extra``: planner name → one value list per run, in run order)."""
+    lines = log.split("\n")
+    out: list[str] = []
+    planner: str | None = None
+    i = 0
+    while i < len(lines):
+        line = lines[i]
+        out.append(line)
+        if line.startswith("geometric_") and planner is None:
+            planner = line[len("geometric_") :]
+        elif planner is not None and line.endswith(" properties for each run"):
+            count = int(line.split()[0])
+            out[-1] = f"{count + len(EXTRA_COLUMNS)} properties for each run"
+            out += lines[i + 1 : i + 1 + count]
+            out += [f"{n} {t}" for n, t in EXTRA_COLUMNS]
+            i += count
+        elif planner is not None and line.endswith(" runs") and line.split()[0].isdigit():
+            n = int(line.split()[0])
+            rows = extra.get(planner, [])
+            if len(rows) != n:
+                raise InvalidArgumentError(
+                    f"benchmark log: {planner} has {n} runs, armplan recorded {len(rows)}"
+                )
+            for k in range(n):
+                i += 1
+                out.append(lines[i] + "".join(f"{v}; " for v in rows[k]))
+            planner = None
+        i += 1
+    return "\n".join(out)
+
+
+def _database(logs: list[Path], db: Path) -> None:
+    """Planner Arena's database of ``logs``, written atomically."""
+
+    def write(tmp: str) -> None:
+        os.unlink(tmp)  # readBenchmarkLog appends to an existing database
+        ot.readBenchmarkLog(tmp, [str(p) for p in logs], False)
+        ot.computeViews(tmp, False)
+
+    atomic_write(db, write, ".db")
+
+
+def _summary(db: Path) -> list[dict[str, Any]]:
+    con = sqlite3.connect(db)
+    try:
+        query = (
+            "SELECT e.name, p.name, r.solved, r.time, r.solution_length, "
+            "r.simplified_solution_length, r.configurations_checked, r.explored_states, "
+            "r.revalidated FROM runs r JOIN experiments e ON r.experimentid = e.id "
+            "JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY e.id, p.id"
+        )
+        rows = con.execute(query).fetchall()
+    finally:
+        con.close()
+    groups: dict[tuple[str, str], list[tuple[Any, ...]]] = {}
+    for row in rows:
+        groups.setdefault((row[0], row[1].removeprefix("geometric_")), []).append(row[2:])
+    out = []
+    for (problem, planner), runs in groups.items():
+        solved = [r for r in runs if r[0]]
+        times = [float(r[1]) for r in runs]
+
+        def med(k: int, pool: list[tuple[Any, ...]] = solved) -> float:
+            vals = [float(r[k]) for r in pool if r[k] is not None]
+            return float(np.median(vals)) if vals else float("nan")
+
+        out.append(
+            {
+                "problem": problem,
+                "planner": planner,
+                "runs": len(runs),
+                "success": len(solved) / len(runs),
+                "time_median_s": float(np.median(times)),
+                "time_p95_s": percentile(times, 95),
+                "length_median": med(2),
+                "simplified_length_median": med(3),
+                "configurations_checked_median": med(4, runs),
+                "explored_median": med(5, runs),
+                "revalidated": sum(int(r[6] or 0) for r in solved),
+                "solved": len(solved),
+            }
+        )
+    return out
+
+
+def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[str, Any]:
+    """Every problem of the suite; see the module doc."""
+    unknown = [p for p in config.planners if p not in available_planners()]
+    if unknown:
+        raise InvalidArgumentError(
+            f"unknown planner(s) {unknown}; planners: {', '.join(available_planners())}"
+        )
+    if config.runs < 1 or not config.time_limit > 0:
+        raise InvalidArgumentError("runs must be >= 1 and time_limit > 0 s")
+    problems = suite_problems(config.suite)
+    out = Path(config.out)
+    logs_dir = out / "logs"
+    logs_dir.mkdir(parents=True, exist_ok=True)
+    seed_ompl(config.seed)
+    logs: list[Path] = []
+    skipped: dict[str, list[str]] = {}
+
+    def run(problem: tuple[str, Scene, Query]) -> None:
+        name, scene, query = problem
+        log, skip = _run_problem(name, scene, query, config, logs_dir)
+        gc.collect()  # the problem's OMPL objects go now, not at exit (nanobind's leak lines)
+        logs.append(log)
+        if skip:
+            skipped[name] = skip
+
+    interrupted = run_interruptible(problems, run, "bench plan", progress)
+    db = out / "plan.db"
+    rows: list[dict[str, Any]] = []
+    if logs:
+        _database(logs, db)
+        rows = _summary(db)
+    return {
+        "benchmark": "plan",
+        "inputs": {
+            "suite": config.suite,
+            "planners": list(config.planners),
+            "runs": config.runs,
+            "time_limit_s": config.time_limit,
+            "seed": config.seed,
+            "simplify": config.simplify,
+            "problems": [p[0] for p in problems],
+        },
+        "interrupted": interrupted,
+        "database": str(db) if logs else None,
+        "logs": [str(p) for p in logs],
+        "skipped": skipped,
+        "rows": rows,
+        **run_metadata(),
+    }
+
+
+def format_plan_report(record: dict[str, Any]) -> str:
+    i = record["inputs"]
+    head = (
+        f"Planning benchmark: {len(i['problems'])} problems, {i['runs']} runs of at most "
+        f"{i['time_limit_s']:g} s per planner (times and lengths: medians; lengths of solved "
+        "runs in joint space)"
+    )
+    rows = [
+        [
+            r["problem"],
+            r["planner"],
+            f"{100 * r['success']:.0f} %",
+            1e3 * r["time_median_s"],
+            1e3 * r["time_p95_s"],
+            r["length_median"],
+            r["simplified_length_median"],
+            round(r["configurations_checked_median"]),
+            round(r["explored_median"]),
+            f"{r['revalidated']}/{r['solved']}",
+        ]
+        for r in record["rows"]
+    ]
+    table = format_table(
+        rows,
+        [
+            "problem",
+            "planner",
+            "success",
+            "ms",
+            "p95 ms",
+            "length",
+            "simplified",
+            "checks",
+            "explored",
+            "revalidated",
+        ],
+    )
+    out = [head, table]
+    for problem, names in record["skipped"].items():
+        out.append(f"{problem}: skipped {', '.join(names)} (grid planners need 2 or 3 joints)")
+    if record["database"]:
+        out.append(f"database (Planner Arena): {record['database']}")
+    if record["interrupted"]:
+        out.append("(interrupted: the problems above are the finished ones)")
+    return "\n".join(out)
