@@ -454,6 +454,25 @@ def test_bench_plan_writes_logs_a_planner_arena_database_and_a_summary(small_sui
     assert all(r["success"] == 1.0 and r["revalidated"] == r["solved"] for r in record["rows"])
 
 
+def test_bench_plan_plain_baseline_gives_the_ratio(small_suite, tmp_path):
+    import armplan.bench.plan as bench
+
+    record = bench.run_plan_benchmark(
+        bench.PlanBenchConfig(
+            str(small_suite / "segment.yaml"),
+            ("RRTConnect",),
+            runs=2,
+            out=str(tmp_path / "o"),
+            plain_baseline=True,
+        )
+    )
+    rows = {(r["problem"], r["planner"]): r for r in record["rows"]}
+    ours, plain = rows[("segment:q1", "RRTConnect")], rows[("segment:q1", "RRTConnect_plain")]
+    assert plain["time_over_plain"] == 1.0 and plain["configurations_checked_median"] > 0
+    assert ours["time_over_plain"] == pytest.approx(ours["time_median_s"] / plain["time_median_s"])
+    assert "time / plain" in bench.format_plan_report(record)
+
+
 def test_bench_plan_keeps_finished_problems_on_ctrl_c(small_suite, tmp_path, monkeypatch):
     import armplan.bench.plan as bench
 

@@ -184,6 +184,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
                 out=args.out,
                 seed=args.seed,
                 simplify=not args.no_simplify,
+                plain_baseline=args.plain_baseline,
             ),
             progress=not args.quiet,
         )
@@ -498,6 +499,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     b.add_argument("--seed", type=int, default=0)
     b.add_argument("--no-simplify", action="store_true", help="do not simplify the paths")
+    b.add_argument(
+        "--plain-baseline",
+        action="store_true",
+        help="also plain OMPL RRTConnect with a raw-Pinocchio Python callback (ratio column)",
+    )
     b.add_argument("--quiet", action="store_true", help="no progress on stderr")
     b.set_defaults(func=cmd_bench)
 

@@ -10,12 +10,17 @@ and motion by motion at half the planning step) — by writing them into OMPL's 
 parsed: keys a post-run event adds are lost, it receives a copy (STACK-NOTES). Logs and the
 database are written atomically; on Ctrl-C the finished problems are kept and the database is
 built from them. The summary (success, median and p95 time, median raw and simplified length,
-checks, explored states, re-validated runs) is computed from the database.
+checks, explored states, re-validated runs) is computed from the database. With
+``plain_baseline``, each problem also runs plain OMPL RRTConnect with a Python validity callback
+over raw Pinocchio at the same motion resolution (:func:`_run_plain`), and the summary gives
+the ratio of RRTConnect's median time to it.
 """
 
 from __future__ import annotations
 
+import contextlib
 import gc
+import io
 import os
 import sqlite3
 from collections.abc import Sequence
@@ -24,13 +29,23 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pinocchio as pin
+from ompl import geometric as og
 from ompl import tools as ot
 
 from .._files import atomic_write
 from ..collision import Scene, load_scene
 from ..collision.queries import Query
 from ..errors import InvalidArgumentError
-from ..planning import available_planners, make_planner, revalidate
+from ..planning import (
+    MAX_STEP_M,
+    JointSpace,
+    MotionChecker,
+    available_planners,
+    make_planner,
+    revalidate,
+    sweep_radii,
+)
 from ..planning.plan import explored_states, make_setup, seed_ompl, solution_array
 from .report import format_table, percentile, run_interruptible, run_metadata
 
@@ -55,6 +70,7 @@ class PlanBenchConfig:
     seed: int = 0
     simplify: bool = True
     params: dict[str, dict[str, Any]] = field(default_factory=dict)
+    plain_baseline: bool = False
 
 
 def suite_problems(suite: str) -> list[tuple[str, Scene, Query]]:
@@ -114,6 +130,23 @@ def _run_problem(
             [counts.configurations, counts.motions, explored_states(planner, si), int(valid)]
         )
 
+    log = _benchmark(bench, before, after, extra, config, logs / f"{_file(name)}.log")
+    return log, skipped
+
+
+def _file(problem: str) -> str:
+    return problem.replace(":", "__")
+
+
+def _benchmark(
+    bench: Any,
+    before: Any,
+    after: Any,
+    extra: dict[str, list[list[Any]]],
+    config: PlanBenchConfig,
+    log: Path,
+) -> Path:
+    """Run ``bench`` with the events and write its log with armplan's columns, atomically."""
     bench.setPreRunEvent(before)
     bench.setPostRunEvent(after)
     bench.benchmark(
@@ -125,8 +158,54 @@ def _run_problem(
         text = add_columns(Path(tmp).read_text(encoding="utf-8"), extra)
         Path(tmp).write_text(text, encoding="utf-8")
 
-    log = atomic_write(logs / f"{name.replace(':', '__')}.log", write, ".log")
-    return log, skipped
+    return atomic_write(log, write, ".log")
+
+
+def _run_plain(name: str, scene: Scene, query: Query, config: PlanBenchConfig, logs: Path) -> Path:
+    """The baseline: plain OMPL RRTConnect, its Python validity callback running Pinocchio's
+    ``computeCollisions`` (default requests, the pairs that can change), OMPL's own discrete
+    motion checks at the joint-space resolution that moves no robot point more than
+    :data:`~armplan.planning.checks.MAX_STEP_M` (step ``MAX_STEP_M / ‖R‖₂``, R the sweep
+    radii: Σ R_j |Δq_j| ≤ ‖R‖₂ ‖Δq‖₂). Shown as ``RRTConnect_plain`` in the same experiment."""
+    world = scene.world
+    robot = world.robot
+    space = JointSpace(robot)
+    setup = og.SimpleSetup(space.space)
+    si = setup.getSpaceInformation()
+    model, data = robot.model, robot.model.createData()
+    geom, gdata = world.geometry, world.geometry.createData()
+    chain = robot.chain
+    checks = [0]
+
+    def valid(state: Any) -> bool:
+        checks[0] += 1
+        q = chain.to_pinocchio(space.to_array(state))
+        return not pin.computeCollisions(model, data, geom, gdata, q, True)
+
+    setup.setStateValidityChecker(valid)
+    step = MAX_STEP_M / float(np.linalg.norm(sweep_radii(robot, geom)))
+    si.setStateValidityCheckingResolution(step / space.space.getMaximumExtent())
+    setup.setStartAndGoalStates(space.new_state(query.start), space.new_state(query.goal))
+    bench = ot.Benchmark(setup, name)
+    planner = make_planner("RRTConnect", si, world)
+    planner.setName("RRTConnect_plain")
+    bench.addPlanner(planner)
+    checker = MotionChecker(world, space)
+    extra: dict[str, list[list[Any]]] = {}
+
+    def before(planner: Any) -> None:
+        checks[0] = 0
+
+    def after(planner: Any, run: Any) -> None:
+        valid_path = (
+            setup.haveExactSolutionPath()
+            and revalidate(checker, solution_array(setup, space)).valid
+        )
+        extra.setdefault(planner.getName(), []).append(
+            [checks[0], 0, explored_states(planner, si), int(valid_path)]
+        )
+
+    return _benchmark(bench, before, after, extra, config, logs / f"{_file(name)}__plain.log")
 
 
 def add_columns(log: str, extra: dict[str, list[list[Any]]]) -> str:
@@ -167,8 +246,9 @@ def _database(logs: list[Path], db: Path) -> None:
 
     def write(tmp: str) -> None:
         os.unlink(tmp)  # readBenchmarkLog appends to an existing database
-        ot.readBenchmarkLog(tmp, [str(p) for p in logs], False)
-        ot.computeViews(tmp, False)
+        with contextlib.redirect_stdout(io.StringIO()):  # its "Processing ..." lines
+            ot.readBenchmarkLog(tmp, [str(p) for p in logs], False)
+            ot.computeViews(tmp, False)
 
     atomic_write(db, write, ".db")
 
@@ -176,10 +256,15 @@ def _database(logs: list[Path], db: Path) -> None:
 def _summary(db: Path) -> list[dict[str, Any]]:
     con = sqlite3.connect(db)
     try:
+        have = {row[1] for row in con.execute("PRAGMA table_info(runs)")}
+        wanted = [
+            "solved", "time", "solution_length", "simplified_solution_length",
+            "configurations_checked", "explored_states", "revalidated",
+        ]  # fmt: skip
+        columns = ", ".join(f"r.{c}" if c in have else "NULL" for c in wanted)
         query = (
-            "SELECT e.name, p.name, r.solved, r.time, r.solution_length, "
-            "r.simplified_solution_length, r.configurations_checked, r.explored_states, "
-            "r.revalidated FROM runs r JOIN experiments e ON r.experimentid = e.id "
+            f"SELECT e.name, p.name, {columns} FROM runs r "
+            "JOIN experiments e ON r.experimentid = e.id "
             "JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY e.id, p.id"
         )
         rows = con.execute(query).fetchall()
@@ -188,7 +273,7 @@ def _summary(db: Path) -> list[dict[str, Any]]:
     groups: dict[tuple[str, str], list[tuple[Any, ...]]] = {}
     for row in rows:
         groups.setdefault((row[0], row[1].removeprefix("geometric_")), []).append(row[2:])
-    out = []
+    out: list[dict[str, Any]] = []
     for (problem, planner), runs in groups.items():
         solved = [r for r in runs if r[0]]
         times = [float(r[1]) for r in runs]
@@ -213,6 +298,12 @@ def _summary(db: Path) -> list[dict[str, Any]]:
                 "solved": len(solved),
             }
         )
+    plain = {
+        r["problem"]: float(r["time_median_s"]) for r in out if r["planner"] == "RRTConnect_plain"
+    }
+    for r in out:
+        base = plain.get(r["problem"])
+        r["time_over_plain"] = float(r["time_median_s"]) / base if base else None
     return out
 
 
@@ -238,6 +329,9 @@ def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[
         log, skip = _run_problem(name, scene, query, config, logs_dir)
         gc.collect()  # the problem's OMPL objects go now, not at exit (nanobind's leak lines)
         logs.append(log)
+        if config.plain_baseline:
+            logs.append(_run_plain(name, scene, query, config, logs_dir))
+            gc.collect()
         if skip:
             skipped[name] = skip
 
@@ -256,6 +350,7 @@ def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[
             "time_limit_s": config.time_limit,
             "seed": config.seed,
             "simplify": config.simplify,
+            "plain_baseline": config.plain_baseline,
             "problems": [p[0] for p in problems],
         },
         "interrupted": interrupted,
@@ -286,6 +381,7 @@ def format_plan_report(record: dict[str, Any]) -> str:
             round(r["configurations_checked_median"]),
             round(r["explored_median"]),
             f"{r['revalidated']}/{r['solved']}",
+            "" if r.get("time_over_plain") is None else f"{r['time_over_plain']:.3f}",
         ]
         for r in record["rows"]
     ]
@@ -302,6 +398,7 @@ def format_plan_report(record: dict[str, Any]) -> str:
             "checks",
             "explored",
             "revalidated",
+            "time / plain",
         ],
     )
     out = [head, table]
