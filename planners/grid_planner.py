@@ -3,9 +3,9 @@
 Each is an ``ob.Planner`` subclass, so it runs through ``SimpleSetup`` and
 ``ompl.tools.Benchmark`` like OMPL's own (and shows as ``geometric_astar`` in a benchmark
 database). It searches the conservative grid of :func:`armplan.planning.conservative_grid`
-(built once per world and resolution, then cached), from the start's cell to the goal's (those
-two cells are searched even when the conservative grid blocks them: the start and goal
-themselves are free), and returns start → the centres of the cells between → goal. The two end
+(built once per world and resolution, then cached), from the start's cell to the goal's — or,
+where the conservative grid blocks that cell, from the nearest free neighbouring cell the start
+reaches by a free motion — and returns start → the centres of the cells → goal. The two end
 segments are checked with the problem's motion validator; ``plan`` re-validates the whole path.
 Parameters: ``resolution_deg`` (revolute joints, default 1°), ``resolution_m`` (prismatic
 joints, default 1/200 of the range). ``expanded`` holds the expanded cells of the last query.
@@ -13,6 +13,7 @@ joints, default 1/200 of the range). ``expanded`` holds the expanded cells of th
 
 from __future__ import annotations
 
+import itertools
 from typing import Any
 
 import numpy as np
@@ -21,7 +22,7 @@ from ompl import geometric as og
 
 from armplan.collision import CollisionWorld
 from armplan.errors import InvalidArgumentError
-from armplan.planning.grid import conservative_grid
+from armplan.planning.grid import PlanningGrid, conservative_grid
 from armplan.planning.registry import register_planner
 from armplan.planning.space import JointSpace
 
@@ -59,25 +60,52 @@ class GridPlanner(ob.Planner):
             return ob.PlannerStatus(ob.PlannerStatus.INVALID_GOAL)
         q0, q1 = self.space.to_array(start), self.space.to_array(goal)
         grid = conservative_grid(self.world, self.resolution_deg, self.resolution_m)
-        c0, c1 = grid.cell_of(q0), grid.cell_of(q1)
-        blocked = grid.blocked
-        if blocked[c0] or blocked[c1]:  # copy only then: the search caches on the grid's bytes
-            blocked = blocked.copy()
-            blocked[c0] = blocked[c1] = False
-        found = grid_search(blocked, c0, c1, method=self.method, wrap=grid.wrap, spacing=grid.cell)
+        si = self.getSpaceInformation()
+        c0, c1 = self._entry(grid, q0, si), self._entry(grid, q1, si)
+        if c0 is None or c1 is None:
+            return ob.PlannerStatus(ob.PlannerStatus.INFEASIBLE)
+        found = grid_search(
+            grid.blocked, c0, c1, method=self.method, wrap=grid.wrap, spacing=grid.cell
+        )
         self.expanded = found.expanded
         if not found.solved:
             return ob.PlannerStatus(ob.PlannerStatus.INFEASIBLE)
-        waypoints = [q0, *grid.centres(found.path[1:-1]), q1]
-        si = self.getSpaceInformation()
+        waypoints = [q0, *grid.centres(found.path), q1]
         path = og.PathGeometric(si)
         states = [self.space.new_state(q) for q in waypoints]
-        if not (si.checkMotion(states[0], states[1]) and si.checkMotion(states[-2], states[-1])):
-            return ob.PlannerStatus(ob.PlannerStatus.INFEASIBLE)
         for state in states:
             path.append(state)
         self.getProblemDefinition().addSolutionPath(path, False, 0.0, self.getName())
         return ob.PlannerStatus(ob.PlannerStatus.EXACT_SOLUTION)
+
+    def _entry(
+        self, grid: PlanningGrid, q: np.ndarray, si: ob.SpaceInformation
+    ) -> tuple[int, ...] | None:
+        """The free cell the search starts (or ends) at for configuration ``q``: its own cell
+        if free, else the nearest free neighbouring cell whose centre ``q`` reaches by a free
+        motion (checked by the problem's motion validator); None if there is none. Either way
+        ``q`` → centre is checked, since ``q`` need not be its cell's centre."""
+        own = grid.cell_of(q)
+        candidates = [own] if not grid.blocked[own] else []
+        if not candidates:
+            offsets = itertools.product((-1, 0, 1), repeat=len(own))
+            near = []
+            for off in offsets:
+                cell = tuple(
+                    (c + o) % n if w else c + o
+                    for c, o, n, w in zip(own, off, grid.shape, grid.wrap, strict=True)
+                )
+                inside = all(0 <= c < n for c, n in zip(cell, grid.shape, strict=True))
+                if inside and not grid.blocked[cell]:
+                    centre = grid.centres(np.array([cell]))[0]
+                    gap = float(np.linalg.norm(self.space.difference(q, centre)))
+                    near.append((gap, cell))
+            candidates = [cell for _, cell in sorted(near)]
+        state = self.space.new_state(q)
+        for cell in candidates:
+            if si.checkMotion(state, self.space.new_state(grid.centres(np.array([cell]))[0])):
+                return cell
+        return None
 
     def clear(self) -> None:
         super().clear()
