@@ -52,6 +52,7 @@ class GridPlanner(ob.Planner):
         self.expanded = np.zeros((0, world.robot.dof), dtype=np.intp)
 
     def solve(self, ptc: ob.PlannerTerminationCondition) -> ob.PlannerStatus:
+        self.expanded = np.zeros((0, self.world.robot.dof), dtype=np.intp)
         inputs = self.getPlannerInputStates()
         start, goal = inputs.nextStart(), inputs.nextGoal(ptc)
         if start is None:
@@ -109,6 +110,7 @@ class GridPlanner(ob.Planner):
 
     def clear(self) -> None:
         super().clear()
+        self.expanded = np.zeros((0, self.world.robot.dof), dtype=np.intp)
 
 
 def _factory(method: str):
@@ -129,5 +131,9 @@ def _factory(method: str):
     return make
 
 
+def _supports(world: CollisionWorld) -> bool:
+    return world.robot.dof in (2, 3)
+
+
 for _method in GRID_METHODS:
-    register_planner(_method, _factory(_method))
+    register_planner(_method, _factory(_method), supports=_supports)

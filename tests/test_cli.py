@@ -386,7 +386,7 @@ def test_srdf_option_reaches_the_robot(tmp_path, capsys):
     assert "'gripper' is not a link of the robot" in capsys.readouterr().err
 
 
-def test_plan_command(capsys):
+def test_plan_command(capsys, tmp_path):
     query = (
         "plan --scene examples/scenes/five_obstacles.yaml --start 10 -20 --goal 120 30 --degrees"
     )
@@ -401,6 +401,9 @@ def test_plan_command(capsys):
     assert code == 2 and "goal is in collision: link_2 against" in capsys.readouterr().err
     code = main(["plan", "--scene", scene, "--start", "0", "--goal", "1", "1"])
     assert code == 2 and "--start must have shape (2,)" in capsys.readouterr().err
+    png = tmp_path / "plan.png"
+    assert main([*query.split(), "--png", str(png), "--planner", "astar"]) == 0
+    assert png.stat().st_size > 10_000
     code = main([*query.split(), "--planner", "A*"])
     assert code == 2 and "unknown planner 'A*'; planners: astar" in capsys.readouterr().err
 

@@ -291,12 +291,11 @@ def test_world_errors(arm, ur5):
         CollisionWorld(arm, [], link_radius=0.0).distance([0, 0])
 
 
-def _per_pair(world: CollisionWorld, robot: armplan.Robot, Q, extra_pairs=()):
-    """Reference: every checked pair (plus ``extra_pairs``) decided one by one by the narrow
-    phase, no broad phase; returns (names of each pair, (N, pairs) bool)."""
-    geom = world.geometry.copy()
-    for a, b in extra_pairs:
-        geom.addCollisionPair(pin.CollisionPair(a, b))
+def _per_pair(world: CollisionWorld, robot: armplan.Robot, Q, extra_pairs=False):
+    """Reference: every checked pair (with ``extra_pairs`` the world-fixed ones too) decided
+    one by one by the narrow phase, no broad phase; returns (names of each pair, (N, pairs)
+    bool)."""
+    geom = world.every_pair_geometry() if extra_pairs else world.geometry.copy()
     from armplan.collision.world import reliable_requests
 
     gdata = reliable_requests(geom.createData())
@@ -321,7 +320,7 @@ def test_broad_phase_verdicts_equal_the_pair_by_pair_reference(panda):
     world = CollisionWorld(panda, PANDA_SCENE)
     assert world.broadphase and len(world.fixed_pairs) == 3  # panda_link0 × 3 obstacles
     Q = panda.random_configurations(300, seed=3)
-    _, hits = _per_pair(world, panda, Q, world.fixed_pairs)
+    _, hits = _per_pair(world, panda, Q, extra_pairs=True)
     expected = hits.any(axis=1)
     assert 0.1 < expected.mean() < 0.9
     np.testing.assert_array_equal([world.in_collision(q) for q in Q], expected)
@@ -409,7 +408,9 @@ def test_margin_collides_exactly_within_the_distance(scene_name):
     wide = scene.world.expanded(0.01)
     assert wide.margin == 0.01 and wide.fixed_pairs == scene.world.fixed_pairs
     Q = scene.robot.random_configurations(300, seed=8)
-    near = np.array([scene.world.pair_distances(q).min() < 0.01 for q in Q])
+    limits = np.array(wide.pair_margins)  # 0.01 robot–obstacle, 0.02 self pairs
+    assert set(limits) <= {0.01, 0.02}
+    near = np.array([(scene.world.pair_distances(q) < limits).any() for q in Q])
     assert (near & ~scene.world.in_collision_batch(Q)).any()  # the margin changes verdicts
     np.testing.assert_array_equal([wide.in_collision(q) for q in Q], near)
     np.testing.assert_array_equal(wide.in_collision_batch(Q), near)

@@ -35,22 +35,43 @@ def test_joint_space_circles_and_round_trip(planar2r, irb120):
     assert np.all(np.abs(path[:, 0]) >= 3.0 - 1e-12)  # never through 0
 
 
-@pytest.mark.parametrize("name", ["irb120", "panda", "planar2r"])
-def test_sweep_bound_holds_for_every_frame(robots, name):
-    """No frame origin moves further than Σ R_j |Δq_j| (FK by Pinocchio, independent)."""
+def _geometry_points(robot, q):
+    """The corners of every collision geometry's local bounding box, in the base frame at
+    ``q``, by Pinocchio's own forward kinematics (independent of the sweep bound)."""
+    import pinocchio as pin
+
+    data = robot.model.createData()
+    pin.forwardKinematics(robot.model, data, robot.to_pinocchio(q))
+    corners = []
+    for obj in robot.collision_model.geometryObjects:
+        obj.geometry.computeLocalAABB()
+        lo, hi = np.asarray(obj.geometry.aabb_local.min_), np.asarray(obj.geometry.aabb_local.max_)
+        box = np.array(list(itertools.product(*zip(lo, hi, strict=True))))
+        placed = data.oMi[obj.parentJoint] * obj.placement
+        corners.append(box @ placed.rotation.T + placed.translation)
+    return np.concatenate(corners)
+
+
+@pytest.mark.parametrize("name", ["irb120", "panda", "planar3r"])
+def test_sweep_bound_holds_for_every_geometry_corner(robots, name):
+    """No corner of any collision shape moves further than Σ R_j |Δq_j| (Pinocchio FK; the
+    Panda's meshes are off-centre, the bound must still hold)."""
     robot = robots[name]
     radii = sweep_radii(robot)
     space = JointSpace(robot)
     rng = np.random.default_rng(2)
-    A = robot.random_configurations(200, seed=3)
     worst = 0.0
-    for a in A:
+    for a in robot.random_configurations(60, seed=3):
         b = robot.clamp(a + rng.normal(0, 0.05, robot.dof))
         bound = float(np.abs(space.difference(a, b)) @ radii)
-        fa, fb = robot.fk_frames(a), robot.fk_frames(b)
-        moved = max(float(np.linalg.norm(fa[k].position - fb[k].position)) for k in fa)
-        worst = max(worst, moved / bound)
+        moved = np.linalg.norm(_geometry_points(robot, a) - _geometry_points(robot, b), axis=1)
+        worst = max(worst, float(moved.max()) / bound)
     assert 0.1 < worst <= 1.0  # a bound, and not a vacuous one
+
+
+def test_sweep_bound_counts_prismatic_travel():
+    """The point robot's y joint rides on the x joint: each moves the point one for one."""
+    np.testing.assert_array_equal(sweep_radii(armplan.Robot.point2d([[0, 10], [0, 5]])), [1, 1])
 
 
 def test_a_thin_board_is_never_crossed(planar2r):
@@ -270,3 +291,32 @@ def test_every_shipped_query_is_free_and_solved(name):
         result = plan(scene.world, query.start, query.goal, time_limit=5.0)
         assert result.solved, (name, query.name, result.status)
         assert revalidate(fine, result.path).valid
+
+
+def test_seeds_repeat_runs_within_one_process(five):
+    query = five.query("q3")
+    runs = [plan(five.world, query.start, query.goal, seed=s).path for s in (7, 7, 8, 7)]
+    np.testing.assert_array_equal(runs[0], runs[1])
+    np.testing.assert_array_equal(runs[0], runs[3])
+    assert runs[0].shape != runs[2].shape or not np.array_equal(runs[0], runs[2])
+    with pytest.raises(armplan.InvalidArgumentError, match="seed must be an integer"):
+        plan(five.world, query.start, query.goal, seed=-1)
+    with pytest.raises(armplan.InvalidArgumentError, match="time_limit must be > 0"):
+        plan(five.world, query.start, query.goal, time_limit=0)
+
+
+def test_a_goal_nearer_than_half_a_step_is_refused_with_the_distance(planar2r):
+    """The motion checks keep half a step of clearance: a goal 1 mm from the board could be
+    reached by no checked motion, so the query says why instead of timing out."""
+    world = CollisionWorld(planar2r, [Polygon(vertices=BOARD)], link_radius=0.0)
+    near = np.array([math.asin(0.011 / 0.9), 0.0])  # link 1 passes 1 mm above the corner
+    assert not world.in_collision(near)
+    with pytest.raises(armplan.PlanningError, match=r"goal is .* mm from a collision.*2\.5 mm"):
+        plan(world, np.array([1.0, 0.0]), near)
+    result = plan(world, np.array([1.0, 0.0]), near, max_step_m=0.001)
+    assert result.solved
+
+
+def test_self_pairs_get_twice_the_margin(irb120):
+    world = CollisionWorld(irb120).expanded(0.004)
+    assert set(world.pair_margins) == {0.008}  # only self pairs here

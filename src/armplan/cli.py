@@ -34,6 +34,13 @@ def _angles(values: Sequence[float], degrees: bool) -> np.ndarray:
     return np.deg2rad(arr) if degrees else arr
 
 
+def _joints(values: Sequence[float], degrees: bool, robot: Robot, name: str) -> np.ndarray:
+    """A configuration from the command line: with ``degrees`` the revolute joints are read
+    in degrees (prismatic ones stay in metres)."""
+    arr = robot.check_q(np.asarray(values, dtype=float), name)
+    return np.where(robot.revolute, np.deg2rad(arr), arr) if degrees else arr
+
+
 def _target_pose(args: argparse.Namespace) -> Pose:
     given = [n for n in ("quaternion", "rpy", "euler") if getattr(args, n) is not None]
     if len(given) > 1:
@@ -58,7 +65,17 @@ def _pose_json(pose: Pose) -> dict[str, Any]:
     }
 
 
-def _fmt_q(q: np.ndarray, degrees: bool) -> str:
+def _fmt_q(q: np.ndarray, degrees: bool, revolute: np.ndarray | None = None) -> str:
+    """``q`` for people: in degrees with ``degrees``; prismatic joints (``revolute`` False)
+    in metres, marked."""
+    if revolute is not None and not revolute.any():
+        return "[" + ", ".join(f"{v:.6f}" for v in q) + "] m"
+    if revolute is not None and not revolute.all():
+        shown = [
+            f"{np.rad2deg(v) if degrees else v:.6f}" if r else f"{v:.6f} m"
+            for v, r in zip(q, revolute, strict=True)
+        ]
+        return "[" + ", ".join(shown) + f"] ({'deg' if degrees else 'rad'} for revolute joints)"
     vals = np.rad2deg(q) if degrees else q
     unit = "deg" if degrees else "rad"
     return "[" + ", ".join(f"{v:.6f}" for v in vals) + f"] {unit}"
@@ -81,13 +98,13 @@ def _robot(args: argparse.Namespace) -> Robot:
 
 def cmd_fk(args: argparse.Namespace) -> int:
     robot = _robot(args)
-    q = robot.check_q(_angles(args.q, args.degrees), "--q")
+    q = _joints(args.q, args.degrees, robot, "--q")
     pose = robot.fk(q, frame=args.frame)
     if args.json:
         print(json.dumps(_pose_json(pose)))
         return 0
     frame = args.frame or robot.ee_frame
-    print(f"{robot.name}: {frame} at q = {_fmt_q(q, args.degrees)}")
+    print(f"{robot.name}: {frame} at q = {_fmt_q(q, args.degrees, robot.revolute)}")
     print(f"  position [m]            {np.array2string(pose.position, precision=9)}")
     print(f"  quaternion (w, x, y, z) {np.array2string(pose.quaternion_wxyz, precision=9)}")
     rpy = np.rad2deg(pose.rpy) if args.degrees else pose.rpy
@@ -313,8 +330,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
     elif args.start is None or args.goal is None:
         raise InvalidArgumentError("give --start Q... and --goal Q..., or --query NAME")
     else:
-        start = scene.robot.check_q(_angles(args.start, args.degrees), "--start")
-        goal = scene.robot.check_q(_angles(args.goal, args.degrees), "--goal")
+        start = _joints(args.start, args.degrees, scene.robot, "--start")
+        goal = _joints(args.goal, args.degrees, scene.robot, "--goal")
     result = plan(
         scene.world,
         start,
@@ -325,6 +342,18 @@ def cmd_plan(args: argparse.Namespace) -> int:
         simplify=args.simplify,
         params=dict(args.param or []),
     )
+    if args.png:
+        if scene.robot.name != "planar2r":
+            raise InvalidArgumentError(
+                f"--png draws scenes of the planar 2R arm; this scene's robot is "
+                f"{scene.robot.name!r}"
+            )
+        from .plots.cspace import save_cspace_figure
+
+        paths = {result.planner: result.path} if result.solved else {}
+        figure = save_cspace_figure(scene, args.png, q=start, paths=paths)
+        if not args.json:
+            print(f"figure: {figure}")
     record = {
         "solved": result.solved,
         "status": result.status,
@@ -350,7 +379,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
             "states explored"
         )
         for q in result.path:
-            print(f"  {_fmt_q(q, args.degrees)}")
+            print(f"  {_fmt_q(q, args.degrees, scene.robot.revolute)}")
     return 0 if result.solved else 1
 
 
@@ -550,6 +579,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="planner parameter, e.g. range=0.3 (repeat)",
     )
     s.add_argument("--degrees", action="store_true", help="configurations in degrees")
+    s.add_argument("--png", metavar="FILE", help="workspace | C-space figure (2R arm)")
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=cmd_plan)
 

@@ -34,7 +34,6 @@ from .report import format_table, run_interruptible, run_metadata
 __all__ = ["CollisionBenchConfig", "format_collision_report", "run_collision_benchmark"]
 
 BASELINE = "pinocchio, changeable pairs"
-MARK_TO_BEAT = "roboplan (C++), Panda scene: ~65,000 checks/s one by one (measured elsewhere)"
 
 
 @dataclass(frozen=True)
@@ -70,9 +69,7 @@ def _pooled(pool: Any, threads: int) -> Check:
 def _methods(world: CollisionWorld, threads: int) -> dict[str, tuple[Check, bool]]:
     """name → (check over Pinocchio configurations (nq, N), whether it takes armplan's q)."""
     model = world.robot.model
-    every = world.geometry.copy()
-    for a, b in world.fixed_pairs:
-        every.addCollisionPair(pin.CollisionPair(a, b))
+    every = world.every_pair_geometry()
     changing = world.geometry
     pool = pin.GeometryPool(model, changing, threads)
     for gdata in pool.getGeometryDatas():
@@ -108,9 +105,7 @@ def _methods(world: CollisionWorld, threads: int) -> dict[str, tuple[Check, bool
 
 def _reference(world: CollisionWorld, P: NDArray[np.float64]) -> NDArray[np.bool_]:
     """Every pair, world-fixed ones included, one by one, reliable requests, no stop."""
-    geom = world.geometry.copy()
-    for a, b in world.fixed_pairs:
-        geom.addCollisionPair(pin.CollisionPair(a, b))
+    geom = world.every_pair_geometry()
     gdata = reliable_requests(geom.createData())
     data = world.robot.model.createData()
     out = np.zeros(P.shape[1], dtype=bool)
@@ -196,7 +191,6 @@ def run_collision_benchmark(config: CollisionBenchConfig, progress: bool = False
         },
         "interrupted": interrupted,
         "baseline": BASELINE,
-        "mark_to_beat": MARK_TO_BEAT,
         "scenes": rows,
         **run_metadata(),
     }
@@ -226,7 +220,6 @@ def format_collision_report(record: dict[str, Any]) -> str:
                 f"{row['self_collision_n']} random configurations; joint 5 over its range at "
                 f"q = 0: {row['joint5_sweep_collisions']} of {row['joint5_sweep_samples']} collide"
             )
-    out.append(f"\nmark to beat next: {record['mark_to_beat']}")
     if record["interrupted"]:
         out.append("(interrupted: the scenes above are the finished ones)")
     return "\n".join(out)

@@ -23,6 +23,7 @@ import gc
 import io
 import os
 import sqlite3
+import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -36,13 +37,15 @@ from ompl import tools as ot
 from .._files import atomic_write
 from ..collision import Scene, load_scene
 from ..collision.queries import Query
-from ..errors import InvalidArgumentError
+from ..errors import InvalidArgumentError, PlanningError
 from ..planning import (
     MAX_STEP_M,
     JointSpace,
     MotionChecker,
     available_planners,
     make_planner,
+    planner_supports,
+    require_free,
     revalidate,
     sweep_radii,
 )
@@ -51,7 +54,6 @@ from .report import format_table, percentile, run_interruptible, run_metadata
 
 __all__ = ["EXTRA_COLUMNS", "PlanBenchConfig", "format_plan_report", "run_plan_benchmark"]
 
-GRID_PLANNERS = ("astar", "ucs", "bfs", "greedy")
 EXTRA_COLUMNS = (
     ("configurations checked", "INTEGER"),
     ("motions checked", "INTEGER"),
@@ -75,7 +77,12 @@ class PlanBenchConfig:
 
 def suite_problems(suite: str) -> list[tuple[str, Scene, Query]]:
     """(problem name, scene, query) for every query of the scene files in ``suite`` (a folder
-    or one file), in file-name order."""
+    or one file), in file-name order; a JSON twin of a YAML scene is skipped.
+
+    Raises:
+        InvalidArgumentError: no such folder or file, or no query in it.
+        SceneError, PlanningError: a malformed scene, a query in collision (named).
+    """
     path = Path(suite)
     if path.is_dir():
         files = sorted(p for p in path.iterdir() if p.suffix.lower() in (".yaml", ".yml", ".json"))
@@ -84,20 +91,26 @@ def suite_problems(suite: str) -> list[tuple[str, Scene, Query]]:
     else:
         raise InvalidArgumentError(f"suite {suite!r} is neither a folder nor a scene file")
     problems = []
-    seen: set[str] = set()
     for file in files:
-        twin = file.suffix == ".json" and file.with_suffix(".yaml") in files
-        if twin or "queries" not in file.read_text(encoding="utf-8"):
-            continue  # a JSON twin of a YAML scene, or a scene without queries
+        if file.suffix == ".json" and file.with_suffix(".yaml") in files:
+            continue
         scene = load_scene(file)
         for query in scene.queries:
             name = f"{file.stem}:{query.name}"
-            if name not in seen:
-                seen.add(name)
-                problems.append((name, scene, query))
+            for end, q in (("start", query.start), ("goal", query.goal)):
+                try:
+                    require_free(scene.world, q, end)
+                except PlanningError as exc:
+                    raise PlanningError(f"{file}: query {query.name!r}: {exc}") from None
+            problems.append((name, scene, query))
     if not problems:
         raise InvalidArgumentError(f"suite {suite!r} holds no scene with queries")
     return problems
+
+
+def _problem_seed(seed: int, problem: str) -> int:
+    """A seed per problem, the same whatever runs before it."""
+    return (seed * 1_000_003 + zlib.crc32(problem.encode())) % (2**31 - 1)
 
 
 def _run_problem(
@@ -105,9 +118,10 @@ def _run_problem(
 ) -> tuple[Path, list[str]]:
     """One Benchmark; returns its log (with armplan's columns) and the planners skipped."""
     world = scene.world
+    seed_ompl(_problem_seed(config.seed, name))
     setup, space, checker = make_setup(world, query.start, query.goal)
     si = setup.getSpaceInformation()
-    skipped = [p for p in config.planners if p in GRID_PLANNERS and world.robot.dof > 3]
+    skipped = [p for p in config.planners if not planner_supports(p, world)]
     bench = ot.Benchmark(setup, name)
     planners = [
         make_planner(p, si, world, config.params.get(p))
@@ -166,9 +180,16 @@ def _run_plain(name: str, scene: Scene, query: Query, config: PlanBenchConfig, l
     ``computeCollisions`` (default requests, the pairs that can change), OMPL's own discrete
     motion checks at the joint-space resolution that moves no robot point more than
     :data:`~armplan.planning.checks.MAX_STEP_M` (step ``MAX_STEP_M / ‖R‖₂``, R the sweep
-    radii: Σ R_j |Δq_j| ≤ ‖R‖₂ ‖Δq‖₂). Shown as ``RRTConnect_plain`` in the same experiment."""
+    radii: Σ R_j |Δq_j| ≤ ‖R‖₂ ‖Δq‖₂). Shown as ``RRTConnect_plain`` in the same experiment.
+
+    What differs besides the callback: one uniform joint-space step, so on a motion of the
+    joints with small R (the wrist) it checks more states than armplan's sweep-bound count (up
+    to ‖R‖₂ / R_j times), and its states carry no margin, so its paths may clip corners between
+    states (re-validation then says so). The ratio is of the same guarantee of state spacing,
+    not of the same number of checks."""
     world = scene.world
     robot = world.robot
+    seed_ompl(_problem_seed(config.seed, name))
     space = JointSpace(robot)
     setup = og.SimpleSetup(space.space)
     si = setup.getSpaceInformation()
@@ -320,7 +341,6 @@ def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[
     out = Path(config.out)
     logs_dir = out / "logs"
     logs_dir.mkdir(parents=True, exist_ok=True)
-    seed_ompl(config.seed)
     logs: list[Path] = []
     skipped: dict[str, list[str]] = {}
 
@@ -403,7 +423,7 @@ def format_plan_report(record: dict[str, Any]) -> str:
     )
     out = [head, table]
     for problem, names in record["skipped"].items():
-        out.append(f"{problem}: skipped {', '.join(names)} (grid planners need 2 or 3 joints)")
+        out.append(f"{problem}: skipped {', '.join(names)} (they do not plan for this robot)")
     if record["database"]:
         out.append(f"database (Planner Arena): {record['database']}")
     if record["interrupted"]:

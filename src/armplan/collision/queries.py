@@ -46,7 +46,6 @@ def parse_queries(
         return ()
     if not isinstance(raw, list):
         raise fail("queries", f"must be a list of {{name, start, goal}}, got {raw!r}")
-    revolute = np.array([j.kind == "revolute" for j in robot.chain.joints])
     queries: list[Query] = []
     for k, entry in enumerate(raw):
         where = f"queries[{k}]"
@@ -84,7 +83,7 @@ def parse_queries(
                 )
             q = np.array(value, dtype=np.float64)
             if degrees:
-                q = np.where(revolute, np.radians(q), q)
+                q = np.where(robot.revolute, np.radians(q), q)
             try:
                 ends.append(robot.require_within_limits(q, key))
             except ArmplanError as exc:

@@ -37,7 +37,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import ArmplanError
+from ..errors import ArmplanError, CollisionSetupError
 from ..pose import Pose
 from ..robot.loaders import load_robot
 from ..robot.model import Robot
@@ -311,9 +311,10 @@ def parse_scene(data: Any, source: str = "<scene>", folder: Path | None = None) 
         world = CollisionWorld(
             robot, obstacles, frames, link_radius=link_radius, inflation=inflation, allowed=allowed
         )
-    except ArmplanError as exc:
-        where = "allowed_collisions" if "allowed pair" in str(exc) else "obstacles"
-        raise _fail(source, where, str(exc)) from None
+    except CollisionSetupError as exc:
+        raise _fail(source, "obstacles", str(exc)) from None
+    except ArmplanError as exc:  # the allowed pairs are the only other input checked there
+        raise _fail(source, "allowed_collisions", str(exc)) from None
     queries = parse_queries(
         data.get("queries"), robot, lambda where, message: _fail(source, where, message)
     )

@@ -14,18 +14,17 @@ pairs are checked.
 Pairs whose answer never changes are decided once, when the world is built: a robot geometry
 fixed to the world (on the universe joint, like a base link) against an obstacle. One that
 collides is an error naming the pair (``on_fixed_collision="error"``, the default: such a world
-collides in every configuration), or a warning after which the pair is ignored
-(``"warn"``). ``allowed`` names further pairs never to check, by link, geometry or obstacle
-name. Queries go through coal's broad phase, so only pairs whose bounding boxes overlap reach
-the narrow phase: single configurations through a spatially sorted sweep-and-prune manager
-(SSaP; about twice as fast as the dynamic AABB tree on the IRB 120, 1.2× on the Panda scene),
-batches through Pinocchio's pool of dynamic AABB-tree managers (the only pool it binds). Both
-gave the narrow phase's verdicts on every configuration tried (see the benchmark); coal's plain
-sweep-and-prune and AABB-tree-array managers did not (1 and 329 of 2,000 Panda configurations
-wrong) and are not used. The broad phase leaves a bounding box without volume (a point
-obstacle, a zero-radius stick link) unplaced, at its local position, where it is paired with the
-wrong shapes: a world holding one is checked pair by pair (``broadphase`` is then False). Every
-step is measured by ``armplan bench collision``.
+collides in every configuration), or a warning after which the pair is ignored (``"warn"``).
+``allowed`` names further pairs never to check, by link, geometry or obstacle name. Queries go
+through coal's broad phase, so only pairs whose bounding boxes overlap reach the narrow phase:
+single configurations through a spatially sorted sweep-and-prune manager (SSaP, the fastest
+here), batches through Pinocchio's pool of dynamic AABB-tree managers (the only pool it binds).
+Both give the narrow phase's verdicts (``armplan bench collision`` counts mismatches on every
+run); coal's plain sweep-and-prune and AABB-tree-array managers did not (see the CHANGELOG) and
+are not used. The broad phase leaves a bounding box without volume (a point obstacle, a zero-
+radius stick link) unplaced, at its local position, where it is paired with the wrong shapes: a
+world holding one is checked pair by pair (``broadphase`` is then False). Every step is measured
+by ``armplan bench collision``.
 
 Three pitfalls of the pinned wheels (pin 4.1 / coal 3.0.3), all switched off by
 :func:`reliable_requests` in every GeometryData armplan uses, the parallel pool's included:
@@ -78,19 +77,26 @@ class DistanceResult:
     points: tuple[NDArray[np.float64], NDArray[np.float64]]
 
 
-def reliable_requests(gdata: pin.GeometryData, margin: float = 0.0) -> pin.GeometryData:
+def reliable_requests(
+    gdata: pin.GeometryData, margin: float | Sequence[float] = 0.0
+) -> pin.GeometryData:
     """Every collision request of ``gdata`` without GJK warm start, with contacts and GJK
     tolerance :data:`GJK_TOLERANCE`, every distance request with that tolerance too (see the
-    module doc), and coal's security margin ``margin`` [m] (pairs closer than it collide);
-    returns ``gdata``."""
+    module doc), and coal's security margin ``margin`` [m] (pairs closer than it collide; one
+    value, or one per pair); returns ``gdata``."""
+    margins = (
+        [float(margin)] * len(gdata.collisionRequests)
+        if isinstance(margin, int | float)
+        else [float(m) for m in margin]
+    )
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)  # the flag is marked deprecated
-        for request in gdata.collisionRequests:
+        for request, pair_margin in zip(gdata.collisionRequests, margins, strict=True):
             request.enable_cached_gjk_guess = False
             request.gjk_initial_guess = coal.GJKInitialGuess.DefaultGuess
             request.enable_contact = True
             request.gjk_tolerance = GJK_TOLERANCE
-            request.security_margin = margin
+            request.security_margin = pair_margin
         for request in gdata.distanceRequests:
             request.gjk_tolerance = GJK_TOLERANCE
     return gdata
@@ -127,9 +133,11 @@ class CollisionWorld:
         on_fixed_collision: a geometry fixed to the world overlapping an obstacle raises
             CollisionSetupError (``"error"``) or warns FixedCollisionWarning and ignores the
             pair (``"warn"``).
-        margin: security margin [m]: configurations closer than it to collision count as
-            colliding (coal's ``security_margin``, broad phase included; checked against
-            signed distances). Fixed pairs are decided without it; distances ignore it.
+        margin: how far [m] every robot point may be from where it is checked: a
+            configuration collides when a robot–obstacle pair is closer than the margin or a
+            self pair closer than twice it (both links may move; coal's ``security_margin``
+            per pair, broad phase included, checked against signed distances). Fixed pairs are
+            decided without it; distances ignore it.
 
     Attributes:
         fixed_pairs: geometry id pairs decided at construction (never checked per query).
@@ -199,7 +207,13 @@ class CollisionWorld:
             if (a, b) not in fixed:
                 geom.addCollisionPair(pin.CollisionPair(a, b))
         self._data = robot.model.createData()
-        self._gdata = reliable_requests(geom.createData(), self.margin)
+        obstacle_ids = {i for ids in self._obstacle_ids.values() for i in ids}
+        # every robot point moves by at most the margin: two links may close twice that
+        self.pair_margins = tuple(
+            self.margin * (1.0 if p.first in obstacle_ids or p.second in obstacle_ids else 2.0)
+            for p in geom.collisionPairs
+        )
+        self._gdata = reliable_requests(geom.createData(), self.pair_margins)
         # coal's broad phase does not place zero-volume boxes (points, zero-radius capsules):
         # such worlds are checked pair by pair
         self.broadphase = all(_has_volume(o.geometry) for o in geom.geometryObjects)
@@ -209,6 +223,14 @@ class CollisionWorld:
             else None
         )
         self._pool: Any = None
+
+    def every_pair_geometry(self) -> pin.GeometryModel:
+        """A copy of the checked geometry with the pairs decided at construction put back:
+        what a reference that checks everything (no shortcut) needs."""
+        geom = self.geometry.copy()
+        for a, b in self.fixed_pairs:
+            geom.addCollisionPair(pin.CollisionPair(a, b))
+        return geom
 
     def expanded(self, margin: float) -> CollisionWorld:
         """The same world with ``margin`` [m] more security margin: a configuration collides
@@ -403,7 +425,7 @@ class CollisionWorld:
             )
             self._pool = pool_type(self.robot.model, self.geometry, threads)
             for gdata in self._pool.getGeometryDatas():
-                reliable_requests(gdata, self.margin)
+                reliable_requests(gdata, self.pair_margins)
         qs = self.robot.chain.to_pinocchio_batch(Q)
         out = pin.computeCollisionsInParallel(threads, self._pool, qs, True)
         return np.asarray(out, dtype=bool)

@@ -4,7 +4,7 @@ from .checks import MAX_STEP_M, MotionChecker, PathCheck, revalidate
 from .grid import PlanningGrid, conservative_grid
 from .ompl_planners import OMPL_PLANNERS, make_ompl_planner
 from .plan import PlanResult, plan, require_free
-from .registry import available_planners, make_planner, register_planner
+from .registry import available_planners, make_planner, planner_supports, register_planner
 from .space import JointSpace, sweep_radii
 
 __all__ = [
@@ -20,6 +20,7 @@ __all__ = [
     "make_ompl_planner",
     "make_planner",
     "plan",
+    "planner_supports",
     "register_planner",
     "require_free",
     "revalidate",

@@ -1,14 +1,17 @@
 """Validity of states and motions for OMPL, from a :class:`~armplan.collision.CollisionWorld`.
 
-A motion between two configurations is checked at states close enough that no point of the
-robot moves more than ``max_step_m`` between two of them (the sweep bound of
+A motion between two configurations is checked at states close enough that no point of the robot
+moves more than ``max_step_m`` between two of them (the sweep bound of
 :mod:`armplan.planning.space`), each with a security margin of ``max_step_m / 2``: every
 configuration of the motion lies within half a step of a checked state, so it moves no robot
 point more than that margin from where the check saw it free — the whole motion is free, not
-only its samples (no board of any thickness is crossed, no corner clipped). The states are
-checked coarse to fine in batched collision calls: one Python callback per motion instead of
-one per state. Every path a planner returns is checked again (:func:`revalidate`) state by
-state and motion by motion at half the step, without the margin, one configuration at a time.
+only its samples (no board of any thickness is crossed, no corner clipped). Self pairs get twice
+the margin (both links move; :class:`~armplan.collision.CollisionWorld`'s ``margin``). The
+price: a start or goal nearer than half a step to a collision cannot be left or reached, and
+:func:`~armplan.planning.plan.require_free` says so. The states are checked coarse to fine in
+batched collision calls: one Python callback per motion instead of one per state. Every path a
+planner returns is checked again (:func:`revalidate`) state by state and motion by motion at
+half the step, without the margin, one configuration at a time.
 """
 
 from __future__ import annotations
@@ -67,10 +70,10 @@ class MotionChecker:
         return within and not self.world.in_collision(q)
 
     def motion_free(self, a: NDArray[np.float64], b: NDArray[np.float64]) -> bool:
-        """Whether every checked state strictly between a and b (and b) is free; a is the
-        caller's (OMPL checks it as a state)."""
+        """Whether the whole motion a → b is free: its states, ends included, are free with
+        the margin of half a step (see the module doc)."""
         self.counts.motions += 1
-        Q = self.space.interpolate(a, b, self.steps(a, b, self.max_step_m))[1:]
+        Q = self.space.interpolate(a, b, self.steps(a, b, self.max_step_m))
         # coarse to fine (bisection order), in growing batches: a blocked motion, the common
         # case while a tree grows, is usually rejected by its first few states
         order = _bisection_order(len(Q))

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from .._checks import frozen
 from ..collision import CollisionWorld
 from ..collision.scene import PLANAR, Scene
 from ..errors import InvalidArgumentError
@@ -32,9 +33,10 @@ from .space import JointSpace, sweep_radii
 __all__ = ["PlanningGrid", "conservative_grid"]
 
 TWO_PI = 2.0 * math.pi
-_CACHE: weakref.WeakKeyDictionary[CollisionWorld, dict[tuple[float, float], PlanningGrid]] = (
-    weakref.WeakKeyDictionary()
-)
+MAX_CELLS = 4_000_000  # a 3-joint grid of 1.6° cells; ~50 s of collision checks here
+_CACHE: weakref.WeakKeyDictionary[
+    CollisionWorld, dict[tuple[float, float | None], PlanningGrid]
+] = weakref.WeakKeyDictionary()
 
 
 @dataclass(frozen=True, eq=False)
@@ -73,45 +75,64 @@ def conservative_grid(
     world: CollisionWorld, resolution_deg: float = 1.0, resolution_m: float | None = None
 ) -> PlanningGrid:
     """The conservative grid of ``world`` (2- or 3-joint robots): revolute joints in cells of at
-    most ``resolution_deg``, prismatic ones of at most ``resolution_m`` [m] (default: 1/200 of
-    the joint's range). Cached per world and resolution."""
-    key = (float(resolution_deg), float(resolution_m or 0.0))
+    most ``resolution_deg``, prismatic ones of at most ``resolution_m`` [m] (None: 1/200 of
+    the joint's range). Cached per world and resolution; at most :data:`MAX_CELLS` cells.
+
+    Raises:
+        InvalidArgumentError: a robot of another size, a resolution out of range, too many
+            cells (the message gives the count and a resolution that fits).
+    """
+    if not (math.isfinite(resolution_deg) and 0 < resolution_deg <= 90):
+        raise InvalidArgumentError(f"resolution_deg must be in (0, 90], got {resolution_deg}")
+    if resolution_m is not None and not (math.isfinite(resolution_m) and resolution_m > 0):
+        raise InvalidArgumentError(f"resolution_m must be > 0 m (or None), got {resolution_m}")
+    key = (float(resolution_deg), None if resolution_m is None else float(resolution_m))
     cached = _CACHE.setdefault(world, {})
     if key not in cached:
-        cached[key] = _build(world, *key)
+        cached[key] = _build(world, resolution_deg, resolution_m)
     return cached[key]
 
 
-def _build(world: CollisionWorld, resolution_deg: float, resolution_m: float) -> PlanningGrid:
+def _build(
+    world: CollisionWorld, resolution_deg: float, resolution_m: float | None
+) -> PlanningGrid:
     robot = world.robot
     if robot.dof not in (2, 3):
         raise InvalidArgumentError(
             f"grid planners need a robot of 2 or 3 joints; {robot.name!r} has {robot.dof}"
         )
-    if not (math.isfinite(resolution_deg) and 0 < resolution_deg <= 90):
-        raise InvalidArgumentError(f"resolution_deg must be in (0, 90], got {resolution_deg}")
     start = time.perf_counter()
     space = JointSpace(robot)
-    revolute = np.array([j.kind == "revolute" for j in robot.chain.joints])
     span = space.upper - space.lower
     res = np.where(
-        revolute, math.radians(resolution_deg), resolution_m if resolution_m > 0 else span / 200
+        robot.revolute,
+        math.radians(resolution_deg),
+        span / 200 if resolution_m is None else resolution_m,
     )
     shape = np.maximum(1, np.ceil(span / res - 1e-9)).astype(int)
-    cell = span / shape
-    delta = float(sweep_radii(robot, world.geometry) @ (cell / 2))
+    cells = int(np.prod(shape))
+    if cells > MAX_CELLS:
+        fit = resolution_deg * (cells / MAX_CELLS) ** (1 / robot.dof)
+        raise InvalidArgumentError(
+            f"a grid of {cells:,} cells {tuple(shape.tolist())} is more than {MAX_CELLS:,}; "
+            f"use resolution_deg >= {fit:.3g} (or a coarser resolution_m)"
+        )
+    radii = sweep_radii(robot, world.geometry)
     if robot.name in PLANAR and robot.dof == 2 and world.link_radius is not None:
-        blocked, method, lower, cell = _analytic(world, resolution_deg, delta)
+        blocked, lower, cell, delta = _analytic(world, resolution_deg, radii)
+        method = "analytic"
     else:
-        grown = world.expanded(delta)
-        lower = space.lower
+        lower, cell = space.lower, span / shape
+        delta = float(radii @ (cell / 2))
         axes = [lower[j] + (np.arange(shape[j]) + 0.5) * cell[j] for j in range(robot.dof)]
         centres = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, robot.dof)
-        blocked = grown.in_collision_batch(centres).reshape(tuple(shape))
+        blocked = world.expanded(delta).in_collision_batch(centres).reshape(tuple(shape))
         method = "sampled"
+    blocked = np.array(blocked, dtype=bool)
+    blocked.setflags(write=False)
     return PlanningGrid(
-        lower=np.asarray(lower, dtype=np.float64),
-        cell=np.asarray(cell, dtype=np.float64),
+        lower=frozen(lower),
+        cell=frozen(cell),
         wrap=tuple(bool(c) for c in space.circle),
         blocked=blocked,
         inflation_m=delta,
@@ -121,20 +142,24 @@ def _build(world: CollisionWorld, resolution_deg: float, resolution_m: float) ->
 
 
 def _analytic(
-    world: CollisionWorld, resolution_deg: float, delta: float
-) -> tuple[NDArray[np.bool_], str, NDArray[np.float64], NDArray[np.float64]]:
-    from ..cspace.scene_cspace import build_cspace
+    world: CollisionWorld, resolution_deg: float, radii: NDArray[np.float64]
+) -> tuple[NDArray[np.bool_], NDArray[np.float64], NDArray[np.float64], float]:
+    """The 2R arm's grid from the analytic C-space of its links grown by δ (plus the world's
+    margin) on :func:`cspace_grid`'s cells; δ from those very cells."""
+    from ..cspace.scene_cspace import build_cspace, cspace_grid
 
+    grid = cspace_grid(world.robot, resolution_deg)
+    cell = grid.cell_size()
+    delta = float(radii @ (cell / 2))
+    radius = (world.link_radius or 0.0) + world.margin + delta
     grown = CollisionWorld(
         world.robot,
         world.obstacles,
         world.frames,
-        link_radius=(world.link_radius or 0.0) + delta,
+        link_radius=radius,
         allowed=world.allowed,
         on_fixed_collision=world.on_fixed_collision,
     )
-    scene = Scene(
-        world.robot, grown, world.obstacles, world.frames, grown.link_radius, "<planning grid>"
-    )
+    scene = Scene(world.robot, grown, world.obstacles, world.frames, radius, "<planning grid>")
     result = build_cspace(scene, "analytic", resolution_deg, grown)
-    return result.occupied, "analytic", result.grid.origin, result.grid.cell_size()
+    return result.occupied, grid.origin, cell, delta

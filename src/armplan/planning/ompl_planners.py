@@ -50,7 +50,7 @@ def make_ompl_planner(
         setter = getattr(planner, _setter(key), None)
         if setter is None:
             settable = sorted(
-                _param_name(a) for a in dir(planner) if a.startswith("set") and _getter(planner, a)
+                _param_name(a) for a in dir(planner) if a.startswith("set") and _numeric(planner, a)
             )
             raise InvalidArgumentError(
                 f"{name} has no parameter {key!r}; parameters: {', '.join(settable)}"
@@ -58,13 +58,35 @@ def make_ompl_planner(
         getter = _getter(planner, _setter(key))
         current = getter() if getter is not None else None
         try:
-            typed = type(current)(value) if isinstance(current, bool | int | float) else value
-            if isinstance(current, bool) and isinstance(value, str):
-                typed = value.lower() in ("1", "true", "yes", "on")
-            setter(typed)
+            setter(_typed(current, value))
         except (TypeError, ValueError) as exc:
             raise InvalidArgumentError(f"{name} parameter {key}={value!r}: {exc}") from None
     return planner
+
+
+def _typed(current: Any, value: Any) -> Any:
+    """``value`` as the type of the parameter's current value (bool, int, float)."""
+    if isinstance(current, bool):
+        text = str(value).lower()
+        if text not in ("1", "0", "true", "false", "yes", "no", "on", "off"):
+            raise ValueError("expected true or false")
+        return text in ("1", "true", "yes", "on")
+    if isinstance(current, int):
+        number = float(value)
+        if not number.is_integer():
+            raise ValueError("expected a whole number")
+        return int(number)
+    if isinstance(current, float):
+        return float(value)
+    return value
+
+
+def _numeric(planner: ob.Planner, setter_name: str) -> bool:
+    getter = _getter(planner, setter_name)
+    try:
+        return getter is not None and isinstance(getter(), bool | int | float)
+    except TypeError:
+        return False
 
 
 def _getter(planner: ob.Planner, setter_name: str):

@@ -26,7 +26,7 @@ from ompl import util as ou
 
 from .._checks import frozen
 from ..collision import CollisionWorld
-from ..errors import PlanningError
+from ..errors import InvalidArgumentError, PlanningError
 from .checks import MAX_STEP_M, MotionChecker, revalidate
 from .registry import make_planner
 from .space import JointSpace
@@ -51,10 +51,12 @@ class PlanResult:
     Attributes:
         planner: the planner's name.
         status: "solved", "approximate" (closest state reached, not the goal), "timeout"
-            (nothing within the time), "no_path" (a complete planner proved there is none),
-            "invalid_path" (re-validation failed; never expected).
-        path: (k, dof) [rad] from start to goal, empty (0, dof) unless solved.
-        length: joint-space length of ``path`` [rad].
+            (nothing within the time), "no_path" (a grid planner found no path through the
+            conservative grid's free cells at its resolution: not a proof for the continuous
+            space), "invalid_path" (re-validation failed; never expected).
+        path: (k, dof) [rad for revolute, m for prismatic joints] from start to goal, empty
+            (0, dof) unless solved.
+        length: joint-space length of ``path`` (Euclidean over the joints, same units).
         time_s: planning time (simplification included) [s].
         states_checked / motions_checked / configurations_checked: collision work.
         revalidation_checks: configurations the re-validation checked.
@@ -79,16 +81,26 @@ class PlanResult:
         return self.status == "solved"
 
 
-def require_free(world: CollisionWorld, q: ArrayLike, name: str) -> NDArray[np.float64]:
-    """``q`` checked for shape, finiteness and limits; PlanningError naming the colliding pair
-    if it collides."""
+def require_free(
+    world: CollisionWorld, q: ArrayLike, name: str, max_step_m: float = MAX_STEP_M
+) -> NDArray[np.float64]:
+    """``q`` checked for shape, finiteness and limits; PlanningError naming the pair if it
+    collides, or if it is nearer to a collision than the motion checks' margin (half of
+    ``max_step_m``: no motion could leave or reach it)."""
     arr = world.robot.require_within_limits(q, name)
-    if world.in_collision(arr):
-        nearest = world.distance(arr)
+    nearest = world.distance(arr) if world.geometry.collisionPairs else None
+    if world.in_collision(arr) and nearest is not None:
         depth = -nearest.distance
         how = f"{depth:.4g} m deep" if depth > 1e-12 else "touching"
         raise PlanningError(
             f"{name} is in collision: {nearest.pair[0]} against {nearest.pair[1]} ({how})"
+        )
+    if world.expanded(max_step_m / 2).in_collision(arr) and nearest is not None:
+        raise PlanningError(
+            f"{name} is {1e3 * nearest.distance:.3g} mm from a collision ({nearest.pair[0]} "
+            f"against {nearest.pair[1]}); motions keep max_step_m / 2 = "
+            f"{1e3 * max_step_m / 2:.3g} mm clear, so none could leave or reach it: move it, "
+            "or plan with a smaller max_step_m"
         )
     return arr
 
@@ -108,8 +120,10 @@ def plan(
     """Plan from ``start`` to ``goal`` (dof,) [rad] among ``world``'s obstacles with the planner
     ``planner`` (a name of :func:`~armplan.planning.registry.available_planners`) for at most
     ``time_limit`` seconds; ``seed`` seeds OMPL's random generator (see :func:`seed_ompl`)."""
-    q0 = require_free(world, start, "start")
-    q1 = require_free(world, goal, "goal")
+    if not (np.isfinite(time_limit) and time_limit > 0):
+        raise InvalidArgumentError(f"time_limit must be > 0 s, got {time_limit}")
+    q0 = require_free(world, start, "start", max_step_m)
+    q1 = require_free(world, goal, "goal", max_step_m)
     seed_ompl(seed)
     setup, space, checker = make_setup(world, q0, q1, max_step_m)
     si = setup.getSpaceInformation()
@@ -191,14 +205,16 @@ def _status(outcome: ob.PlannerStatus, setup: og.SimpleSetup) -> str:
     return "solved" if setup.haveExactSolutionPath() else "approximate"
 
 
-_SEEDED: list[int] = []
-
-
 def seed_ompl(seed: int) -> None:
-    """Seed OMPL's random generators. OMPL takes one seed per process, before its first
-    random number (later calls only print an error), so the first seed asked for holds for the
-    whole process: a process that runs the same queries in the same order repeats them. OMPL
-    refuses 0, so seed s is given to OMPL as s + 1."""
-    if not _SEEDED:
+    """Seed OMPL's random generators for the planner made next: same seed, same run. OMPL
+    reseeds its seed generator on every call but logs an error after the first random number
+    has been drawn (its seeds are meant to be set once), so the log is silenced around the
+    call; OMPL refuses 0, so seed s is given to it as s + 1."""
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or not 0 <= seed < 2**31:
+        raise InvalidArgumentError(f"seed must be an integer in [0, 2**31), got {seed!r}")
+    level = ou.getLogLevel()
+    ou.setLogLevel(ou.LOG_NONE)
+    try:
         ou.RNG.setSeed(int(seed) + 1)
-        _SEEDED.append(int(seed))
+    finally:
+        ou.setLogLevel(level)

@@ -4,40 +4,68 @@ A factory takes ``(si, world, params)`` — OMPL's SpaceInformation, the
 :class:`~armplan.collision.CollisionWorld` the problem lives in, and the parameters given by
 name — and returns an ``ob.Planner``, so every planner runs the same way through
 ``SimpleSetup`` and ``ompl.tools.Benchmark``. armplan's own planners live above this layer, in
-``armplan.planners``, and register themselves when it is imported; the registry imports it the
-first time it is asked for a name (plugin discovery, as entry points would do), so the lower
-layer never names them.
+``armplan.planners``, and register themselves when it is imported. The registry finds such
+packages through the ``armplan.planners`` entry-point group (declared in ``pyproject.toml``;
+another package can add planners the same way) the first time it is asked for a name, so the
+lower layer never names the higher one.
 """
 
 from __future__ import annotations
 
-import importlib
 from collections.abc import Callable, Mapping
+from importlib import metadata
 from typing import Any
 
 from ompl import base as ob
 
 from ..collision import CollisionWorld
-from ..errors import UnknownPlannerError
+from ..errors import InvalidArgumentError, UnknownPlannerError
 from .ompl_planners import OMPL_PLANNERS, make_ompl_planner
 
-__all__ = ["PlannerFactory", "available_planners", "make_planner", "register_planner"]
+__all__ = [
+    "PLUGIN_GROUP",
+    "PlannerFactory",
+    "available_planners",
+    "make_planner",
+    "planner_supports",
+    "register_planner",
+]
 
+PLUGIN_GROUP = "armplan.planners"
 PlannerFactory = Callable[[ob.SpaceInformation, CollisionWorld, Mapping[str, Any]], ob.Planner]
-_OURS: dict[str, PlannerFactory] = {}
-_PLUGINS = ["armplan.planners"]
+Supports = Callable[[CollisionWorld], bool]
+_OURS: dict[str, tuple[PlannerFactory, Supports | None]] = {}
+_LOADED: list[bool] = []
 
 
-def register_planner(name: str, factory: PlannerFactory) -> None:
-    """Make ``factory`` available as ``name`` (an OMPL planner's name cannot be taken)."""
-    if name in OMPL_PLANNERS:
-        raise UnknownPlannerError(f"{name!r} is an OMPL planner's name; choose another")
-    _OURS[name] = factory
+def register_planner(name: str, factory: PlannerFactory, supports: Supports | None = None) -> None:
+    """Make ``factory`` available as ``name``; ``supports(world)`` says whether the planner
+    can plan in ``world`` (default: any). A name already taken is an InvalidArgumentError."""
+    if name in OMPL_PLANNERS or name in _OURS:
+        raise InvalidArgumentError(f"planner name {name!r} is taken; choose another")
+    _OURS[name] = (factory, supports)
 
 
 def _load_plugins() -> None:
-    while _PLUGINS:
-        importlib.import_module(_PLUGINS.pop())
+    if _LOADED:
+        return
+    for entry in metadata.entry_points(group=PLUGIN_GROUP):
+        try:
+            entry.load()
+        except ImportError as exc:
+            raise UnknownPlannerError(
+                f"planner plugin {entry.name!r} ({entry.value}) failed to load: {exc}"
+            ) from exc
+    _LOADED.append(True)
+
+
+def planner_supports(name: str, world: CollisionWorld) -> bool:
+    """Whether the planner ``name`` can plan in ``world`` (OMPL's: always)."""
+    _load_plugins()
+    if name in _OURS:
+        supports = _OURS[name][1]
+        return supports is None or bool(supports(world))
+    return True
 
 
 def available_planners() -> tuple[str, ...]:
@@ -55,7 +83,7 @@ def make_planner(
     """The planner ``name`` on ``si`` for ``world`` with ``params``."""
     _load_plugins()
     if name in _OURS:
-        return _OURS[name](si, world, dict(params or {}))
+        return _OURS[name][0](si, world, dict(params or {}))
     if name in OMPL_PLANNERS:
         return make_ompl_planner(name, si, params)
     raise UnknownPlannerError(

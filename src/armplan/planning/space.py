@@ -1,6 +1,6 @@
 """A robot's joint space as OMPL sees it, and the joint step that bounds how far the robot moves.
 
-Joints whose limits span the whole turn [-π, π] (or that are unbounded) are circles: OMPL
+Revolute joints whose limits are the whole turn [-π, π] (or that are unbounded) are circles: OMPL
 ``SO2StateSpace`` components, so interpolation and distance take the short way round; the
 others are bounded ``RealVectorStateSpace`` intervals (one of them for a robot without circles).
 Configurations cross this boundary as (dof,) arrays in armplan's joint order.
@@ -42,6 +42,7 @@ def sweep_radii(robot: Robot, geometry: Any = None) -> NDArray[np.float64]:
     model = robot.model
     geom = robot.collision_model if geometry is None else geometry
     joints = robot.chain.joints
+    prismatic = {j.index for j in joints if j.kind == "prismatic"}
     radii = np.zeros(robot.dof)
     for joint in joints:
         if joint.kind != "revolute":
@@ -56,23 +57,32 @@ def sweep_radii(robot: Robot, geometry: Any = None) -> NDArray[np.float64]:
             if obj.parentJoint not in carried:
                 continue
             obj.geometry.computeLocalAABB()
-            offset = float(np.linalg.norm(obj.placement.translation))
-            lever = _chain_length(model, obj.parentJoint, joint.index)
+            # coal's aabb_radius is measured from aabb_center, not from the shape's origin
+            centre = obj.placement.act(np.asarray(obj.geometry.aabb_center))
+            offset = float(np.linalg.norm(centre))
+            lever = _chain_length(model, obj.parentJoint, joint.index, prismatic)
             reach = max(reach, lever + offset + float(obj.geometry.aabb_radius))
         ee = model.frames[robot.ee_frame_id]
         if ee.parentJoint in carried:
-            lever = _chain_length(model, ee.parentJoint, joint.index)
+            lever = _chain_length(model, ee.parentJoint, joint.index, prismatic)
             reach = max(reach, lever + float(np.linalg.norm(ee.placement.translation)))
         radii[joint.idx_v] = reach
     return radii
 
 
-def _chain_length(model: Any, joint: int, ancestor: int) -> float:
-    """Sum of the joint offsets from ``ancestor`` (exclusive) down to ``joint`` (inclusive)."""
+def _chain_length(model: Any, joint: int, ancestor: int, prismatic: set[int]) -> float:
+    """The most the origin of ``joint`` can be from that of ``ancestor``: the joint offsets
+    between them plus the longest travel of each prismatic joint on the way (``ancestor``'s
+    own excluded, it moves everything rigidly)."""
     total = 0.0
     while joint != ancestor and joint > 0:
         total += float(np.linalg.norm(model.jointPlacements[joint].translation))
-        joint = model.parents[joint]
+        parent = model.parents[joint]
+        if parent != ancestor and parent in prismatic:
+            q = model.joints[parent].idx_q
+            travel = max(abs(model.lowerPositionLimit[q]), abs(model.upperPositionLimit[q]))
+            total += float(travel) if np.isfinite(travel) else 0.0
+        joint = parent
     return total
 
 
@@ -84,7 +94,9 @@ class JointSpace:
 
     def __post_init__(self) -> None:
         lo, hi = self.robot.lower, self.robot.upper
-        self.circle = np.array([_is_circle(a, b) for a, b in zip(lo, hi, strict=True)])
+        self.circle = self.robot.revolute & np.array(
+            [_is_circle(a, b) for a, b in zip(lo, hi, strict=True)]
+        )
         self.lower = np.where(self.circle, -math.pi, lo)
         self.upper = np.where(self.circle, math.pi, hi)
         dof = self.robot.dof

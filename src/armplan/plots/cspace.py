@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -40,6 +42,28 @@ def _draw_obstacle(ax: Any, obstacle: Any, frame: Pose, color: Any) -> None:
             ax.fill(section[:, 0], section[:, 1], color=color, alpha=0.8)
 
 
+def _draw_path(
+    ax_w: Any, ax_c: Any, scene: Scene, path: Any, lo: Any, label: str, style: str
+) -> None:
+    """A joint path in the C-space (densified, split at the seams) and its tool trace."""
+    dense = [path[:1]]
+    for a, b in itertools.pairwise(path):
+        step = (b - a + math.pi) % (2 * math.pi) - math.pi
+        t = np.linspace(0, 1, 24)[1:, None]
+        dense.append(a + t * step)
+    Q = np.concatenate(dense)
+    tool = scene.robot.fk_batch(Q).position
+    ax_w.plot(tool[:, 0], tool[:, 1], style, color="k", lw=1.5, label=label)
+    wrapped = np.degrees(lo + (Q - lo) % (2 * math.pi))
+    jumps = np.flatnonzero(np.abs(np.diff(wrapped, axis=0)).max(axis=1) > 180) + 1
+    for k, piece in enumerate(np.split(wrapped, jumps)):
+        ax_c.plot(
+            piece[:, 0], piece[:, 1], style, color="k", lw=1.8, label=label if k == 0 else None
+        )
+    ax_c.plot(*wrapped[0], "ko", ms=6)
+    ax_c.plot(*wrapped[-1], "ks", ms=6)
+
+
 def save_cspace_figure(
     scene: Scene,
     path: str | os.PathLike[str],
@@ -47,10 +71,13 @@ def save_cspace_figure(
     resolution_deg: float = 1.0,
     q: ArrayLike | None = None,
     link_radius: float | None = None,
+    paths: Mapping[str, ArrayLike] | None = None,
 ) -> Path:
     """Workspace (obstacles, the arm at ``q`` [rad]) beside the C-space (each obstacle's
     C-obstacle in its colour, ``q`` marked), written atomically as PNG; ``link_radius``
-    [m] overrides the scene's (thick links)."""
+    [m] overrides the scene's (thick links). ``paths`` (label → (k, 2) [rad]) are drawn in
+    both: joint-space segments in the C-space (split where they wrap), the tool's trace in the
+    workspace."""
     radius = scene.world.link_radius if link_radius is None else link_radius
     plt = pyplot()
     q = np.array([0.6, -0.9]) if q is None else np.asarray(q, dtype=float)
@@ -101,6 +128,11 @@ def save_cspace_figure(
         interpolation="nearest",
     )
     ax_c.plot(*np.degrees(lo + (np.asarray(q) - lo) % (2 * math.pi)), "k*", ms=14)
+    styles = ("-", "--", ":", "-.")
+    for (label, joint_path), style in zip((paths or {}).items(), styles, strict=False):
+        _draw_path(ax_w, ax_c, scene, np.asarray(joint_path, dtype=float), lo, label, style)
+    if paths:
+        ax_c.legend(loc="upper right", fontsize=8)
     ax_c.set_xlabel("θ1 [deg]")
     ax_c.set_ylabel("θ2 [deg]")
     thick = f", links r = {radius:g} m" if radius else ""

@@ -88,6 +88,9 @@ class Robot:
         self.lower = frozen(lower)
         self.upper = frozen(upper)
         self.velocity_limits = frozen(np.asarray(model.velocityLimit, dtype=np.float64))
+        revolute = np.array([j.kind == "revolute" for j in self.chain.joints], dtype=bool)
+        revolute.setflags(write=False)
+        self.revolute = revolute  # (dof,) True for revolute joints [rad], False prismatic [m]
         self.opw: OPWParameters | None = None  # set by the loader for robots that have them
         if ee_frame is None:
             self.ee_frame, self.ee_frame_reason = self._default_ee_frame()
