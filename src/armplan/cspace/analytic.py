@@ -40,6 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..angles import TWO_PI
 from ..collision.obstacles import Obstacle
 from ..pose import Pose
 from .curves import (
@@ -67,7 +68,6 @@ __all__ = [
     "segment_boundary",
 ]
 
-TWO_PI = 2.0 * math.pi
 BASE_TOL = 1e-12  # [m] an obstacle this close to the base touches link 1 everywhere
 ANGLE_TOL = 1e-12  # [rad] rounding of angles computed two ways
 Check = Callable[[NDArray[np.float64]], NDArray[np.bool_]]  # configurations (m, 2) -> (m,) hit

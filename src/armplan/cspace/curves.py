@@ -29,6 +29,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..angles import TWO_PI
+from ..angles import wrap_angle as wrap
 from .grid import CGrid
 
 __all__ = [
@@ -47,15 +49,9 @@ __all__ = [
     "wrap",
 ]
 
-TWO_PI = 2.0 * math.pi
 REACH_TOL = 1e-9  # [m] a point this close outside a reach circle counts as on it
 SWEEP, S_MIN, S_MAX, TANGENT = 0, 1, 2, 3
 MAX_ROUNDS = 24  # refinement rounds (a curve through a singular point never closes its gap)
-
-
-def wrap(x: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Angles wrapped to [-π, π)."""
-    return (x + math.pi) % TWO_PI - math.pi
 
 
 @dataclass(frozen=True)

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..angles import TWO_PI
 from ..errors import InvalidArgumentError
 
 __all__ = ["CGrid"]
@@ -94,7 +95,7 @@ class CGrid:
             return grid
         size = self.cell_size()
         t = np.asarray(theta, dtype=np.float64)
-        t = self.origin + (t - self.origin) % (2 * math.pi)
+        t = self.origin + (t - self.origin) % TWO_PI
         idx = np.floor((t - self.origin) / size).astype(np.intp)
         n1, n2 = self.shape
         if self.torus:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -10,6 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..angles import TWO_PI
 from ..collision.obstacles import Obstacle, Point
 from ..collision.scene import Scene
 from ..collision.world import CollisionWorld
@@ -32,7 +32,6 @@ __all__ = [
 ]
 
 METHODS = ("analytic", "sampled")
-TWO_PI = 2.0 * math.pi
 
 
 @dataclass(frozen=True)

@@ -13,6 +13,7 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
 
+from ..angles import wrap_angle
 from ..robot.model import Robot
 from .structure import SphericalWrist
 
@@ -34,7 +35,7 @@ def branch_labels(robot: Robot, wrist: SphericalWrist, Q: NDArray[np.float64]) -
     x1 = robot.chain.frame_batch(Q, first).rotation[:, :, 0]
     front = np.einsum("ni,ni->n", W - S, x1) >= 0
     up = np.einsum("ni,ni->n", np.cross(E - S, W - S), y2) >= 0
-    t5 = (Q[:, 4] + np.pi) % (2 * np.pi) - np.pi
+    t5 = wrap_angle(Q[:, 4])
     labels = []
     for f, u, t in zip(front, up, t5, strict=True):
         wrist_name = "singular" if abs(t) < 1e-9 else ("noflip" if t > 0 else "flip")

@@ -13,6 +13,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from ..angles import TWO_PI
+from ..angles import wrap_angle as _wrap
 from ..pose import Pose
 from ..robot.model import Robot
 from .base import SolutionFamily
@@ -20,7 +22,6 @@ from .base import SolutionFamily
 __all__ = ["RANK_TOL", "find_families", "null_pairs"]
 
 RANK_TOL = 1e-7  # smallest/largest singular value below this: singular
-TWO_PI = 2.0 * np.pi
 
 
 def null_pairs(J: NDArray[np.float64]) -> list[tuple[int, int, int] | None]:
@@ -44,10 +45,6 @@ def null_pairs(J: NDArray[np.float64]) -> list[tuple[int, int, int] | None]:
             i, j = int(big[0]), int(big[1])
             out[row] = (i, j, int(np.sign(n[i] * n[j])))
     return out
-
-
-def _wrap(x: float) -> float:
-    return (x + np.pi) % TWO_PI - np.pi
 
 
 def find_families(

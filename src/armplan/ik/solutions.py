@@ -13,11 +13,10 @@ import itertools
 import numpy as np
 from numpy.typing import NDArray
 
+from ..angles import TWO_PI
 from ..robot.model import Robot
 
 __all__ = ["canonical", "expand_periodic", "merge_duplicates", "periodic_mask", "search_bounds"]
-
-TWO_PI = 2.0 * np.pi
 
 
 def periodic_mask(robot: Robot) -> NDArray[np.bool_]:

@@ -25,6 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._checks import frozen
+from ..angles import TWO_PI
 from ..collision import CollisionWorld
 from ..collision.scene import PLANAR, Scene
 from ..errors import InvalidArgumentError
@@ -32,7 +33,6 @@ from .space import JointSpace, sweep_radii
 
 __all__ = ["PlanningGrid", "conservative_grid"]
 
-TWO_PI = 2.0 * math.pi
 MAX_CELLS = 4_000_000  # a 3-joint grid of 1.6° cells; ~50 s of collision checks here
 _CACHE: weakref.WeakKeyDictionary[
     CollisionWorld, dict[tuple[float, float | None], PlanningGrid]

@@ -23,11 +23,10 @@ import numpy as np
 from numpy.typing import NDArray
 from ompl import base as ob
 
+from ..angles import wrap_angle
 from ..robot.model import Robot
 
 __all__ = ["JointSpace", "sweep_radii"]
-
-TWO_PI = 2.0 * math.pi
 
 
 def _is_circle(lower: float, upper: float) -> bool:
@@ -137,7 +136,7 @@ class JointSpace:
             return state
         for i, v in enumerate(values):
             if self.circle[i]:
-                state[i].value = _wrap(v)
+                state[i].value = wrap_angle(v)
             else:
                 state[i][0] = v
         return state
@@ -150,7 +149,7 @@ class JointSpace:
         """b − a, the short way round on circle joints."""
         d = np.asarray(b, dtype=np.float64) - np.asarray(a, dtype=np.float64)
         if self.circle.any():
-            d = np.where(self.circle, np.remainder(d + math.pi, TWO_PI) - math.pi, d)
+            d = np.where(self.circle, wrap_angle(d), d)
         return d
 
     def interpolate(
@@ -166,7 +165,7 @@ class JointSpace:
         """Circle joints of ``Q`` wrapped into [-π, π)."""
         if not self.circle.any():
             return Q
-        return np.where(self.circle, np.remainder(Q + math.pi, TWO_PI) - math.pi, Q)
+        return np.where(self.circle, wrap_angle(Q), Q)
 
     def length(self, path: NDArray[np.float64]) -> float:
         """Joint-space length [rad] of a (k, dof) path (short way round on circles)."""
@@ -174,7 +173,3 @@ class JointSpace:
             return 0.0
         steps = [self.difference(a, b) for a, b in itertools.pairwise(path)]
         return float(sum(np.linalg.norm(s) for s in steps))
-
-
-def _wrap(v: float) -> float:
-    return (v + math.pi) % TWO_PI - math.pi

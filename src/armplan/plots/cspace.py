@@ -13,6 +13,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._files import atomic_write
+from ..angles import TWO_PI, wrap_angle
 from ..collision.obstacles import Box, ConvexMesh, Point, Polygon, Segment
 from ..collision.scene import Scene
 from ..collision.world import CollisionWorld
@@ -48,13 +49,13 @@ def _draw_path(
     """A joint path in the C-space (densified, split at the seams) and its tool trace."""
     dense = [path[:1]]
     for a, b in itertools.pairwise(path):
-        step = (b - a + math.pi) % (2 * math.pi) - math.pi
+        step = wrap_angle(b - a)
         t = np.linspace(0, 1, 24)[1:, None]
         dense.append(a + t * step)
     Q = np.concatenate(dense)
     tool = scene.robot.fk_batch(Q).position
     ax_w.plot(tool[:, 0], tool[:, 1], style, color="k", lw=1.5, label=label)
-    wrapped = np.degrees(lo + (Q - lo) % (2 * math.pi))
+    wrapped = np.degrees(lo + (Q - lo) % TWO_PI)
     jumps = np.flatnonzero(np.abs(np.diff(wrapped, axis=0)).max(axis=1) > 180) + 1
     for k, piece in enumerate(np.split(wrapped, jumps)):
         ax_c.plot(
@@ -127,7 +128,7 @@ def save_cspace_figure(
         extent=(*np.degrees(lo[:1]), *np.degrees(hi[:1]), *np.degrees(lo[1:]), *np.degrees(hi[1:])),
         interpolation="nearest",
     )
-    ax_c.plot(*np.degrees(lo + (np.asarray(q) - lo) % (2 * math.pi)), "k*", ms=14)
+    ax_c.plot(*np.degrees(lo + (np.asarray(q) - lo) % TWO_PI), "k*", ms=14)
     styles = ("-", "--", ":", "-.")
     for (label, joint_path), style in zip((paths or {}).items(), styles, strict=False):
         _draw_path(ax_w, ax_c, scene, np.asarray(joint_path, dtype=float), lo, label, style)
