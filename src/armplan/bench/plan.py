@@ -10,7 +10,8 @@ and motion by motion at half the planning step) — by writing them into OMPL's 
 parsed: keys a post-run event adds are lost, it receives a copy (STACK-NOTES). Logs and the
 database are written atomically; on Ctrl-C the finished problems are kept and the database is
 built from them. The summary (success, median and p95 time, median raw and simplified length,
-checks, explored states, re-validated runs) is computed from the database. With
+checks and checks per second inside planning, explored states, re-validated runs) is
+computed from the database. With
 ``plain_baseline``, each problem also runs plain OMPL RRTConnect with a Python validity callback
 over raw Pinocchio at the same motion resolution (:func:`_run_plain`), and the summary gives
 the ratio of RRTConnect's median time to it.
@@ -314,6 +315,9 @@ def _summary(db: Path) -> list[dict[str, Any]]:
                 "length_median": med(2),
                 "simplified_length_median": med(3),
                 "configurations_checked_median": med(4, runs),
+                "checks_per_s_median": float(
+                    np.median([float(r[4]) / max(float(r[1]), 1e-9) for r in runs])
+                ),
                 "explored_median": med(5, runs),
                 "revalidated": sum(int(r[6] or 0) for r in solved),
                 "solved": len(solved),
@@ -399,6 +403,7 @@ def format_plan_report(record: dict[str, Any]) -> str:
             r["length_median"],
             r["simplified_length_median"],
             round(r["configurations_checked_median"]),
+            round(r["checks_per_s_median"]),
             round(r["explored_median"]),
             f"{r['revalidated']}/{r['solved']}",
             "" if r.get("time_over_plain") is None else f"{r['time_over_plain']:.3f}",
@@ -416,6 +421,7 @@ def format_plan_report(record: dict[str, Any]) -> str:
             "length",
             "simplified",
             "checks",
+            "checks/s",
             "explored",
             "revalidated",
             "time / plain",

@@ -168,7 +168,8 @@ class JointSpace:
         return np.where(self.circle, wrap_angle(Q), Q)
 
     def length(self, path: NDArray[np.float64]) -> float:
-        """Joint-space length [rad] of a (k, dof) path (short way round on circles)."""
+        """Joint-space length of a (k, dof) path: Euclidean over the joints [rad for revolute,
+        m for prismatic joints], the short way round on circles."""
         if len(path) < 2:
             return 0.0
         steps = [self.difference(a, b) for a, b in itertools.pairwise(path)]
