@@ -281,7 +281,7 @@ def _summary(db: Path) -> list[dict[str, Any]]:
         have = {row[1] for row in con.execute("PRAGMA table_info(runs)")}
         wanted = [
             "solved", "time", "solution_length", "simplified_solution_length",
-            "configurations_checked", "explored_states", "revalidated",
+            "configurations_checked", "explored_states", "revalidated", "simplification_time",
         ]  # fmt: skip
         columns = ", ".join(f"r.{c}" if c in have else "NULL" for c in wanted)
         query = (
@@ -315,8 +315,11 @@ def _summary(db: Path) -> list[dict[str, Any]]:
                 "length_median": med(2),
                 "simplified_length_median": med(3),
                 "configurations_checked_median": med(4, runs),
+                # the counts include simplification: divide by solve + simplification time
                 "checks_per_s_median": float(
-                    np.median([float(r[4]) / max(float(r[1]), 1e-9) for r in runs])
+                    np.median(
+                        [float(r[4]) / max(float(r[1]) + float(r[7] or 0), 1e-9) for r in runs]
+                    )
                 ),
                 "explored_median": med(5, runs),
                 "revalidated": sum(int(r[6] or 0) for r in solved),
