@@ -61,6 +61,8 @@ class GridPlanner(ob.Planner):
             return ob.PlannerStatus(ob.PlannerStatus.INVALID_GOAL)
         q0, q1 = self.space.to_array(start), self.space.to_array(goal)
         grid = conservative_grid(self.world, self.resolution_deg, self.resolution_m)
+        if ptc():  # building the grid (first query only) used up the time
+            return ob.PlannerStatus(ob.PlannerStatus.TIMEOUT)
         si = self.getSpaceInformation()
         c0, c1 = self._entry(grid, q0, si), self._entry(grid, q1, si)
         if c0 is None or c1 is None:
@@ -120,19 +122,30 @@ def _factory(method: str):
             raise InvalidArgumentError(
                 f"{method} has no parameter(s) {unknown}; parameters: {', '.join(PARAMETERS)}"
             )
-        try:
-            values = {k: float(v) for k, v in params.items()}
-        except (TypeError, ValueError):
+        values = {}
+        for key, value in params.items():
+            try:
+                values[key] = float(value)
+            except (TypeError, ValueError):
+                raise InvalidArgumentError(
+                    f"{method} parameter {key}={value!r}: expected a number"
+                ) from None
+        if "resolution_m" in values and world.robot.revolute.all():
             raise InvalidArgumentError(
-                f"{method} parameters must be numbers, got {params!r}"
-            ) from None
+                f"{method} parameter resolution_m sizes prismatic joints' cells; "
+                f"{world.robot.name!r} has none (use resolution_deg)"
+            )
         return GridPlanner(si, world, method, **values)
 
     return make
 
 
-def _supports(world: CollisionWorld) -> bool:
-    return world.robot.dof in (2, 3)
+def _supports(world: CollisionWorld) -> str | None:
+    if world.robot.dof in (2, 3):
+        return None
+    return (
+        f"grid planners need a robot of 2 or 3 joints; {world.robot.name!r} has {world.robot.dof}"
+    )
 
 
 for _method in GRID_METHODS:

@@ -401,6 +401,11 @@ def test_plan_command(capsys, tmp_path):
     assert code == 2 and "goal is in collision: link_2 against" in capsys.readouterr().err
     code = main(["plan", "--scene", scene, "--start", "0", "--goal", "1", "1"])
     assert code == 2 and "--start must have shape (2,)" in capsys.readouterr().err
+    code = main([*query.split()[:-1], "--goal", "200", "30", "--degrees"])
+    err = capsys.readouterr().err
+    assert (
+        code == 2 and "--goal[0] (joint_1) = 200 deg is outside its limits [-180, 180] deg" in err
+    )
     png = tmp_path / "plan.png"
     assert main([*query.split(), "--png", str(png), "--planner", "astar"]) == 0
     assert png.stat().st_size > 10_000
@@ -494,6 +499,24 @@ def test_bench_plan_keeps_finished_problems_on_ctrl_c(small_suite, tmp_path, mon
     )
     assert record["interrupted"] and len(record["logs"]) == 1 and len(record["rows"]) == 1
     assert Path(record["database"]).is_file()
+
+
+def test_bench_plan_skips_what_cannot_run_and_names_why(tmp_path, capsys):
+    suite = tmp_path / "mixed"
+    suite.mkdir()
+    for name in ("five_obstacles.yaml", "five_obstacles.json", "irb120_table.yaml"):
+        (suite / name).write_text((Path("examples/scenes") / name).read_text())
+    (suite / "irb120_boxes.yaml").write_text(Path("examples/scenes/irb120_boxes.yaml").read_text())
+    out = tmp_path / "o"
+    argv = f"bench plan --suite {suite} --planners astar,KPIECE1 --runs 1 --time 0.5 --quiet"
+    assert main([*argv.split(), "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "skipped astar: grid planners need a robot of 2 or 3 joints; 'irb120' has 6" in text
+    assert "skipped KPIECE1: KPIECE1 needs a projection" in text
+    assert "five_obstacles.json (a twin of five_obstacles.yaml)" in text
+    assert "irb120_boxes.yaml (no queries)" in text
+    record = json.loads((out / "summary.json").read_text())
+    assert {r["planner"] for r in record["rows"]} == {"astar", "KPIECE1"}
 
 
 def test_bench_plan_bad_input(small_suite, tmp_path, capsys):

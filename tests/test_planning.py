@@ -320,3 +320,49 @@ def test_a_goal_nearer_than_half_a_step_is_refused_with_the_distance(planar2r):
 def test_self_pairs_get_twice_the_margin(irb120):
     world = CollisionWorld(irb120).expanded(0.004)
     assert set(world.pair_margins) == {0.008}  # only self pairs here
+
+
+def test_length_is_omplss_path_length(robots):
+    from ompl import geometric as og
+
+    for name in ("planar2r", "irb120"):
+        robot = robots[name]
+        space = JointSpace(robot)
+        Q = robot.random_configurations(7, seed=4)
+        path = og.PathGeometric(og.SimpleSetup(space.space).getSpaceInformation())
+        for q in Q:
+            path.append(space.new_state(q))
+        assert space.length(Q) == pytest.approx(path.length(), abs=1e-12)
+
+
+@pytest.mark.parametrize("planner", ["BITstar", "InformedRRTstar", "KPIECE1", "LBKPIECE1"])
+def test_planners_ompl_cannot_run_on_circle_joints_are_refused(five, planner):
+    from armplan.planning import planner_supports
+
+    query = five.query("q1")
+    assert not planner_supports(planner, five.world)
+    with pytest.raises(armplan.InvalidArgumentError, match="compound .SO2. space"):
+        plan(five.world, query.start, query.goal, planner=planner)
+    table = load_scene(SCENES / "irb120_table.yaml")
+    assert planner_supports(planner, table.world)
+
+
+def test_bitstar_leaves_no_nanobind_leak_lines():
+    code = (
+        "from armplan.collision import load_scene\n"
+        "from armplan.planning import plan\n"
+        f"s = load_scene({str(SCENES / 'irb120_table.yaml')!r})\n"
+        "q = s.queries[0]\n"
+        "print(plan(s.world, q.start, q.goal, planner='BITstar').status)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0 and done.stdout.strip() == "solved"
+    assert "leak" not in done.stderr, done.stderr[-500:]
+
+
+def test_grid_planner_parameters(five):
+    query = five.query("q1")
+    with pytest.raises(armplan.InvalidArgumentError, match="resolution_deg='x': expected a number"):
+        plan(five.world, query.start, query.goal, planner="astar", params={"resolution_deg": "x"})
+    with pytest.raises(armplan.InvalidArgumentError, match="resolution_m sizes prismatic"):
+        plan(five.world, query.start, query.goal, planner="astar", params={"resolution_m": 0.1})

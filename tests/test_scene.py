@@ -118,7 +118,11 @@ def test_urdf_and_srdf_beside_the_scene_and_allowed_collisions(tmp_path: Path):
     scene_file.write_text(
         scene_file.read_text().replace("allowed_collisions: [[base_link, table]]\n", "")
     )
-    with pytest.raises(SceneError, match=r"obstacles: fixed to the world and overlapping"):
+    with pytest.raises(
+        SceneError,
+        match=r"obstacles\[0\]: .table. overlaps .base_link.*allowed_collisions: "
+        r"\[\[base_link, table\]\]",
+    ):
         load_scene(scene_file)
 
 

@@ -41,6 +41,13 @@ def _joints(values: Sequence[float], degrees: bool, robot: Robot, name: str) -> 
     return np.where(robot.revolute, np.deg2rad(arr), arr) if degrees else arr
 
 
+def _joints_in_limits(
+    values: Sequence[float], degrees: bool, robot: Robot, name: str
+) -> np.ndarray:
+    """:func:`_joints`, inside the limits (the error in the units given)."""
+    return robot.require_within_limits(_joints(values, degrees, robot, name), name, degrees=degrees)
+
+
 def _target_pose(args: argparse.Namespace) -> Pose:
     given = [n for n in ("quaternion", "rpy", "euler") if getattr(args, n) is not None]
     if len(given) > 1:
@@ -195,7 +202,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
         record = run_plan_benchmark(
             PlanBenchConfig(
                 suite=args.suite,
-                planners=tuple(p for p in args.planners.split(",") if p),
+                planners=tuple(p.strip() for p in args.planners.split(",") if p.strip()),
                 runs=args.runs,
                 time_limit=args.time,
                 out=args.out,
@@ -317,6 +324,12 @@ def cmd_cspace(args: argparse.Namespace) -> int:
     return 0
 
 
+def _length_unit(robot: Robot) -> str:
+    if robot.revolute.all():
+        return "rad"
+    return "m" if not robot.revolute.any() else "(rad and m)"
+
+
 def cmd_plan(args: argparse.Namespace) -> int:
     from .collision import load_scene
     from .planning import plan
@@ -330,8 +343,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
     elif args.start is None or args.goal is None:
         raise InvalidArgumentError("give --start Q... and --goal Q..., or --query NAME")
     else:
-        start = _joints(args.start, args.degrees, scene.robot, "--start")
-        goal = _joints(args.goal, args.degrees, scene.robot, "--goal")
+        start = _joints_in_limits(args.start, args.degrees, scene.robot, "--start")
+        goal = _joints_in_limits(args.goal, args.degrees, scene.robot, "--goal")
     result = plan(
         scene.world,
         start,
@@ -341,6 +354,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
         seed=args.seed,
         simplify=args.simplify,
         params=dict(args.param or []),
+        max_step_m=args.max_step_mm / 1000,
     )
     if args.png:
         if scene.robot.name != "planar2r":
@@ -374,7 +388,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
     else:
         print(
             f"{args.scene}: {result.planner} {result.status} in {1e3 * result.time_s:.1f} ms, "
-            f"{len(result.path)} states, length {result.length:.4f}, "
+            f"{len(result.path)} states, length {result.length:.4f} {_length_unit(scene.robot)}, "
             f"{result.configurations_checked} configurations checked, {result.explored} "
             "states explored"
         )
@@ -408,6 +422,16 @@ def _solver_option(text: str) -> tuple[str, object]:
         return name, ast.literal_eval(literal)
     except (ValueError, SyntaxError):
         return name, value  # a plain string, e.g. resampling=multinomial
+
+
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (np.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
+    return value
 
 
 def _positive(text: str) -> int:
@@ -522,7 +546,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--suite", default="examples/scenes", help="folder of scene files, or one")
     b.add_argument("--planners", default="RRTConnect,RRT,PRM,astar", help="comma-separated")
     b.add_argument("--runs", type=_positive, default=10)
-    b.add_argument("--time", type=float, default=1.0, help="time limit per run [s]")
+    b.add_argument("--time", type=_positive_float, default=1.0, help="time limit per run [s]")
     b.add_argument(
         "--out", default="out/bench/plan", help="folder for logs/, plan.db, summary.json"
     )
@@ -568,9 +592,15 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--start", type=float, nargs="+", metavar="Q")
     s.add_argument("--goal", type=float, nargs="+", metavar="Q")
     s.add_argument("--query", metavar="NAME", help="a query of the scene file instead")
-    s.add_argument("--time", type=float, default=1.0, help="time limit [s]")
+    s.add_argument("--time", type=_positive_float, default=1.0, help="time limit [s]")
     s.add_argument("--seed", type=int, default=0)
     s.add_argument("--simplify", action="store_true", help="simplify the path (OMPL)")
+    s.add_argument(
+        "--max-step-mm",
+        type=_positive_float,
+        default=5.0,
+        help="most any robot point moves between checked states [mm] (default 5)",
+    )
     s.add_argument(
         "--param",
         type=_solver_option,

@@ -89,7 +89,10 @@ class MissingMeshError(URDFError):
 
 
 class CollisionSetupError(ArmplanError):
-    """A collision world cannot be used as given (a fixed geometry overlaps an obstacle)."""
+    """A collision world cannot be used as given (a fixed geometry overlaps an obstacle);
+    ``pairs`` holds the (link, obstacle) names."""
+
+    pairs: tuple[tuple[str, str], ...] = ()
 
 
 class UnsupportedRobotError(ArmplanError):

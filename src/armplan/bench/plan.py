@@ -45,10 +45,10 @@ from ..planning import (
     MotionChecker,
     available_planners,
     make_planner,
-    planner_supports,
     require_free,
     revalidate,
     sweep_radii,
+    unsupported_reason,
 )
 from ..planning.plan import explored_states, make_setup, seed_ompl, solution_array
 from .report import format_table, percentile, run_interruptible, run_metadata
@@ -109,6 +109,21 @@ def suite_problems(suite: str) -> list[tuple[str, Scene, Query]]:
     return problems
 
 
+def skipped_files(suite: str) -> dict[str, str]:
+    """Scene files of ``suite`` that hold no problem, with the reason."""
+    path = Path(suite)
+    if not path.is_dir():
+        return {}
+    files = sorted(p for p in path.iterdir() if p.suffix.lower() in (".yaml", ".yml", ".json"))
+    out = {}
+    for file in files:
+        if file.suffix == ".json" and file.with_suffix(".yaml") in files:
+            out[file.name] = f"a twin of {file.with_suffix('.yaml').name}"
+        elif not load_scene(file).queries:
+            out[file.name] = "no queries"
+    return out
+
+
 def _problem_seed(seed: int, problem: str) -> int:
     """A seed per problem, the same whatever runs before it."""
     return (seed * 1_000_003 + zlib.crc32(problem.encode())) % (2**31 - 1)
@@ -116,13 +131,16 @@ def _problem_seed(seed: int, problem: str) -> int:
 
 def _run_problem(
     name: str, scene: Scene, query: Query, config: PlanBenchConfig, logs: Path
-) -> tuple[Path, list[str]]:
-    """One Benchmark; returns its log (with armplan's columns) and the planners skipped."""
+) -> tuple[Path | None, dict[str, str]]:
+    """One Benchmark; returns its log (with armplan's columns; None when no planner can plan
+    here) and the planners skipped, each with the reason."""
     world = scene.world
+    skipped = {p: r for p in config.planners if (r := unsupported_reason(p, world)) is not None}
+    if len(skipped) == len(config.planners):
+        return None, skipped
     seed_ompl(_problem_seed(config.seed, name))
     setup, space, checker = make_setup(world, query.start, query.goal)
     si = setup.getSpaceInformation()
-    skipped = [p for p in config.planners if not planner_supports(p, world)]
     bench = ot.Benchmark(setup, name)
     planners = [
         make_planner(p, si, world, config.params.get(p))
@@ -349,16 +367,22 @@ def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[
     logs_dir = out / "logs"
     logs_dir.mkdir(parents=True, exist_ok=True)
     logs: list[Path] = []
-    skipped: dict[str, list[str]] = {}
+    skipped: dict[str, dict[str, str]] = {}
+    failed: dict[str, str] = {}
 
     def run(problem: tuple[str, Scene, Query]) -> None:
         name, scene, query = problem
-        log, skip = _run_problem(name, scene, query, config, logs_dir)
-        gc.collect()  # the problem's OMPL objects go now, not at exit (nanobind's leak lines)
-        logs.append(log)
-        if config.plain_baseline:
-            logs.append(_run_plain(name, scene, query, config, logs_dir))
-            gc.collect()
+        skip: dict[str, str] = {}
+        try:
+            log, skip = _run_problem(name, scene, query, config, logs_dir)
+            if log is not None:
+                logs.append(log)
+            if config.plain_baseline:
+                logs.append(_run_plain(name, scene, query, config, logs_dir))
+        except RuntimeError as exc:  # OMPL's C++ exceptions: the other problems go on
+            failed[name] = " ".join(str(exc).split())
+        finally:
+            gc.collect()  # the problem's OMPL objects go now, not at exit (nanobind's leaks)
         if skip:
             skipped[name] = skip
 
@@ -384,6 +408,8 @@ def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[
         "database": str(db) if logs else None,
         "logs": [str(p) for p in logs],
         "skipped": skipped,
+        "failed": failed,
+        "skipped_files": skipped_files(config.suite),
         "rows": rows,
         **run_metadata(),
     }
@@ -431,8 +457,16 @@ def format_plan_report(record: dict[str, Any]) -> str:
         ],
     )
     out = [head, table]
-    for problem, names in record["skipped"].items():
-        out.append(f"{problem}: skipped {', '.join(names)} (they do not plan for this robot)")
+    reasons: dict[str, list[str]] = {}
+    for problem, planners in record["skipped"].items():
+        for planner, reason in planners.items():
+            reasons.setdefault(f"{planner}: {reason}", []).append(problem)
+    for why, problems in reasons.items():
+        out.append(f"skipped {why} ({len(problems)} problems: {', '.join(problems)})")
+    for problem, error in record["failed"].items():
+        out.append(f"{problem}: failed (OMPL): {error}")
+    for file, why in record["skipped_files"].items():
+        out.append(f"not in the suite: {file} ({why})")
     if record["database"]:
         out.append(f"database (Planner Arena): {record['database']}")
     if record["interrupted"]:

@@ -85,7 +85,7 @@ def parse_queries(
             if degrees:
                 q = np.where(robot.revolute, np.radians(q), q)
             try:
-                ends.append(robot.require_within_limits(q, key))
+                ends.append(robot.require_within_limits(q, key, degrees=degrees))
             except ArmplanError as exc:
                 raise fail(f"{where}.{key}", str(exc)) from None
         queries.append(Query(name, frozen(ends[0]), frozen(ends[1])))

@@ -312,7 +312,15 @@ def parse_scene(data: Any, source: str = "<scene>", folder: Path | None = None) 
             robot, obstacles, frames, link_radius=link_radius, inflation=inflation, allowed=allowed
         )
     except CollisionSetupError as exc:
-        raise _fail(source, "obstacles", str(exc)) from None
+        link, name = exc.pairs[0]
+        index = next((i for i, o in enumerate(obstacles) if o.name == name), None)
+        where = "obstacles" if index is None else f"obstacles[{index}]"
+        raise _fail(
+            source,
+            where,
+            f"{name!r} overlaps {link!r}, which is fixed to the world, so every configuration "
+            f"would collide: move it, or add allowed_collisions: [[{link}, {name}]]",
+        ) from None
     except ArmplanError as exc:  # the allowed pairs are the only other input checked there
         raise _fail(source, "allowed_collisions", str(exc)) from None
     queries = parse_queries(

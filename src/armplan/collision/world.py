@@ -329,7 +329,9 @@ class CollisionWorld:
                 f"collide. Move the obstacle, or allow the pair: allowed=[{listed}]"
             )
             if on_collision == "error":
-                raise CollisionSetupError(message)
+                error = CollisionSetupError(message)
+                error.pairs = tuple(dict.fromkeys(colliding))
+                raise error
             warnings.warn(f"{message}; ignoring these pairs", FixedCollisionWarning, stacklevel=3)
         return fixed, tuple(colliding)
 

@@ -4,7 +4,13 @@ from .checks import MAX_STEP_M, MotionChecker, PathCheck, revalidate
 from .grid import PlanningGrid, conservative_grid
 from .ompl_planners import OMPL_PLANNERS, make_ompl_planner
 from .plan import PlanResult, plan, require_free
-from .registry import available_planners, make_planner, planner_supports, register_planner
+from .registry import (
+    available_planners,
+    make_planner,
+    planner_supports,
+    register_planner,
+    unsupported_reason,
+)
 from .space import JointSpace, sweep_radii
 
 __all__ = [
@@ -25,4 +31,5 @@ __all__ = [
     "require_free",
     "revalidate",
     "sweep_radii",
+    "unsupported_reason",
 ]

@@ -54,14 +54,18 @@ class PlanResult:
             (nothing within the time), "no_path" (a grid planner found no path through the
             conservative grid's free cells at its resolution: not a proof for the continuous
             space), "invalid_path" (re-validation failed; never expected).
-        path: (k, dof) [rad for revolute, m for prismatic joints] from start to goal, empty
-            (0, dof) unless solved.
-        length: joint-space length of ``path`` (Euclidean over the joints, same units).
+        path: (k, dof) [rad for revolute, m for prismatic joints] from start to goal (to the
+            state nearest the goal when "approximate"), re-validated; empty (0, dof) when
+            there is none.
+        length: ``path``'s length in OMPL's metric of the joint space (Euclidean without
+            circle joints; with them the sum of the joints' distances), as the benchmark
+            reports it.
         time_s: planning time (simplification included) [s].
-        states_checked / motions_checked / configurations_checked: collision work.
+        states_checked / motions_checked / configurations_checked: collision work of this
+            query (a grid planner's cached C-space grid is built once, not counted here).
         revalidation_checks: configurations the re-validation checked.
         explored: states the planner explored (its graph's vertices; cells a grid search
-            expanded).
+            expanded; -1 for BITstar, whose planner data cannot be read safely).
     """
 
     planner: str
@@ -90,17 +94,14 @@ def require_free(
     arr = world.robot.require_within_limits(q, name)
     nearest = world.distance(arr) if world.geometry.collisionPairs else None
     if world.in_collision(arr) and nearest is not None:
-        depth = -nearest.distance
-        how = f"{depth:.4g} m deep" if depth > 1e-12 else "touching"
-        raise PlanningError(
-            f"{name} is in collision: {nearest.pair[0]} against {nearest.pair[1]} ({how})"
-        )
+        # no depth: coal measures it through a planar prism's thickness, not in the plane
+        raise PlanningError(f"{name} is in collision: {nearest.pair[0]} against {nearest.pair[1]}")
     if world.expanded(max_step_m / 2).in_collision(arr) and nearest is not None:
         raise PlanningError(
             f"{name} is {1e3 * nearest.distance:.3g} mm from a collision ({nearest.pair[0]} "
             f"against {nearest.pair[1]}); motions keep max_step_m / 2 = "
             f"{1e3 * max_step_m / 2:.3g} mm clear, so none could leave or reach it: move it, "
-            "or plan with a smaller max_step_m"
+            "or plan with a smaller step (max_step_m=..., armplan plan --max-step-mm)"
         )
     return arr
 
@@ -134,15 +135,15 @@ def plan(
     status = _status(outcome, setup)
     explored = explored_states(chosen, si)
     path = np.zeros((0, world.robot.dof))
-    if status == "solved":
-        if simplify:
+    if status in ("solved", "approximate"):
+        if simplify and status == "solved":
             setup.simplifySolution()
         path = solution_array(setup, space)
     elapsed = time.perf_counter() - t0
     del setup, si, chosen
     gc.collect()
     checked = 0
-    if status == "solved":
+    if len(path):
         verdict = revalidate(checker, path)
         checked = verdict.configurations
         if not verdict.valid:
@@ -150,8 +151,8 @@ def plan(
     return PlanResult(
         planner=planner,
         status=status,
-        path=frozen(path if status == "solved" else np.zeros((0, world.robot.dof))),
-        length=space.length(path) if status == "solved" else float("nan"),
+        path=frozen(path if status != "invalid_path" else np.zeros((0, world.robot.dof))),
+        length=space.length(path) if len(path) and status != "invalid_path" else float("nan"),
         time_s=elapsed,
         states_checked=checker.counts.states,
         motions_checked=checker.counts.motions,
@@ -186,12 +187,20 @@ def solution_array(setup: og.SimpleSetup, space: JointSpace) -> NDArray[np.float
     return np.array([space.to_array(path.getState(i)) for i in range(path.getStateCount())])
 
 
+# BITstar's getPlannerData ties its SpaceInformation in a cycle nothing frees: nanobind then
+# prints dozens of "leaked" lines at exit (checked; the other bound planners do not)
+NO_PLANNER_DATA = ("kBITstar", "BITstar")
+
+
 def explored_states(planner: ob.Planner, si: ob.SpaceInformation) -> int:
     """Cells a grid planner expanded (its ``expanded``), else the vertices of the planner's
-    graph (OMPL's ``getPlannerData``; a Python planner may not override it, see STACK-NOTES)."""
+    graph (OMPL's ``getPlannerData``; a Python planner may not override it, see STACK-NOTES);
+    -1 where that cannot be asked (:data:`NO_PLANNER_DATA`)."""
     expanded = getattr(planner, "expanded", None)
     if expanded is not None:
         return len(expanded)
+    if planner.getName() in NO_PLANNER_DATA:
+        return -1
     data = ob.PlannerData(si)
     planner.getPlannerData(data)
     return int(data.numVertices())

@@ -21,6 +21,7 @@ from ompl import base as ob
 from ..collision import CollisionWorld
 from ..errors import InvalidArgumentError, UnknownPlannerError
 from .ompl_planners import OMPL_PLANNERS, make_ompl_planner
+from .space import circle_joints
 
 __all__ = [
     "PLUGIN_GROUP",
@@ -29,18 +30,24 @@ __all__ = [
     "make_planner",
     "planner_supports",
     "register_planner",
+    "unsupported_reason",
 ]
 
 PLUGIN_GROUP = "armplan.planners"
 PlannerFactory = Callable[[ob.SpaceInformation, CollisionWorld, Mapping[str, Any]], ob.Planner]
-Supports = Callable[[CollisionWorld], bool]
+Supports = Callable[[CollisionWorld], "str | None"]  # why it cannot plan there, or None
 _OURS: dict[str, tuple[PlannerFactory, Supports | None]] = {}
+# OMPL planners that fail on the compound spaces of robots with circle joints (checked)
+INFORMED = ("BITstar", "InformedRRTstar")
+PROJECTED = ("KPIECE1", "BKPIECE1", "LBKPIECE1")
+CIRCLES = "this robot's full-turn joints make a compound (SO2) space: use another planner"
 _LOADED: list[bool] = []
 
 
 def register_planner(name: str, factory: PlannerFactory, supports: Supports | None = None) -> None:
-    """Make ``factory`` available as ``name``; ``supports(world)`` says whether the planner
-    can plan in ``world`` (default: any). A name already taken is an InvalidArgumentError."""
+    """Make ``factory`` available as ``name``; ``supports(world)`` returns why the planner
+    cannot plan in ``world``, or None where it can (default: anywhere). A name already taken
+    is an InvalidArgumentError."""
     if name in OMPL_PLANNERS or name in _OURS:
         raise InvalidArgumentError(f"planner name {name!r} is taken; choose another")
     _OURS[name] = (factory, supports)
@@ -59,13 +66,23 @@ def _load_plugins() -> None:
     _LOADED.append(True)
 
 
-def planner_supports(name: str, world: CollisionWorld) -> bool:
-    """Whether the planner ``name`` can plan in ``world`` (OMPL's: always)."""
+def unsupported_reason(name: str, world: CollisionWorld) -> str | None:
+    """Why the planner ``name`` cannot plan in ``world``, or None where it can."""
     _load_plugins()
     if name in _OURS:
         supports = _OURS[name][1]
-        return supports is None or bool(supports(world))
-    return True
+        return None if supports is None else supports(world)
+    if name in OMPL_PLANNERS and circle_joints(world.robot).any():
+        if name in INFORMED:
+            return f"{name}'s informed sampler needs a RealVector state space; {CIRCLES}"
+        if name in PROJECTED:
+            return f"{name} needs a projection, which OMPL lacks here; {CIRCLES}"
+    return None
+
+
+def planner_supports(name: str, world: CollisionWorld) -> bool:
+    """Whether the planner ``name`` can plan in ``world`` (see :func:`unsupported_reason`)."""
+    return unsupported_reason(name, world) is None
 
 
 def available_planners() -> tuple[str, ...]:
@@ -82,6 +99,9 @@ def make_planner(
 ) -> ob.Planner:
     """The planner ``name`` on ``si`` for ``world`` with ``params``."""
     _load_plugins()
+    reason = unsupported_reason(name, world) if name in (*_OURS, *OMPL_PLANNERS) else None
+    if reason is not None:
+        raise InvalidArgumentError(reason)
     if name in _OURS:
         return _OURS[name][0](si, world, dict(params or {}))
     if name in OMPL_PLANNERS:

@@ -26,13 +26,19 @@ from ompl import base as ob
 from ..angles import wrap_angle
 from ..robot.model import Robot
 
-__all__ = ["JointSpace", "sweep_radii"]
+__all__ = ["JointSpace", "circle_joints", "sweep_radii"]
 
 
 def _is_circle(lower: float, upper: float) -> bool:
     return not (math.isfinite(lower) and math.isfinite(upper)) or (
         abs(lower + math.pi) < 1e-9 and abs(upper - math.pi) < 1e-9
     )
+
+
+def circle_joints(robot: Robot) -> NDArray[np.bool_]:
+    """(dof,) True for the joints that are circles (see the module doc)."""
+    circles = [_is_circle(a, b) for a, b in zip(robot.lower, robot.upper, strict=True)]
+    return robot.revolute & np.array(circles, dtype=bool)
 
 
 def sweep_radii(robot: Robot, geometry: Any = None) -> NDArray[np.float64]:
@@ -93,9 +99,7 @@ class JointSpace:
 
     def __post_init__(self) -> None:
         lo, hi = self.robot.lower, self.robot.upper
-        self.circle = self.robot.revolute & np.array(
-            [_is_circle(a, b) for a, b in zip(lo, hi, strict=True)]
-        )
+        self.circle = circle_joints(self.robot)
         self.lower = np.where(self.circle, -math.pi, lo)
         self.upper = np.where(self.circle, math.pi, hi)
         dof = self.robot.dof
@@ -168,9 +172,12 @@ class JointSpace:
         return np.where(self.circle, wrap_angle(Q), Q)
 
     def length(self, path: NDArray[np.float64]) -> float:
-        """Joint-space length of a (k, dof) path: Euclidean over the joints [rad for revolute,
-        m for prismatic joints], the short way round on circles."""
+        """Length of a (k, dof) path in OMPL's metric of this space (what its benchmarks
+        report): Euclidean over the joints without circles; with circles the compound space's
+        sum of the joints' distances, the short way round [rad, m]."""
         if len(path) < 2:
             return 0.0
-        steps = [self.difference(a, b) for a, b in itertools.pairwise(path)]
-        return float(sum(np.linalg.norm(s) for s in steps))
+        steps = np.abs(np.array([self.difference(a, b) for a, b in itertools.pairwise(path)]))
+        if self.compound:
+            return float(steps.sum())
+        return float(np.linalg.norm(steps, axis=1).sum())

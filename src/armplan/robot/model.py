@@ -202,17 +202,23 @@ class Robot:
         return np.all((arr >= self.lower - tol) & (arr <= self.upper + tol), axis=1)
 
     def require_within_limits(
-        self, q: ArrayLike, name: str = "q", tol: float = 1e-9
+        self, q: ArrayLike, name: str = "q", tol: float = 1e-9, degrees: bool = False
     ) -> NDArray[np.float64]:
         """``q`` checked like :meth:`check_q` and inside the limits; JointLimitError names the
-        first joint outside, its value and its range."""
+        first joint outside, its value and its range, in rad (or degrees, with ``degrees``)
+        for revolute joints and m for prismatic ones."""
         arr = self.check_q(q, name)
         bad = np.flatnonzero((arr < self.lower - tol) | (arr > self.upper + tol))
         if bad.size:
             i = int(bad[0])
+            scale, unit = (
+                (1.0, "m")
+                if not self.revolute[i]
+                else ((180 / np.pi, "deg") if degrees else (1.0, "rad"))
+            )
             raise JointLimitError(
-                f"{name}[{i}] ({self.joint_names[i]}) = {arr[i]:.6g} rad is outside its limits "
-                f"[{self.lower[i]:.6g}, {self.upper[i]:.6g}]"
+                f"{name}[{i}] ({self.joint_names[i]}) = {arr[i] * scale:.6g} {unit} is outside "
+                f"its limits [{self.lower[i] * scale:.6g}, {self.upper[i] * scale:.6g}] {unit}"
             )
         return arr
 
