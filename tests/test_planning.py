@@ -366,3 +366,42 @@ def test_grid_planner_parameters(five):
         plan(five.world, query.start, query.goal, planner="astar", params={"resolution_deg": "x"})
     with pytest.raises(armplan.InvalidArgumentError, match="resolution_m sizes prismatic"):
         plan(five.world, query.start, query.goal, planner="astar", params={"resolution_m": 0.1})
+
+
+def test_supercover_holds_every_cell_a_dense_sampling_meets(five):
+    """Each cell a densely sampled segment passes through is in the supercover (wrap
+    included), and the supercover adds only cells the segment's closure touches."""
+    from armplan.planning import conservative_grid
+    from armplan.planning.grid_checks import supercover
+
+    grid = conservative_grid(five.world, 5.0)
+    space = JointSpace(five.robot)
+    rng = np.random.default_rng(6)
+    for _ in range(200):
+        a, b = rng.uniform(-math.pi, math.pi, (2, 2))
+        step = space.difference(a, b)
+        cover = {tuple(c) for c in supercover(grid, a, step)}
+        dense = a + np.linspace(0, 1, 4001)[:, None] * step
+        seen = {grid.cell_of(q) for q in dense}
+        assert seen <= cover
+        assert len(cover) <= len(seen) + 8  # corners only add the cells they touch
+    # a segment along a grid line meets the cells on both sides of it
+    on_line = grid.lower + grid.cell * np.array([3.0, 2.5])
+    cells = {tuple(c) for c in supercover(grid, on_line, np.array([0.0, 3 * grid.cell[1]]))}
+    assert {(2, 2), (3, 2), (2, 5), (3, 5)} <= cells
+
+
+def test_planning_on_the_grid_lookup_gives_free_paths(five):
+    _, truth = _planar_truth_of(five)
+    query = five.query("q3")
+    result = plan(five.world, query.start, query.goal, validity="grid", resolution_deg=2.0)
+    assert result.solved
+    space = JointSpace(five.robot)
+    dense = np.vstack([space.interpolate(a, b, 200) for a, b in itertools.pairwise(result.path)])
+    assert not truth.check(dense).any()
+    with pytest.raises(armplan.InvalidArgumentError, match="validity must be 'world' or 'grid'"):
+        plan(five.world, query.start, query.goal, validity="lookup")
+    near = np.array([math.asin(0.03 / 0.9), 0.0])  # 3 cm from the board: a blocked 2° cell
+    board = CollisionWorld(five.robot, [Polygon(vertices=BOARD)], link_radius=0.0)
+    with pytest.raises(armplan.PlanningError, match="goal lies in a blocked cell"):
+        plan(board, np.array([1.0, 0.0]), near, validity="grid", resolution_deg=2.0)

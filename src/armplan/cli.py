@@ -355,6 +355,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
         simplify=args.simplify,
         params=dict(args.param or []),
         max_step_m=args.max_step_mm / 1000,
+        validity=args.validity,
+        resolution_deg=args.resolution,
     )
     if args.png:
         if scene.robot.name != "planar2r":
@@ -609,6 +611,16 @@ def build_parser() -> argparse.ArgumentParser:
         help="planner parameter, e.g. range=0.3 (repeat)",
     )
     s.add_argument("--degrees", action="store_true", help="configurations in degrees")
+    s.add_argument(
+        "--validity",
+        default="world",
+        choices=["world", "grid"],
+        help="check states and motions with the collision world (default) or look them up "
+        "on the conservative C-space grid (2-3 joints)",
+    )
+    s.add_argument(
+        "--resolution", type=_positive_float, default=1.0, metavar="DEG", help="grid cells [deg]"
+    )
     s.add_argument("--png", metavar="FILE", help="workspace | C-space figure (2R arm)")
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=cmd_plan)

@@ -28,7 +28,7 @@ import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 import pinocchio as pin
@@ -139,7 +139,8 @@ def _run_problem(
     if len(skipped) == len(config.planners):
         return None, skipped
     seed_ompl(_problem_seed(config.seed, name))
-    setup, space, checker = make_setup(world, query.start, query.goal)
+    setup, space, world_checker = make_setup(world, query.start, query.goal)
+    checker = cast(MotionChecker, world_checker)  # validity "world"
     si = setup.getSpaceInformation()
     bench = ot.Benchmark(setup, name)
     planners = [

@@ -16,8 +16,10 @@ half the step, without the margin, one configuration at a time.
 
 from __future__ import annotations
 
+import abc
 import itertools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -27,7 +29,7 @@ from ompl import base as ob
 from ..collision import CollisionWorld
 from .space import JointSpace, sweep_radii
 
-__all__ = ["MAX_STEP_M", "CheckCounts", "MotionChecker", "PathCheck", "revalidate"]
+__all__ = ["MAX_STEP_M", "CheckCounts", "Checker", "MotionChecker", "PathCheck", "revalidate"]
 
 MAX_STEP_M = 0.005  # [m] the most any robot point moves between two checked states
 
@@ -41,8 +43,35 @@ class CheckCounts:
     configurations: int = 0
 
 
+class Checker(abc.ABC):
+    """What OMPL asks of a problem — is this state free, is this motion free — answered by
+    ``state_free`` and ``motion_free`` of a subclass, with ``counts`` of the work."""
+
+    space: JointSpace
+    counts: CheckCounts
+
+    @abc.abstractmethod
+    def state_free(self, q: NDArray[np.float64]) -> bool:
+        """Whether configuration ``q`` (dof,) is free."""
+
+    @abc.abstractmethod
+    def motion_free(self, a: NDArray[np.float64], b: NDArray[np.float64]) -> bool:
+        """Whether every configuration of the straight joint-space motion a → b is free."""
+
+    def validity_function(self) -> Callable[[ob.State], bool]:
+        space = self.space
+
+        def valid(state: ob.State) -> bool:
+            return self.state_free(space.to_array(state))
+
+        return valid
+
+    def motion_validator(self, si: ob.SpaceInformation) -> ob.MotionValidator:
+        return _MotionValidator(si, self)
+
+
 @dataclass
-class MotionChecker:
+class MotionChecker(Checker):
     """States and motions of ``world``'s robot; ``max_step_m`` as in the module doc."""
 
     world: CollisionWorld
@@ -89,18 +118,6 @@ class MotionChecker:
             done += size
         return True
 
-    # OMPL adapters ----------------------------------------------------------------------------
-    def validity_function(self):
-        space = self.space
-
-        def valid(state: ob.State) -> bool:
-            return self.state_free(space.to_array(state))
-
-        return valid
-
-    def motion_validator(self, si: ob.SpaceInformation) -> ob.MotionValidator:
-        return _MotionValidator(si, self)
-
 
 def _bisection_order(n: int) -> NDArray[np.intp]:
     """Indices 0..n-1 with the last (the motion's end) first, then by halving intervals."""
@@ -124,7 +141,7 @@ def _bisection_order(n: int) -> NDArray[np.intp]:
 class _MotionValidator(ob.MotionValidator):
     """OMPL's motion checks answered by one batched collision call per motion."""
 
-    def __init__(self, si: ob.SpaceInformation, checker: MotionChecker) -> None:
+    def __init__(self, si: ob.SpaceInformation, checker: Checker) -> None:
         super().__init__(si)
         self._checker = checker
 

@@ -27,7 +27,9 @@ from ompl import util as ou
 from .._checks import frozen
 from ..collision import CollisionWorld
 from ..errors import InvalidArgumentError, PlanningError
-from .checks import MAX_STEP_M, MotionChecker, revalidate
+from .checks import MAX_STEP_M, CheckCounts, Checker, MotionChecker, revalidate
+from .grid import conservative_grid
+from .grid_checks import GridChecker
 from .registry import make_planner
 from .space import JointSpace
 
@@ -117,16 +119,27 @@ def plan(
     simplify: bool = False,
     params: Mapping[str, Any] | None = None,
     max_step_m: float = MAX_STEP_M,
+    validity: str = "world",
+    resolution_deg: float = 1.0,
 ) -> PlanResult:
     """Plan from ``start`` to ``goal`` (dof,) [rad] among ``world``'s obstacles with the planner
     ``planner`` (a name of :func:`~armplan.planning.registry.available_planners`) for at most
-    ``time_limit`` seconds; ``seed`` seeds OMPL's random generator (see :func:`seed_ompl`)."""
+    ``time_limit`` seconds; ``seed`` seeds OMPL's random generator (see :func:`seed_ompl`).
+
+    ``validity``: ``"world"`` checks states and motions with the collision world
+    (:class:`~armplan.planning.checks.MotionChecker`); ``"grid"`` looks them up on the
+    conservative C-space grid of ``resolution_deg`` (2- and 3-joint robots,
+    :class:`~armplan.planning.grid_checks.GridChecker`). Either way the path is re-validated
+    against the world."""
     if not (np.isfinite(time_limit) and time_limit > 0):
         raise InvalidArgumentError(f"time_limit must be > 0 s, got {time_limit}")
     q0 = require_free(world, start, "start", max_step_m)
     q1 = require_free(world, goal, "goal", max_step_m)
     seed_ompl(seed)
-    setup, space, checker = make_setup(world, q0, q1, max_step_m)
+    setup, space, checker = make_setup(world, q0, q1, max_step_m, validity, resolution_deg)
+    exact = (
+        checker if isinstance(checker, MotionChecker) else MotionChecker(world, space, max_step_m)
+    )
     si = setup.getSpaceInformation()
     chosen = make_planner(planner, si, world, params)
     setup.setPlanner(chosen)
@@ -144,7 +157,7 @@ def plan(
     gc.collect()
     checked = 0
     if len(path):
-        verdict = revalidate(checker, path)
+        verdict = revalidate(exact, path)
         checked = verdict.configurations
         if not verdict.valid:
             status = "invalid_path"
@@ -168,11 +181,28 @@ def make_setup(
     start: NDArray[np.float64],
     goal: NDArray[np.float64],
     max_step_m: float = MAX_STEP_M,
-) -> tuple[og.SimpleSetup, JointSpace, MotionChecker]:
+    validity: str = "world",
+    resolution_deg: float = 1.0,
+) -> tuple[og.SimpleSetup, JointSpace, Checker]:
     """OMPL's SimpleSetup for ``start`` → ``goal`` in ``world``: the joint space, the state
-    validity checker and the batched motion validator (no planner yet)."""
+    validity checker and the motion validator of ``validity`` (see :func:`plan`; no planner
+    yet). With the grid, a start or goal in a blocked cell is a PlanningError."""
     space = JointSpace(world.robot)
-    checker = MotionChecker(world, space, max_step_m)
+    checker: Checker
+    if validity == "world":
+        checker = MotionChecker(world, space, max_step_m)
+    elif validity == "grid":
+        checker = GridChecker(conservative_grid(world, resolution_deg), space)
+        for name, q in (("start", start), ("goal", goal)):
+            if not checker.state_free(q):
+                raise PlanningError(
+                    f"{name} lies in a blocked cell of the conservative {resolution_deg:g}° "
+                    "grid (some configuration of the cell collides): use a finer "
+                    "resolution_deg or validity='world'"
+                )
+        checker.counts = CheckCounts()
+    else:
+        raise InvalidArgumentError(f"validity must be 'world' or 'grid', got {validity!r}")
     setup = og.SimpleSetup(space.space)
     si = setup.getSpaceInformation()
     setup.setStateValidityChecker(checker.validity_function())
