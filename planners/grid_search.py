@@ -24,9 +24,12 @@ any grid with obstacles.
 
 Why our own A*: ``scipy.sparse.csgraph`` has no A*, and its ``dijkstra`` cannot stop at a goal,
 so it settles every free cell of the grid; A* with this heuristic settles little more than the
-cells along the path. On a 360×360 torus (1° cells) a typical query takes a few milliseconds,
-against 20–30 ms for csgraph's ``dijkstra`` (which ``ucs`` uses). The per-grid tables (padded
-neighbour index, csgraph matrix) are cached on the grid's shape, wrap, spacing and bytes.
+cells along the path. Its loop is compiled by numba (``_heap_kernel``; compiled on first use and
+cached on disk, ~1.4 s once): a pure-Python loop over lists cost ~1.4 µs per expanded cell, the
+kernel ~0.18 µs (a detour query on a 360×360 torus of 1° cells, 24,691 cells expanded: 33 ms in
+Python, 4.5 ms compiled, same cells in the same order; csgraph's ``dijkstra``, which ``ucs``
+uses, takes 20–30 ms for the whole grid). The per-grid tables (padded neighbour index, csgraph
+matrix) are cached on the grid's shape, wrap, spacing and bytes.
 """
 
 from __future__ import annotations
@@ -39,6 +42,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.sparse import csr_matrix
@@ -203,10 +207,10 @@ def _heuristic(shape: Shape, wrap: Wrap, spacing: Spacing, goal: Cell) -> NDArra
 
 
 @functools.lru_cache(maxsize=4)
-def _tables(shape: Shape, wrap: Wrap, occupied: bytes) -> tuple[NDArray[np.intp], list[int]]:
+def _tables(shape: Shape, wrap: Wrap, occupied: bytes) -> NDArray[np.intp]:
     """The grid padded by one cell per side, so that a move is a constant flat ``delta``: for
     each padded cell, the padded index of the free cell it stands for (its image across the seam
-    on a wrapped axis), or -1 (off the grid or occupied); as an array and as a list."""
+    on a wrapped axis), or -1 (off the grid or occupied)."""
     grid = np.frombuffer(occupied, dtype=np.bool_).reshape(shape)
     padded = tuple(n + 2 for n in shape)
     coords = np.indices(padded) - 1
@@ -219,9 +223,9 @@ def _tables(shape: Shape, wrap: Wrap, occupied: bytes) -> tuple[NDArray[np.intp]
     free = np.zeros(padded, dtype=np.bool_)
     free[inside] = ~grid[tuple(c[inside] for c in coords)]
     canon = np.where(free, np.ravel_multi_index(tuple(coords + 1), padded, mode="clip"), -1)
-    canon = canon.ravel()
+    canon = np.ascontiguousarray(canon.ravel(), dtype=np.intp)
     canon.setflags(write=False)
-    return canon, canon.tolist()
+    return canon
 
 
 def _moves(shape: Shape, spacing: Spacing) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
@@ -240,47 +244,57 @@ def _heap_search(
     astar: bool, grid: NDArray[np.bool_], wrap: Wrap, spacing: Spacing, start: Cell, goal: Cell
 ) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
     """A* (``astar``: on g + h, ties to the larger g) or greedy best-first (on h alone); the
-    path and the expanded cells. The loop runs on Python lists: numpy scalars are slower."""
+    path and the expanded cells."""
     shape = grid.shape
-    _, canon = _tables(shape, wrap, grid.tobytes())
-    h = np.pad(_heuristic(shape, wrap, spacing, goal), 1).ravel().data  # a memoryview: no copy
+    canon = _tables(shape, wrap, grid.tobytes())
+    h = np.pad(_heuristic(shape, wrap, spacing, goal), 1).ravel()
     deltas, costs = _moves(shape, spacing)
-    moves = list(zip(deltas.tolist(), costs.tolist(), strict=True))
     src, dst = _padded(np.array([start, goal]), shape).tolist()
-    size = len(canon)
-    g = [math.inf] * size
-    parent = [-1] * size
-    closed = bytearray(size)
+    parent, order = _heap_kernel(canon, h, deltas, costs, src, dst, 1.0 if astar else 0.0)
+    path = _trace(parent, dst) if len(order) and order[-1] == dst else []
+    padded = tuple(n + 2 for n in shape)
+    return _cells(path, padded) - 1, _cells(order, padded) - 1
+
+
+@numba.njit(cache=True, nogil=True)
+def _heap_kernel(canon, h, deltas, costs, src, dst, weight):  # type: ignore[no-untyped-def]
+    """Best-first search on the padded grid from ``src`` until ``dst`` is expanded, on the
+    priority ``weight·g + h`` (ties to the larger g, then to the smaller index): the parent
+    of every reached cell (-1 elsewhere) and the expanded cells in order."""
+    size = canon.size
+    g = np.full(size, np.inf)
+    parent = np.full(size, -1, np.int64)
+    closed = np.zeros(size, np.bool_)
+    order = np.empty(size, np.int64)
+    n = 0
     g[src] = 0.0
-    weight = 1.0 if astar else 0.0  # of g in the priority; ties go to the larger g
-    heap = [(h[src], 0.0, src)]
-    order = []
-    push, pop = heapq.heappush, heapq.heappop
-    while heap:
-        p = pop(heap)[2]
+    heap = [(h[src], 0.0, np.int64(src))]
+    while len(heap):
+        p = heapq.heappop(heap)[2]
         if closed[p]:
             continue
-        closed[p] = 1
-        order.append(p)
+        closed[p] = True
+        order[n] = p
+        n += 1
         if p == dst:
             break
         gp = g[p]
-        for delta, step in moves:
-            q = canon[p + delta]
-            if q >= 0 and not closed[q] and gp + step < g[q]:
-                gq = g[q] = gp + step
-                parent[q] = p
-                push(heap, (weight * gq + h[q], -gq, q))
-    path = _trace(parent, dst) if closed[dst] else []
-    padded = tuple(n + 2 for n in shape)
-    return _cells(path, padded) - 1, _cells(order, padded) - 1
+        for k in range(deltas.size):
+            q = canon[p + deltas[k]]
+            if q >= 0 and not closed[q]:
+                gq = gp + costs[k]
+                if gq < g[q]:
+                    g[q] = gq
+                    parent[q] = p
+                    heapq.heappush(heap, (weight * gq + h[q], -gq, q))
+    return parent, order[:n]
 
 
 @functools.lru_cache(maxsize=4)
 def _graph(shape: Shape, wrap: Wrap, spacing: Spacing, occupied: bytes) -> csr_matrix:
     """The free-cell graph, nodes numbered by flat cell index (occupied cells have no edges).
     No two moves join the same pair of cells (see ``_check_wrap``): csr_matrix would add them."""
-    canon, _ = _tables(shape, wrap, occupied)
+    canon = _tables(shape, wrap, occupied)
     cells = np.argwhere(~np.frombuffer(occupied, dtype=np.bool_).reshape(shape))
     src = np.asarray(np.ravel_multi_index(tuple(cells.T), shape), dtype=np.intp)
     from_padded = np.full(canon.size, -1, dtype=np.intp)
@@ -319,7 +333,7 @@ def _csgraph_search(
     return _cells(path, shape), _cells(expanded, shape)
 
 
-def _trace(parent: list[int] | NDArray[np.int32], node: int) -> list[int]:
+def _trace(parent: NDArray[np.integer], node: int) -> list[int]:
     """The chain of parents from the root (parent < 0) to ``node``."""
     path = []
     while node >= 0:
