@@ -36,17 +36,23 @@ def test_joint_space_circles_and_round_trip(planar2r, irb120):
 
 
 def _geometry_points(robot, q):
-    """The corners of every collision geometry's local bounding box, in the base frame at
-    ``q``, by Pinocchio's own forward kinematics (independent of the sweep bound)."""
+    """Points of every collision geometry (a mesh's vertices, a primitive's bounding-box
+    corners), in the base frame at ``q``, by Pinocchio's own forward kinematics (independent
+    of the sweep bound)."""
     import pinocchio as pin
 
     data = robot.model.createData()
     pin.forwardKinematics(robot.model, data, robot.to_pinocchio(q))
     corners = []
     for obj in robot.collision_model.geometryObjects:
-        obj.geometry.computeLocalAABB()
-        lo, hi = np.asarray(obj.geometry.aabb_local.min_), np.asarray(obj.geometry.aabb_local.max_)
-        box = np.array(list(itertools.product(*zip(lo, hi, strict=True))))
+        shape = obj.geometry
+        if hasattr(shape, "num_vertices"):  # a mesh: its vertices (its box's corners lie out
+            # of its bounding sphere); vertex(i), as coal 3.0.3's vertices() reads garbage
+            box = np.array([np.asarray(shape.vertex(i)) for i in range(shape.num_vertices)])
+        else:
+            shape.computeLocalAABB()
+            lo, hi = np.asarray(shape.aabb_local.min_), np.asarray(shape.aabb_local.max_)
+            box = np.array(list(itertools.product(*zip(lo, hi, strict=True))))
         placed = data.oMi[obj.parentJoint] * obj.placement
         corners.append(box @ placed.rotation.T + placed.translation)
     return np.concatenate(corners)
@@ -67,6 +73,24 @@ def test_sweep_bound_holds_for_every_geometry_corner(robots, name):
         moved = np.linalg.norm(_geometry_points(robot, a) - _geometry_points(robot, b), axis=1)
         worst = max(worst, float(moved.max()) / bound)
     assert 0.1 < worst <= 1.0  # a bound, and not a vacuous one
+
+
+@pytest.mark.parametrize("name", ["irb120", "panda"])
+def test_sweep_bound_holds_joint_by_joint(robots, name):
+    """Each R_j alone (measured from the axis, not the origin) bounds what one joint's turn
+    moves: no corner moves further than R_j |Δq_j|, and R_j is nearly reached somewhere."""
+    robot = robots[name]
+    radii = sweep_radii(robot)
+    for j in range(robot.dof):
+        worst = 0.0
+        for a in robot.random_configurations(40, seed=10 + j):
+            b = a.copy()
+            b[j] = np.clip(a[j] + 0.05, robot.lower[j], robot.upper[j])
+            if b[j] == a[j]:
+                continue
+            moved = np.linalg.norm(_geometry_points(robot, a) - _geometry_points(robot, b), axis=1)
+            worst = max(worst, float(moved.max()) / (radii[j] * abs(b[j] - a[j])))
+        assert 0.3 < worst <= 1.0, (name, j, worst)
 
 
 def test_sweep_bound_counts_prismatic_travel():

@@ -17,6 +17,7 @@ half the step, without the margin, one configuration at a time.
 from __future__ import annotations
 
 import abc
+import functools
 import itertools
 import math
 from collections.abc import Callable
@@ -102,27 +103,33 @@ class MotionChecker(Checker):
         """Whether the whole motion a → b is free: its states, ends included, are free with
         the margin of half a step (see the module doc)."""
         self.counts.motions += 1
-        Q = self.space.interpolate(a, b, self.steps(a, b, self.max_step_m))
+        steps = self.steps(a, b, self.max_step_m)
+        delta = self.space.difference(a, b)
         # coarse to fine (bisection order), in growing batches: a blocked motion, the common
-        # case while a tree grows, is usually rejected by its first few states
-        order = _bisection_order(len(Q))
+        # case while a tree grows, is usually rejected by its first few states; only the
+        # states of a batch are interpolated
+        order = _bisection_order(steps + 1)
         done = 0
-        for size in (8, 56, len(Q)):
-            chunk = Q[order[done : done + size]]
-            if not len(chunk):
+        for size in (8, 56, len(order)):
+            t = order[done : done + size] / steps
+            if not len(t):
                 break
+            chunk = self.space.wrap(a + t[:, None] * delta)
             self.counts.configurations += len(chunk)
-            threads = 2 if len(chunk) >= 64 else 1
-            if self.swept.in_collision_batch(chunk, threads).any():
+            if self.swept.in_collision_batch(chunk, 2).any():
                 return False
             done += size
         return True
 
 
+@functools.lru_cache(maxsize=1024)
 def _bisection_order(n: int) -> NDArray[np.intp]:
-    """Indices 0..n-1 with the last (the motion's end) first, then by halving intervals."""
+    """Indices 0..n-1 with the last (the motion's end) first, then by halving intervals
+    (read-only: cached, motions of one length share it)."""
     if n <= 2:
-        return np.arange(n)[::-1].copy()
+        small = np.arange(n)[::-1].copy()
+        small.setflags(write=False)
+        return small
     # key: the trailing zeros of (i + 1) in binary, largest first: midpoints before quarters
     i = np.arange(1, n + 1)
     level = np.zeros(n, dtype=np.int64)
@@ -135,7 +142,9 @@ def _bisection_order(n: int) -> NDArray[np.intp]:
         rest[even] //= 2
     order = np.lexsort((i, -level))
     last = n - 1
-    return np.concatenate([[last], order[order != last]]).astype(np.intp)
+    out = np.concatenate([[last], order[order != last]]).astype(np.intp)
+    out.setflags(write=False)
+    return out
 
 
 class _MotionValidator(ob.MotionValidator):

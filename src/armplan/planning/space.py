@@ -5,11 +5,16 @@ Revolute joints whose limits are the whole turn [-π, π] (or that are unbounded
 others are bounded ``RealVectorStateSpace`` intervals (one of them for a robot without circles).
 Configurations cross this boundary as (dof,) arrays in armplan's joint order.
 
-Sweep bound: a point at distance ρ from a revolute joint's origin moves at most ρ·|Δθ| when
-that joint turns by Δθ, and a prismatic joint moves everything it carries by |Δd|. With R_j an
-upper bound of the distance from joint j's origin to any robot geometry it carries (the joint
-offsets beyond it plus each geometry's offset and bounding radius, by the triangle inequality),
-no point of the robot moves more than ``Σ_j R_j |Δq_j|`` along a straight joint-space motion.
+Sweep bound: a point at distance ρ from a revolute joint's axis moves at most ρ·|Δθ| when that
+joint turns by Δθ, and a prismatic joint moves everything it carries by |Δd|. With R_j an upper
+bound of the distance from joint j's axis to any robot geometry it carries, no point of the robot
+moves more than ``Σ_j R_j |Δq_j|`` along a straight joint-space motion. R_j, by the triangle
+inequality: the part perpendicular to the axis of the first offset beyond joint j (that offset is
+fixed in joint j's frame, so its part along the axis never turns about it), plus the norms of
+the later offsets (the joints between may point them anywhere), each geometry's offset and its
+bounding radius. Measured from the axis rather than from the joint's origin, the IRB 120's R_1
+drops from 1.04 to 0.75 m/rad (its shoulder sits 0.29 m up axis 1), and motions need ~20 %
+fewer checked states.
 """
 
 from __future__ import annotations
@@ -64,15 +69,32 @@ def sweep_radii(robot: Robot, geometry: Any = None) -> NDArray[np.float64]:
             obj.geometry.computeLocalAABB()
             # coal's aabb_radius is measured from aabb_center, not from the shape's origin
             centre = obj.placement.act(np.asarray(obj.geometry.aabb_center))
-            offset = float(np.linalg.norm(centre))
-            lever = _chain_length(model, obj.parentJoint, joint.index, prismatic)
-            reach = max(reach, lever + offset + float(obj.geometry.aabb_radius))
+            lever = _lever(model, obj.parentJoint, joint, centre, prismatic)
+            reach = max(reach, lever + float(obj.geometry.aabb_radius))
         ee = model.frames[robot.ee_frame_id]
         if ee.parentJoint in carried:
-            lever = _chain_length(model, ee.parentJoint, joint.index, prismatic)
-            reach = max(reach, lever + float(np.linalg.norm(ee.placement.translation)))
+            lever = _lever(model, ee.parentJoint, joint, ee.placement.translation, prismatic)
+            reach = max(reach, lever)
         radii[joint.idx_v] = reach
     return radii
+
+
+def _lever(
+    model: Any, parent: int, joint: Any, point: NDArray[np.float64], prismatic: set[int]
+) -> float:
+    """The most ``point`` (in the frame of joint ``parent``, carried by ``joint``) can be from
+    ``joint``'s axis (see the module doc)."""
+    axis = joint.axis
+    if parent == joint.index:
+        p = np.asarray(point, dtype=np.float64)
+        return float(np.linalg.norm(p - (p @ axis) * axis))
+    child = parent
+    while model.parents[child] != joint.index:
+        child = model.parents[child]
+    first = np.asarray(model.jointPlacements[child].translation, dtype=np.float64)
+    later = _chain_length(model, parent, joint.index, prismatic) - float(np.linalg.norm(first))
+    perp = float(np.linalg.norm(first - (first @ axis) * axis))
+    return perp + later + float(np.linalg.norm(point))
 
 
 def _chain_length(model: Any, joint: int, ancestor: int, prismatic: set[int]) -> float:
