@@ -2,10 +2,24 @@
 
 Importing this package registers them with :mod:`armplan.planning.registry` (which imports it
 by itself the first time a planner is asked for by name): ``astar``, ``ucs``, ``bfs`` and
-``greedy`` on the explicit C-space (:mod:`.grid_planner`, searching with :mod:`.grid_search`).
+``greedy`` on the explicit C-space (:mod:`.grid_planner`, searching with :mod:`.grid_search`);
+the Line-Of-Sight family ``LOS``, ``LOSnD``, ``LOS*`` and ``LOS+RRTConnect``
+(:mod:`.los_planner`, searching with :mod:`.los`).
 """
 
 from .grid_planner import GridPlanner
 from .grid_search import GRID_METHODS, GridSearchResult, grid_search
+from .los import LOS_VARIANTS, LOSTrace, los_search
+from .los_planner import LOS_PLANNERS, LOSPlanner
 
-__all__ = ["GRID_METHODS", "GridPlanner", "GridSearchResult", "grid_search"]
+__all__ = [
+    "GRID_METHODS",
+    "LOS_PLANNERS",
+    "LOS_VARIANTS",
+    "GridPlanner",
+    "GridSearchResult",
+    "LOSPlanner",
+    "LOSTrace",
+    "grid_search",
+    "los_search",
+]

@@ -110,6 +110,11 @@ class GridPlanner(ob.Planner):
                 return cell
         return None
 
+    @property
+    def explored_count(self) -> int:
+        """Cells the last query expanded."""
+        return len(self.expanded)
+
     def clear(self) -> None:
         super().clear()
         self.expanded = np.zeros((0, self.world.robot.dof), dtype=np.intp)

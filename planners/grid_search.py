@@ -257,7 +257,7 @@ def _heap_search(
 
 
 @numba.njit(cache=True, nogil=True)
-def _heap_kernel(canon, h, deltas, costs, src, dst, weight):  # type: ignore[no-untyped-def]
+def _heap_kernel(canon, h, deltas, costs, src, dst, weight):
     """Best-first search on the padded grid from ``src`` until ``dst`` is expanded, on the
     priority ``weight·g + h`` (ties to the larger g, then to the smaller index): the parent
     of every reached cell (-1 elsewhere) and the expanded cells in order."""

@@ -415,6 +415,33 @@ def test_supercover_holds_every_cell_a_dense_sampling_meets(five):
     assert {(2, 2), (3, 2), (2, 5), (3, 5)} <= cells
 
 
+@pytest.mark.parametrize("scene", ["five_obstacles", "limited", "map_walls"])
+def test_compiled_segment_lookup_matches_the_supercover(scene):
+    """GridChecker.segments_free (numba, stopping at the first blocked cell) gives the
+    verdict of numpy's whole supercover on random segments: wrapping and bounded joints,
+    segments starting on grid lines, along an axis, and longer than a half turn."""
+    from armplan.planning import conservative_grid
+    from armplan.planning.grid_checks import GridChecker, supercover
+
+    world = load_scene(SCENES / f"{scene}.yaml").world
+    grid = conservative_grid(world, 1.0)
+    checker = GridChecker(grid, JointSpace(world.robot))
+    rng = np.random.default_rng(8)
+    lower, upper = checker.space.lower, checker.space.upper
+    A = rng.uniform(lower, upper, (1500, 2))
+    D = rng.normal(0, 1, (1500, 2)) * rng.choice([0.01, 0.3, 3.0], (1500, 1))
+    D = np.where(grid.wrap, D, np.clip(A + D, lower, upper) - A)
+    A[:150] = grid.lower + np.round((A[:150] - grid.lower) / grid.cell) * grid.cell
+    D[150:250, 0] = 0.0
+    fast = checker.segments_free(A, D)
+    cover = [supercover(grid, a, d) for a, d in zip(A, D, strict=True)]
+    slow = np.array([not grid.blocked[tuple(c.T)].any() for c in cover])
+    np.testing.assert_array_equal(fast, slow)
+    assert 0.2 < fast.mean() < 0.95  # both verdicts are exercised
+    first = checker.segments_free(A, D, first=True)
+    assert first.sum() == 1 and np.flatnonzero(first)[0] == np.flatnonzero(slow)[0]
+
+
 def test_planning_on_the_grid_lookup_gives_free_paths(five):
     _, truth = _planar_truth_of(five)
     query = five.query("q3")

@@ -30,7 +30,16 @@ from ompl import base as ob
 from ..collision import CollisionWorld
 from .space import JointSpace, sweep_radii
 
-__all__ = ["MAX_STEP_M", "CheckCounts", "Checker", "MotionChecker", "PathCheck", "revalidate"]
+__all__ = [
+    "MAX_STEP_M",
+    "CheckCounts",
+    "Checker",
+    "MotionChecker",
+    "PathCheck",
+    "SpaceInformationChecker",
+    "checker_of",
+    "revalidate",
+]
 
 MAX_STEP_M = 0.005  # [m] the most any robot point moves between two checked states
 
@@ -58,6 +67,31 @@ class Checker(abc.ABC):
     @abc.abstractmethod
     def motion_free(self, a: NDArray[np.float64], b: NDArray[np.float64]) -> bool:
         """Whether every configuration of the straight joint-space motion a → b is free."""
+
+    def motions_free(self, A: NDArray[np.float64], B: NDArray[np.float64]) -> NDArray[np.bool_]:
+        """Whether each motion ``A[i]`` → ``B[i]`` ((m, dof) each) is free, as
+        :meth:`motion_free` would answer it."""
+        A, B = np.atleast_2d(A), np.atleast_2d(B)
+        return self.segments_free(A, self.space.difference(A, B))
+
+    def segments_free(
+        self, A: NDArray[np.float64], D: NDArray[np.float64], first: bool = False
+    ) -> NDArray[np.bool_]:
+        """Whether each straight segment ``A[i]`` → ``A[i] + D[i]`` is free, taken as given
+        (a circle joint may turn by more than π: the segment does not take the short way).
+        With ``first``, only the first free segment in row order is certain to be reported
+        free: the check may stop there (rows after it read False). Subclasses batch the work;
+        this one checks motion by motion, in pieces that turn no circle joint by π."""
+        A, D = np.atleast_2d(A), np.atleast_2d(D)
+        free = np.zeros(len(A), dtype=bool)
+        for i, (a, d) in enumerate(zip(A, D, strict=True)):
+            turn = np.abs(d[self.space.circle]).max(initial=0.0)
+            pieces = max(1, math.ceil(turn / 3.0))
+            ends = self.space.wrap(a + np.linspace(0.0, 1.0, pieces + 1)[:, None] * d)
+            free[i] = all(self.motion_free(p, q) for p, q in itertools.pairwise(ends))
+            if free[i] and first:
+                break
+        return free
 
     def validity_function(self) -> Callable[[ob.State], bool]:
         space = self.space
@@ -102,24 +136,59 @@ class MotionChecker(Checker):
     def motion_free(self, a: NDArray[np.float64], b: NDArray[np.float64]) -> bool:
         """Whether the whole motion a → b is free: its states, ends included, are free with
         the margin of half a step (see the module doc)."""
-        self.counts.motions += 1
-        steps = self.steps(a, b, self.max_step_m)
-        delta = self.space.difference(a, b)
         # coarse to fine (bisection order), in growing batches: a blocked motion, the common
-        # case while a tree grows, is usually rejected by its first few states; only the
-        # states of a batch are interpolated
-        order = _bisection_order(steps + 1)
-        done = 0
-        for size in (8, 56, len(order)):
-            t = order[done : done + size] / steps
-            if not len(t):
+        # case while a tree grows, is usually rejected by its first few states
+        return bool(self.motions_free(a[None], b[None])[0])
+
+    def segments_free(
+        self, A: NDArray[np.float64], D: NDArray[np.float64], first: bool = False
+    ) -> NDArray[np.bool_]:
+        """Many segments (a planner's candidates) at once: each coarse-to-fine batch of
+        :meth:`motion_free` gathers the next states of every segment still free into one
+        collision call, so m segments cost three calls, not 3·m; only the states of a batch
+        are interpolated. With ``first``, the segments that survive the two coarse batches
+        are finished one at a time in row order, up to the first free one."""
+        A, D = np.atleast_2d(A), np.atleast_2d(D)
+        self.counts.motions += len(A)
+        sweep = np.abs(D) @ self.radii
+        steps = np.maximum(1, np.ceil(sweep / self.max_step_m)).astype(int).tolist()
+        orders = [_bisection_order(n + 1) for n in steps]
+        free = np.ones(len(A), dtype=bool)
+        coarse = (0, 8), (8, 64)
+        for lo, hi in coarse:
+            self._check_rows(A, D, steps, orders, free, np.flatnonzero(free), lo, hi)
+        if not first:
+            self._check_rows(A, D, steps, orders, free, np.flatnonzero(free), 64, None)
+            return free
+        survivors = np.flatnonzero(free)
+        for k in range(len(survivors)):
+            if self._check_rows(A, D, steps, orders, free, survivors[k : k + 1], 64, None):
+                free[survivors[k + 1 :]] = False
                 break
-            chunk = self.space.wrap(a + t[:, None] * delta)
+        return free
+
+    def _check_rows(
+        self,
+        A: NDArray[np.float64],
+        D: NDArray[np.float64],
+        steps: list[int],
+        orders: list[NDArray[np.intp]],
+        free: NDArray[np.bool_],
+        rows: NDArray[np.intp],
+        lo: int,
+        hi: int | None,
+    ) -> bool:
+        """Check states ``lo:hi`` (bisection order) of segments ``rows`` in one batch; clear
+        ``free`` of those that hit; whether any of ``rows`` is still free."""
+        parts = [(i, orders[i][lo:hi] / steps[i]) for i in rows]
+        parts = [(i, t) for i, t in parts if len(t)]
+        if parts:
+            row = np.concatenate([np.full(len(t), i) for i, t in parts])
+            t = np.concatenate([t for _, t in parts])
+            chunk = self.space.wrap(A[row] + t[:, None] * D[row])
             self.counts.configurations += len(chunk)
-            if self.swept.in_collision_batch(chunk, 2).any():
-                return False
-            done += size
-        return True
+            free[np.unique(row[self.swept.in_collision_batch(chunk, 2)])] = False
+        return bool(free[rows].any())
 
 
 @functools.lru_cache(maxsize=1024)
@@ -154,9 +223,42 @@ class _MotionValidator(ob.MotionValidator):
         super().__init__(si)
         self._checker = checker
 
+    @property
+    def checker(self) -> Checker:
+        return self._checker
+
     def checkMotion(self, s1: ob.State, s2: ob.State) -> bool:
         space = self._checker.space
         return self._checker.motion_free(space.to_array(s1), space.to_array(s2))
+
+
+@dataclass
+class SpaceInformationChecker(Checker):
+    """States and motions answered by OMPL's ``si`` itself (its validity checker and motion
+    validator), for problems armplan did not set up."""
+
+    si: ob.SpaceInformation
+    space: JointSpace
+    counts: CheckCounts = field(default_factory=CheckCounts)
+
+    def state_free(self, q: NDArray[np.float64]) -> bool:
+        self.counts.states += 1
+        self.counts.configurations += 1
+        return bool(self.si.isValid(self.space.new_state(q)))
+
+    def motion_free(self, a: NDArray[np.float64], b: NDArray[np.float64]) -> bool:
+        self.counts.motions += 1
+        return bool(self.si.checkMotion(self.space.new_state(a), self.space.new_state(b)))
+
+
+def checker_of(si: ob.SpaceInformation, space: JointSpace) -> Checker:
+    """The :class:`Checker` behind ``si``'s motion validator when it is one of ours (``si``'s
+    ``getMotionValidator`` hands back the Python object), so a planner written in Python can
+    check many motions in one batched call; else one that asks ``si`` motion by motion."""
+    validator = si.getMotionValidator()
+    if isinstance(validator, _MotionValidator):
+        return validator.checker
+    return SpaceInformationChecker(si, space)
 
 
 @dataclass(frozen=True)

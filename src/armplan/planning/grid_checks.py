@@ -8,6 +8,11 @@ supercover, found exactly from the parameters where it crosses grid lines (at ea
 the cells on both sides of every line through that point — corners included — and the cells
 of its ends), the short way round on wrapping joints. So a lookup answer "free" is a proof for
 the continuous space, with no collision call at query time; "blocked" may be conservative.
+
+:meth:`GridChecker.segments_free` walks the same supercover in a numba kernel that stops at the
+first blocked cell (``_segments_kernel``, a DDA walk): planners that test many segments per step
+(LOS) spend 2–10 µs per segment there instead of the ~50 µs numpy's :func:`supercover` needs to
+build the whole cover; a test checks both give the same verdicts.
 """
 
 from __future__ import annotations
@@ -15,6 +20,7 @@ from __future__ import annotations
 import itertools
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
 
@@ -63,6 +69,7 @@ class GridChecker(Checker):
     grid: PlanningGrid
     space: JointSpace
     counts: CheckCounts = field(default_factory=CheckCounts)
+    _kernel_grid: tuple[NDArray[np.generic], ...] | None = field(default=None, repr=False)
 
     def state_free(self, q: NDArray[np.float64]) -> bool:
         self.counts.states += 1
@@ -71,7 +78,108 @@ class GridChecker(Checker):
         return not bool(self.grid.blocked[tuple(cells.T)].any())
 
     def motion_free(self, a: NDArray[np.float64], b: NDArray[np.float64]) -> bool:
-        self.counts.motions += 1
-        cells = supercover(self.grid, a, self.space.difference(a, b))
-        self.counts.configurations += len(cells)
-        return not bool(self.grid.blocked[tuple(cells.T)].any())
+        return bool(self.segments_free(a[None], self.space.difference(a, b)[None])[0])
+
+    def segments_free(
+        self, A: NDArray[np.float64], D: NDArray[np.float64], first: bool = False
+    ) -> NDArray[np.bool_]:
+        A = np.ascontiguousarray(np.atleast_2d(A), dtype=np.float64)
+        D = np.ascontiguousarray(np.atleast_2d(D), dtype=np.float64)
+        if self._kernel_grid is None:
+            grid = self.grid
+            self._kernel_grid = (
+                np.ascontiguousarray(grid.blocked).ravel(),
+                np.asarray(grid.shape, dtype=np.int64),
+                np.asarray(grid.wrap, dtype=np.bool_),
+                np.asarray(grid.lower, dtype=np.float64),
+                np.asarray(grid.cell, dtype=np.float64),
+            )
+        free, looked = _segments_kernel(*self._kernel_grid, A, D, first)  # type: ignore[call-arg]  # numba.Dispatcher stub
+        self.counts.motions += len(A)
+        self.counts.configurations += int(looked)
+        return free
+
+
+@numba.njit(cache=True, nogil=True)
+def _segments_kernel(blocked, shape, wrap, lower, cell, A, D, first):
+    """:func:`supercover` of each segment, walked from its start (grid line crossings in the
+    order the segment meets them, as a DDA does) and looked up cell by cell until a blocked
+    one: the free flags (m,) (with ``first``, rows after the first free one read False) and
+    the number of cells looked up. The crossing parameters are computed as in
+    :func:`supercover`, so the cells and the verdicts are the same."""
+    m, dof = A.shape
+    free = np.zeros(m, np.bool_)
+    looked = 0
+    strides = np.ones(dof, np.int64)
+    for j in range(dof - 2, -1, -1):
+        strides[j] = strides[j + 1] * shape[j + 1]
+    x0 = np.empty(dof)
+    dx = np.empty(dof)
+    line = np.empty(dof, np.int64)  # the next grid line each axis crosses
+    last = np.empty(dof, np.int64)
+    sign = np.zeros(dof, np.int64)
+    low = np.empty(dof, np.int64)
+    high = np.empty(dof, np.int64)
+    for i in range(m):
+        for j in range(dof):
+            x0[j] = (A[i, j] - lower[j]) / cell[j]
+            dx[j] = D[i, j] / cell[j]
+            if dx[j] > 0.0:
+                sign[j], line[j], last[j] = 1, int(np.ceil(x0[j])), int(np.floor(x0[j] + dx[j]))
+            elif dx[j] < 0.0:
+                sign[j], line[j], last[j] = -1, int(np.floor(x0[j])), int(np.ceil(x0[j] + dx[j]))
+            else:
+                sign[j] = 0
+        hit, n = _point_blocked(blocked, shape, wrap, strides, x0, dx, 0.0, low, high)
+        looked += n
+        while not hit:
+            t_next, axis = 2.0, -1
+            for j in range(dof):
+                if sign[j] != 0 and (line[j] - last[j]) * sign[j] <= 0:
+                    t = (line[j] - x0[j]) / dx[j]
+                    if t < t_next:
+                        t_next, axis = t, j
+            if axis < 0:
+                break
+            line[axis] += sign[axis]
+            t_next = min(max(t_next, 0.0), 1.0)
+            hit, n = _point_blocked(blocked, shape, wrap, strides, x0, dx, t_next, low, high)
+            looked += n
+        if not hit:
+            hit, n = _point_blocked(blocked, shape, wrap, strides, x0, dx, 1.0, low, high)
+            looked += n
+        free[i] = not hit
+        if free[i] and first:
+            break
+    return free, looked
+
+
+@numba.njit(cache=True, nogil=True)
+def _point_blocked(blocked, shape, wrap, strides, x0, dx, t, low, high):
+    """Whether a closed cell holding the point ``x0 + t·dx`` (in cells) is blocked, and how
+    many cells were looked up (each distinct cell once)."""
+    dof = len(x0)
+    for j in range(dof):
+        x = x0[j] + t * dx[j]
+        low[j] = int(np.floor(x - EDGE_TOL))
+        high[j] = int(np.floor(x + EDGE_TOL))
+    looked = 0
+    for corner in range(1 << dof):
+        repeat = False  # a corner that moves along an axis where low == high
+        for j in range(dof):
+            if (corner >> j) & 1 and high[j] == low[j]:
+                repeat = True
+        if repeat:
+            continue
+        flat = 0
+        for j in range(dof):
+            c = high[j] if (corner >> j) & 1 else low[j]
+            if wrap[j]:
+                c %= shape[j]
+            else:
+                c = min(max(c, 0), shape[j] - 1)
+            flat += c * strides[j]
+        looked += 1
+        if blocked[flat]:
+            return True, looked
+    return False, looked

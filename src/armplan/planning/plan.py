@@ -223,12 +223,13 @@ NO_PLANNER_DATA = ("kBITstar", "BITstar")
 
 
 def explored_states(planner: ob.Planner, si: ob.SpaceInformation) -> int:
-    """Cells a grid planner expanded (its ``expanded``), else the vertices of the planner's
+    """What a planner of ours reports (its ``explored_count``: cells a grid search expanded,
+    states a LOS search explored), else the vertices of the planner's
     graph (OMPL's ``getPlannerData``; a Python planner may not override it, see STACK-NOTES);
     -1 where that cannot be asked (:data:`NO_PLANNER_DATA`)."""
-    expanded = getattr(planner, "expanded", None)
-    if expanded is not None:
-        return len(expanded)
+    explored = getattr(planner, "explored_count", None)
+    if explored is not None:
+        return int(explored)
     if planner.getName() in NO_PLANNER_DATA:
         return -1
     data = ob.PlannerData(si)
