@@ -20,7 +20,9 @@ forever; with "stalled" when a full turn finds no free segment.
 ``nd`` (LOSnD, any dimension) — the rotation is re-measured from the current→goal direction u at
 every step: candidates in rings of growing angle φ_k = k·ε·π/100 about u, in each plane spanned
 by u and a direction of an orthonormal basis of u's complement, both senses (2·(n−1) per ring;
-in 2-D the two senses of LOS's rotation), segments as long as the distance to the goal. The
+in 2-D the two senses of LOS's rotation), segments reaching ``lookahead`` steps ahead (10 by
+default; the distance to the goal when nearer): a free direction need not see as far as the
+goal, and each step then fully checks a short segment rather than one as long as the way left. The
 rings of a batch are tested in one call (:meth:`Checker.segments_free`), in order: ring by
 ring, within a ring the one nearest the previous heading first; the first free candidate wins.
 Stops with "cycle" when it stands in a cell (1/2 step) for the third time, "stalled" when no
@@ -95,14 +97,16 @@ def los_search(
     step: float,
     epsilon: float = 1.0,
     max_steps: int = 10_000,
+    lookahead: float = 10.0,
     patience: int | None = None,
     stop: Callable[[], bool] = lambda: False,
 ) -> LOSTrace:
     """Walk from ``start`` towards ``goal`` with the LOS ``variant`` (one of
     :data:`LOS_VARIANTS`, see the module doc) on ``checker``'s validity; ``stop()`` is polled
-    every step (a time limit). With ``patience``, the walk also stops ("stalled") when that
-    many steps have not brought it half a step nearer the goal than it has been. Raises
-    InvalidArgumentError for a bad variant or parameter."""
+    every step (a time limit). LOSnD's and LOS*'s candidate segments reach ``lookahead``
+    steps ahead (or to the goal's distance, if nearer). With ``patience``, the walk also stops
+    ("stalled") when that many steps have not brought it half a step nearer the goal than it
+    has been. Raises InvalidArgumentError for a bad variant or parameter."""
     if variant not in LOS_VARIANTS:
         raise InvalidArgumentError(
             f"unknown LOS variant {variant!r}; variants: {', '.join(LOS_VARIANTS)}"
@@ -117,7 +121,10 @@ def los_search(
         raise InvalidArgumentError(f"LOS epsilon must be in (0, 100], got {epsilon}")
     if max_steps < 1:
         raise InvalidArgumentError(f"LOS max_steps must be >= 1, got {max_steps}")
+    if not (math.isfinite(lookahead) and lookahead >= 1):
+        raise InvalidArgumentError(f"LOS lookahead must be >= 1 step, got {lookahead}")
     walk = _Walk(checker, np.asarray(start, float), np.asarray(goal, float), step, epsilon)
+    walk.lookahead = lookahead * step
     turn = _published_turn if variant == "published" else _ring_turn
     memory = variant == "star"
     nearest, since = math.inf, 0
@@ -165,6 +172,7 @@ class _Walk:
         self.alpha0 = math.atan2(offset[1], offset[0]) if len(offset) == 2 else 0.0
         self.sense = -1.0 if offset[0] * offset[1] < 0 else 1.0
         self.rotation = 0.0  # published LOS's accumulated rotation from alpha0
+        self.lookahead = math.inf  # LOSnD / LOS*: how far a candidate segment reaches
         self.heading: NDArray[np.float64] | None = None
         self.visits: dict[tuple[int, ...], int] = {}  # cells stood in, and how often
         self.headings: set[tuple[int, ...]] = set()  # published LOS: (cell, heading) pairs
@@ -293,7 +301,7 @@ def _ring_turn(walk: _Walk, memory: bool) -> NDArray[np.float64] | None:
         directions = np.cos(ring_phi)[:, None] * u + np.sin(ring_phi)[:, None] * np.tile(
             perpendicular, (len(k), 1)
         )
-        _, free = walk.candidates(directions, distance, memory)
+        _, free = walk.candidates(directions, min(distance, walk.lookahead), memory)
         done += len(k)
         if free.any():
             return np.asarray(directions[np.flatnonzero(free)[0]])

@@ -20,8 +20,9 @@ solve, ``trace`` holds the walk (:class:`~.los.LOSTrace`: points, candidate segm
 stopped) and ``explored_count`` the states explored (points stood on, candidate ends tested, and
 RRTConnect's vertices). Parameters: ``step`` (default 1/50 of the space's maximum extent),
 ``epsilon`` (the turn increment is ε·π/100; default 1 in 2-D, 5 above), ``max_steps`` (default
-10,000), for ``LOS+RRTConnect`` also ``detour`` (default 3), ``patience`` (default 20) and
-``range`` (RRTConnect's).
+10,000), ``lookahead`` (LOSnD's and LOS*'s candidate reach in steps, default 10), for
+``LOS+RRTConnect`` also ``detour`` (default 3), ``patience`` (default 5) and ``range``
+(RRTConnect's).
 """
 
 from __future__ import annotations
@@ -45,7 +46,7 @@ from .los import LOSTrace, los_search
 __all__ = ["LOS_PLANNERS", "LOSPlanner"]
 
 LOS_PLANNERS = {"LOS": "published", "LOSnD": "nd", "LOS*": "star", "LOS+RRTConnect": "star"}
-PARAMETERS = ("step", "epsilon", "max_steps")
+PARAMETERS = ("step", "epsilon", "max_steps", "lookahead")
 HYBRID_PARAMETERS = (*PARAMETERS, "detour", "patience", "range")
 
 
@@ -60,8 +61,9 @@ class LOSPlanner(ob.Planner):
         step: float | None = None,
         epsilon: float | None = None,
         max_steps: int = 10_000,
+        lookahead: float = 10.0,
         detour: float = 3.0,
-        patience: int = 20,
+        patience: int = 5,
         range: float | None = None,  # OMPL's name for RRTConnect's step
     ) -> None:
         super().__init__(si, name)
@@ -72,7 +74,7 @@ class LOSPlanner(ob.Planner):
         default_epsilon = 1.0 if world.robot.dof == 2 else 5.0
         self.epsilon = float(epsilon) if epsilon is not None else default_epsilon
         self.max_steps, self.detour, self.range = int(max_steps), float(detour), range
-        self.patience = int(patience)
+        self.patience, self.lookahead = int(patience), float(lookahead)
         self.trace = LOSTrace()
         self.explored_count = 0
 
@@ -98,6 +100,7 @@ class LOSPlanner(ob.Planner):
             step=self.step,
             epsilon=self.epsilon,
             max_steps=budget,
+            lookahead=self.lookahead,
             patience=self.patience if self.hybrid else None,
             stop=lambda: bool(ptc()),
         )

@@ -1,0 +1,189 @@
+"""The LOS family: the published rule, its known behaviour on the thesis's maps, the variants,
+batched candidate checks, and the planners through OMPL and the registry."""
+
+from __future__ import annotations
+
+import itertools
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import armplan
+from armplan.collision import load_scene, parse_scene
+from armplan.planners import LOS_PLANNERS, los_search
+from armplan.planning import JointSpace, MotionChecker, plan
+from armplan.planning.grid import conservative_grid
+from armplan.planning.grid_checks import GridChecker
+
+SCENES = Path(__file__).parents[1] / "examples" / "scenes"
+
+
+def _box_hit(a, b, box):
+    """Whether segment a → b meets the closed axis-aligned box ((x0, y0), (x1, y1)): a
+    closed-form slab test, independent of coal and of the planners."""
+    (x0, y0), (x1, y1) = box
+    t0, t1 = 0.0, 1.0
+    for k, (lo, hi) in enumerate(((x0, x1), (y0, y1))):
+        d = b[k] - a[k]
+        if abs(d) < 1e-15:
+            if not lo <= a[k] <= hi:
+                return False
+            continue
+        u, v = sorted(((lo - a[k]) / d, (hi - a[k]) / d))
+        t0, t1 = max(t0, u), min(t1, v)
+        if t0 > t1:
+            return False
+    return True
+
+
+def _wall_map(start, goal):
+    box = ((4.0, 2.0), (5.0, 8.0))
+    scene = parse_scene(
+        {
+            "robot": {"name": "point2d", "bounds": [[0, 10], [0, 10]]},
+            "obstacles": [
+                {"type": "polygon", "vertices": [[4, 2], [5, 2], [5, 8], [4, 8]]},
+            ],
+        }
+    )
+    return scene, box, np.array(start, float), np.array(goal, float)
+
+
+@pytest.mark.parametrize(
+    ("start", "goal", "sense"),
+    [((1.0, 4.0), (9.0, 6.0), 1.0), ((1.0, 6.0), (9.0, 4.0), -1.0)],
+)
+def test_published_los_turns_by_the_slope_sign_from_the_start_goal_angle(start, goal, sense):
+    """The first step: rotated from α₀ by k·ε·π/100 in the slope's sense, k the first increment
+    whose L-long segment clears the wall (the closed-form slab test, with the checker's margin
+    around the wall), then one step d along it."""
+    scene, box, a, b = _wall_map(start, goal)
+    checker = MotionChecker(scene.world, JointSpace(scene.robot))
+    step = 0.25
+    trace = los_search(checker, a, b, variant="published", step=step, max_steps=1)
+    length = float(np.linalg.norm(b - a))
+    alpha0 = math.atan2(b[1] - a[1], b[0] - a[0])
+    grown = ((box[0][0] - 0.01, box[0][1] - 0.01), (box[1][0] + 0.01, box[1][1] + 0.01))
+    for k in itertools.count(1):
+        angle = alpha0 + sense * k * math.pi / 100
+        end = a + length * np.array([math.cos(angle), math.sin(angle)])
+        if not _box_hit(a, end, grown):
+            break
+    np.testing.assert_allclose(
+        trace.path[1], a + step * np.array([math.cos(angle), math.sin(angle)]), atol=1e-12
+    )
+    assert trace.status == "budget"
+
+
+def test_published_los_on_the_thesis_maps():
+    """Success on the I-shaped map's long queries, a way round the narrow gap, failure on the
+    trap map (with the reason); LOS+RRTConnect solves the trap."""
+    i_shape = load_scene(SCENES / "map_i_shape.yaml")
+    for name in ("long_positive", "long_negative"):
+        q = i_shape.query(name)
+        assert plan(i_shape.world, q.start, q.goal, planner="LOS").solved
+    gap = load_scene(SCENES / "map_gap.yaml")
+    q = gap.query("beside_gap")
+    result = plan(gap.world, q.start, q.goal, planner="LOS")
+    assert result.solved
+    crossings = [
+        a[1] + (5 - a[0]) * (b[1] - a[1]) / (b[0] - a[0])
+        for a, b in itertools.pairwise(result.path)
+        if (a[0] - 5) * (b[0] - 5) <= 0 and a[0] != b[0]
+    ]
+    assert crossings and all(not 4.9 < y < 5.1 for y in crossings)  # round, not through
+    assert result.length > 1.4 * float(np.linalg.norm(q.goal - q.start))
+    trap = load_scene(SCENES / "map_trap.yaml")
+    for q in trap.queries:
+        failed = plan(trap.world, q.start, q.goal, planner="LOS", time_limit=5.0)
+        assert failed.status == "approximate"
+        hybrid = plan(trap.world, q.start, q.goal, planner="LOS+RRTConnect", seed=3)
+        assert hybrid.solved
+
+
+def test_published_los_says_why_it_stopped():
+    trap = load_scene(SCENES / "map_trap.yaml")
+    q = trap.query("zigzag")
+    checker = MotionChecker(trap.world, JointSpace(trap.robot))
+    trace = los_search(checker, q.start, q.goal, variant="published", step=0.28)
+    assert trace.status in ("cycle", "stalled") and trace.reason
+    origins, moves, free = trace.segments()
+    assert len(origins) == len(moves) == len(free) and free.any() and not free.all()
+    assert trace.explored == len(trace.path) + len(free)
+
+
+def test_los_star_never_stands_twice_in_a_cell_and_lossnd_stops_on_a_cycle():
+    scene = load_scene(SCENES / "map_nonconvex.yaml")
+    q = scene.query("round_it")
+    checker = MotionChecker(scene.world, JointSpace(scene.robot))
+    step = 0.28
+    star = los_search(checker, q.start, q.goal, variant="star", step=step, max_steps=400)
+    cells = [tuple(np.floor(p / (step / 2)).astype(int)) for p in star.path[:-1]]
+    assert len(cells) == len(set(cells))
+    nd = los_search(checker, q.start, q.goal, variant="nd", step=step)
+    assert nd.status in ("cycle", "stalled", "solved")
+    assert star.status in ("stalled", "budget", "solved")
+
+
+def test_batched_segments_match_one_by_one_checks(irb120):
+    """MotionChecker.segments_free over many candidates = motion_free one at a time; with
+    ``first`` only the first free row is flagged."""
+    scene = load_scene(SCENES / "irb120_shelf.yaml")
+    checker = MotionChecker(scene.world, JointSpace(scene.robot))
+    rng = np.random.default_rng(4)
+    A = scene.robot.random_configurations(40, seed=5)
+    D = rng.normal(0, 0.4, A.shape)
+    B = np.clip(A + D, scene.robot.lower, scene.robot.upper)
+    D = B - A
+    batched = checker.segments_free(A, D)
+    single = np.array([checker.motion_free(a, b) for a, b in zip(A, B, strict=True)])
+    np.testing.assert_array_equal(batched, single)
+    assert 0 < batched.sum() < len(A)
+    first = checker.segments_free(A, D, first=True)
+    assert first.sum() == 1 and np.flatnonzero(first)[0] == np.flatnonzero(single)[0]
+
+
+@pytest.mark.parametrize("name", ["LOS", "LOSnD", "LOS*", "LOS+RRTConnect"])
+def test_los_planners_on_the_2r_arm_in_the_world_and_on_its_grid(name):
+    """Solved or approximate, never an invalid path (plan re-validates against the world);
+    on the grid every motion it used is free by lookup."""
+    scene = load_scene(SCENES / "five_obstacles.yaml")
+    q = scene.query("q1")
+    for validity in ("world", "grid"):
+        result = plan(scene.world, q.start, q.goal, planner=name, validity=validity)
+        assert result.status in ("solved", "approximate"), (name, validity, result.status)
+        assert result.configurations_checked > 0 and result.explored > 0
+    grid = GridChecker(conservative_grid(scene.world, 1.0), JointSpace(scene.robot))
+    assert all(grid.motion_free(a, b) for a, b in itertools.pairwise(result.path))
+
+
+def test_losnd_and_the_hybrid_plan_for_the_irb120():
+    scene = load_scene(SCENES / "irb120_table.yaml")
+    for q in scene.queries:
+        for name in ("LOSnD", "LOS+RRTConnect"):
+            result = plan(scene.world, q.start, q.goal, planner=name, time_limit=2.0)
+            assert result.solved, (q.name, name)
+    with pytest.raises(armplan.InvalidArgumentError, match="published LOS works in 2-D"):
+        plan(scene.world, q.start, q.goal, planner="LOS")
+
+
+def test_los_parameters_are_checked():
+    scene = load_scene(SCENES / "map_walls.yaml")
+    q = scene.query("back")
+    for params, message in (
+        ({"stepp": 1}, r"LOS has no parameter\(s\) \['stepp'\]; parameters: step"),
+        ({"epsilon": 0}, r"epsilon=0: expected \(0, 100\]"),
+        ({"step": "abc"}, "step='abc': expected a number"),
+        ({"max_steps": 2.5}, "max_steps=2.5: expected a whole number"),
+    ):
+        with pytest.raises(armplan.InvalidArgumentError, match=message):
+            plan(scene.world, q.start, q.goal, planner="LOS", params=params)
+    with pytest.raises(armplan.InvalidArgumentError, match="has no parameter"):
+        plan(scene.world, q.start, q.goal, planner="LOS", params={"patience": 3})
+    result = plan(
+        scene.world, q.start, q.goal, planner="LOS+RRTConnect", params={"patience": 2, "range": 1}
+    )
+    assert result.solved
+    assert set(LOS_PLANNERS) <= set(armplan.planning.available_planners())
