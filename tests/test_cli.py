@@ -462,6 +462,66 @@ def test_bench_plan_writes_logs_a_planner_arena_database_and_a_summary(small_sui
     assert all(r["success"] == 1.0 and r["revalidated"] == r["solved"] for r in record["rows"])
 
 
+def _rows(db, skip=("time", "memory", "simplification_time")):
+    """Every run of a database as comparable tuples (ordered by experiment and planner name),
+    without the columns that measure time or memory."""
+    import sqlite3
+
+    con = sqlite3.connect(db)
+    try:
+        names = [r[1] for r in con.execute("PRAGMA table_info(runs)")]
+        keep = [n for n in names if n not in (*skip, "id", "experimentid", "plannerid")]
+        cols = ", ".join(f"r.{n}" for n in keep)
+        return keep, con.execute(
+            f"SELECT e.name, p.name, {cols} FROM runs r JOIN experiments e ON "
+            "r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id "
+            "ORDER BY e.name, p.name, r.id"
+        ).fetchall()
+    finally:
+        con.close()
+
+
+def test_bench_plan_runs_the_los_family_with_its_columns_in_parallel_and_on_dask(
+    small_suite, tmp_path
+):
+    """LOS and LOS+RRTConnect sit next to RRTConnect in the database, armplan's columns all
+    filled (the LOS ones on LOS rows); --workers 2 and a dask LocalCluster give the serial
+    run's rows (no run nears the time limit, which would make rows depend on the load)."""
+    from distributed import LocalCluster
+
+    import armplan.bench.plan as bench
+
+    def run(out, **kw):
+        config = bench.PlanBenchConfig(
+            str(small_suite), ("LOS", "LOS+RRTConnect", "RRTConnect"), runs=2, time_limit=20.0,
+            out=str(tmp_path / out), **kw,
+        )  # fmt: skip
+        return bench.run_plan_benchmark(config)
+
+    serial = run("serial")
+    columns, rows = _rows(serial["database"])
+    planners = {r[1] for r in rows}
+    assert planners == {"geometric_LOS", "geometric_LOS+RRTConnect", "geometric_RRTConnect"}
+    at = {c: k + 2 for k, c in enumerate(columns)}
+    for row in rows:
+        for c in ("configurations_checked", "motions_checked", "explored_states", "revalidated"):
+            assert row[at[c]] is not None, (row[1], c)
+        los = row[1] != "geometric_RRTConnect"
+        assert (row[at["los_stop"]] is not None) == los
+        assert (row[at["los_steps"]] is not None) == los
+    assert {r[at["los_stop"]] for r in rows if r[1] == "geometric_LOS"} >= {"solved"}
+    hybrid = [r for r in serial["rows"] if r["planner"] == "LOS+RRTConnect"]
+    assert all(r["success"] == 1.0 and r["revalidated"] == r["solved"] for r in hybrid)
+    assert "LOS walks that did not reach the goal" in bench.format_plan_report(serial)
+    parallel = run("parallel", workers=2)
+    assert _rows(parallel["database"]) == (columns, rows)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True) as cluster:
+        on_dask = run("dask", dask=cluster.scheduler_address)
+    assert _rows(on_dask["database"]) == (columns, rows)
+    with pytest.raises(armplan.InvalidArgumentError, match="not benchmarked"):
+        run("bad", params={"PRM": {"max_nearest_neighbors": 5}})
+
+
 def test_bench_plan_plain_baseline_gives_the_ratio(small_suite, tmp_path):
     import armplan.bench.plan as bench
 

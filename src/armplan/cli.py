@@ -209,6 +209,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
                 seed=args.seed,
                 simplify=not args.no_simplify,
                 plain_baseline=args.plain_baseline,
+                validity=args.validity,
+                resolution_deg=args.resolution,
+                params=_grouped_params(args.param or []),
+                workers=args.workers,
+                dask=args.dask,
             ),
             progress=not args.quiet,
         )
@@ -426,6 +431,22 @@ def _solver_option(text: str) -> tuple[str, object]:
         return name, value  # a plain string, e.g. resampling=multinomial
 
 
+def _planner_param(text: str) -> tuple[str, str, object]:
+    """``PLANNER:NAME=VALUE`` (e.g. ``LOS:step=0.2``)."""
+    planner, sep, rest = text.partition(":")
+    if not sep or not planner:
+        raise argparse.ArgumentTypeError(f"expected PLANNER:NAME=VALUE, got {text!r}")
+    name, value = _solver_option(rest)
+    return planner, name, value
+
+
+def _grouped_params(items: list[tuple[str, str, object]]) -> dict[str, dict[str, object]]:
+    out: dict[str, dict[str, object]] = {}
+    for planner, name, value in items:
+        out.setdefault(planner, {})[name] = value
+    return out
+
+
 def _positive_float(text: str) -> float:
     try:
         value = float(text)
@@ -558,6 +579,25 @@ def build_parser() -> argparse.ArgumentParser:
         "--plain-baseline",
         action="store_true",
         help="also plain OMPL RRTConnect with a raw-Pinocchio Python callback (ratio column)",
+    )
+    b.add_argument(
+        "--validity",
+        default="world",
+        choices=["world", "grid"],
+        help="check with the collision world (default) or look up on the conservative C-space "
+        "grid where the robot has 2-3 joints",
+    )
+    b.add_argument("--resolution", type=_positive_float, default=1.0, metavar="DEG")
+    b.add_argument(
+        "--param",
+        type=_planner_param,
+        action="append",
+        metavar="PLANNER:NAME=VALUE",
+        help="a planner's parameter, e.g. RRTConnect:range=0.5 (repeat)",
+    )
+    b.add_argument("--workers", type=_positive, default=1, help="problems in N processes")
+    b.add_argument(
+        "--dask", metavar="ADDRESS", help="send problems to a dask.distributed scheduler"
     )
     b.add_argument("--quiet", action="store_true", help="no progress on stderr")
     b.set_defaults(func=cmd_bench)

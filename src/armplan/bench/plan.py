@@ -22,13 +22,16 @@ from __future__ import annotations
 import contextlib
 import gc
 import io
+import multiprocessing
 import os
 import sqlite3
+import tempfile
 import zlib
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, cast
+from typing import Any
 
 import numpy as np
 import pinocchio as pin
@@ -50,8 +53,11 @@ from ..planning import (
     sweep_radii,
     unsupported_reason,
 )
+from ..planning.checks import set_batch_threads
+from ..planning.grid import conservative_grid
+from ..planning.grid_checks import GridChecker
 from ..planning.plan import explored_states, make_setup, seed_ompl, solution_array
-from .report import format_table, percentile, run_interruptible, run_metadata
+from .report import Progress, format_table, percentile, run_interruptible, run_metadata
 
 __all__ = ["EXTRA_COLUMNS", "PlanBenchConfig", "format_plan_report", "run_plan_benchmark"]
 
@@ -63,8 +69,18 @@ EXTRA_COLUMNS = (
 )
 
 
+LOS_COLUMNS = (("los stop", "VARCHAR(16)"), ("los steps", "INTEGER"))
+VALIDITIES = ("world", "grid")
+
+
 @dataclass(frozen=True)
 class PlanBenchConfig:
+    """What ``armplan bench plan`` runs; ``validity`` "grid" looks states and motions up on
+    the conservative C-space grid of ``resolution_deg`` where the robot has 2 or 3 joints (the
+    others, and problems whose start or goal lies in a blocked cell, use the world; the
+    summary says which); ``workers`` > 1 runs problems in that many processes, ``dask`` (a
+    scheduler address) on a dask.distributed cluster."""
+
     suite: str
     planners: Sequence[str] = ("RRTConnect", "RRT", "PRM", "astar")
     runs: int = 10
@@ -74,11 +90,24 @@ class PlanBenchConfig:
     simplify: bool = True
     params: dict[str, dict[str, Any]] = field(default_factory=dict)
     plain_baseline: bool = False
+    validity: str = "world"
+    resolution_deg: float = 1.0
+    workers: int = 1
+    dask: str | None = None
 
 
-def suite_problems(suite: str) -> list[tuple[str, Scene, Query]]:
-    """(problem name, scene, query) for every query of the scene files in ``suite`` (a folder
-    or one file), in file-name order; a JSON twin of a YAML scene is skipped.
+@dataclass(frozen=True)
+class Problem:
+    """One query of one scene file: ``name`` is "<file stem>:<query>"."""
+
+    name: str
+    file: str
+    query: str
+
+
+def suite_problems(suite: str) -> list[Problem]:
+    """Every query of the scene files in ``suite`` (a folder or one file), in file-name order;
+    a JSON twin of a YAML scene is skipped.
 
     Raises:
         InvalidArgumentError: no such folder or file, or no query in it.
@@ -103,7 +132,7 @@ def suite_problems(suite: str) -> list[tuple[str, Scene, Query]]:
                     require_free(scene.world, q, end)
                 except PlanningError as exc:
                     raise PlanningError(f"{file}: query {query.name!r}: {exc}") from None
-            problems.append((name, scene, query))
+            problems.append(Problem(name, str(file.resolve()), query.name))
     if not problems:
         raise InvalidArgumentError(f"suite {suite!r} holds no scene with queries")
     return problems
@@ -129,18 +158,62 @@ def _problem_seed(seed: int, problem: str) -> int:
     return (seed * 1_000_003 + zlib.crc32(problem.encode())) % (2**31 - 1)
 
 
+def run_problem(
+    problem: Problem, config: PlanBenchConfig, threads: int | None = None
+) -> dict[str, Any]:
+    """One problem, in whichever process runs it (serial, a worker process, a dask worker),
+    with ``threads`` per batched collision call (default: as set in this process):
+    ``{"name", "logs": [(file name, log text)], "skipped": {planner: reason}, "failed": OMPL's
+    error or None, "validity": what checked states and motions}``. Nothing is written here:
+    the caller writes the logs."""
+    if threads is not None:
+        set_batch_threads(threads)
+    scene = load_scene(problem.file)
+    query = scene.query(problem.query)
+    out: dict[str, Any] = {"name": problem.name, "logs": [], "skipped": {}, "failed": None}
+    try:
+        log, out["skipped"], out["validity"] = _run_problem(problem.name, scene, query, config)
+        if log is not None:
+            out["logs"].append((f"{_file(problem.name)}.log", log))
+        if config.plain_baseline:
+            plain = _run_plain(problem.name, scene, query, config)
+            out["logs"].append((f"{_file(problem.name)}__plain.log", plain))
+    except RuntimeError as exc:  # OMPL's C++ exceptions: the other problems go on
+        out["failed"] = " ".join(str(exc).split())
+    finally:
+        gc.collect()  # the problem's OMPL objects go now, not at exit (nanobind's leaks)
+    return out
+
+
+def _validity(scene: Scene, query: Query, config: PlanBenchConfig) -> tuple[str, str]:
+    """The validity this problem is checked with, and how to say it in the summary."""
+    if config.validity == "world":
+        return "world", "world"
+    if scene.robot.dof not in (2, 3):
+        return "world", f"world (grid lookups need 2 or 3 joints; {scene.robot.dof} here)"
+    grid = conservative_grid(scene.world, config.resolution_deg)
+    checker = GridChecker(grid, JointSpace(scene.robot))
+    for end, q in (("start", query.start), ("goal", query.goal)):
+        if not checker.state_free(q):
+            return "world", f"world (the {end} lies in a blocked cell of the grid)"
+    return "grid", f"grid {config.resolution_deg:g}°"
+
+
 def _run_problem(
-    name: str, scene: Scene, query: Query, config: PlanBenchConfig, logs: Path
-) -> tuple[Path | None, dict[str, str]]:
-    """One Benchmark; returns its log (with armplan's columns; None when no planner can plan
-    here) and the planners skipped, each with the reason."""
+    name: str, scene: Scene, query: Query, config: PlanBenchConfig
+) -> tuple[str | None, dict[str, str], str]:
+    """One Benchmark; returns its log text (with armplan's columns; None when no planner can
+    plan here), the planners skipped, each with the reason, and the validity used."""
     world = scene.world
+    validity, said = _validity(scene, query, config)
     skipped = {p: r for p in config.planners if (r := unsupported_reason(p, world)) is not None}
     if len(skipped) == len(config.planners):
-        return None, skipped
+        return None, skipped, said
     seed_ompl(_problem_seed(config.seed, name))
-    setup, space, world_checker = make_setup(world, query.start, query.goal)
-    checker = cast(MotionChecker, world_checker)  # validity "world"
+    setup, space, checker = make_setup(
+        world, query.start, query.goal, validity=validity, resolution_deg=config.resolution_deg
+    )
+    exact = checker if isinstance(checker, MotionChecker) else MotionChecker(world, space)
     si = setup.getSpaceInformation()
     bench = ot.Benchmark(setup, name)
     planners = [
@@ -158,14 +231,15 @@ def _run_problem(
     def after(planner: Any, run: Any) -> None:
         valid = False
         if setup.haveExactSolutionPath():
-            valid = revalidate(checker, solution_array(setup, space)).valid
+            valid = revalidate(exact, solution_array(setup, space)).valid
         counts = checker.counts
-        extra.setdefault(planner.getName(), []).append(
-            [counts.configurations, counts.motions, explored_states(planner, si), int(valid)]
-        )
+        row = [counts.configurations, counts.motions, explored_states(planner, si), int(valid)]
+        trace = getattr(planner, "trace", None)
+        if trace is not None:
+            row += [trace.status, max(0, len(trace.path) - 1)]
+        extra.setdefault(planner.getName(), []).append(row)
 
-    log = _benchmark(bench, before, after, extra, config, logs / f"{_file(name)}.log")
-    return log, skipped
+    return _benchmark(bench, before, after, extra, config), skipped, said
 
 
 def _file(problem: str) -> str:
@@ -178,24 +252,20 @@ def _benchmark(
     after: Any,
     extra: dict[str, list[list[Any]]],
     config: PlanBenchConfig,
-    log: Path,
-) -> Path:
-    """Run ``bench`` with the events and write its log with armplan's columns, atomically."""
+) -> str:
+    """Run ``bench`` with the events; its log text with armplan's columns."""
     bench.setPreRunEvent(before)
     bench.setPostRunEvent(after)
     bench.benchmark(
         ot.Request(config.time_limit, 4096.0, config.runs, 0.05, False, False, config.simplify)
     )
-
-    def write(tmp: str) -> None:
-        bench.saveResultsToFile(tmp)
-        text = add_columns(Path(tmp).read_text(encoding="utf-8"), extra)
-        Path(tmp).write_text(text, encoding="utf-8")
-
-    return atomic_write(log, write, ".log")
+    with tempfile.TemporaryDirectory(prefix="armplan-bench-") as folder:
+        path = Path(folder) / "run.log"
+        bench.saveResultsToFile(str(path))
+        return add_columns(path.read_text(encoding="utf-8"), extra)
 
 
-def _run_plain(name: str, scene: Scene, query: Query, config: PlanBenchConfig, logs: Path) -> Path:
+def _run_plain(name: str, scene: Scene, query: Query, config: PlanBenchConfig) -> str:
     """The baseline: plain OMPL RRTConnect, its Python validity callback running Pinocchio's
     ``computeCollisions`` (default requests, the pairs that can change), OMPL's own discrete
     motion checks at the joint-space resolution that moves no robot point more than
@@ -246,12 +316,13 @@ def _run_plain(name: str, scene: Scene, query: Query, config: PlanBenchConfig, l
             [checks[0], 0, explored_states(planner, si), int(valid_path)]
         )
 
-    return _benchmark(bench, before, after, extra, config, logs / f"{_file(name)}__plain.log")
+    return _benchmark(bench, before, after, extra, config)
 
 
 def add_columns(log: str, extra: dict[str, list[list[Any]]]) -> str:
-    """OMPL's benchmark log with :data:`EXTRA_COLUMNS` added to every planner's runs
-    (``extra``: planner name → one value list per run, in run order)."""
+    """OMPL's benchmark log with :data:`EXTRA_COLUMNS` added to every planner's runs, and
+    :data:`LOS_COLUMNS` to the LOS planners' (``extra``: planner name → one value list per run,
+    in run order; a LOS planner's lists are longer by its columns)."""
     lines = log.split("\n")
     out: list[str] = []
     planner: str | None = None
@@ -263,9 +334,13 @@ def add_columns(log: str, extra: dict[str, list[list[Any]]]) -> str:
             planner = line[len("geometric_") :]
         elif planner is not None and line.endswith(" properties for each run"):
             count = int(line.split()[0])
-            out[-1] = f"{count + len(EXTRA_COLUMNS)} properties for each run"
+            rows = extra.get(planner, [])
+            columns = EXTRA_COLUMNS + (
+                LOS_COLUMNS if rows and len(rows[0]) > len(EXTRA_COLUMNS) else ()
+            )
+            out[-1] = f"{count + len(columns)} properties for each run"
             out += lines[i + 1 : i + 1 + count]
-            out += [f"{n} {t}" for n, t in EXTRA_COLUMNS]
+            out += [f"{n} {t}" for n, t in columns]
             i += count
         elif planner is not None and line.endswith(" runs") and line.split()[0].isdigit():
             n = int(line.split()[0])
@@ -301,6 +376,7 @@ def _summary(db: Path) -> list[dict[str, Any]]:
         wanted = [
             "solved", "time", "solution_length", "simplified_solution_length",
             "configurations_checked", "explored_states", "revalidated", "simplification_time",
+            "los_stop",
         ]  # fmt: skip
         columns = ", ".join(f"r.{c}" if c in have else "NULL" for c in wanted)
         query = (
@@ -345,6 +421,9 @@ def _summary(db: Path) -> list[dict[str, Any]]:
                 "solved": len(solved),
             }
         )
+        stops = [str(r[8]) for r in runs if r[8] is not None]
+        if stops:  # a LOS planner: why its walks ended
+            out[-1]["los_stops"] = {k: stops.count(k) for k in sorted(set(stops))}
     plain = {
         r["problem"]: float(r["time_median_s"]) for r in out if r["planner"] == "RRTConnect_plain"
     }
@@ -355,39 +434,50 @@ def _summary(db: Path) -> list[dict[str, Any]]:
 
 
 def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[str, Any]:
-    """Every problem of the suite; see the module doc."""
+    """Every problem of the suite, serially, in ``config.workers`` processes or on the dask
+    scheduler ``config.dask``; see the module doc. Each finished problem's logs are written
+    at once (atomically); the database is built at the end from the logs in problem order,
+    so it holds the same rows however the problems were run."""
     unknown = [p for p in config.planners if p not in available_planners()]
     if unknown:
         raise InvalidArgumentError(
             f"unknown planner(s) {unknown}; planners: {', '.join(available_planners())}"
         )
+    stray = sorted(set(config.params) - set(config.planners))
+    if stray:
+        raise InvalidArgumentError(
+            f"parameters given for planner(s) {stray} that are not benchmarked; "
+            f"planners: {', '.join(config.planners)}"
+        )
     if config.runs < 1 or not config.time_limit > 0:
         raise InvalidArgumentError("runs must be >= 1 and time_limit > 0 s")
+    if config.validity not in VALIDITIES:
+        raise InvalidArgumentError(
+            f"validity must be one of {', '.join(VALIDITIES)}, got {config.validity!r}"
+        )
+    if config.workers < 1:
+        raise InvalidArgumentError(f"workers must be >= 1, got {config.workers}")
     problems = suite_problems(config.suite)
     out = Path(config.out)
     logs_dir = out / "logs"
     logs_dir.mkdir(parents=True, exist_ok=True)
-    logs: list[Path] = []
-    skipped: dict[str, dict[str, str]] = {}
-    failed: dict[str, str] = {}
+    done: dict[str, dict[str, Any]] = {}
 
-    def run(problem: tuple[str, Scene, Query]) -> None:
-        name, scene, query = problem
-        skip: dict[str, str] = {}
-        try:
-            log, skip = _run_problem(name, scene, query, config, logs_dir)
-            if log is not None:
-                logs.append(log)
-            if config.plain_baseline:
-                logs.append(_run_plain(name, scene, query, config, logs_dir))
-        except RuntimeError as exc:  # OMPL's C++ exceptions: the other problems go on
-            failed[name] = " ".join(str(exc).split())
-        finally:
-            gc.collect()  # the problem's OMPL objects go now, not at exit (nanobind's leaks)
-        if skip:
-            skipped[name] = skip
+    def keep(outcome: dict[str, Any]) -> None:
+        for file, text in outcome["logs"]:
+            outcome.setdefault("paths", []).append(str(atomic_write_text(logs_dir / file, text)))
+        done[outcome["name"]] = outcome
 
-    interrupted = run_interruptible(problems, run, "bench plan", progress)
+    if config.dask is not None:
+        interrupted = _run_on_dask(problems, config, keep, progress)
+    elif config.workers > 1:
+        interrupted = _run_in_processes(problems, config, keep, progress)
+    else:
+        interrupted = run_interruptible(
+            problems, lambda p: keep(run_problem(p, config)), "bench plan", progress
+        )
+    finished = [done[p.name] for p in problems if p.name in done]
+    logs = [Path(path) for o in finished for path in o.get("paths", [])]
     db = out / "plan.db"
     rows: list[dict[str, Any]] = []
     if logs:
@@ -403,17 +493,92 @@ def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[
             "seed": config.seed,
             "simplify": config.simplify,
             "plain_baseline": config.plain_baseline,
-            "problems": [p[0] for p in problems],
+            "validity": config.validity,
+            "resolution_deg": config.resolution_deg,
+            "workers": config.workers,
+            "dask": config.dask,
+            "problems": [p.name for p in problems],
         },
         "interrupted": interrupted,
         "database": str(db) if logs else None,
         "logs": [str(p) for p in logs],
-        "skipped": skipped,
-        "failed": failed,
+        "validity": {o["name"]: o.get("validity", "") for o in finished},
+        "skipped": {o["name"]: o["skipped"] for o in finished if o["skipped"]},
+        "failed": {o["name"]: o["failed"] for o in finished if o["failed"]},
         "skipped_files": skipped_files(config.suite),
         "rows": rows,
         **run_metadata(),
     }
+
+
+def atomic_write_text(path: Path, text: str) -> Path:
+    """``text`` written to ``path`` atomically."""
+
+    def write(tmp: str) -> None:
+        Path(tmp).write_text(text, encoding="utf-8")
+
+    return atomic_write(path, write, path.suffix)
+
+
+def _run_in_processes(
+    problems: list[Problem],
+    config: PlanBenchConfig,
+    keep: Callable[[dict[str, Any]], None],
+    progress: bool,
+) -> bool:
+    """Problems in ``config.workers`` fresh (spawned) processes; True on Ctrl-C, which keeps
+    the problems finished so far and cancels the rest."""
+    bar = Progress(len(problems), f"bench plan ({config.workers} workers)", progress)
+    context = multiprocessing.get_context("spawn")
+    pool = ProcessPoolExecutor(max_workers=config.workers, mp_context=context)
+    try:
+        threads = max(1, (os.cpu_count() or 1) // config.workers)
+        futures = [pool.submit(run_problem, p, config, threads) for p in problems]
+        for count, future in enumerate(as_completed(futures), 1):
+            keep(future.result())
+            bar.update(count)
+    except KeyboardInterrupt:
+        pool.shutdown(wait=False, cancel_futures=True)
+        return True
+    pool.shutdown()
+    return False
+
+
+def _run_on_dask(
+    problems: list[Problem],
+    config: PlanBenchConfig,
+    keep: Callable[[dict[str, Any]], None],
+    progress: bool,
+) -> bool:
+    """Problems sent to the dask.distributed scheduler at ``config.dask``; the logs come back
+    as text and are written here. True on Ctrl-C (finished problems kept, the rest
+    cancelled)."""
+    try:
+        from distributed import Client
+        from distributed import as_completed as dask_completed
+    except ImportError:
+        raise InvalidArgumentError(
+            "--dask needs dask.distributed: pip install 'armplan[distributed]'"
+        ) from None
+    try:
+        client = Client(config.dask, timeout=30)
+    except OSError as exc:
+        raise InvalidArgumentError(
+            f"cannot reach the dask scheduler at {config.dask!r}: {exc}"
+        ) from None
+    bar = Progress(len(problems), f"bench plan (dask {config.dask})", progress)
+    # one thread per batched call: a dask worker process shares its machine with the others
+    futures = client.map(run_problem, problems, config=config, threads=1, pure=False)
+    try:
+        for count, future in enumerate(dask_completed(futures), 1):
+            keep(future.result())
+            bar.update(count)
+    except KeyboardInterrupt:
+        client.cancel(futures)
+        return True
+    finally:
+        client.close()
+    return False
 
 
 def format_plan_report(record: dict[str, Any]) -> str:
@@ -464,6 +629,21 @@ def format_plan_report(record: dict[str, Any]) -> str:
             reasons.setdefault(f"{planner}: {reason}", []).append(problem)
     for why, problems in reasons.items():
         out.append(f"skipped {why} ({len(problems)} problems: {', '.join(problems)})")
+    grid = [p for p, v in record.get("validity", {}).items() if v.startswith("grid")]
+    if grid:
+        out.append(f"checked by lookup on the C-space grid: {', '.join(grid)}")
+    for problem, how in record.get("validity", {}).items():
+        if how.startswith("world (") and record["inputs"].get("validity") == "grid":
+            out.append(f"{problem}: checked on the {how}")
+    los = [
+        f"{r['problem']} {r['planner']}: "
+        + ", ".join(f"{k} {v}" for k, v in r["los_stops"].items())
+        for r in record["rows"]
+        if r.get("los_stops") and set(r["los_stops"]) != {"solved"}
+    ]
+    if los:
+        out.append("LOS walks that did not reach the goal (why they ended, runs):")
+        out += [f"  {line}" for line in los]
     for problem, error in record["failed"].items():
         out.append(f"{problem}: failed (OMPL): {error}")
     for file, why in record["skipped_files"].items():

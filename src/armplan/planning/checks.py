@@ -20,6 +20,7 @@ import abc
 import functools
 import itertools
 import math
+import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -39,9 +40,22 @@ __all__ = [
     "SpaceInformationChecker",
     "checker_of",
     "revalidate",
+    "set_batch_threads",
 ]
 
 MAX_STEP_M = 0.005  # [m] the most any robot point moves between two checked states
+_BATCH_THREADS = [min(2, os.cpu_count() or 1)]
+
+
+def set_batch_threads(threads: int) -> None:
+    """Threads each batched collision call of a :class:`MotionChecker` made from now on uses
+    (default: 2, or 1 on a one-core machine). Processes that share the cores (``armplan bench
+    plan --workers``) lower it, or their OpenMP threads fight over the cores."""
+    if threads < 1:
+        from ..errors import InvalidArgumentError
+
+        raise InvalidArgumentError(f"threads must be >= 1, got {threads}")
+    _BATCH_THREADS[0] = int(threads)
 
 
 @dataclass
@@ -113,6 +127,7 @@ class MotionChecker(Checker):
     space: JointSpace
     max_step_m: float = MAX_STEP_M
     counts: CheckCounts = field(default_factory=CheckCounts)
+    threads: int = field(default_factory=lambda: _BATCH_THREADS[0])
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.max_step_m) and self.max_step_m > 0):
@@ -187,7 +202,7 @@ class MotionChecker(Checker):
             t = np.concatenate([t for _, t in parts])
             chunk = self.space.wrap(A[row] + t[:, None] * D[row])
             self.counts.configurations += len(chunk)
-            free[np.unique(row[self.swept.in_collision_batch(chunk, 2)])] = False
+            free[np.unique(row[self.swept.in_collision_batch(chunk, self.threads)])] = False
         return bool(free[rows].any())
 
 
