@@ -110,6 +110,13 @@ class GridPlanner(ob.Planner):
                 return cell
         return None
 
+    def exploration(self) -> dict[str, np.ndarray]:
+        """The expanded cells of the last query as configurations (their centres)."""
+        if not len(self.expanded):
+            return {"expanded": np.zeros((0, self.world.robot.dof))}
+        grid = conservative_grid(self.world, self.resolution_deg, self.resolution_m)
+        return {"expanded": grid.centres(self.expanded)}
+
     @property
     def explored_count(self) -> int:
         """Cells the last query expanded."""

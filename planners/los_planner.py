@@ -124,6 +124,23 @@ class LOSPlanner(ob.Planner):
             ob.PlannerStatus.EXACT_SOLUTION if exact else ob.PlannerStatus.APPROXIMATE_SOLUTION
         )
 
+    def exploration(self) -> dict[str, Any]:
+        """The last walk: the points it stood on, the candidate segments it tested (origins,
+        displacements, which were free), why it stopped, and how many states RRTConnect
+        added (LOS+RRTConnect)."""
+        origins, moves, free = self.trace.segments()
+        dof = self.world.robot.dof
+        points = np.array(self.trace.path) if self.trace.path else np.zeros((0, dof))
+        return {
+            "points": points,
+            "segment_origins": origins,
+            "segment_moves": moves,
+            "segment_free": free,
+            "stop": self.trace.status,
+            "reason": self.trace.reason,
+            "rrt_states": self.explored_count - self.trace.explored,
+        }
+
     def _rrt_connect(
         self,
         si: ob.SpaceInformation,

@@ -364,15 +364,14 @@ def cmd_plan(args: argparse.Namespace) -> int:
         resolution_deg=args.resolution,
     )
     if args.png:
-        if scene.robot.name != "planar2r":
+        if scene.robot.name not in ("planar2r", "point2d"):
             raise InvalidArgumentError(
-                f"--png draws scenes of the planar 2R arm; this scene's robot is "
-                f"{scene.robot.name!r}"
+                f"--png draws scenes of the planar 2R arm or a point robot's maps; this "
+                f"scene's robot is {scene.robot.name!r}"
             )
-        from .plots.cspace import save_cspace_figure
+        from .plots.planning import save_plan_figure
 
-        paths = {result.planner: result.path} if result.solved else {}
-        figure = save_cspace_figure(scene, args.png, q=start, paths=paths)
+        figure = save_plan_figure(scene, {result.planner: result}, args.png, start, goal)
         if not args.json:
             print(f"figure: {figure}")
     record = {
@@ -661,7 +660,12 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument(
         "--resolution", type=_positive_float, default=1.0, metavar="DEG", help="grid cells [deg]"
     )
-    s.add_argument("--png", metavar="FILE", help="workspace | C-space figure (2R arm)")
+    s.add_argument(
+        "--png",
+        metavar="FILE",
+        help="the path on the map (point robot) or the C-space (2R arm), with what the planner "
+        "explored (A*'s cells, LOS's sight lines)",
+    )
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=cmd_plan)
 

@@ -15,7 +15,7 @@ from __future__ import annotations
 import gc
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -68,6 +68,10 @@ class PlanResult:
         revalidation_checks: configurations the re-validation checked.
         explored: states the planner explored (its graph's vertices; cells a grid search
             expanded; -1 for BITstar, whose planner data cannot be read safely).
+        exploration: what a planner of ours saw, as arrays for figures (its
+            ``exploration()``): a grid search's ``expanded`` configurations (cell centres), a
+            LOS walk's ``points``, candidate ``segment_origins``/``segment_moves``/
+            ``segment_free`` and ``stop``/``reason``; empty for OMPL's planners.
     """
 
     planner: str
@@ -81,6 +85,7 @@ class PlanResult:
     revalidation_checks: int
     simplified: bool
     explored: int
+    exploration: Mapping[str, Any] = field(default_factory=dict)
 
     @property
     def solved(self) -> bool:
@@ -147,6 +152,8 @@ def plan(
     outcome = setup.solve(float(time_limit))
     status = _status(outcome, setup)
     explored = explored_states(chosen, si)
+    report = getattr(chosen, "exploration", None)
+    exploration = dict(report()) if callable(report) else {}
     path = np.zeros((0, world.robot.dof))
     if status in ("solved", "approximate"):
         if simplify and status == "solved":
@@ -173,6 +180,7 @@ def plan(
         revalidation_checks=checked,
         simplified=simplify and status == "solved",
         explored=explored,
+        exploration=exploration,
     )
 
 

@@ -21,10 +21,11 @@ from ..cspace.scene_cspace import build_cspace, cspace_grid
 from ..pose import Pose
 from ._mpl import pyplot
 
-__all__ = ["save_cspace_figure"]
+__all__ = ["cspace_image", "draw_obstacle", "save_cspace_figure"]
 
 
-def _draw_obstacle(ax: Any, obstacle: Any, frame: Pose, color: Any) -> None:
+def draw_obstacle(ax: Any, obstacle: Any, frame: Pose, color: Any) -> None:
+    """``obstacle`` (placed in ``frame``) in the x-y plane of ``ax``."""
     T = frame @ obstacle.pose
     if isinstance(obstacle, Point):
         p = T.transform_points(obstacle.position)
@@ -65,6 +66,28 @@ def _draw_path(
     ax_c.plot(*wrapped[-1], "ks", ms=6)
 
 
+def cspace_image(
+    scene: Scene, colors: Any, method: str, resolution_deg: float, radius: float | None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, Any]:
+    """The 2R scene's C-space as an RGBA image (n1, n2, 4), each C-obstacle in its
+    obstacle's colour; the grid's lower and upper corners [rad] and the grid."""
+    grid = cspace_grid(scene.robot, resolution_deg)
+    image = np.ones((*grid.shape, 4))
+    for obstacle, color in zip(scene.obstacles, colors, strict=False):
+        sub = Scene(
+            scene.robot,
+            CollisionWorld(scene.robot, [obstacle], scene.frames, link_radius=radius),
+            (obstacle,),
+            scene.frames,
+            scene.link_radius,
+            scene.source,
+        )
+        image[build_cspace(sub, method, resolution_deg).occupied] = color
+    lo = np.asarray(grid.origin, dtype=float)
+    hi = lo + grid.cell_size() * np.asarray(grid.shape)
+    return image, lo, hi, grid
+
+
 def save_cspace_figure(
     scene: Scene,
     path: str | os.PathLike[str],
@@ -92,7 +115,7 @@ def save_cspace_figure(
     ax_w.add_patch(plt.Circle((0, 0), reach, fill=False, ls="--", color="0.7"))
     for obstacle, color in zip(scene.obstacles, colors, strict=False):
         frame = scene.frames.get(obstacle.frame, Pose.identity())
-        _draw_obstacle(ax_w, obstacle, frame, color)
+        draw_obstacle(ax_w, obstacle, frame, color)
     frames = scene.robot.fk_frames(q)
     pts = np.array(
         [[0.0, 0.0]]
@@ -107,21 +130,7 @@ def save_cspace_figure(
     ax_w.set_title(f"workspace, q = ({math.degrees(q[0]):.0f}°, {math.degrees(q[1]):.0f}°)")
     ax_w.set_xlabel("x [m]")
     ax_w.set_ylabel("y [m]")
-    grid = cspace_grid(scene.robot, resolution_deg)
-    image = np.ones((*grid.shape, 4))
-    for obstacle, color in zip(scene.obstacles, colors, strict=False):
-        sub = Scene(
-            scene.robot,
-            CollisionWorld(scene.robot, [obstacle], scene.frames, link_radius=radius),
-            (obstacle,),
-            scene.frames,
-            scene.link_radius,
-            scene.source,
-        )
-        occ = build_cspace(sub, method, resolution_deg).occupied
-        image[occ] = color
-    lo = grid.origin
-    hi = lo + grid.cell_size() * np.asarray(grid.shape)
+    image, lo, hi, grid = cspace_image(scene, colors, method, resolution_deg, radius)
     ax_c.imshow(
         np.transpose(image, (1, 0, 2)),
         origin="lower",
