@@ -32,7 +32,8 @@ bench: $(STAMP)
 	$(BIN)/armplan bench fk --robot ur5 --n 10000 --json out/bench/fk-ur5.json
 	$(BIN)/armplan bench cspace --repeats 9 --json out/bench/cspace.json
 	$(BIN)/armplan bench collision --json out/bench/collision.json
-	$(BIN)/armplan bench plan --suite examples/scenes --planners RRTConnect,RRT,PRM,astar --runs 10 --time 1 --out out/bench/plan --plain-baseline
+	$(BIN)/armplan bench plan --suite examples/scenes --planners LOS,LOSnD,LOS+RRTConnect,RRTConnect,RRT,PRM,astar --runs 10 --time 1 --out out/bench/plan --plain-baseline
+	$(BIN)/armplan bench plan --suite examples/scenes --planners LOS,LOS+RRTConnect,RRTConnect,astar --runs 10 --time 1 --validity grid --out out/bench/plan_grid
 
 clean:
 	rm -rf $(VENV) out .pytest_cache .mypy_cache .ruff_cache

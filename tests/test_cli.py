@@ -512,7 +512,14 @@ def test_bench_plan_runs_the_los_family_with_its_columns_in_parallel_and_on_dask
     assert {r[at["los_stop"]] for r in rows if r[1] == "geometric_LOS"} >= {"solved"}
     hybrid = [r for r in serial["rows"] if r["planner"] == "LOS+RRTConnect"]
     assert all(r["success"] == 1.0 and r["revalidated"] == r["solved"] for r in hybrid)
-    assert "LOS walks that did not reach the goal" in bench.format_plan_report(serial)
+    report = bench.format_plan_report(serial)
+    assert "LOS walks that did not reach the goal" in report
+    assert "LOS planners against RRTConnect and A*" in report
+    ours = [r for r in serial["rows"] if r["planner"] == "LOS"]
+    base = {r["problem"]: r for r in serial["rows"] if r["planner"] == "RRTConnect"}
+    for r in ours:
+        expected = r["time_median_s"] / base[r["problem"]]["time_median_s"]
+        assert r["time_over_RRTConnect"] == pytest.approx(expected)
     parallel = run("parallel", workers=2)
     assert _rows(parallel["database"]) == (columns, rows)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True) as cluster:

@@ -424,12 +424,26 @@ def _summary(db: Path) -> list[dict[str, Any]]:
         stops = [str(r[8]) for r in runs if r[8] is not None]
         if stops:  # a LOS planner: why its walks ended
             out[-1]["los_stops"] = {k: stops.count(k) for k in sorted(set(stops))}
+    by = {(r["problem"], r["planner"]): r for r in out}
+    for r in out:
+        if "los_stops" not in r:
+            continue
+        for other in ("RRTConnect", "astar"):  # LOS against them, same problem, same run
+            base = by.get((r["problem"], other))
+            if base is not None:
+                r[f"time_over_{other}"] = r["time_median_s"] / max(base["time_median_s"], 1e-12)
+                r[f"checks_over_{other}"] = r["configurations_checked_median"] / max(
+                    base["configurations_checked_median"], 1.0
+                )
+                r[f"explored_over_{other}"] = r["explored_median"] / max(
+                    base["explored_median"], 1.0
+                )
     plain = {
         r["problem"]: float(r["time_median_s"]) for r in out if r["planner"] == "RRTConnect_plain"
     }
     for r in out:
-        base = plain.get(r["problem"])
-        r["time_over_plain"] = float(r["time_median_s"]) / base if base else None
+        plain_time = plain.get(r["problem"])
+        r["time_over_plain"] = float(r["time_median_s"]) / plain_time if plain_time else None
     return out
 
 
@@ -629,6 +643,24 @@ def format_plan_report(record: dict[str, Any]) -> str:
             reasons.setdefault(f"{planner}: {reason}", []).append(problem)
     for why, problems in reasons.items():
         out.append(f"skipped {why} ({len(problems)} problems: {', '.join(problems)})")
+    ratios = [
+        [
+            r["problem"],
+            r["planner"],
+            *(
+                f"{r[f'{kind}_over_{other}']:.3g}" if f"{kind}_over_{other}" in r else ""
+                for other in ("RRTConnect", "astar")
+                for kind in ("time", "checks", "explored")
+            ),
+        ]
+        for r in record["rows"]
+        if "time_over_RRTConnect" in r or "time_over_astar" in r
+    ]
+    if ratios:
+        header = ["problem", "planner", "time/RRTC", "checks/RRTC", "explored/RRTC"]
+        header += ["time/A*", "checks/A*", "explored/A*"]
+        out.append("LOS planners against RRTConnect and A*, same problems (ratios of medians):")
+        out.append(format_table(ratios, header))
     grid = [p for p, v in record.get("validity", {}).items() if v.startswith("grid")]
     if grid:
         out.append(f"checked by lookup on the C-space grid: {', '.join(grid)}")
