@@ -14,8 +14,8 @@ rotated one is free; the rotation accumulates from α₀ over the whole run and 
 sense is counter-clockwise when the start→goal slope is positive (or zero or infinite),
 clockwise when negative. Reading "a further ε·π/100" literally, every blocked sight line turns
 the heading at least once. The method has no memory: it stops with "cycle" when it comes back to
-a point (to 1/4 step) with the same heading (to 1/2 a turn increment), which it would then repeat
-forever; with "stalled" when a full turn finds no free segment.
+a point (to half a step) with the same heading (to half a turn increment), which it would then
+repeat forever; with "stalled" when a full turn finds no free segment.
 
 ``nd`` (LOSnD, any dimension) — the rotation is re-measured from the current→goal direction u at
 every step: candidates in rings of growing angle φ_k = k·ε·π/100 about u, in each plane spanned
