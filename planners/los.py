@@ -14,8 +14,9 @@ rotated one is free; the rotation accumulates from α₀ over the whole run and 
 sense is counter-clockwise when the start→goal slope is positive (or zero or infinite),
 clockwise when negative. Reading "a further ε·π/100" literally, every blocked sight line turns
 the heading at least once. The method has no memory: it stops with "cycle" when it comes back to
-a point (to half a step) with the same heading (to half a turn increment), which it would then
-repeat forever; with "stalled" when a full turn finds no free segment.
+a cell it stood in (cells of half a step) with the same heading (to half a turn increment), which
+it would then repeat (to that resolution) forever; with "stalled" when a full turn finds no free
+segment.
 
 ``nd`` (LOSnD, any dimension) — the rotation is re-measured from the current→goal direction u at
 every step: candidates in rings of growing angle φ_k = k·ε·π/100 about u, in each plane spanned
@@ -28,8 +29,8 @@ ring, within a ring the one nearest the previous heading first; the first free c
 Stops with "cycle" when it stands in a cell (1/2 step) for the third time, "stalled" when no
 ring up to φ = π has a free candidate.
 
-``star`` (LOS*) — ``nd`` with a memory: the cells it has stood in are never entered again (the
-goal excepted), so it cannot cycle; it stops "stalled" in a dead end.
+``star`` (LOS*) — ``nd`` with a memory: a step never ends in a cell it has stood in (the goal is
+reached by the sight line, not by a step), so it cannot cycle; it stops "stalled" in a dead end.
 
 Why our own code: no library ships LOS. Its cost is the collision checks, which are batched.
 """
@@ -43,12 +44,30 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from armplan.angles import TWO_PI
 from armplan.errors import InvalidArgumentError
 from armplan.planning.checks import Checker
 
-__all__ = ["LOS_VARIANTS", "LOSTrace", "los_search"]
+__all__ = ["LOS_VARIANTS", "PARAMETER_RULES", "LOSTrace", "check_parameter", "los_search"]
 
 LOS_VARIANTS = ("published", "nd", "star")
+# name → (valid?, what is valid): one rule for los_search and the planners' parameters
+PARAMETER_RULES: dict[str, tuple[Callable[[float], bool], str]] = {
+    "step": (lambda v: math.isfinite(v) and v > 0, "> 0"),
+    "epsilon": (lambda v: math.isfinite(v) and 0 < v <= 100, "in (0, 100]"),
+    "max_steps": (lambda v: math.isfinite(v) and v == int(v) and v >= 1, "a whole number >= 1"),
+    "lookahead": (lambda v: math.isfinite(v) and v >= 1, ">= 1 (steps)"),
+    "patience": (lambda v: math.isfinite(v) and v == int(v) and v >= 1, "a whole number >= 1"),
+}
+
+
+def check_parameter(name: str, value: float, owner: str = "LOS") -> None:
+    """InvalidArgumentError unless ``value`` is valid for the LOS parameter ``name``."""
+    valid, what = PARAMETER_RULES[name]
+    if not valid(float(value)):
+        raise InvalidArgumentError(f"{owner} parameter {name}={value!r}: expected {what}")
+
+
 BATCH_TURNS = 8  # published LOS: rotations tested per batched call
 RING_BATCHES = (2, 8, 32)  # LOSnD / LOS*: rings per batched call, then the rest together
 
@@ -83,6 +102,10 @@ class LOSTrace:
         return np.concatenate(origins), np.concatenate(moves), np.concatenate(free)
 
     @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+    @property
     def explored(self) -> int:
         """States the search explored: the points it stood on and the candidate ends tested."""
         return len(self.path) + sum(len(f) for _, _, f in self.batches)
@@ -115,29 +138,26 @@ def los_search(
     dof = len(space.lower)
     if variant == "published" and dof != 2:
         raise InvalidArgumentError(f"published LOS works in 2-D; this space has {dof} joints")
-    if not (math.isfinite(step) and step > 0):
-        raise InvalidArgumentError(f"LOS step must be > 0, got {step}")
-    if not (math.isfinite(epsilon) and 0 < epsilon <= 100):
-        raise InvalidArgumentError(f"LOS epsilon must be in (0, 100], got {epsilon}")
-    if max_steps < 1:
-        raise InvalidArgumentError(f"LOS max_steps must be >= 1, got {max_steps}")
-    if not (math.isfinite(lookahead) and lookahead >= 1):
-        raise InvalidArgumentError(f"LOS lookahead must be >= 1 step, got {lookahead}")
+    given = {"step": step, "epsilon": epsilon, "max_steps": max_steps, "lookahead": lookahead}
+    if patience is not None:
+        given["patience"] = patience
+    for name, value in given.items():
+        check_parameter(name, value)
     walk = _Walk(checker, np.asarray(start, float), np.asarray(goal, float), step, epsilon)
     walk.lookahead = lookahead * step
     turn = _published_turn if variant == "published" else _ring_turn
     memory = variant == "star"
-    nearest, since = math.inf, 0
+    nearest, since = walk.length, 0
     for _ in range(max_steps):
         if stop():
             walk.trace.reason = "the time limit was reached"
             return walk.trace
         if walk.sight_to_goal():
             return walk.trace
-        heading = turn(walk, memory)
-        if heading is None:
+        move = turn(walk, memory)
+        if move is None:
             return walk.trace
-        if walk.advance(heading, variant):
+        if walk.advance(move, variant):
             return walk.trace
         if patience is None:
             continue
@@ -146,7 +166,8 @@ def los_search(
         if since >= patience:
             walk.finish("stalled", f"{patience} steps brought it no nearer the goal")
             return walk.trace
-    walk.finish("budget", f"{max_steps} steps taken without reaching the goal")
+    if not walk.sight_to_goal():
+        walk.finish("budget", f"{max_steps} steps taken without reaching the goal")
     return walk.trace
 
 
@@ -193,30 +214,35 @@ class _Walk:
         return free
 
     def candidates(
-        self, directions: NDArray[np.float64], length: float, memory: bool
+        self, directions: NDArray[np.float64], length: float, memory: bool, least: float
     ) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
         """Segments (m, dof) of ``length`` along unit ``directions``, cut at the limits, and
-        which are free: only the first free one in row order is flagged (the check stops
-        there), the others read False."""
+        which is the first free one in row order (at most one flag is set: the check stops
+        there). Segments shorter than ``least`` are not a way to go. Only the segments the
+        check decided (those before the first free one, and it) are recorded."""
         reach = np.minimum(length, self._inside(directions))
         segments = directions * reach[:, None]
-        ok = reach >= self.step * (1 - 1e-12)
+        ok = reach >= least * (1 - 1e-12)
         if memory:
-            ends = self.space.wrap(self.current + self.step * directions)
+            ends = self.space.wrap(
+                self.current + np.minimum(self.step, reach)[:, None] * directions
+            )
             ok &= np.array([self._cell(e) not in self.visits for e in ends], dtype=bool)
         free = np.zeros(len(directions), dtype=bool)
         if ok.any():
             rows = np.flatnonzero(ok)
             base = np.repeat(self.current[None], len(rows), axis=0)
-            free[rows] = self.checker.segments_free(base, segments[rows], first=True)
-            self.trace.batches.append((base, segments[rows], free[rows]))
+            verdict = self.checker.segments_free(base, segments[rows], first=True)
+            decided = int(np.flatnonzero(verdict)[0]) + 1 if verdict.any() else len(rows)
+            free[rows] = verdict
+            self.trace.batches.append((base[:decided], segments[rows[:decided]], verdict[:decided]))
         return segments, free
 
-    def advance(self, heading: NDArray[np.float64], variant: str) -> bool:
-        """Step along ``heading``; whether the search ended (LOSnD standing in a cell for the
-        third time: a cycle)."""
-        self.heading = heading
-        self.current = self.space.wrap(self.current + self.step * heading)
+    def advance(self, move: NDArray[np.float64], variant: str) -> bool:
+        """Step by ``move`` (a heading times the step, or less where the way is shorter);
+        whether the search ended (LOSnD standing in a cell for the third time: a cycle)."""
+        self.heading = move / float(np.linalg.norm(move))
+        self.current = self.space.wrap(self.current + move)
         self.trace.path.append(self.current.copy())
         if self._visit(self.current) >= 3 and variant == "nd":
             self.finish("cycle", "it stood in the same cell for the third time")
@@ -248,24 +274,24 @@ class _Walk:
 
 def _published_turn(walk: _Walk, memory: bool) -> NDArray[np.float64] | None:
     """Rotate by further ε·π/100 increments from the accumulated rotation until a segment of
-    length L is free (:data:`BATCH_TURNS` increments per batched call); the heading, or None
-    (stalled, or a cycle: the same point and heading as before)."""
-    limit = math.ceil(2 * math.pi / walk.turn)
+    length L is free (:data:`BATCH_TURNS` increments per batched call); the step to take, or
+    None (stalled, or a cycle: the same cell and heading as before)."""
+    limit = math.ceil(TWO_PI / walk.turn)
     turned = 0
     while turned < limit:
         k = np.arange(1, min(BATCH_TURNS, limit - turned) + 1)
         angles = walk.alpha0 + walk.rotation + walk.sense * walk.turn * k
         directions = np.stack([np.cos(angles), np.sin(angles)], axis=1)
-        _, free = walk.candidates(directions, walk.length, memory)
+        _, free = walk.candidates(directions, walk.length, memory, walk.step)
         if free.any():
             first = int(np.flatnonzero(free)[0])
             walk.rotation += walk.sense * walk.turn * int(k[first])
             key = (*walk._cell(walk.current), _turn_index(walk))
             if key in walk.headings:
-                walk.finish("cycle", "it came back to a point it stood on, heading the same way")
+                walk.finish("cycle", "it came back to a cell it stood in, heading the same way")
                 return None
             walk.headings.add(key)
-            return np.asarray(directions[first])
+            return np.asarray(directions[first]) * walk.step
         walk.rotation += walk.sense * walk.turn * len(k)
         turned += len(k)
     walk.finish("stalled", "a full turn found no free sight line")
@@ -274,12 +300,14 @@ def _published_turn(walk: _Walk, memory: bool) -> NDArray[np.float64] | None:
 
 def _turn_index(walk: _Walk) -> int:
     """The accumulated heading in units of half an increment, modulo a full turn."""
-    return round((walk.alpha0 + walk.rotation) % (2 * math.pi) / (walk.turn / 2))
+    per_turn = max(1, round(2 * TWO_PI / walk.turn))
+    return round((walk.alpha0 + walk.rotation) % TWO_PI / (walk.turn / 2)) % per_turn
 
 
 def _ring_turn(walk: _Walk, memory: bool) -> NDArray[np.float64] | None:
-    """LOSnD / LOS*: the first free candidate, ring by ring about the current→goal direction
-    (see the module doc); None when no ring up to π has one."""
+    """LOSnD / LOS*: the step along the first free candidate, ring by ring about the
+    current→goal direction (see the module doc; nearer the goal than a step, the step is the
+    distance); None when no ring up to π has one."""
     offset = walk.space.difference(walk.current, walk.goal)
     distance = float(np.linalg.norm(offset))
     u = offset / distance
@@ -301,10 +329,13 @@ def _ring_turn(walk: _Walk, memory: bool) -> NDArray[np.float64] | None:
         directions = np.cos(ring_phi)[:, None] * u + np.sin(ring_phi)[:, None] * np.tile(
             perpendicular, (len(k), 1)
         )
-        _, free = walk.candidates(directions, min(distance, walk.lookahead), memory)
+        segments, free = walk.candidates(
+            directions, min(distance, walk.lookahead), memory, min(walk.step, distance)
+        )
         done += len(k)
         if free.any():
-            return np.asarray(directions[np.flatnonzero(free)[0]])
+            i = int(np.flatnonzero(free)[0])
+            return np.asarray(directions[i]) * min(walk.step, float(np.linalg.norm(segments[i])))
     walk.finish(
         "stalled",
         "no free sight line in any direction"

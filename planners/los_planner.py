@@ -15,8 +15,9 @@ RRTConnect is probabilistically complete and so is the combination; the path is 
 to the root RRTConnect's path leaves from, then RRTConnect's path.
 
 A search that stops short of the goal (stalled, a cycle, its step budget) returns its walk as an
-approximate solution: ``plan`` reports it "approximate", the benchmark as not solved. After a
-solve, ``trace`` holds the walk (:class:`~.los.LOSTrace`: points, candidate segments, why it
+approximate solution (the start alone when it stalled there): ``plan`` reports it "approximate",
+the benchmark as not solved; a search the time limit stopped before its first step, "timeout".
+After a solve, ``trace`` holds the walk (:class:`~.los.LOSTrace`: points, candidate segments, why it
 stopped) and ``explored_count`` the states explored (points stood on, candidate ends tested, and
 RRTConnect's vertices). Parameters: ``step`` (default 1/50 of the space's maximum extent),
 ``epsilon`` (the turn increment is ε·π/100; default 1 in 2-D, 5 above), ``max_steps`` (default
@@ -41,7 +42,7 @@ from armplan.planning.plan import explored_states
 from armplan.planning.registry import register_planner
 from armplan.planning.space import JointSpace
 
-from .los import LOSTrace, los_search
+from .los import PARAMETER_RULES, LOSTrace, check_parameter, los_search
 
 __all__ = ["LOS_PLANNERS", "LOSPlanner"]
 
@@ -113,7 +114,7 @@ class LOSPlanner(ob.Planner):
                 gaps = [np.linalg.norm(self.space.difference(w, tail[0])) for w in waypoints]
                 root = int(np.argmin(gaps))
                 waypoints, exact = [*waypoints[:root], *tail], True
-        if len(waypoints) < 2 and not exact:
+        if len(waypoints) < 2 and self.trace.status == "timeout":
             return ob.PlannerStatus(ob.PlannerStatus.TIMEOUT)
         path = og.PathGeometric(si)
         for q in waypoints:
@@ -187,17 +188,11 @@ def _factory(name: str):
                 raise InvalidArgumentError(
                     f"{name} parameter {key}={value!r}: expected a number"
                 ) from None
-            if key in ("max_steps", "patience"):
-                if number != int(number) or number < 1:
-                    raise InvalidArgumentError(
-                        f"{name} parameter {key}={value!r}: expected a whole number >= 1"
-                    )
-                values[key] = int(number)
-            elif not (math.isfinite(number) and number > 0) or (key == "epsilon" and number > 100):
-                valid = "(0, 100]" if key == "epsilon" else "> 0"
-                raise InvalidArgumentError(f"{name} parameter {key}={value!r}: expected {valid}")
-            else:
-                values[key] = number
+            if key in PARAMETER_RULES:
+                check_parameter(key, value, name)
+            elif not (math.isfinite(number) and number > 0):  # detour, range
+                raise InvalidArgumentError(f"{name} parameter {key}={value!r}: expected > 0")
+            values[key] = int(number) if key in ("max_steps", "patience") else number
         return LOSPlanner(si, world, name, **values)
 
     return make

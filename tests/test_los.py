@@ -53,23 +53,34 @@ def _wall_map(start, goal):
 
 @pytest.mark.parametrize(
     ("start", "goal", "sense"),
-    [((1.0, 4.0), (9.0, 6.0), 1.0), ((1.0, 6.0), (9.0, 4.0), -1.0)],
+    [
+        ((1.0, 4.0), (9.0, 6.0), 1.0),  # positive slope: counter-clockwise
+        ((1.0, 6.0), (9.0, 4.0), -1.0),  # negative: clockwise
+        ((1.0, 5.0), (9.0, 5.0), 1.0),  # zero: counter-clockwise
+        ((4.5, 1.0), (4.5, 9.0), 1.0),  # infinite (through the wall): counter-clockwise
+    ],
 )
 def test_published_los_turns_by_the_slope_sign_from_the_start_goal_angle(start, goal, sense):
     """The first step: rotated from α₀ by k·ε·π/100 in the slope's sense, k the first increment
-    whose L-long segment clears the wall (the closed-form slab test, with the checker's margin
-    around the wall), then one step d along it."""
+    whose L-long segment clears the wall (the closed-form slab test, the wall grown by the
+    checker's margin of half a 5 mm step; clipped at the map's edge), then one step d along
+    it."""
     scene, box, a, b = _wall_map(start, goal)
     checker = MotionChecker(scene.world, JointSpace(scene.robot))
     step = 0.25
     trace = los_search(checker, a, b, variant="published", step=step, max_steps=1)
     length = float(np.linalg.norm(b - a))
     alpha0 = math.atan2(b[1] - a[1], b[0] - a[0])
-    grown = ((box[0][0] - 0.01, box[0][1] - 0.01), (box[1][0] + 0.01, box[1][1] + 0.01))
+    m = checker.max_step_m / 2
+    grown = ((box[0][0] - m, box[0][1] - m), (box[1][0] + m, box[1][1] + m))
     for k in itertools.count(1):
         angle = alpha0 + sense * k * math.pi / 100
-        end = a + length * np.array([math.cos(angle), math.sin(angle)])
-        if not _box_hit(a, end, grown):
+        u = np.array([math.cos(angle), math.sin(angle)])
+        room = min(
+            ((10.0 if u[j] > 0 else 0.0) - a[j]) / u[j] for j in range(2) if abs(u[j]) > 1e-15
+        )
+        end = a + min(length, room) * u
+        if min(length, room) >= step and not _box_hit(a, end, grown):
             break
     np.testing.assert_allclose(
         trace.path[1], a + step * np.array([math.cos(angle), math.sin(angle)]), atol=1e-12
@@ -95,6 +106,14 @@ def test_published_los_on_the_thesis_maps():
     ]
     assert crossings and all(not 4.9 < y < 5.1 for y in crossings)  # round, not through
     assert result.length > 1.4 * float(np.linalg.norm(q.goal - q.start))
+    q = gap.query("below_gap")  # the walk nears the gap before it turns: through it
+    result = plan(gap.world, q.start, q.goal, planner="LOS")
+    crossings = [
+        a[1] + (5 - a[0]) * (b[1] - a[1]) / (b[0] - a[0])
+        for a, b in itertools.pairwise(result.path)
+        if (a[0] - 5) * (b[0] - 5) <= 0 and a[0] != b[0]
+    ]
+    assert result.solved and any(4.9 < y < 5.1 for y in crossings)
     trap = load_scene(SCENES / "map_trap.yaml")
     for q in trap.queries:
         failed = plan(trap.world, q.start, q.goal, planner="LOS", time_limit=5.0)
@@ -115,20 +134,28 @@ def test_published_los_says_why_it_stopped():
 
 
 def test_los_star_never_stands_twice_in_a_cell_and_lossnd_stops_on_a_cycle():
+    """In the E's bay the greedy LOSnD goes back and forth and stops on its third visit of a
+    cell; LOS*, never standing twice in a cell, walks on until it is boxed in; both keep the
+    walk they made."""
     scene = load_scene(SCENES / "map_nonconvex.yaml")
     q = scene.query("round_it")
     checker = MotionChecker(scene.world, JointSpace(scene.robot))
     step = 0.28
     star = los_search(checker, q.start, q.goal, variant="star", step=step, max_steps=400)
-    cells = [tuple(np.floor(p / (step / 2)).astype(int)) for p in star.path[:-1]]
+    cells = [tuple(np.floor(p / (step / 2)).astype(int)) for p in star.path]
     assert len(cells) == len(set(cells))
+    assert star.status == "stalled" and "not yet visited" in star.reason
     nd = los_search(checker, q.start, q.goal, variant="nd", step=step)
-    assert nd.status in ("cycle", "stalled", "solved")
-    assert star.status in ("stalled", "budget", "solved")
+    cells = [tuple(np.floor(p / (step / 2)).astype(int)) for p in nd.path]
+    assert nd.status == "cycle" and max(cells.count(c) for c in cells) == 3
+    into = scene.query("into_the_bay")  # where the memory pays: LOS* gets in, LOSnD cycles
+    assert los_search(checker, into.start, into.goal, variant="star", step=step).status == "solved"
+    assert los_search(checker, into.start, into.goal, variant="nd", step=step).status == "cycle"
 
 
-def test_batched_segments_match_one_by_one_checks(irb120):
-    """MotionChecker.segments_free over many candidates = motion_free one at a time; with
+def test_batched_segments_match_one_by_one_checks():
+    """MotionChecker.segments_free over many candidates = each motion's states (the sweep
+    bound's count) checked one configuration at a time on the margin-grown world; with
     ``first`` only the first free row is flagged."""
     scene = load_scene(SCENES / "irb120_shelf.yaml")
     checker = MotionChecker(scene.world, JointSpace(scene.robot))
@@ -138,7 +165,15 @@ def test_batched_segments_match_one_by_one_checks(irb120):
     B = np.clip(A + D, scene.robot.lower, scene.robot.upper)
     D = B - A
     batched = checker.segments_free(A, D)
-    single = np.array([checker.motion_free(a, b) for a, b in zip(A, B, strict=True)])
+    single = np.array(
+        [
+            not any(
+                checker.swept.in_collision(q)
+                for q in checker.space.interpolate(a, b, checker.steps(a, b, checker.max_step_m))
+            )
+            for a, b in zip(A, B, strict=True)
+        ]
+    )
     np.testing.assert_array_equal(batched, single)
     assert 0 < batched.sum() < len(A)
     first = checker.segments_free(A, D, first=True)
@@ -174,7 +209,7 @@ def test_los_parameters_are_checked():
     q = scene.query("back")
     for params, message in (
         ({"stepp": 1}, r"LOS has no parameter\(s\) \['stepp'\]; parameters: step"),
-        ({"epsilon": 0}, r"epsilon=0: expected \(0, 100\]"),
+        ({"epsilon": 0}, r"epsilon=0: expected in \(0, 100\]"),
         ({"step": "abc"}, "step='abc': expected a number"),
         ({"max_steps": 2.5}, "max_steps=2.5: expected a whole number"),
     ):
@@ -182,6 +217,13 @@ def test_los_parameters_are_checked():
             plan(scene.world, q.start, q.goal, planner="LOS", params=params)
     with pytest.raises(armplan.InvalidArgumentError, match="has no parameter"):
         plan(scene.world, q.start, q.goal, planner="LOS", params={"patience": 3})
+    for params, message in (
+        ({"max_steps": float("inf")}, "max_steps=inf: expected a whole number"),
+        ({"step": float("nan")}, r"step=nan: expected > 0"),
+        ({"lookahead": 0.5}, r"lookahead=0.5: expected >= 1"),
+    ):
+        with pytest.raises(armplan.InvalidArgumentError, match=message):
+            plan(scene.world, q.start, q.goal, planner="LOSnD", params=params)
     result = plan(
         scene.world, q.start, q.goal, planner="LOS+RRTConnect", params={"patience": 2, "range": 1}
     )

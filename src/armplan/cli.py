@@ -340,6 +340,12 @@ def cmd_plan(args: argparse.Namespace) -> int:
     from .planning import plan
 
     scene = load_scene(args.scene)
+    if args.png:
+        from .plots.planning import figure_unsupported
+
+        why = figure_unsupported(scene.robot)
+        if why is not None:
+            raise InvalidArgumentError(f"--png: {why}")
     if args.query is not None:
         if args.start is not None or args.goal is not None:
             raise InvalidArgumentError("give --query NAME or --start and --goal, not both")
@@ -364,11 +370,6 @@ def cmd_plan(args: argparse.Namespace) -> int:
         resolution_deg=args.resolution,
     )
     if args.png:
-        if scene.robot.name not in ("planar2r", "point2d"):
-            raise InvalidArgumentError(
-                f"--png draws scenes of the planar 2R arm or a point robot's maps; this "
-                f"scene's robot is {scene.robot.name!r}"
-            )
         from .plots.planning import save_plan_figure
 
         figure = save_plan_figure(scene, {result.planner: result}, args.png, start, goal)

@@ -11,6 +11,7 @@ __all__ = [
     "CollisionSetupError",
     "InvalidArgumentError",
     "JointLimitError",
+    "MissingDependencyError",
     "MissingMeshError",
     "NonFiniteError",
     "PlanningError",
@@ -97,3 +98,7 @@ class CollisionSetupError(ArmplanError):
 
 class UnsupportedRobotError(ArmplanError):
     """The model holds a joint type armplan does not handle (free-flyer, spherical, ...)."""
+
+
+class MissingDependencyError(ArmplanError, ImportError):
+    """An optional dependency is not installed (the message names the package and the extra)."""

@@ -22,13 +22,11 @@ from __future__ import annotations
 import contextlib
 import gc
 import io
-import multiprocessing
 import os
 import sqlite3
 import tempfile
 import zlib
-from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -38,7 +36,7 @@ import pinocchio as pin
 from ompl import geometric as og
 from ompl import tools as ot
 
-from .._files import atomic_write
+from .._files import atomic_write, atomic_write_text
 from ..collision import Scene, load_scene
 from ..collision.queries import Query
 from ..errors import InvalidArgumentError, PlanningError
@@ -53,11 +51,10 @@ from ..planning import (
     sweep_radii,
     unsupported_reason,
 )
-from ..planning.checks import set_batch_threads
-from ..planning.grid import conservative_grid
-from ..planning.grid_checks import GridChecker
+from ..planning.checks import Checker, set_batch_threads
 from ..planning.plan import explored_states, make_setup, seed_ompl, solution_array
-from .report import Progress, format_table, percentile, run_interruptible, run_metadata
+from .parallel import run_jobs
+from .report import format_table, percentile, run_metadata
 
 __all__ = ["EXTRA_COLUMNS", "PlanBenchConfig", "format_plan_report", "run_plan_benchmark"]
 
@@ -185,18 +182,27 @@ def run_problem(
     return out
 
 
-def _validity(scene: Scene, query: Query, config: PlanBenchConfig) -> tuple[str, str]:
-    """The validity this problem is checked with, and how to say it in the summary."""
-    if config.validity == "world":
-        return "world", "world"
-    if scene.robot.dof not in (2, 3):
-        return "world", f"world (grid lookups need 2 or 3 joints; {scene.robot.dof} here)"
-    grid = conservative_grid(scene.world, config.resolution_deg)
-    checker = GridChecker(grid, JointSpace(scene.robot))
-    for end, q in (("start", query.start), ("goal", query.goal)):
-        if not checker.state_free(q):
-            return "world", f"world (the {end} lies in a blocked cell of the grid)"
-    return "grid", f"grid {config.resolution_deg:g}°"
+def _setup(
+    scene: Scene, query: Query, config: PlanBenchConfig
+) -> tuple[Any, JointSpace, Checker, str]:
+    """The problem's setup with the validity asked for where it applies (grid lookups need 2
+    or 3 joints, and a start and goal in free cells), else the world's; and how to say it."""
+    world = scene.world
+    if config.validity == "grid" and scene.robot.dof in (2, 3):
+        try:
+            setup, space, checker = make_setup(
+                world, query.start, query.goal, validity="grid",
+                resolution_deg=config.resolution_deg,
+            )  # fmt: skip
+            return setup, space, checker, f"grid {config.resolution_deg:g}°"
+        except PlanningError:
+            said = "world (the start or goal lies in a blocked cell of the grid)"
+    elif config.validity == "grid":
+        said = f"world (grid lookups need 2 or 3 joints; {scene.robot.dof} here)"
+    else:
+        said = "world"
+    setup, space, checker = make_setup(world, query.start, query.goal)
+    return setup, space, checker, said
 
 
 def _run_problem(
@@ -205,14 +211,11 @@ def _run_problem(
     """One Benchmark; returns its log text (with armplan's columns; None when no planner can
     plan here), the planners skipped, each with the reason, and the validity used."""
     world = scene.world
-    validity, said = _validity(scene, query, config)
     skipped = {p: r for p in config.planners if (r := unsupported_reason(p, world)) is not None}
     if len(skipped) == len(config.planners):
-        return None, skipped, said
+        return None, skipped, config.validity
     seed_ompl(_problem_seed(config.seed, name))
-    setup, space, checker = make_setup(
-        world, query.start, query.goal, validity=validity, resolution_deg=config.resolution_deg
-    )
+    setup, space, checker, said = _setup(scene, query, config)
     exact = checker if isinstance(checker, MotionChecker) else MotionChecker(world, space)
     si = setup.getSpaceInformation()
     bench = ot.Benchmark(setup, name)
@@ -224,6 +227,7 @@ def _run_problem(
     for planner in planners:
         bench.addPlanner(planner)
     extra: dict[str, list[list[Any]]] = {}
+    los: set[str] = set()
 
     def before(planner: Any) -> None:
         checker.counts.__init__()  # type: ignore[misc]
@@ -235,11 +239,12 @@ def _run_problem(
         counts = checker.counts
         row = [counts.configurations, counts.motions, explored_states(planner, si), int(valid)]
         trace = getattr(planner, "trace", None)
-        if trace is not None:
+        if trace is not None:  # a LOS planner
             row += [trace.status, max(0, len(trace.path) - 1)]
+            los.add(planner.getName())
         extra.setdefault(planner.getName(), []).append(row)
 
-    return _benchmark(bench, before, after, extra, config), skipped, said
+    return _benchmark(bench, before, after, extra, config, los), skipped, said
 
 
 def _file(problem: str) -> str:
@@ -252,8 +257,10 @@ def _benchmark(
     after: Any,
     extra: dict[str, list[list[Any]]],
     config: PlanBenchConfig,
+    los: Collection[str] = (),
 ) -> str:
-    """Run ``bench`` with the events; its log text with armplan's columns."""
+    """Run ``bench`` with the events; its log text with armplan's columns (and the LOS
+    columns for the planners in ``los``)."""
     bench.setPreRunEvent(before)
     bench.setPostRunEvent(after)
     bench.benchmark(
@@ -262,7 +269,7 @@ def _benchmark(
     with tempfile.TemporaryDirectory(prefix="armplan-bench-") as folder:
         path = Path(folder) / "run.log"
         bench.saveResultsToFile(str(path))
-        return add_columns(path.read_text(encoding="utf-8"), extra)
+        return add_columns(path.read_text(encoding="utf-8"), extra, los)
 
 
 def _run_plain(name: str, scene: Scene, query: Query, config: PlanBenchConfig) -> str:
@@ -319,10 +326,14 @@ def _run_plain(name: str, scene: Scene, query: Query, config: PlanBenchConfig) -
     return _benchmark(bench, before, after, extra, config)
 
 
-def add_columns(log: str, extra: dict[str, list[list[Any]]]) -> str:
+def add_columns(
+    log: str,
+    extra: dict[str, list[list[Any]]],
+    los: Collection[str] = (),
+) -> str:
     """OMPL's benchmark log with :data:`EXTRA_COLUMNS` added to every planner's runs, and
-    :data:`LOS_COLUMNS` to the LOS planners' (``extra``: planner name → one value list per run,
-    in run order; a LOS planner's lists are longer by its columns)."""
+    :data:`LOS_COLUMNS` to those of the planners named in ``los`` (``extra``: planner name →
+    one value list per run, in run order)."""
     lines = log.split("\n")
     out: list[str] = []
     planner: str | None = None
@@ -334,10 +345,7 @@ def add_columns(log: str, extra: dict[str, list[list[Any]]]) -> str:
             planner = line[len("geometric_") :]
         elif planner is not None and line.endswith(" properties for each run"):
             count = int(line.split()[0])
-            rows = extra.get(planner, [])
-            columns = EXTRA_COLUMNS + (
-                LOS_COLUMNS if rows and len(rows[0]) > len(EXTRA_COLUMNS) else ()
-            )
+            columns = EXTRA_COLUMNS + (LOS_COLUMNS if planner in los else ())
             out[-1] = f"{count + len(columns)} properties for each run"
             out += lines[i + 1 : i + 1 + count]
             out += [f"{n} {t}" for n, t in columns]
@@ -482,14 +490,18 @@ def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[
             outcome.setdefault("paths", []).append(str(atomic_write_text(logs_dir / file, text)))
         done[outcome["name"]] = outcome
 
-    if config.dask is not None:
-        interrupted = _run_on_dask(problems, config, keep, progress)
-    elif config.workers > 1:
-        interrupted = _run_in_processes(problems, config, keep, progress)
-    else:
-        interrupted = run_interruptible(
-            problems, lambda p: keep(run_problem(p, config)), "bench plan", progress
-        )
+    interrupted = run_jobs(
+        run_problem,
+        problems,
+        keep,
+        label="bench plan",
+        progress=progress,
+        workers=config.workers,
+        dask=config.dask,
+        kwargs={"config": config},
+        # processes sharing the cores: fewer threads each, or OpenMP's threads fight
+        worker_kwargs={"threads": max(1, (os.cpu_count() or 1) // config.workers)},
+    )
     finished = [done[p.name] for p in problems if p.name in done]
     logs = [Path(path) for o in finished for path in o.get("paths", [])]
     db = out / "plan.db"
@@ -523,76 +535,6 @@ def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[
         "rows": rows,
         **run_metadata(),
     }
-
-
-def atomic_write_text(path: Path, text: str) -> Path:
-    """``text`` written to ``path`` atomically."""
-
-    def write(tmp: str) -> None:
-        Path(tmp).write_text(text, encoding="utf-8")
-
-    return atomic_write(path, write, path.suffix)
-
-
-def _run_in_processes(
-    problems: list[Problem],
-    config: PlanBenchConfig,
-    keep: Callable[[dict[str, Any]], None],
-    progress: bool,
-) -> bool:
-    """Problems in ``config.workers`` fresh (spawned) processes; True on Ctrl-C, which keeps
-    the problems finished so far and cancels the rest."""
-    bar = Progress(len(problems), f"bench plan ({config.workers} workers)", progress)
-    context = multiprocessing.get_context("spawn")
-    pool = ProcessPoolExecutor(max_workers=config.workers, mp_context=context)
-    try:
-        threads = max(1, (os.cpu_count() or 1) // config.workers)
-        futures = [pool.submit(run_problem, p, config, threads) for p in problems]
-        for count, future in enumerate(as_completed(futures), 1):
-            keep(future.result())
-            bar.update(count)
-    except KeyboardInterrupt:
-        pool.shutdown(wait=False, cancel_futures=True)
-        return True
-    pool.shutdown()
-    return False
-
-
-def _run_on_dask(
-    problems: list[Problem],
-    config: PlanBenchConfig,
-    keep: Callable[[dict[str, Any]], None],
-    progress: bool,
-) -> bool:
-    """Problems sent to the dask.distributed scheduler at ``config.dask``; the logs come back
-    as text and are written here. True on Ctrl-C (finished problems kept, the rest
-    cancelled)."""
-    try:
-        from distributed import Client
-        from distributed import as_completed as dask_completed
-    except ImportError:
-        raise InvalidArgumentError(
-            "--dask needs dask.distributed: pip install 'armplan[distributed]'"
-        ) from None
-    try:
-        client = Client(config.dask, timeout=30)
-    except OSError as exc:
-        raise InvalidArgumentError(
-            f"cannot reach the dask scheduler at {config.dask!r}: {exc}"
-        ) from None
-    bar = Progress(len(problems), f"bench plan (dask {config.dask})", progress)
-    # one thread per batched call: a dask worker process shares its machine with the others
-    futures = client.map(run_problem, problems, config=config, threads=1, pure=False)
-    try:
-        for count, future in enumerate(dask_completed(futures), 1):
-            keep(future.result())
-            bar.update(count)
-    except KeyboardInterrupt:
-        client.cancel(futures)
-        return True
-    finally:
-        client.close()
-    return False
 
 
 def format_plan_report(record: dict[str, Any]) -> str:

@@ -1,6 +1,15 @@
 """Planning on armplan scenes through OMPL: joint spaces, motion validation, queries."""
 
-from .checks import MAX_STEP_M, MotionChecker, PathCheck, revalidate
+from .checks import (
+    MAX_STEP_M,
+    Checker,
+    MotionChecker,
+    PathCheck,
+    SpaceInformationChecker,
+    checker_of,
+    revalidate,
+    set_batch_threads,
+)
 from .grid import PlanningGrid, conservative_grid
 from .ompl_planners import OMPL_PLANNERS, make_ompl_planner
 from .plan import PlanResult, plan, require_free
@@ -16,12 +25,15 @@ from .space import JointSpace, sweep_radii
 __all__ = [
     "MAX_STEP_M",
     "OMPL_PLANNERS",
+    "Checker",
     "JointSpace",
     "MotionChecker",
     "PathCheck",
     "PlanResult",
     "PlanningGrid",
+    "SpaceInformationChecker",
     "available_planners",
+    "checker_of",
     "conservative_grid",
     "make_ompl_planner",
     "make_planner",
@@ -30,6 +42,7 @@ __all__ = [
     "register_planner",
     "require_free",
     "revalidate",
+    "set_batch_threads",
     "sweep_radii",
     "unsupported_reason",
 ]

@@ -49,8 +49,9 @@ _BATCH_THREADS = [min(2, os.cpu_count() or 1)]
 
 def set_batch_threads(threads: int) -> None:
     """Threads each batched collision call of a :class:`MotionChecker` made from now on uses
-    (default: 2, or 1 on a one-core machine). Processes that share the cores (``armplan bench
-    plan --workers``) lower it, or their OpenMP threads fight over the cores."""
+    (default: 2, or 1 on a one-core machine; 2 threads beat 1 even on a batch of 8 states:
+    37 against 60 µs on the IRB 120). Processes that share the cores lower it, or their
+    OpenMP threads fight over the cores."""
     if threads < 1:
         from ..errors import InvalidArgumentError
 
@@ -164,7 +165,6 @@ class MotionChecker(Checker):
         are interpolated. With ``first``, the segments that survive the two coarse batches
         are finished one at a time in row order, up to the first free one."""
         A, D = np.atleast_2d(A), np.atleast_2d(D)
-        self.counts.motions += len(A)
         sweep = np.abs(D) @ self.radii
         steps = np.maximum(1, np.ceil(sweep / self.max_step_m)).astype(int).tolist()
         orders = [_bisection_order(n + 1) for n in steps]
@@ -174,12 +174,14 @@ class MotionChecker(Checker):
             self._check_rows(A, D, steps, orders, free, np.flatnonzero(free), lo, hi)
         if not first:
             self._check_rows(A, D, steps, orders, free, np.flatnonzero(free), 64, None)
+            self.counts.motions += len(A)
             return free
         survivors = np.flatnonzero(free)
         for k in range(len(survivors)):
             if self._check_rows(A, D, steps, orders, free, survivors[k : k + 1], 64, None):
                 free[survivors[k + 1 :]] = False
                 break
+        self.counts.motions += _decided(free)
         return free
 
     def _check_rows(
@@ -204,6 +206,12 @@ class MotionChecker(Checker):
             self.counts.configurations += len(chunk)
             free[np.unique(row[self.swept.in_collision_batch(chunk, self.threads)])] = False
         return bool(free[rows].any())
+
+
+def _decided(free: NDArray[np.bool_]) -> int:
+    """Segments a ``first`` check decided: those up to the first free one, or all."""
+    hits = np.flatnonzero(free)
+    return int(hits[0]) + 1 if len(hits) else len(free)
 
 
 @functools.lru_cache(maxsize=1024)

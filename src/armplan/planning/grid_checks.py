@@ -24,7 +24,7 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from .checks import CheckCounts, Checker
+from .checks import CheckCounts, Checker, _decided
 from .grid import PlanningGrid
 from .space import JointSpace
 
@@ -95,7 +95,7 @@ class GridChecker(Checker):
                 np.asarray(grid.cell, dtype=np.float64),
             )
         free, looked = _segments_kernel(*self._kernel_grid, A, D, first)  # type: ignore[call-arg]  # numba.Dispatcher stub
-        self.counts.motions += len(A)
+        self.counts.motions += _decided(free) if first else len(A)
         self.counts.configurations += int(looked)
         return free
 

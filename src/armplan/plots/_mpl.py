@@ -4,13 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..errors import ArmplanError
+from ..errors import MissingDependencyError
 
 __all__ = ["MissingDependencyError", "pyplot"]
-
-
-class MissingDependencyError(ArmplanError, ImportError):
-    """An optional dependency is not installed (the message names the package)."""
 
 
 def pyplot() -> Any:

@@ -21,7 +21,7 @@ from ..cspace.scene_cspace import build_cspace, cspace_grid
 from ..pose import Pose
 from ._mpl import pyplot
 
-__all__ = ["cspace_image", "draw_obstacle", "save_cspace_figure"]
+__all__ = ["cspace_image", "densify", "draw_obstacle", "save_cspace_figure", "seam_pieces"]
 
 
 def draw_obstacle(ax: Any, obstacle: Any, frame: Pose, color: Any) -> None:
@@ -44,26 +44,36 @@ def draw_obstacle(ax: Any, obstacle: Any, frame: Pose, color: Any) -> None:
             ax.fill(section[:, 0], section[:, 1], color=color, alpha=0.8)
 
 
+def densify(path: Any, dense: int = 24) -> np.ndarray:
+    """A joint path (k, 2) [rad] with ``dense`` points per segment, each the short way round."""
+    pieces = [path[:1]]
+    for a, b in itertools.pairwise(path):
+        pieces.append(a + np.linspace(0, 1, dense)[1:, None] * wrap_angle(b - a))
+    return np.concatenate(pieces)
+
+
+def seam_pieces(Q: Any, lo: Any) -> list[np.ndarray]:
+    """Configurations (m, 2) [rad] as polylines in degrees on the C-space grid from ``lo``,
+    split where they cross a seam."""
+    wrapped = np.degrees(lo + (np.asarray(Q) - lo) % TWO_PI)
+    jumps = np.flatnonzero(np.abs(np.diff(wrapped, axis=0)).max(axis=1) > 180) + 1
+    return [piece for piece in np.split(wrapped, jumps) if len(piece)]
+
+
 def _draw_path(
     ax_w: Any, ax_c: Any, scene: Scene, path: Any, lo: Any, label: str, style: str
 ) -> None:
     """A joint path in the C-space (densified, split at the seams) and its tool trace."""
-    dense = [path[:1]]
-    for a, b in itertools.pairwise(path):
-        step = wrap_angle(b - a)
-        t = np.linspace(0, 1, 24)[1:, None]
-        dense.append(a + t * step)
-    Q = np.concatenate(dense)
+    Q = densify(path)
     tool = scene.robot.fk_batch(Q).position
     ax_w.plot(tool[:, 0], tool[:, 1], style, color="k", lw=1.5, label=label)
-    wrapped = np.degrees(lo + (Q - lo) % TWO_PI)
-    jumps = np.flatnonzero(np.abs(np.diff(wrapped, axis=0)).max(axis=1) > 180) + 1
-    for k, piece in enumerate(np.split(wrapped, jumps)):
+    for k, piece in enumerate(seam_pieces(Q, lo)):
         ax_c.plot(
             piece[:, 0], piece[:, 1], style, color="k", lw=1.8, label=label if k == 0 else None
         )
-    ax_c.plot(*wrapped[0], "ko", ms=6)
-    ax_c.plot(*wrapped[-1], "ks", ms=6)
+    ends = seam_pieces(Q[[0, -1]], lo)
+    ax_c.plot(*ends[0][0], "ko", ms=6)
+    ax_c.plot(*ends[-1][-1], "ks", ms=6)
 
 
 def cspace_image(

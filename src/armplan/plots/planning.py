@@ -10,7 +10,6 @@ failing beside a planner that does not (figure 6.21).
 
 from __future__ import annotations
 
-import itertools
 import os
 from collections.abc import Mapping
 from pathlib import Path
@@ -20,15 +19,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._files import atomic_write
-from ..angles import TWO_PI
 from ..collision.scene import Scene
 from ..errors import InvalidArgumentError
 from ..planning.plan import PlanResult
 from ..pose import Pose
 from ._mpl import pyplot
-from .cspace import cspace_image, draw_obstacle
+from .cspace import cspace_image, densify, draw_obstacle, seam_pieces
 
-__all__ = ["save_plan_figure"]
+__all__ = ["figure_unsupported", "save_plan_figure"]
 
 MAX_SEGMENTS = 4000  # candidate segments drawn per panel (evenly thinned beyond)
 
@@ -47,12 +45,10 @@ def save_plan_figure(
         InvalidArgumentError: the scene's robot is neither a point robot nor a planar 2R arm.
     """
     robot = scene.robot
-    planar = robot.name == "planar2r" and robot.dof == 2
-    if robot.name != "point2d" and not planar:
-        raise InvalidArgumentError(
-            f"planning figures draw a point robot's map or a planar 2R arm's C-space; this "
-            f"scene's robot is {robot.name!r}"
-        )
+    why = figure_unsupported(robot)
+    if why is not None:
+        raise InvalidArgumentError(why)
+    planar = robot.name == "planar2r"
     plt = pyplot()
     n = max(len(results), 1)
     fig, axes = plt.subplots(1, n, figsize=(5.6 * n, 5.4), squeeze=False)
@@ -108,39 +104,36 @@ def save_plan_figure(
         plt.close(fig)
 
 
+def figure_unsupported(robot: Any) -> str | None:
+    """Why :func:`save_plan_figure` cannot draw ``robot``'s scenes, or None when it can."""
+    if robot.name == "point2d" or (robot.name == "planar2r" and robot.dof == 2):
+        return None
+    return (
+        "planning figures draw a point robot's map or a planar 2R arm's C-space; this "
+        f"scene's robot is {robot.name!r}"
+    )
+
+
 class _View:
     """Configurations to plot coordinates: metres for a map, wrapped degrees for the C-space
-    (lines split where they cross the seam)."""
+    (lines split where they cross a seam)."""
 
     def __init__(self, planar: bool, lower: NDArray[np.float64]) -> None:
         self.planar, self.lower = planar, lower
 
     def point(self, q: NDArray[np.float64]) -> NDArray[np.float64]:
-        if not self.planar:
-            return q
-        return np.degrees(self.lower + (q - self.lower) % TWO_PI)
+        return seam_pieces(q[None], self.lower)[0][0] if self.planar else q
 
-    def polyline(self, Q: NDArray[np.float64], dense: int = 24) -> list[NDArray[np.float64]]:
+    def polyline(self, Q: NDArray[np.float64]) -> list[NDArray[np.float64]]:
         """``Q`` (k, 2) joined by straight joint-space segments, in plot coordinates."""
-        if not self.planar:
-            return [Q]
-        pieces = [Q[:1]]
-        for a, b in itertools.pairwise(Q):
-            step = b - a
-            step = np.where(np.abs(step) > np.pi, step - np.sign(step) * TWO_PI, step)
-            pieces.append(a + np.linspace(0, 1, dense)[1:, None] * step)
-        return self._split(np.concatenate(pieces))
+        return seam_pieces(densify(Q), self.lower) if self.planar else [Q]
 
     def segment(self, origin: NDArray[np.float64], move: NDArray[np.float64]) -> list[Any]:
+        """origin → origin + move as given (a sight line may turn a joint by more than π)."""
         if not self.planar:
             return [np.array([origin, origin + move])]
-        t = np.linspace(0, 1, 12)[:, None]
-        return self._split(origin + t * move)
-
-    def _split(self, Q: NDArray[np.float64]) -> list[NDArray[np.float64]]:
-        wrapped = np.degrees(self.lower + (Q - self.lower) % TWO_PI)
-        jumps = np.flatnonzero(np.abs(np.diff(wrapped, axis=0)).max(axis=1) > 180) + 1
-        return [p for p in np.split(wrapped, jumps) if len(p) > 1]
+        pieces = seam_pieces(origin + np.linspace(0, 1, 12)[:, None] * move, self.lower)
+        return [p for p in pieces if len(p) > 1]
 
 
 def _draw_exploration(ax: Any, exploration: Mapping[str, Any], view: _View) -> None:
