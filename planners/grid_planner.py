@@ -27,6 +27,7 @@ from armplan.planning.registry import register_planner
 from armplan.planning.space import JointSpace
 
 from .grid_search import GRID_METHODS, grid_search
+from .inputs import start_and_goal
 
 __all__ = ["GridPlanner"]
 
@@ -53,13 +54,10 @@ class GridPlanner(ob.Planner):
 
     def solve(self, ptc: ob.PlannerTerminationCondition) -> ob.PlannerStatus:
         self.expanded = np.zeros((0, self.world.robot.dof), dtype=np.intp)
-        inputs = self.getPlannerInputStates()
-        start, goal = inputs.nextStart(), inputs.nextGoal(ptc)
-        if start is None:
-            return ob.PlannerStatus(ob.PlannerStatus.INVALID_START)
-        if goal is None:
-            return ob.PlannerStatus(ob.PlannerStatus.INVALID_GOAL)
-        q0, q1 = self.space.to_array(start), self.space.to_array(goal)
+        ends = start_and_goal(self, self.space, ptc)
+        if isinstance(ends, ob.PlannerStatus):
+            return ends
+        q0, q1 = ends
         grid = conservative_grid(self.world, self.resolution_deg, self.resolution_m)
         if ptc():  # building the grid (first query only) used up the time
             return ob.PlannerStatus(ob.PlannerStatus.TIMEOUT)

@@ -42,6 +42,7 @@ from armplan.planning.plan import explored_states
 from armplan.planning.registry import register_planner
 from armplan.planning.space import JointSpace
 
+from .inputs import start_and_goal
 from .los import PARAMETER_RULES, LOSTrace, check_parameter, los_search
 
 __all__ = ["LOS_PLANNERS", "LOSPlanner"]
@@ -81,14 +82,11 @@ class LOSPlanner(ob.Planner):
 
     def solve(self, ptc: ob.PlannerTerminationCondition) -> ob.PlannerStatus:
         self.trace, self.explored_count = LOSTrace(), 0
-        inputs = self.getPlannerInputStates()
-        start, goal = inputs.nextStart(), inputs.nextGoal(ptc)
-        if start is None:
-            return ob.PlannerStatus(ob.PlannerStatus.INVALID_START)
-        if goal is None:
-            return ob.PlannerStatus(ob.PlannerStatus.INVALID_GOAL)
+        ends = start_and_goal(self, self.space, ptc)
+        if isinstance(ends, ob.PlannerStatus):
+            return ends
+        q0, q1 = ends
         si = self.getSpaceInformation()
-        q0, q1 = self.space.to_array(start), self.space.to_array(goal)
         budget = self.max_steps
         if self.hybrid:
             length = float(np.linalg.norm(self.space.difference(q0, q1)))
