@@ -54,7 +54,8 @@ LOS_VARIANTS = ("published", "nd", "star")
 # name → (valid?, what is valid): one rule for los_search and the planners' parameters
 PARAMETER_RULES: dict[str, tuple[Callable[[float], bool], str]] = {
     "step": (lambda v: math.isfinite(v) and v > 0, "> 0"),
-    "epsilon": (lambda v: math.isfinite(v) and 0 < v <= 100, "in (0, 100]"),
+    # 0.01 at least: a full turn is then 20,000 candidate sight lines
+    "epsilon": (lambda v: math.isfinite(v) and 0.01 <= v <= 100, "in [0.01, 100]"),
     "max_steps": (lambda v: math.isfinite(v) and v == int(v) and v >= 1, "a whole number >= 1"),
     "lookahead": (lambda v: math.isfinite(v) and v >= 1, ">= 1 (steps)"),
     "patience": (lambda v: math.isfinite(v) and v == int(v) and v >= 1, "a whole number >= 1"),
@@ -69,7 +70,7 @@ def check_parameter(name: str, value: float, owner: str = "LOS") -> None:
 
 
 BATCH_TURNS = 8  # published LOS: rotations tested per batched call
-RING_BATCHES = (2, 8, 32)  # LOSnD / LOS*: rings per batched call, then the rest together
+RING_BATCHES = (2, 8, 32)  # LOSnD / LOS*: rings per batched call, then 32 at a time
 
 
 @dataclass
@@ -145,6 +146,7 @@ def los_search(
         check_parameter(name, value)
     walk = _Walk(checker, np.asarray(start, float), np.asarray(goal, float), step, epsilon)
     walk.lookahead = lookahead * step
+    walk.stop = stop
     turn = _published_turn if variant == "published" else _ring_turn
     memory = variant == "star"
     nearest, since = walk.length, 0
@@ -194,6 +196,7 @@ class _Walk:
         self.sense = -1.0 if offset[0] * offset[1] < 0 else 1.0
         self.rotation = 0.0  # published LOS's accumulated rotation from alpha0
         self.lookahead = math.inf  # LOSnD / LOS*: how far a candidate segment reaches
+        self.stop: Callable[[], bool] = lambda: False  # polled between candidate batches
         self.heading: NDArray[np.float64] | None = None
         self.visits: dict[tuple[int, ...], int] = {}  # cells stood in, and how often
         self.headings: set[tuple[int, ...]] = set()  # published LOS: (cell, heading) pairs
@@ -279,6 +282,9 @@ def _published_turn(walk: _Walk, memory: bool) -> NDArray[np.float64] | None:
     limit = math.ceil(TWO_PI / walk.turn)
     turned = 0
     while turned < limit:
+        if turned and walk.stop():
+            walk.trace.reason = "the time limit was reached while it turned"
+            return None
         k = np.arange(1, min(BATCH_TURNS, limit - turned) + 1)
         angles = walk.alpha0 + walk.rotation + walk.sense * walk.turn * k
         directions = np.stack([np.cos(angles), np.sin(angles)], axis=1)
@@ -314,10 +320,13 @@ def _ring_turn(walk: _Walk, memory: bool) -> NDArray[np.float64] | None:
     basis = _complement(u)
     rings = math.ceil(math.pi / walk.turn)
     done = 0
-    for size in (*RING_BATCHES, rings):
+    for size in (*RING_BATCHES, *[RING_BATCHES[-1]] * math.ceil(rings / RING_BATCHES[-1])):
         k = np.arange(done + 1, min(done + size, rings) + 1)
         if not len(k):
             break
+        if done and walk.stop():
+            walk.trace.reason = "the time limit was reached while it turned"
+            return None
         phi = np.minimum(k * walk.turn, math.pi)
         perpendicular = np.empty((2 * len(basis), len(u)))
         perpendicular[0::2], perpendicular[1::2] = basis, -basis  # +e_1, -e_1, +e_2, ...

@@ -15,8 +15,9 @@ RRTConnect is probabilistically complete and so is the combination; the path is 
 to the root RRTConnect's path leaves from, then RRTConnect's path.
 
 A search that stops short of the goal (stalled, a cycle, its step budget) returns its walk as an
-approximate solution (the start alone when it stalled there): ``plan`` reports it "approximate",
-the benchmark as not solved; a search the time limit stopped before its first step, "timeout".
+approximate solution, up to its point nearest the goal (the start alone when it stalled there):
+``plan`` reports it "approximate", the benchmark as not solved; a search the time limit stopped
+before its first step, "timeout".
 After a solve, ``trace`` holds the walk (:class:`~.los.LOSTrace`: points, candidate segments, why it
 stopped) and ``explored_count`` the states explored (points stood on, candidate ends tested, and
 RRTConnect's vertices). Parameters: ``step`` (default 1/50 of the space's maximum extent),
@@ -114,6 +115,9 @@ class LOSPlanner(ob.Planner):
                 waypoints, exact = [*waypoints[:root], *tail], True
         if len(waypoints) < 2 and self.trace.status == "timeout":
             return ob.PlannerStatus(ob.PlannerStatus.TIMEOUT)
+        if not exact:  # an approximate path ends where the walk came nearest the goal
+            gaps = [np.linalg.norm(self.space.difference(w, q1)) for w in waypoints]
+            waypoints = waypoints[: int(np.argmin(gaps)) + 1]
         path = og.PathGeometric(si)
         for q in waypoints:
             path.append(self.space.new_state(q))

@@ -527,6 +527,37 @@ def test_bench_plan_runs_the_los_family_with_its_columns_in_parallel_and_on_dask
     assert _rows(on_dask["database"]) == (columns, rows)
     with pytest.raises(armplan.InvalidArgumentError, match="not benchmarked"):
         run("bad", params={"PRM": {"max_nearest_neighbors": 5}})
+    assert serial["inputs"]["params"] == {}
+
+
+def test_bench_plan_refuses_unclear_planner_lists_and_modes(small_suite, tmp_path, capsys):
+    base = ["bench", "plan", "--suite", str(small_suite), "--out", str(tmp_path / "o")]
+    assert main([*base, "--planners", "LOS,LOS"]) == 2
+    assert "planner(s) ['LOS'] given more than once" in capsys.readouterr().err
+    assert main([*base, "--planners", ","]) == 2
+    assert "no planner given; planners: astar" in capsys.readouterr().err
+    assert main([*base, "--workers", "2", "--dask", "tcp://127.0.0.1:1"]) == 2
+    assert "not both" in capsys.readouterr().err
+    assert main([*base, "--planners", "LOS", "--dask", "not-an-address"]) == 2
+    assert "cannot reach the dask scheduler at 'not-an-address'" in capsys.readouterr().err
+    assert not (tmp_path / "o" / "plan.db").exists()
+
+
+def test_plan_says_why_a_los_walk_ended(capsys):
+    argv = [
+        "plan",
+        "--scene",
+        "examples/scenes/map_trap.yaml",
+        "--query",
+        "zigzag",
+        "--planner",
+        "LOS",
+    ]
+    assert main([*argv, "--json"]) == 1
+    out = json.loads(capsys.readouterr().out)
+    assert out["status"] == "approximate" and out["los"]["stop"] == "cycle"
+    assert main(argv) == 1
+    assert "LOS walk: cycle (it came back" in capsys.readouterr().out
 
 
 def test_bench_plan_plain_baseline_gives_the_ratio(small_suite, tmp_path):

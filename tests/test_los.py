@@ -209,7 +209,8 @@ def test_los_parameters_are_checked():
     q = scene.query("back")
     for params, message in (
         ({"stepp": 1}, r"LOS has no parameter\(s\) \['stepp'\]; parameters: step"),
-        ({"epsilon": 0}, r"epsilon=0: expected in \(0, 100\]"),
+        ({"epsilon": 0}, r"epsilon=0: expected in \[0.01, 100\]"),
+        ({"epsilon": 0.001}, r"epsilon=0.001: expected in \[0.01, 100\]"),
         ({"step": "abc"}, "step='abc': expected a number"),
         ({"max_steps": 2.5}, "max_steps=2.5: expected a whole number"),
     ):
@@ -229,3 +230,21 @@ def test_los_parameters_are_checked():
     )
     assert result.solved
     assert set(LOS_PLANNERS) <= set(armplan.planning.available_planners())
+
+
+def test_los_honours_the_time_limit_while_it_turns_and_ends_nearest_the_goal():
+    """With the finest turn (20,000 sight lines a turn) the walk still stops at the time limit;
+    an approximate path ends where the walk came nearest the goal, and says why it stopped."""
+    import time
+
+    scene = load_scene(SCENES / "map_trap.yaml")
+    q = scene.query("zigzag")
+    for name in ("LOS", "LOSnD", "LOS+RRTConnect"):
+        t0 = time.perf_counter()
+        plan(scene.world, q.start, q.goal, planner=name, time_limit=0.3, params={"epsilon": 0.01})
+        assert time.perf_counter() - t0 < 3.0, name
+    result = plan(scene.world, q.start, q.goal, planner="LOS", time_limit=5.0)
+    assert result.status == "approximate" and result.exploration["stop"] == "cycle"
+    walk = result.exploration["points"]
+    gaps = np.linalg.norm(walk - q.goal, axis=1)
+    np.testing.assert_allclose(result.path[-1], walk[int(np.argmin(gaps))])

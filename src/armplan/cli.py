@@ -390,6 +390,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
             "revalidation": result.revalidation_checks,
         },
     }
+    if "stop" in result.exploration:  # a LOS walk: why it ended
+        record["los"] = {k: result.exploration[k] for k in ("stop", "reason")}
     if args.json:
         print(json.dumps(record))
     else:
@@ -399,6 +401,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
             f"{result.configurations_checked} configurations checked, {result.explored} "
             "states explored"
         )
+        if "los" in record:
+            print(f"  LOS walk: {record['los']['stop']} ({record['los']['reason']})")
         for q in result.path:
             print(f"  {_fmt_q(q, args.degrees, scene.robot.revolute)}")
     return 0 if result.solved else 1

@@ -88,8 +88,8 @@ def _on_dask(
             "running on a dask scheduler needs dask.distributed: pip install 'armplan[distributed]'"
         ) from None
     try:
-        client = Client(address, timeout=30)
-    except OSError as exc:
+        client = Client(address, timeout=10)
+    except (OSError, ValueError) as exc:  # refused or timed out; not an address at all
         raise InvalidArgumentError(
             f"cannot reach the dask scheduler at {address!r}: {exc}"
         ) from None

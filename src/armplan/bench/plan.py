@@ -52,6 +52,7 @@ from ..planning import (
     unsupported_reason,
 )
 from ..planning.checks import Checker, set_batch_threads
+from ..planning.grid_checks import GridChecker
 from ..planning.plan import explored_states, make_setup, seed_ompl, solution_array
 from .parallel import run_jobs
 from .report import format_table, percentile, run_metadata
@@ -194,7 +195,9 @@ def _setup(
                 world, query.start, query.goal, validity="grid",
                 resolution_deg=config.resolution_deg,
             )  # fmt: skip
-            return setup, space, checker, f"grid {config.resolution_deg:g}°"
+            assert isinstance(checker, GridChecker)
+            cells = "/".join(f"{c:.3g}" for c in checker.grid.cell)
+            return setup, space, checker, f"grid ({cells} [rad, m] cells)"
         except PlanningError:
             said = "world (the start or goal lies in a blocked cell of the grid)"
     elif config.validity == "grid":
@@ -460,6 +463,15 @@ def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[
     scheduler ``config.dask``; see the module doc. Each finished problem's logs are written
     at once (atomically); the database is built at the end from the logs in problem order,
     so it holds the same rows however the problems were run."""
+    if not config.planners:
+        raise InvalidArgumentError(f"no planner given; planners: {', '.join(available_planners())}")
+    twice = sorted({p for p in config.planners if list(config.planners).count(p) > 1})
+    if twice:
+        raise InvalidArgumentError(f"planner(s) {twice} given more than once")
+    if config.dask is not None and config.workers > 1:
+        raise InvalidArgumentError(
+            "give workers (local processes) or a dask scheduler address, not both"
+        )
     unknown = [p for p in config.planners if p not in available_planners()]
     if unknown:
         raise InvalidArgumentError(
@@ -519,6 +531,7 @@ def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[
             "seed": config.seed,
             "simplify": config.simplify,
             "plain_baseline": config.plain_baseline,
+            "params": {p: dict(v) for p, v in config.params.items()},
             "validity": config.validity,
             "resolution_deg": config.resolution_deg,
             "workers": config.workers,

@@ -200,13 +200,21 @@ def make_setup(
     if validity == "world":
         checker = MotionChecker(world, space, max_step_m)
     elif validity == "grid":
-        checker = GridChecker(conservative_grid(world, resolution_deg), space)
+        grid = conservative_grid(world, resolution_deg)
+        checker = GridChecker(grid, space)
         for name, q in (("start", start), ("goal", goal)):
             if not checker.state_free(q):
+                cells = ", ".join(f"{c:.3g}" for c in grid.cell)
+                finer = (
+                    "a finer resolution_deg"
+                    if world.robot.revolute.all()
+                    else "a finer resolution_deg (revolute joints; prismatic ones get 1/200 of "
+                    "their range)"
+                )
                 raise PlanningError(
-                    f"{name} lies in a blocked cell of the conservative {resolution_deg:g}° "
-                    "grid (some configuration of the cell collides): use a finer "
-                    "resolution_deg or validity='world'"
+                    f"{name} lies in a blocked cell of the conservative grid (cells {cells} "
+                    f"[rad, m] per joint; some configuration of the cell collides): use "
+                    f"{finer} or validity='world'"
                 )
         checker.counts = CheckCounts()
     else:
