@@ -54,10 +54,7 @@ class GridPlanner(ob.Planner):
 
     def solve(self, ptc: ob.PlannerTerminationCondition) -> ob.PlannerStatus:
         self.expanded = np.zeros((0, self.world.robot.dof), dtype=np.intp)
-        ends = start_and_goal(self, self.space, ptc)
-        if isinstance(ends, ob.PlannerStatus):
-            return ends
-        q0, q1 = ends
+        q0, q1 = start_and_goal(self, self.space)
         grid = conservative_grid(self.world, self.resolution_deg, self.resolution_m)
         if ptc():  # building the grid (first query only) used up the time
             return ob.PlannerStatus(ob.PlannerStatus.TIMEOUT)

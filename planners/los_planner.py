@@ -83,10 +83,7 @@ class LOSPlanner(ob.Planner):
 
     def solve(self, ptc: ob.PlannerTerminationCondition) -> ob.PlannerStatus:
         self.trace, self.explored_count = LOSTrace(), 0
-        ends = start_and_goal(self, self.space, ptc)
-        if isinstance(ends, ob.PlannerStatus):
-            return ends
-        q0, q1 = ends
+        q0, q1 = start_and_goal(self, self.space)
         si = self.getSpaceInformation()
         budget = self.max_steps
         if self.hybrid:

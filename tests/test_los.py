@@ -248,3 +248,23 @@ def test_los_honours_the_time_limit_while_it_turns_and_ends_nearest_the_goal():
     walk = result.exploration["points"]
     gaps = np.linalg.norm(walk - q.goal, axis=1)
     np.testing.assert_allclose(result.path[-1], walk[int(np.argmin(gaps))])
+
+
+def test_our_planners_refuse_problems_armplan_did_not_set_up():
+    """They take the start from the problem's checker: OMPL's start-state wrappers would
+    delete the state they point to (planners/inputs.py)."""
+    from ompl import base as ob
+    from ompl import geometric as og
+
+    from armplan.planning import make_planner
+
+    scene = load_scene(SCENES / "map_walls.yaml")
+    q = scene.query("back")
+    space = JointSpace(scene.robot)
+    setup = og.SimpleSetup(space.space)
+    setup.setStateValidityChecker(lambda state: True)
+    setup.setStartAndGoalStates(space.new_state(q.start), space.new_state(q.goal))
+    for name in ("LOS", "astar"):
+        setup.setPlanner(make_planner(name, setup.getSpaceInformation(), scene.world))
+        with pytest.raises(Exception, match="plans problems set up by armplan"):
+            setup.solve(ob.timedPlannerTerminationCondition(1.0))

@@ -74,6 +74,9 @@ class Checker(abc.ABC):
 
     space: JointSpace
     counts: CheckCounts
+    # the start and goal of the problem this checker serves, when armplan set it up
+    # (make_setup): planners read them here, not from OMPL (see planners/inputs.py)
+    query: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
 
     @abc.abstractmethod
     def state_free(self, q: NDArray[np.float64]) -> bool:

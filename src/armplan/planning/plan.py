@@ -219,6 +219,7 @@ def make_setup(
         checker.counts = CheckCounts()
     else:
         raise InvalidArgumentError(f"validity must be 'world' or 'grid', got {validity!r}")
+    checker.query = (np.array(start, dtype=float), np.array(goal, dtype=float))
     setup = og.SimpleSetup(space.space)
     si = setup.getSpaceInformation()
     setup.setStateValidityChecker(checker.validity_function())
