@@ -622,3 +622,37 @@ def test_bench_plan_bad_input(small_suite, tmp_path, capsys):
     assert code == 2 and "unknown planner(s) ['RRTx']" in capsys.readouterr().err
     code = main(["bench", "plan", "--suite", str(tmp_path / "nothing")])
     assert code == 2 and "neither a folder nor a scene file" in capsys.readouterr().err
+
+
+def test_bench_plan_grid_validity_names_what_each_problem_used(tmp_path, capsys):
+    """--validity grid looks up the 2R problems on the grid and says why the IRB 120 ones
+    use the world; the grid rows' checks are cell lookups, not collision calls."""
+    suite = tmp_path / "suite"
+    suite.mkdir()
+    for name in ("segment.yaml", "irb120_table.yaml"):
+        (suite / name).write_text((Path("examples/scenes") / name).read_text())
+    out = tmp_path / "o"
+    argv = f"bench plan --suite {suite} --planners LOS+RRTConnect --runs 1 --time 2 --quiet"
+    assert main([*argv.split(), "--validity", "grid", "--out", str(out)]) == 0
+    record = json.loads((out / "summary.json").read_text())
+    assert record["validity"]["segment:q1"].startswith("grid (0.0175/0.0175 [rad, m] cells)")
+    assert record["validity"]["irb120_table:left_to_right"] == (
+        "world (grid lookups need 2 or 3 joints; 6 here)"
+    )
+    assert "checked by lookup on the C-space grid: segment:q1, segment:q2" in (
+        capsys.readouterr().out
+    )
+    assert all(r["revalidated"] == r["solved"] == 1 for r in record["rows"])
+
+
+def test_bench_plan_param_syntax_and_png_robots_are_checked(small_suite, tmp_path, capsys):
+    base = ["bench", "plan", "--suite", str(small_suite), "--out", str(tmp_path / "o")]
+    with pytest.raises(SystemExit):
+        main([*base, "--param", "range=0.5"])
+    assert "expected PLANNER:NAME=VALUE, got 'range=0.5'" in capsys.readouterr().err
+    scene = "examples/scenes/irb120_table.yaml"
+    code = main(["plan", "--scene", scene, "--query", "left_to_right", "--png", "x.png"])
+    assert code == 2
+    err = capsys.readouterr().err
+    assert "--png: planning figures draw a point robot's map or a planar 2R arm's" in err
+    assert not Path("x.png").exists()
