@@ -26,7 +26,7 @@ from armplan.planning.grid import PlanningGrid, conservative_grid
 from armplan.planning.registry import register_planner
 from armplan.planning.space import JointSpace
 
-from .grid_search import GRID_METHODS, grid_search
+from .grid_search import GRID_METHODS, compile_kernels, grid_search
 from .inputs import start_and_goal
 
 __all__ = ["GridPlanner"]
@@ -51,6 +51,7 @@ class GridPlanner(ob.Planner):
         self.resolution_deg, self.resolution_m = float(resolution_deg), resolution_m
         self.space = JointSpace(world.robot)
         self.expanded = np.zeros((0, world.robot.dof), dtype=np.intp)
+        compile_kernels()
 
     def solve(self, ptc: ob.PlannerTerminationCondition) -> ob.PlannerStatus:
         self.expanded = np.zeros((0, self.world.robot.dof), dtype=np.intp)

@@ -136,6 +136,14 @@ def grid_search(
     )
 
 
+@functools.cache
+def compile_kernels() -> None:
+    """Compile (or load from numba's cache) the search kernel now, on a 2×2 grid: the first
+    call takes seconds on a fresh install, and planners call this when they are made, so that
+    it never lands inside a timed solve."""
+    grid_search(np.zeros((2, 2), dtype=bool), (0, 0), (1, 1), method="astar")
+
+
 def _check_grid(occupied: ArrayLike) -> NDArray[np.bool_]:
     arr = np.asarray(occupied)
     if arr.ndim not in (2, 3) or 0 in arr.shape:

@@ -47,8 +47,18 @@ from numpy.typing import NDArray
 from armplan.angles import TWO_PI
 from armplan.errors import InvalidArgumentError
 from armplan.planning.checks import Checker
+from armplan.planning.grid_checks import GridChecker
 
-__all__ = ["LOS_VARIANTS", "PARAMETER_RULES", "LOSTrace", "check_parameter", "los_search"]
+from . import los_kernel as kernel
+
+__all__ = [
+    "LOS_VARIANTS",
+    "PARAMETER_RULES",
+    "LOSTrace",
+    "check_parameter",
+    "compile_kernels",
+    "los_search",
+]
 
 LOS_VARIANTS = ("published", "nd", "star")
 # name → (valid?, what is valid): one rule for los_search and the planners' parameters
@@ -70,6 +80,7 @@ def check_parameter(name: str, value: float, owner: str = "LOS") -> None:
 
 
 BATCH_TURNS = 8  # published LOS: rotations tested per batched call
+SLICE = 256  # published LOS on a grid: segments the kernel tests between two polls of stop()
 RING_BATCHES = (2, 8, 32)  # LOSnD / LOS*: rings per batched call, then 32 at a time
 
 
@@ -144,6 +155,8 @@ def los_search(
         given["patience"] = patience
     for name, value in given.items():
         check_parameter(name, value)
+    if variant == "published" and isinstance(checker, GridChecker):
+        return _grid_walk(checker, start, goal, step, epsilon, max_steps, patience, stop)
     walk = _Walk(checker, np.asarray(start, float), np.asarray(goal, float), step, epsilon)
     walk.lookahead = lookahead * step
     walk.stop = stop
@@ -171,6 +184,81 @@ def los_search(
     if not walk.sight_to_goal():
         walk.finish("budget", f"{max_steps} steps taken without reaching the goal")
     return walk.trace
+
+
+def compile_kernels(checker: Checker) -> None:
+    """Compile (or load from numba's cache) the grid walk of :mod:`.los_kernel` now when
+    ``checker`` is a grid checker: the first call takes seconds on a fresh install, and the
+    planners call this when they are made, so that it never lands inside a timed solve."""
+    if isinstance(checker, GridChecker) and not _COMPILED:
+        here = np.array(checker.space.lower, dtype=np.float64)
+        probe = GridChecker(checker.grid, checker.space)  # its counts are thrown away
+        _grid_walk(probe, here, here, 1.0, 1.0, 1, None, lambda: False)
+        _COMPILED.append(True)
+
+
+_COMPILED: list[bool] = []  # whether compile_kernels ran in this process
+
+
+def _grid_walk(
+    checker: GridChecker,
+    start: NDArray[np.float64],
+    goal: NDArray[np.float64],
+    step: float,
+    epsilon: float,
+    max_steps: int,
+    patience: int | None,
+    stop: Callable[[], bool],
+) -> LOSTrace:
+    """The published walk on ``checker``'s grid, in :mod:`.los_kernel` (why: see there): the
+    trace :class:`_Walk` would give, and the same counts added to ``checker.counts``."""
+    space = checker.space
+    start = np.array(start, dtype=np.float64)
+    goal = np.array(goal, dtype=np.float64)
+    offset = space.difference(start, goal)
+    length = float(np.linalg.norm(offset))
+    walk = (
+        *checker.kernel_grid(),
+        np.asarray(space.circle, dtype=np.bool_),
+        np.asarray(space.lower, dtype=np.float64),
+        np.asarray(space.upper, dtype=np.float64),
+        goal,
+        float(step),
+        epsilon * math.pi / 100,  # the turn increment
+        math.atan2(offset[1], offset[0]),  # α₀
+        -1.0 if offset[0] * offset[1] < 0 else 1.0,  # the sense of rotation
+        length,
+        int(max_steps),
+        -1 if patience is None else int(patience),
+    )
+    where = np.array([start[0], start[1], 0.0, length])  # point, rotation, nearest gap yet
+    counters = np.zeros(kernel.COUNTERS, np.int64)
+    memory = kernel.new_memory()
+    trace = LOSTrace(path=[start.copy()])
+    while counters[kernel.STATUS] == kernel.RUNNING:
+        if stop():
+            turning = " while it turned" if counters[kernel.TURNING] else ""
+            trace.reason = "the time limit was reached" + turning
+            break
+        origins, moves, free, points = kernel.walk_slice(
+            *walk, where, counters, memory, BATCH_TURNS, SLICE
+        )
+        if len(free):
+            trace.batches.append((origins, moves, free))
+        trace.path.extend(points)
+    endings = {
+        kernel.SOLVED: ("solved", "the goal came in sight"),
+        kernel.STALLED: ("stalled", "a full turn found no free sight line"),
+        kernel.CYCLE: ("cycle", "it came back to a cell it stood in, heading the same way"),
+        kernel.BUDGET: ("budget", f"{max_steps} steps taken without reaching the goal"),
+        kernel.IMPATIENT: ("stalled", f"{patience} steps brought it no nearer the goal"),
+    }
+    status = int(counters[kernel.STATUS])
+    if status in endings:
+        trace.status, trace.reason = endings[status]
+    checker.counts.motions += int(counters[kernel.MOTIONS])
+    checker.counts.configurations += int(counters[kernel.LOOKED])
+    return trace
 
 
 class _Walk:

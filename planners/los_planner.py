@@ -44,7 +44,7 @@ from armplan.planning.registry import register_planner
 from armplan.planning.space import JointSpace
 
 from .inputs import start_and_goal
-from .los import PARAMETER_RULES, LOSTrace, check_parameter, los_search
+from .los import PARAMETER_RULES, LOSTrace, check_parameter, compile_kernels, los_search
 
 __all__ = ["LOS_PLANNERS", "LOSPlanner"]
 
@@ -80,6 +80,8 @@ class LOSPlanner(ob.Planner):
         self.patience, self.lookahead = int(patience), float(lookahead)
         self.trace = LOSTrace()
         self.explored_count = 0
+        if self.variant == "published":
+            compile_kernels(checker_of(si, self.space))
 
     def solve(self, ptc: ob.PlannerTerminationCondition) -> ob.PlannerStatus:
         self.trace, self.explored_count = LOSTrace(), 0

@@ -14,6 +14,7 @@ import armplan
 from armplan.collision import load_scene, parse_scene
 from armplan.planners import LOS_PLANNERS, los_search
 from armplan.planning import JointSpace, MotionChecker, plan
+from armplan.planning.checks import CheckCounts, Checker
 from armplan.planning.grid import conservative_grid
 from armplan.planning.grid_checks import GridChecker
 
@@ -178,6 +179,55 @@ def test_batched_segments_match_one_by_one_checks():
     assert 0 < batched.sum() < len(A)
     first = checker.segments_free(A, D, first=True)
     assert first.sum() == 1 and np.flatnonzero(first)[0] == np.flatnonzero(single)[0]
+
+
+class _Relay(Checker):
+    """The grid checker's answers through a checker that is not a GridChecker: los_search
+    then takes its Python walk."""
+
+    def __init__(self, grid: GridChecker) -> None:
+        self.grid, self.space, self.counts = grid, grid.space, grid.counts
+
+    def state_free(self, q):
+        return self.grid.state_free(q)
+
+    def motion_free(self, a, b):
+        return self.grid.motion_free(a, b)
+
+    def segments_free(self, A, D, first=False):
+        return self.grid.segments_free(A, D, first)
+
+
+def test_the_compiled_grid_walk_is_the_python_walk():
+    """Published LOS on a grid checker (the numba walk) and through a relay (the Python
+    walk) give the same trace on every 2-D suite query: points, tested segments, verdicts,
+    status, reason, counts — also with patience and with a step budget."""
+    compared = 0
+    for path in sorted(SCENES.glob("*.yaml")):
+        scene = load_scene(path)
+        if scene.robot.dof != 2:
+            continue
+        checker = GridChecker(conservative_grid(scene.world, 1.0), JointSpace(scene.robot))
+        step = float(np.linalg.norm(checker.space.upper - checker.space.lower)) / 50
+        for q in scene.queries:
+            if not (checker.state_free(q.start) and checker.state_free(q.goal)):
+                continue
+            for options in ({}, {"patience": 4}, {"max_steps": 7, "epsilon": 3.0}):
+                traces, counts = [], []
+                for searcher in (checker, _Relay(checker)):
+                    checker.counts = CheckCounts()
+                    searcher.counts = checker.counts
+                    traces.append(los_search(searcher, q.start, q.goal, step=step, **options))
+                    counts.append(checker.counts)
+                fast, slow = traces
+                where = (path.name, q.name, options)
+                assert (fast.status, fast.reason) == (slow.status, slow.reason), where
+                np.testing.assert_array_equal(np.array(fast.path), np.array(slow.path))
+                for a, b in zip(fast.segments(), slow.segments(), strict=True):
+                    np.testing.assert_array_equal(a, b)
+                assert counts[0] == counts[1] and fast.explored == slow.explored, where
+                compared += 1
+    assert compared >= 3 * 28
 
 
 @pytest.mark.parametrize("name", ["LOS", "LOSnD", "LOS*", "LOS+RRTConnect"])

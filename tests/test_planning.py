@@ -442,6 +442,25 @@ def test_compiled_segment_lookup_matches_the_supercover(scene):
     assert first.sum() == 1 and np.flatnonzero(first)[0] == np.flatnonzero(slow)[0]
 
 
+def test_grid_clearance_is_the_brute_force_chessboard_distance():
+    """PlanningGrid.clearance (scipy's distance transform on the grid padded across the seam)
+    = the smallest chessboard distance to a blocked cell by brute force, the short way round
+    on the wrapping axis, capped; 0 on blocked cells."""
+    from armplan.planning.grid import CLEARANCE_CAP, PlanningGrid
+
+    rng = np.random.default_rng(3)
+    blocked = rng.random((90, 40)) < 0.01
+    grid = PlanningGrid(np.zeros(2), np.ones(2), (True, False), blocked, 0.0, "test", 0.0)
+    cells = np.argwhere(blocked)
+    i, j = np.indices(blocked.shape)
+    di = np.abs(i[..., None] - cells[:, 0])
+    di = np.minimum(di, blocked.shape[0] - di)  # axis 0 wraps
+    dj = np.abs(j[..., None] - cells[:, 1])
+    expected = np.minimum(np.maximum(di, dj).min(axis=-1), CLEARANCE_CAP)
+    np.testing.assert_array_equal(grid.clearance, expected)
+    assert grid.clearance.max() > 3  # jumps happen
+
+
 def test_planning_on_the_grid_lookup_gives_free_paths(five):
     _, truth = _planar_truth_of(five)
     query = five.query("q3")

@@ -39,6 +39,7 @@ __all__ = [
     "PathCheck",
     "SpaceInformationChecker",
     "checker_of",
+    "decided",
     "revalidate",
     "set_batch_threads",
 ]
@@ -184,7 +185,7 @@ class MotionChecker(Checker):
             if self._check_rows(A, D, steps, orders, free, survivors[k : k + 1], 64, None):
                 free[survivors[k + 1 :]] = False
                 break
-        self.counts.motions += _decided(free)
+        self.counts.motions += decided(free)
         return free
 
     def _check_rows(
@@ -211,7 +212,7 @@ class MotionChecker(Checker):
         return bool(free[rows].any())
 
 
-def _decided(free: NDArray[np.bool_]) -> int:
+def decided(free: NDArray[np.bool_]) -> int:
     """Segments a ``first`` check decided: those up to the first free one, or all."""
     hits = np.flatnonzero(free)
     return int(hits[0]) + 1 if len(hits) else len(free)

@@ -16,6 +16,7 @@ collision-free in the continuous space; planners re-validate it anyway.
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 import weakref
@@ -23,6 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy import ndimage
 
 from .._checks import frozen
 from ..angles import TWO_PI
@@ -33,6 +35,7 @@ from .space import JointSpace, sweep_radii
 
 __all__ = ["PlanningGrid", "conservative_grid"]
 
+CLEARANCE_CAP = 64  # [cells] farther clearances are stored as this
 MAX_CELLS = 4_000_000  # a 3-joint grid of 1.6° cells; ~50 s of collision checks here
 _CACHE: weakref.WeakKeyDictionary[
     CollisionWorld, dict[tuple[float, float | None], PlanningGrid]
@@ -55,6 +58,24 @@ class PlanningGrid:
     @property
     def shape(self) -> tuple[int, ...]:
         return tuple(self.blocked.shape)
+
+    @functools.cached_property
+    def clearance(self) -> NDArray[np.int32]:
+        """Per cell, the chessboard distance in cells to the nearest blocked cell, across the
+        seam of wrapping joints (0 on a blocked cell; a cell of clearance c has every cell up
+        to c − 1 away on all joints free), at most :data:`CLEARANCE_CAP`. What grid lookups
+        use to skip free space (:func:`~armplan.planning.grid_checks.segment_free`); by
+        ``scipy.ndimage.distance_transform_cdt`` on the grid padded across the seams."""
+        free = ~self.blocked
+        if free.all():
+            return np.full(self.shape, CLEARANCE_CAP, dtype=np.int32)
+        pad = [(CLEARANCE_CAP, CLEARANCE_CAP) if w else (0, 0) for w in self.wrap]
+        padded = np.pad(free, pad, mode="wrap")
+        inside = tuple(slice(lo, lo + n) for (lo, _), n in zip(pad, self.shape, strict=True))
+        distance = ndimage.distance_transform_cdt(padded, metric="chessboard")[inside]
+        out = np.minimum(distance, CLEARANCE_CAP).astype(np.int32)
+        out.setflags(write=False)
+        return out
 
     def cell_of(self, q: NDArray[np.float64]) -> tuple[int, ...]:
         """The cell holding configuration ``q`` (dof,), angles wrapped on wrapping joints."""

@@ -9,10 +9,11 @@ the cells on both sides of every line through that point — corners included �
 of its ends), the short way round on wrapping joints. So a lookup answer "free" is a proof for
 the continuous space, with no collision call at query time; "blocked" may be conservative.
 
-:meth:`GridChecker.segments_free` walks the same supercover in a numba kernel that stops at the
-first blocked cell (``_segments_kernel``, a DDA walk): planners that test many segments per step
-(LOS) spend 2–10 µs per segment there instead of the ~50 µs numpy's :func:`supercover` needs to
-build the whole cover; a test checks both give the same verdicts.
+:meth:`GridChecker.segments_free` walks the same supercover in a numba kernel
+(:func:`segment_free`, a DDA walk that jumps over free space by the grid's clearance and stops
+at the first blocked cell): planners that test many segments per step (LOS) spend about a
+microsecond per segment there instead of the ~50 µs numpy's :func:`supercover` needs to build
+the whole cover; a test checks both give the same verdicts.
 """
 
 from __future__ import annotations
@@ -24,11 +25,11 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from .checks import CheckCounts, Checker, _decided
+from .checks import CheckCounts, Checker, decided
 from .grid import PlanningGrid
 from .space import JointSpace
 
-__all__ = ["GridChecker", "supercover"]
+__all__ = ["GridChecker", "segment_free", "supercover"]
 
 EDGE_TOL = 1e-9  # [cells] a coordinate this close to a grid line lies on it
 
@@ -71,6 +72,12 @@ class GridChecker(Checker):
     counts: CheckCounts = field(default_factory=CheckCounts)
     _kernel_grid: tuple[NDArray[np.generic], ...] | None = field(default=None, repr=False)
 
+    def __post_init__(self) -> None:
+        # compile (or load from numba's cache) the lookup kernel now, not in a timed solve:
+        # the first call takes seconds on a fresh install
+        origin = np.zeros((1, len(self.grid.shape)))
+        _segments_kernel(*self.kernel_grid(), origin, origin, False)  # type: ignore[call-arg]  # numba.Dispatcher stub
+
     def state_free(self, q: NDArray[np.float64]) -> bool:
         self.counts.states += 1
         self.counts.configurations += 1
@@ -85,23 +92,29 @@ class GridChecker(Checker):
     ) -> NDArray[np.bool_]:
         A = np.ascontiguousarray(np.atleast_2d(A), dtype=np.float64)
         D = np.ascontiguousarray(np.atleast_2d(D), dtype=np.float64)
+        free, looked = _segments_kernel(*self.kernel_grid(), A, D, first)  # type: ignore[call-arg]  # numba.Dispatcher stub
+        self.counts.motions += decided(free) if first else len(A)
+        self.counts.configurations += int(looked)
+        return free
+
+    def kernel_grid(self) -> tuple[NDArray[np.generic], ...]:
+        """The grid as :func:`segment_free` reads it: blocked flags and clearances (flat,
+        row-major), shape, wrapping axes, lower corner and cell sizes."""
         if self._kernel_grid is None:
             grid = self.grid
             self._kernel_grid = (
                 np.ascontiguousarray(grid.blocked).ravel(),
+                np.ascontiguousarray(grid.clearance).ravel(),
                 np.asarray(grid.shape, dtype=np.int64),
                 np.asarray(grid.wrap, dtype=np.bool_),
                 np.asarray(grid.lower, dtype=np.float64),
                 np.asarray(grid.cell, dtype=np.float64),
             )
-        free, looked = _segments_kernel(*self._kernel_grid, A, D, first)  # type: ignore[call-arg]  # numba.Dispatcher stub
-        self.counts.motions += _decided(free) if first else len(A)
-        self.counts.configurations += int(looked)
-        return free
+        return self._kernel_grid
 
 
 @numba.njit(cache=True, nogil=True)
-def _segments_kernel(blocked, shape, wrap, lower, cell, A, D, first):
+def _segments_kernel(blocked, clearance, shape, wrap, lower, cell, A, D, first):
     """:func:`supercover` of each segment, walked from its start (grid line crossings in the
     order the segment meets them, as a DDA does) and looked up cell by cell until a blocked
     one: the free flags (m,) (with ``first``, rows after the first free one read False) and
@@ -110,48 +123,118 @@ def _segments_kernel(blocked, shape, wrap, lower, cell, A, D, first):
     m, dof = A.shape
     free = np.zeros(m, np.bool_)
     looked = 0
-    strides = np.ones(dof, np.int64)
-    for j in range(dof - 2, -1, -1):
-        strides[j] = strides[j + 1] * shape[j + 1]
-    x0 = np.empty(dof)
-    dx = np.empty(dof)
-    line = np.empty(dof, np.int64)  # the next grid line each axis crosses
-    last = np.empty(dof, np.int64)
-    sign = np.zeros(dof, np.int64)
-    low = np.empty(dof, np.int64)
-    high = np.empty(dof, np.int64)
+    strides = grid_strides(shape)
+    scratch = segment_scratch(dof)
     for i in range(m):
-        for j in range(dof):
-            x0[j] = (A[i, j] - lower[j]) / cell[j]
-            dx[j] = D[i, j] / cell[j]
-            if dx[j] > 0.0:
-                sign[j], line[j], last[j] = 1, int(np.ceil(x0[j])), int(np.floor(x0[j] + dx[j]))
-            elif dx[j] < 0.0:
-                sign[j], line[j], last[j] = -1, int(np.floor(x0[j])), int(np.ceil(x0[j] + dx[j]))
-            else:
-                sign[j] = 0
-        hit, n = _point_blocked(blocked, shape, wrap, strides, x0, dx, 0.0, low, high)
+        free[i], n = segment_free(
+            blocked, clearance, shape, wrap, lower, cell, strides, A[i], D[i], scratch
+        )
         looked += n
-        while not hit:
-            t_next, axis = 2.0, -1
-            for j in range(dof):
-                if sign[j] != 0 and (line[j] - last[j]) * sign[j] <= 0:
-                    t = (line[j] - x0[j]) / dx[j]
-                    if t < t_next:
-                        t_next, axis = t, j
-            if axis < 0:
-                break
-            line[axis] += sign[axis]
-            t_next = min(max(t_next, 0.0), 1.0)
-            hit, n = _point_blocked(blocked, shape, wrap, strides, x0, dx, t_next, low, high)
-            looked += n
-        if not hit:
-            hit, n = _point_blocked(blocked, shape, wrap, strides, x0, dx, 1.0, low, high)
-            looked += n
-        free[i] = not hit
         if free[i] and first:
             break
     return free, looked
+
+
+@numba.njit(cache=True, nogil=True)
+def grid_strides(shape):
+    """Row-major strides (dof,) of a grid of ``shape``, for flat cell indices."""
+    dof = len(shape)
+    strides = np.ones(dof, np.int64)
+    for j in range(dof - 2, -1, -1):
+        strides[j] = strides[j + 1] * shape[j + 1]
+    return strides
+
+
+@numba.njit(cache=True, nogil=True)
+def segment_scratch(dof):
+    """Work arrays for :func:`segment_free` (allocated once per kernel call)."""
+    return (
+        np.empty(dof),  # x0: the start in cells
+        np.empty(dof),  # dx: the displacement in cells
+        np.empty(dof, np.int64),  # line: the next grid line each axis crosses
+        np.empty(dof, np.int64),  # last: the last grid line each axis crosses
+        np.zeros(dof, np.int64),  # sign: the direction along each axis
+        np.empty(dof, np.int64),  # low, high: the cells holding a point
+        np.empty(dof, np.int64),
+    )
+
+
+@numba.njit(cache=True, nogil=True)
+def segment_free(blocked, clearance, shape, wrap, lower, cell, strides, a, d, scratch):
+    """Whether every closed cell the segment ``a`` → ``a + d`` meets is free, and how many
+    cells were looked up; numba kernels of other modules (the LOS walk) call it too.
+
+    The segment's supercover is walked from its start, from one event to the next: its start,
+    each grid-line crossing in the order the segment meets them (as a DDA does) and its end.
+    At an event, the clearance c of the cell holding the point (:attr:`PlanningGrid.clearance`)
+    decides: 0, blocked; 1, the cells on both sides of the lines through the point are looked
+    up; 2 or more, they are free; 3 or more, the segment's next c − 2 cells (along its longest
+    axis) are free too, and the walk jumps over them. So the verdict is the supercover's, cell
+    for cell, at a few lookups per stretch of free space."""
+    x0, dx, line, last, sign, low, high = scratch
+    dof = len(a)
+    reach = 0.0  # the largest displacement along an axis [cells]
+    for j in range(dof):
+        x0[j] = (a[j] - lower[j]) / cell[j]
+        dx[j] = d[j] / cell[j]
+        reach = max(reach, abs(dx[j]))
+        if dx[j] > 0.0:
+            sign[j], last[j] = 1, int(np.floor(x0[j] + dx[j]))
+        elif dx[j] < 0.0:
+            sign[j], last[j] = -1, int(np.ceil(x0[j] + dx[j]))
+        else:
+            sign[j] = 0
+    _next_lines(x0, dx, 0.0, sign, line)
+    t, looked = 0.0, 0
+    while True:
+        room = clearance[_flat_cell(shape, wrap, strides, x0, dx, t)]
+        looked += 1
+        if room == 0:
+            return False, looked
+        if room >= 3 and reach > 0.0:
+            t += (room - 2) / reach
+            if t >= 1.0:
+                return True, looked
+            _next_lines(x0, dx, t, sign, line)
+            continue
+        if room == 1:
+            hit, n = _point_blocked(blocked, shape, wrap, strides, x0, dx, t, low, high)
+            looked += n
+            if hit:
+                return False, looked
+        if t >= 1.0:
+            return True, looked
+        t_next, axis = 1.0, -1
+        for j in range(dof):
+            if sign[j] != 0 and (line[j] - last[j]) * sign[j] <= 0:
+                crossing = (line[j] - x0[j]) / dx[j]
+                if crossing < t_next:
+                    t_next, axis = crossing, j
+        if axis >= 0:
+            line[axis] += sign[axis]
+        t = min(max(t_next, t), 1.0)
+
+
+@numba.njit(cache=True, nogil=True)
+def _next_lines(x0, dx, t, sign, line):
+    """The next grid line (line,) each axis crosses from the point at ``t`` on."""
+    for j in range(len(x0)):
+        x = x0[j] + t * dx[j]
+        if sign[j] > 0:
+            line[j] = int(np.ceil(x))
+        elif sign[j] < 0:
+            line[j] = int(np.floor(x))
+
+
+@numba.njit(cache=True, nogil=True)
+def _flat_cell(shape, wrap, strides, x0, dx, t):
+    """The flat index of the cell holding the point ``x0 + t·dx`` (in cells)."""
+    flat = 0
+    for j in range(len(x0)):
+        c = int(np.floor(x0[j] + t * dx[j]))
+        c = c % shape[j] if wrap[j] else min(max(c, 0), shape[j] - 1)
+        flat += c * strides[j]
+    return flat
 
 
 @numba.njit(cache=True, nogil=True)
