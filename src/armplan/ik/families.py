@@ -48,14 +48,25 @@ def null_pairs(J: NDArray[np.float64]) -> list[tuple[int, int, int] | None]:
 
 
 def find_families(
-    robot: Robot, frame: str, target: Pose, Q: NDArray[np.float64], members: int, verify_tol: float
+    robot: Robot,
+    frame: str,
+    target: Pose,
+    Q: NDArray[np.float64],
+    members: int,
+    verify_tol: float,
+    singular: NDArray[np.bool_] | None = None,
 ) -> tuple[tuple[SolutionFamily, ...], NDArray[np.float64]]:
     """Families among the solutions ``Q`` (k, dof) and the solutions with each family replaced
-    by its representatives."""
+    by its representatives. ``singular`` (k,), when the caller knows each row's distance to the
+    singular set (the closed-form wrist, :mod:`armplan.ik.wrist`), says which rows may belong
+    to a family; otherwise the Jacobian's rank decides (:data:`RANK_TOL`)."""
     regular: list[NDArray[np.float64]] = []
     groups: dict[tuple, tuple[int, int, int, NDArray[np.float64]]] = {}
     _, J = robot.jacobian_batch(Q, frame)
-    for q, pair in zip(Q, null_pairs(J), strict=True):
+    pairs = null_pairs(J)
+    if singular is not None:
+        pairs = [p if s else None for p, s in zip(pairs, singular, strict=True)]
+    for q, pair in zip(Q, pairs, strict=True):
         if pair is None:
             regular.append(q)
             continue

@@ -8,8 +8,12 @@ cosines on the triangle (c2, hypot(a2, c3), shoulder→wrist distance), and two 
 kept only if Pinocchio FK reproduces the target to ``verify_tol`` (so a parameter set that does
 not match the URDF can never produce a false solution).
 
-At the wrist singularity (θ5 = 0) only θ4 + θ6 is determined; the oracle returns the member
-with θ4 from the formula (atan2 of near-zero terms) and flags the pose in ``singular``.
+Next to the wrist singularity the rule of :mod:`armplan.ik.wrist` holds: a branch with
+|θ5| above ``singular_tol`` (1e-10 rad) is kept exactly as the closed form gives it (θ4 from
+atan2 of terms of size ~θ5: known to ~1e-16/θ5 rad, the pose to rounding); at or below it the
+branch is put on the singular set (θ5 = 0, θ4 = 0, θ6 from the rest) and reported as a family
+θ4 + θ6 = const (:func:`~armplan.ik.families.find_families`, members spread inside the limits).
+The candidates (2π copies included) are checked by one batched FK call.
 """
 
 from __future__ import annotations
@@ -24,27 +28,47 @@ from ..errors import InvalidArgumentError
 from ..pose import Pose
 from ..robot.opw import OPWParameters
 from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
+from .families import find_families
 from .refine import pose_errors_batch, refine_batch
-from .solutions import expand_periodic, merge_duplicates
+from .solutions import merge_duplicates, periodic_copies
+from .wrist import FAMILY_TOL
 
 __all__ = ["OPWOptions", "opw_branches", "polished_branches", "solve_opw"]
 
 
+# a triangle whose cosine is this far beyond ±1 is taken as closed (stretched or folded arm):
+# rounding in the pose moves the cosine by ~1e-12 there (a pose computed from a stretched
+# configuration was "unreachable" at 1e-12); FK verification rejects a wrong closure
+REACH_TOL = 1e-9
+
+
 @dataclass(frozen=True)
 class OPWOptions:
-    """Options of the ``"opw"`` solver: ``verify_tol`` [m and rad] for the FK check."""
+    """Options of the ``"opw"`` solver: ``verify_tol`` [m and rad] for the FK check,
+    ``singular_tol`` [rad]: |θ5| at or below it is a family (see the module doc),
+    ``family_members``: representatives per family, ``duplicate_tol`` [rad]: solutions closer
+    than this in every joint are one, as in SIR (next to the elbow singularity the two elbow
+    branches come closer than that: the lower-residual one is kept)."""
 
     verify_tol: float = 1e-9
-    singular_tol: float = 1e-9
+    singular_tol: float = FAMILY_TOL
+    family_members: int = 8
+    duplicate_tol: float = 1e-5
 
     def __post_init__(self) -> None:
-        if not self.verify_tol > 0 or not self.singular_tol > 0:
-            raise InvalidArgumentError("verify_tol and singular_tol must be > 0")
+        if not (self.verify_tol > 0 and self.singular_tol > 0 and self.duplicate_tol > 0):
+            raise InvalidArgumentError("verify_tol, singular_tol and duplicate_tol must be > 0")
+        if int(self.family_members) < 1:
+            raise InvalidArgumentError(f"family_members must be >= 1, got {self.family_members}")
 
 
-def opw_branches(params: OPWParameters, target: Pose) -> NDArray[np.float64]:
+def opw_branches(
+    params: OPWParameters, target: Pose, singular_tol: float = FAMILY_TOL
+) -> NDArray[np.float64]:
     """The (up to 8) analytic branches (k, 6) [rad] of ``target``, unwrapped, before joint
-    limits. Branches whose triangle does not close (out of reach) are absent."""
+    limits. Branches whose triangle does not close (out of reach) are absent; branches with
+    |sin θ5| <= ``singular_tol`` are put on the singular set (θ4 = θ5 = 0, see the module
+    doc)."""
     R, p = target.rotation, target.position
     a1, a2, b, c1, c2, c3, c4 = (
         params.a1,
@@ -75,7 +99,7 @@ def opw_branches(params: OPWParameters, target: Pose) -> NDArray[np.float64]:
             continue
         cos2 = (s_sq + c2 * c2 - k * k) / (2 * s * c2)
         cos3 = (s_sq - c2 * c2 - k * k) / (2 * c2 * k)
-        if abs(cos2) > 1.0 + 1e-12 or abs(cos3) > 1.0 + 1e-12:
+        if abs(cos2) > 1.0 + REACH_TOL or abs(cos3) > 1.0 + REACH_TOL:
             continue
         acos2 = math.acos(max(-1.0, min(1.0, cos2)))
         acos3 = math.acos(max(-1.0, min(1.0, cos3)))
@@ -84,75 +108,67 @@ def opw_branches(params: OPWParameters, target: Pose) -> NDArray[np.float64]:
             t3 = -sign * acos3 - math.atan2(a2, c3)
             s1, co1 = math.sin(t1), math.cos(t1)
             s23, c23 = math.sin(t2 + t3), math.cos(t2 + t3)
-            m = R[0, 2] * s23 * co1 + R[1, 2] * s23 * s1 + R[2, 2] * c23
-            # tool z in the forearm frame is (sin θ5 sin θ4, ·, ·): its component off the
-            # forearm axis gives sin θ5 without the cancellation of sqrt(1 - m²)
-            y4 = R[1, 2] * co1 - R[0, 2] * s1
-            x4 = R[0, 2] * c23 * co1 + R[1, 2] * c23 * s1 - R[2, 2] * s23
-            t5 = math.atan2(math.hypot(x4, y4), m)
-            t4 = math.atan2(y4, x4)
-            t6 = math.atan2(
-                R[0, 1] * s23 * co1 + R[1, 1] * s23 * s1 + R[2, 1] * c23,
-                -R[0, 0] * s23 * co1 - R[1, 0] * s23 * s1 - R[2, 0] * c23,
+            # the wrist's rotation R36 = R03ᵀ R = Rz(θ4) Ry(θ5) Rz(θ6)
+            R03_t = np.array(
+                [[c23 * co1, c23 * s1, -s23], [-s1, co1, 0.0], [s23 * co1, s23 * s1, c23]]
             )
+            R36 = R03_t @ R
+            # tool z in the forearm frame is (sin θ5 cos θ4, sin θ5 sin θ4, cos θ5): its part
+            # off the forearm axis gives sin θ5 without the cancellation of sqrt(1 - m²)
+            t5 = math.atan2(math.hypot(R36[0, 2], R36[1, 2]), R36[2, 2])
+            t4 = math.atan2(R36[1, 2], R36[0, 2])
+            if abs(math.sin(t5)) <= singular_tol:  # on the singular set: one family member
+                t4 = t5 = 0.0
+            # θ6 from what θ4 and θ5 leave (not from its own atan2: next to the singularity
+            # θ4 and θ6 are each known to ~1e-16/θ5 only, their sum to rounding)
+            c4, s4, c5, s5 = math.cos(t4), math.sin(t4), math.cos(t5), math.sin(t5)
+            n00 = c5 * (c4 * R36[0, 0] + s4 * R36[1, 0]) - s5 * R36[2, 0]
+            n10 = -s4 * R36[0, 0] + c4 * R36[1, 0]
+            t6 = math.atan2(n10, n00)
             out.append([t1, t2, t3, t4, t5, t6])
             out.append([t1, t2, t3, t4 + math.pi, -t5, t6 - math.pi])
     theta = np.array(out).reshape(-1, 6)
     return (theta + np.array(params.offsets)) * np.array(params.signs)
 
 
-def _fix_singular_wrists(
-    robot, target: Pose, branches: NDArray[np.float64], tol: float
-) -> NDArray[np.float64]:
-    """At θ5 = 0 the closed form's θ4 and θ6 are atan2 of rounding noise: pick θ4 = 0 (one
-    member of the family θ4 + θ6 = const) and take θ6 from the remaining rotation about the
-    last axis (with Pinocchio FK for the arm, exact)."""
-    out = branches.copy()
-    axis6 = robot.chain.joints[5].axis
-    for row in out:
-        if abs(math.sin(row[4])) > tol:
-            continue
-        row[3], row[5] = 0.0, 0.0
-        frames = robot.fk_frames(row)
-        tool, joint6 = frames["tool0"], frames[robot.joint_names[5]]
-        a = tool.rotation.T @ joint6.rotation @ axis6  # axis 6 in tool coordinates
-        M = tool.rotation.T @ target.rotation  # the rotation left for joint 6
-        vee = np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]])
-        row[5] = math.atan2(0.5 * float(vee @ a), 0.5 * (np.trace(M) - 1.0))
-    return out
+def polished_branches(robot, target: Pose, singular_tol: float = FAMILY_TOL) -> NDArray[np.float64]:
+    """The analytic branches of ``target`` for ``robot`` (k, 6); see :func:`_branches`."""
+    return _branches(robot, target, singular_tol)[0]
 
 
-def polished_branches(robot, target: Pose, singular_tol: float = 1e-9) -> NDArray[np.float64]:
-    """The analytic branches of ``target`` for ``robot`` (k, 6), exact at the wrist
-    singularity, each polished by two Gauss–Newton steps: the law of cosines loses digits on
-    near-degenerate triangles (arm almost stretched or folded), where the closed form alone
-    leaves residuals up to ~2e-12; after the polish they are at rounding level."""
-    branches = _fix_singular_wrists(robot, target, opw_branches(robot.opw, target), singular_tol)
+def _branches(
+    robot, target: Pose, singular_tol: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """The analytic branches (k, 6) and their FK position and rotation errors (k,), those off
+    the wrist's singular set and off by more than 1e-12 polished by two Gauss–Newton steps:
+    the law of cosines loses digits on near-degenerate triangles (arm almost stretched or
+    folded), where the closed form alone left FK residuals up to 2e-9 m (θ3 within 1e-7 rad
+    of the stretched arm: every branch failed the 1e-9 check); after the polish they are at
+    rounding level."""
+    branches = opw_branches(robot.opw, target, singular_tol)
     if len(branches) == 0:
-        return branches
-    # the limits are applied afterwards: branches outside them are polished too
-    polished = refine_batch(
-        robot,
-        "tool0",
-        target,
-        branches,
-        max_iterations=2,
-        position_tol=1e-16,
-        rotation_tol=1e-16,
-        clamp=False,
-    )
-    better = (polished.position_errors + polished.rotation_errors) < _residual(
-        robot, target, branches
-    )
-    out = branches.copy()
-    out[better] = polished.Q[better]
-    return out
-
-
-def _residual(robot, target: Pose, Q: NDArray[np.float64]) -> NDArray[np.float64]:
-    batch = robot.fk_batch(Q)
+        return branches, np.empty(0), np.empty(0)
+    batch = robot.fk_batch(branches)
     pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
-    return pos + rot
+    theta5 = branches[:, 4] * robot.opw.signs[4] - robot.opw.offsets[4]
+    rough = np.flatnonzero((np.abs(np.sin(theta5)) > singular_tol) & (pos + rot > 1e-12))
+    if len(rough):  # the limits are applied afterwards: branches outside them are polished too
+        polished = refine_batch(
+            robot,
+            "tool0",
+            target,
+            branches[rough],
+            max_iterations=2,
+            position_tol=1e-16,
+            rotation_tol=1e-16,
+            clamp=False,
+        )
+        errors = polished.position_errors + polished.rotation_errors
+        better = rough[errors < pos[rough] + rot[rough]]
+        mine = errors < pos[rough] + rot[rough]
+        branches[better] = polished.Q[mine]
+        pos[better], rot[better] = polished.position_errors[mine], polished.rotation_errors[mine]
+    return branches, pos, rot
 
 
 @register_solver("opw", OPWOptions)
@@ -164,19 +180,13 @@ def solve_opw(problem: IKProblem, opts: OPWOptions) -> IKResult:
             f"solver 'opw' needs OPW parameters for base → tool0; robot {robot.name!r} "
             f"{'has none' if robot.opw is None else 'has them for tool0 only'}"
         )
-    branches = _fix_singular_wrists(
-        robot, target, opw_branches(robot.opw, target), opts.singular_tol
-    )
-    candidates = expand_periodic(robot, branches)
-    kept, pos, rot = [], [], []
-    for q in candidates:
-        err = robot.fk(q).error(target)
-        if err.position_m <= opts.verify_tol and err.rotation_rad <= opts.verify_tol:
-            kept.append(q)
-            pos.append(err.position_m)
-            rot.append(err.rotation_rad)
-    stats = IKStats(iterations=1, fk_evaluations=len(candidates))
-    if not kept:
+    branches, pos, rot = _branches(robot, target, opts.singular_tol)
+    good = (pos <= opts.verify_tol) & (rot <= opts.verify_tol)
+    # 2π copies reproduce their branch's pose: they share its errors
+    kept, source = periodic_copies(robot, branches[good])
+    pos, rot = pos[good][source], rot[good][source]
+    stats = IKStats(iterations=1, fk_evaluations=len(branches))
+    if not len(kept):
         return IKResult(
             IKStatus.UNREACHABLE,
             np.empty((0, 6)),
@@ -187,15 +197,25 @@ def solve_opw(problem: IKProblem, opts: OPWOptions) -> IKResult:
             problem.frame,
             stats,
         )
-    Q = np.array(kept)
-    unique = merge_duplicates(Q, 1e-9)
+    unique = merge_duplicates(kept, opts.duplicate_tol, pos + rot)
+    Q, pos, rot = kept[unique], pos[unique], rot[unique]
+    theta5 = Q[:, 4] * robot.opw.signs[4] - robot.opw.offsets[4]
+    singular = np.abs(np.sin(theta5)) <= opts.singular_tol
+    families: tuple = ()
+    if singular.any():
+        families, Q = find_families(
+            robot, "tool0", target, Q, opts.family_members, opts.verify_tol, singular
+        )
+        batch = robot.fk_batch(Q)
+        pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
     return IKResult(
         IKStatus.SOLVED,
-        Q[unique],
-        np.array(pos)[unique],
-        np.array(rot)[unique],
+        Q,
+        pos,
+        rot,
         target,
         "opw",
         problem.frame,
         stats,
+        families=families,
     )

@@ -3,18 +3,21 @@
 IK as a filtering problem over joint space (see :mod:`armplan.ik.grid_filter`): a grid of
 particles is weighted by the pose error and resampled level after level, so the cells that
 hold solutions survive and shrink. Arms with a spherical wrist (detected from the model)
-are searched as two 3-D problems: joints 1–3 place the wrist centre, then joints 4–6 give
-the orientation; any other chain is searched over all joints at once. Attempt 1 of the
+split in two: the filter searches joints 1–3 for the wrist centre (refined by Newton,
+:mod:`armplan.ik.sir_search`), then joints 4–6 are solved in closed form for each arm
+solution (:mod:`armplan.ik.wrist`: exact at every distance from the wrist's singular set,
+where a filter cannot tell the two branches apart within a cell and Newton stalls in the
+flat valley); any other chain is searched over all joints at once and refined by batched
+Levenberg–Marquardt (:mod:`armplan.ik.refine`) to 1e-10 m / 1e-10 rad. Attempt 1 of the
 method, uniform random particles over the whole joint space, is kept as ``mode="uniform"``
 for comparison.
 
-The filter localises solutions to small cells (about half a degree); each candidate is then
-refined by batched Levenberg–Marquardt (:mod:`armplan.ik.refine`) to 1e-10 m / 1e-10 rad.
 A candidate becomes a solution only if Pinocchio FK reproduces the target within
 ``verify_tol`` inside the joint limits; duplicates are merged (angles compared modulo 2π on
 joints whose range exceeds 2π), then every in-limit 2π copy is listed. With no admissible
 candidate the status is ``"unreachable"`` with the best residual. Singular poses whose
-solution set is a continuous family are reported in ``families`` (:mod:`armplan.ik.families`).
+solution set is a continuous family are reported in ``families`` (:mod:`armplan.ik.families`);
+for a spherical wrist the closed form's rule decides which (δ <= 1e-10 rad).
 """
 
 from __future__ import annotations
@@ -34,6 +37,7 @@ from .refine import RefineResult, pose_errors_batch, refine_batch
 from .sir_search import Candidates, generic_search, uniform_search, wrist_search
 from .solutions import canonical, expand_periodic, merge_duplicates
 from .structure import SphericalWrist, detect_spherical_wrist
+from .wrist import FAMILY_TOL, singular_distance
 
 __all__ = ["SIROptions", "solve_sir"]
 
@@ -230,8 +234,11 @@ def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
     if len(solutions) == 0:
         i_best = int(np.argmin(refined.position_errors + refined.rotation_errors))
         return _unreachable(robot, target, frame, stats, found.levels, refined.Q[i_best])
+    singular = None
+    if wrist is not None:  # the closed-form wrist's rule decides
+        singular = singular_distance(wrist, solutions[:, 3:]) <= FAMILY_TOL
     families, members = find_families(
-        robot, frame, target, solutions, opts.family_members, opts.verify_tol
+        robot, frame, target, solutions, opts.family_members, opts.verify_tol, singular
     )
     if families:  # representatives replaced the raw members: errors anew
         solutions = members

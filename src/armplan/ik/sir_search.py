@@ -18,9 +18,9 @@ from numpy.typing import NDArray
 from ..pose import Pose
 from ..robot.model import Robot
 from .grid_filter import LevelStats, cluster_estimates, grid_filter
-from .refine import log3_batch
 from .solutions import canonical, merge_duplicates, search_bounds
 from .structure import SphericalWrist
+from .wrist import wrist_solutions
 
 __all__ = ["Candidates", "generic_search", "uniform_search", "wrist_search"]
 
@@ -51,29 +51,45 @@ def _newton3(
     X: NDArray[np.float64],
     lo: NDArray[np.float64],
     hi: NDArray[np.float64],
-    iterations: int = 15,
+    iterations: int = 40,
 ) -> tuple[NDArray, NDArray]:
-    """Damped Newton on 3 joints for many rows at once: ``residual(X_rows, rows) -> (e (m, 3),
-    J (m, 3, 3))`` with ``de = -J dX``. Rows stop below 1e-12, or give up after 3 steps that
-    cut the residual by < 10 % (pinned against a limit, or heading for a solution outside the
-    limits). Returns the rows (c, 3) and their residual norms (c,)."""
+    """Newton on 3 joints for many rows at once: ``residual(X_rows, rows) -> (e (m, 3),
+    J (m, 3, 3))`` with ``de = -J dX``. Each row takes Gauss–Newton steps on the square system
+    (``J dX = e``: J's conditioning, not JᵀJ's, so a row 1e-9 m from the shoulder's singular
+    axis still converges); a row whose step cut its residual by less than 10 % switches to
+    Levenberg–Marquardt steps, ``(JᵀJ + λI) dX = Jᵀe`` with ``λ = 1e-3·|e|² + 1e-12``, which
+    settle on the nearest point where no exact solution exists by rounding (the arm stretched
+    just beyond its reach), where Gauss–Newton steps oscillate. Rows stop at 1e-15 (rounding)
+    or after 3 slow LM steps. Returns the rows (c, 3) and their residual norms (c,)."""
     X = np.array(X, dtype=np.float64, copy=True)
     err = np.full(len(X), np.inf)
     stalls = np.zeros(len(X), dtype=np.intp)
+    damped = np.zeros(len(X), dtype=bool)
     active = np.arange(len(X))
     for _ in range(iterations):
         e, J = residual(X[active], active)
         new = np.linalg.norm(e, axis=1)
         slow = new > 0.9 * err[active]
-        stalls[active] = np.where(slow, stalls[active] + 1, 0)
+        stalls[active] = np.where(slow & damped[active], stalls[active] + 1, 0)
+        damped[active] |= slow
         err[active] = new
-        go = (new >= 1e-12) & (stalls[active] < 3)
+        go = (new >= 1e-15) & (stalls[active] < 3)
         if not np.any(go):
             break
         active, e, J = active[go], e[go], J[go]
-        lam = 1e-3 * err[active] ** 2 + 1e-12
-        A = np.transpose(J, (0, 2, 1)) @ J + lam[:, None, None] * np.eye(3)
-        dX = np.linalg.solve(A, np.einsum("nji,nj->ni", J, e)[:, :, None])[:, :, 0]
+        dX = np.empty((len(active), 3))
+        plain = ~damped[active]
+        if plain.any():
+            try:
+                dX[plain] = np.linalg.solve(J[plain], e[plain][:, :, None])[:, :, 0]
+            except np.linalg.LinAlgError:  # a row exactly on a singular set
+                damped[active[plain]] = True
+                plain[:] = False
+        if (~plain).any():
+            Jd, ed = J[~plain], e[~plain]
+            lam = 1e-3 * err[active[~plain]] ** 2 + 1e-12
+            A = np.transpose(Jd, (0, 2, 1)) @ Jd + lam[:, None, None] * np.eye(3)
+            dX[~plain] = np.linalg.solve(A, np.einsum("nji,nj->ni", Jd, ed)[:, :, None])[:, :, 0]
         dX *= np.minimum(1.0, MAX_STEP / np.maximum(np.abs(dX).max(axis=1), 1e-300))[:, None]
         X[active] = np.clip(X[active] + dX, lo, hi)
     return X, err
@@ -83,7 +99,24 @@ def _refine_point(
     robot: Robot, wrist: SphericalWrist, target_point: NDArray[np.float64], Q3: NDArray[np.float64]
 ) -> tuple[NDArray, NDArray]:
     """Joints 1–3 placing the wrist centre at ``target_point``: rows (c, 3), residuals [m]."""
+    lo, hi = _arm_window(robot)
+    return _newton3(_arm_residual(robot, wrist, target_point), Q3, lo, hi)
 
+
+LIMIT_SLACK = MAX_STEP  # [rad] Newton may step this far beyond a limit (limits apply after)
+
+
+def _arm_window(robot: Robot) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Where the arm's Newton steps may go: the limits of joints 1–3 widened by
+    :data:`LIMIT_SLACK`. Clipped at the limits themselves, a row heading for a solution
+    3e-4 rad inside a limit overshot, was pinned there and stalled (the solution was lost);
+    solutions beyond the limits are dropped afterwards with the others."""
+    return robot.lower[:3] - LIMIT_SLACK, robot.upper[:3] + LIMIT_SLACK
+
+
+def _arm_residual(
+    robot: Robot, wrist: SphericalWrist, target_point: NDArray[np.float64]
+) -> Residual:
     def residual(X: NDArray, _rows: NDArray) -> tuple[NDArray, NDArray]:
         Q = np.zeros((len(X), robot.dof))
         Q[:, :3] = X
@@ -92,7 +125,55 @@ def _refine_point(
         J = np.stack([_cross_rows(a, point - o) for a, o in axes], axis=2)
         return target_point - point, J
 
-    return _newton3(residual, Q3, robot.lower[:3], robot.upper[:3])
+    return residual
+
+
+NEAR_SINGULAR = 0.1  # σ_min / σ_max of the arm's Jacobian below this: look for a partner
+PARTNER_STEPS = (1e-3, 1e-2, 0.1)  # [rad] along the weakest direction, both ways
+FOLD_PROBE = 1e-4  # [rad] finite-difference step for σ_min's slope
+
+
+def _partners(
+    robot: Robot, wrist: SphericalWrist, target_point: NDArray[np.float64], Q3: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """``Q3`` (c, 3) with the solutions found next to those near a singular set of the arm.
+
+    Two solutions on either side of a fold of the arm's map (the two elbow branches of an
+    almost stretched arm) can lie in one filter cell, which yields one candidate: the other
+    was missed (θ3 within 0.004 rad of the stretched arm lost half of OPW's 16 solutions;
+    random poses lost 8 of 177,828). Where the Jacobian is nearly singular, the partner
+    mirrors the solution across the fold: along the weakest direction v, σ_min falls
+    linearly to 0 at the fold, t_s = −σ_min / (dσ_min/dt), so Newton starts from
+    ``x + 2 t_s v`` (the slope by a finite difference of :data:`FOLD_PROBE`), and from
+    :data:`PARTNER_STEPS` each way for partners the linear model misplaces."""
+    residual = _arm_residual(robot, wrist, target_point)
+    _, J = residual(Q3, np.arange(len(Q3)))
+    _, sv, Vt = np.linalg.svd(J)
+    near = np.flatnonzero(sv[:, -1] < NEAR_SINGULAR * sv[:, 0])
+    if len(near) == 0:
+        return Q3
+    v = Vt[near, -1, :]
+    _, J_probe = residual(Q3[near] + FOLD_PROBE * v, near)
+    slope = (np.linalg.svd(J_probe, compute_uv=False)[:, -1] - sv[near, -1]) / FOLD_PROBE
+    mirror = np.clip(-2.0 * sv[near, -1] / np.where(slope == 0, np.inf, slope), -1.0, 1.0)
+    steps = np.concatenate([PARTNER_STEPS, -np.asarray(PARTNER_STEPS)])
+    seeds = np.concatenate(
+        [
+            Q3[near] + mirror[:, None] * v,
+            (Q3[near, None, :] + steps[None, :, None] * v[:, None, :]).reshape(-1, 3),
+        ]
+    )
+    found, err = _newton3(residual, seeds, *_arm_window(robot))
+    return np.concatenate([Q3, found[err < 1e-9]])
+
+
+def _octants(X: NDArray[np.float64], cell: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The centres (8c, 3) of the octants of the cells (size ``cell``) centred on the rows of
+    ``X``: where Newton from a cell's estimate fails, the cell may still hold a solution in a
+    corner (one 3e-4 rad inside θ2's limit, 0.44 rad from its cell's estimate in θ1, was
+    lost); a start within a quarter cell of it converges."""
+    signs = np.array(np.meshgrid(*[(-0.25, 0.25)] * 3, indexing="ij")).reshape(3, -1).T
+    return (X[:, None, :] + signs[None, :, :] * cell).reshape(-1, 3)
 
 
 def _blobs(out, kappa: float) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
@@ -112,9 +193,9 @@ def wrist_search(
     draws: Sequence[int] | None = None,
     refine: bool = True,
 ) -> Candidates:
-    """Joints 1–3 place the wrist centre, then joints 4–6 give the orientation. With
-    ``refine`` each half is refined by damped Newton before it is used (the wrist filter needs
-    the exact arm), otherwise the filter's cell centres are returned as they are."""
+    """Joints 1–3 place the wrist centre (the filter, then damped Newton with ``refine``;
+    without it the filter's estimates are used as they are), then joints 4–6 give the
+    orientation in closed form for each arm solution (:mod:`armplan.ik.wrist`)."""
     lo, hi = search_bounds(robot)
     w_local = wrist.point_in_wrist_frame
     goal = target.position + target.rotation @ wrist.point_in_tool
@@ -147,11 +228,19 @@ def wrist_search(
         return Candidates(np.empty((0, robot.dof)), arm.levels, evaluations, best_q=best)
     Q3 = _blobs(arm, kappa)[1]
     if refine:
-        Q3, residual = _refine_point(robot, wrist, goal, Q3)
+        start = Q3
+        Q3, residual = _refine_point(robot, wrist, goal, start)
+        failed = start[residual >= 1e-9]
+        if len(failed):  # from the octants of their cells (see _octants)
+            cell = (hi[:3] - lo[:3]) / np.prod(schedule)
+            more, more_residual = _refine_point(robot, wrist, goal, _octants(failed, cell))
+            Q3, residual = np.concatenate([Q3, more]), np.concatenate([residual, more_residual])
         evaluations += 10 * len(Q3)
         if np.any(residual < np.inf):
             best[:3] = Q3[int(np.argmin(residual))]
         Q3 = Q3[residual < 1e-9]
+        if len(Q3):
+            Q3 = _partners(robot, wrist, goal, Q3)
     if len(Q3) == 0:
         return Candidates(np.empty((0, robot.dof)), arm.levels, evaluations, best_q=best)
     padded = np.zeros((len(Q3), robot.dof))
@@ -163,60 +252,11 @@ def wrist_search(
     padded[:, :3] = Q3
     R_pre = robot.chain.frame_batch(padded, wrist.wrist_frame).rotation
     R_req = np.transpose(R_pre, (0, 2, 1)) @ target.rotation
-    tool = robot.frame_id(wrist.tool_frame)
-    start = robot.chain.joints[3].index
-
-    def wrist_rotations(centres: NDArray) -> NDArray:
-        Q = np.zeros((len(centres), robot.dof))
-        Q[:, 3:] = centres
-        return robot.chain.frame_batch_from(Q, tool, start).rotation
-
-    def wrist_error(
-        centres: NDArray, problems: NDArray, h: NDArray, level: int
-    ) -> tuple[NDArray, NDArray]:
-        if level == 0:  # one grid, repeated per arm solution: rotations cached per robot
-            n_grid = len(centres) // len(Q3)
-            grid = _cached(robot, ("wrist", n_grid), lambda: wrist_rotations(centres[:n_grid]))
-            R_w = np.tile(grid, (len(Q3), 1, 1))
-        else:
-            R_w = wrist_rotations(centres)
-        err = _angle_between(R_w, R_req[problems])[:, None]
-        return err, np.full_like(err, float(np.sum(h)))
-
-    hand = grid_filter(
-        lo[3:], hi[3:], len(Q3), wrist_error, schedule, kappa, rng, resampling, draws
-    )
-    evaluations += sum(s.particles for s in hand.levels)
-    best[3:] = hand.best
-    if len(hand.centres) == 0:
-        return Candidates(
-            np.empty((0, robot.dof)), arm.levels + hand.levels, evaluations, best_q=best
-        )
-    keep, Q456 = _blobs(hand, kappa)
-    problems = hand.problems[keep]
-    if refine:
-        Q456, residual = _refine_wrist(robot, tool, start, R_req[problems], Q456)
-        evaluations += 10 * len(Q456)
-        good = residual < 1e-11
-        problems, Q456 = problems[good], Q456[good]
+    Q456, problems, _ = wrist_solutions(wrist, R_req)
+    if len(Q456):
+        best[3:] = Q456[0]
     Q = np.concatenate([Q3[problems], Q456], axis=1)
-    return Candidates(Q, arm.levels + hand.levels, evaluations, refined=refine, best_q=best)
-
-
-def _refine_wrist(
-    robot: Robot, tool: int, start: int, R_req: NDArray[np.float64], Q456: NDArray[np.float64]
-) -> tuple[NDArray, NDArray]:
-    """Joints 4–6 giving the wrist rotation ``R_req`` (c, 3, 3) relative to the joint-4 frame:
-    rows (c, 3), residual angles [rad]."""
-
-    def residual(X: NDArray, rows: NDArray) -> tuple[NDArray, NDArray]:
-        Q = np.zeros((len(X), robot.dof))
-        Q[:, 3:] = X
-        batch, axes = robot.chain.frame_batch_axes(Q, tool, 3, start)
-        w, _ = log3_batch(R_req[rows] @ np.transpose(batch.rotation, (0, 2, 1)))
-        return w, np.stack([a for a, _ in axes], axis=2)
-
-    return _newton3(residual, Q456, robot.lower[3:], robot.upper[3:])
+    return Candidates(Q, arm.levels, evaluations, refined=refine, best_q=best)
 
 
 _CACHE: weakref.WeakKeyDictionary[Robot, dict[tuple, Any]] = weakref.WeakKeyDictionary()

@@ -8,15 +8,20 @@ then lists every in-limit copy.
 
 from __future__ import annotations
 
-import itertools
-
 import numpy as np
 from numpy.typing import NDArray
 
 from ..angles import TWO_PI
 from ..robot.model import Robot
 
-__all__ = ["canonical", "expand_periodic", "merge_duplicates", "periodic_mask", "search_bounds"]
+__all__ = [
+    "canonical",
+    "expand_periodic",
+    "merge_duplicates",
+    "periodic_copies",
+    "periodic_mask",
+    "search_bounds",
+]
 
 
 def periodic_mask(robot: Robot) -> NDArray[np.bool_]:
@@ -67,23 +72,36 @@ def expand_periodic(
     Prismatic joints are only checked against their limits. Rows without any in-limit
     representative are dropped.
     """
-    revolute = [j.kind == "revolute" for j in robot.chain.joints]
-    out: list[NDArray[np.float64]] = []
-    for q in np.atleast_2d(Q):
-        choices = []
-        for i, value in enumerate(q):
-            lo, hi = robot.lower[i] - tol, robot.upper[i] + tol
-            if revolute[i]:
-                lo_f, hi_f = max(lo, -1e3), min(hi, 1e3)  # unbounded: one turn around 0
-                if not np.isfinite(robot.lower[i]):
-                    lo_f, hi_f = -np.pi, np.pi - 1e-15
-                base = (value + np.pi) % TWO_PI - np.pi
-                k_lo = int(np.ceil((lo_f - base) / TWO_PI))
-                k_hi = int(np.floor((hi_f - base) / TWO_PI))
-                choices.append([base + k * TWO_PI for k in range(k_lo, k_hi + 1)])
-            else:
-                choices.append([value] if lo <= value <= hi else [])
-        out.extend(np.array(c) for c in itertools.product(*choices))
-    if not out:
-        return np.empty((0, robot.dof))
-    return robot.clamp(np.array(out))
+    return periodic_copies(robot, Q, tol)[0]
+
+
+def periodic_copies(
+    robot: Robot, Q: NDArray[np.float64], tol: float = 1e-12
+) -> tuple[NDArray[np.float64], NDArray[np.intp]]:
+    """:func:`expand_periodic`'s copies and the row of ``Q`` each came from (k',), in the
+    same order (per row, the copies of earlier joints vary slowest), one joint at a time
+    over all rows."""
+    out = np.array(np.atleast_2d(Q), dtype=np.float64)
+    source = np.arange(len(out))
+    for j, joint in enumerate(robot.chain.joints):
+        lo, hi = robot.lower[j] - tol, robot.upper[j] + tol
+        if joint.kind != "revolute":
+            keep = (out[:, j] >= lo) & (out[:, j] <= hi)
+            out, source = out[keep], source[keep]
+            continue
+        lo_f, hi_f = max(lo, -1e3), min(hi, 1e3)  # unbounded: one turn around 0
+        if not np.isfinite(robot.lower[j]):
+            lo_f, hi_f = -np.pi, np.pi - 1e-15
+        base = (out[:, j] + np.pi) % TWO_PI - np.pi
+        k_lo = np.ceil((lo_f - base) / TWO_PI).astype(np.intp)
+        k_hi = np.floor((hi_f - base) / TWO_PI).astype(np.intp)
+        count = np.maximum(k_hi - k_lo + 1, 0)
+        rows = np.repeat(np.arange(len(out)), count)
+        first = np.cumsum(count) - count
+        k = k_lo[rows] + np.arange(len(rows)) - first[rows]
+        out = out[rows]
+        out[:, j] = base[rows] + k * TWO_PI
+        source = source[rows]
+    if not len(out):
+        return np.empty((0, robot.dof)), source
+    return robot.clamp(out), source

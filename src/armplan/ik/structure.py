@@ -31,12 +31,17 @@ class SphericalWrist:
         point_in_wrist_frame: W in that frame [m] (on axis 4, so q4 does not move it).
         point_in_tool: W in the tool frame [m] (on axis 6).
         tool_frame: name of the tool frame.
+        axes: the unit axes of joints 4, 5, 6 (3, 3), rows, in the joint-4 frame at zero wrist
+            angles.
+        rest: the tool's rotation in the joint-4 frame at zero wrist angles (3, 3).
     """
 
     wrist_frame: int
     point_in_wrist_frame: NDArray[np.float64]
     point_in_tool: NDArray[np.float64]
     tool_frame: str
+    axes: NDArray[np.float64]
+    rest: NDArray[np.float64]
 
 
 def _axis_lines(robot: Robot, q: NDArray[np.float64]) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -88,4 +93,16 @@ def detect_spherical_wrist(robot: Robot, tool_frame: str) -> SphericalWrist | No
     )
     in_wrist = data.oMf[wrist_frame].actInv(point)
     in_tool = data.oMf[tool].actInv(point)
-    return SphericalWrist(wrist_frame, np.array(in_wrist), np.array(in_tool), tool_frame)
+    zero, start = np.zeros((1, robot.dof)), joints[3].index
+    batch, axes = robot.chain.frame_batch_axes(zero, tool, 3, start)
+    units = np.array([a[0] / np.linalg.norm(a[0]) for a, _ in axes])
+    if abs(units[1] @ units[2]) > 1.0 - 1e-9:  # axes 5 and 6 parallel: not a wrist
+        return None
+    return SphericalWrist(
+        wrist_frame,
+        np.array(in_wrist),
+        np.array(in_tool),
+        tool_frame,
+        units,
+        np.array(batch.rotation[0]),
+    )
