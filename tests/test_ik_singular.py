@@ -104,6 +104,36 @@ def _with_wrist_centre_off_axis_1(robot, q, distance):
     return out
 
 
+def test_on_the_shoulder_singularity_theta1_is_free(irb120):
+    """The wrist centre on axis 1: SIR and OPW report θ1-free families (one per arm solution
+    and wrist branch), every member exact, OPW's members and the pose's own configuration on
+    SIR's families (SIR gave ~44 scattered solutions and no family)."""
+    rng = np.random.default_rng(14)
+    checked = 0
+    while checked < 10:
+        q = _with_wrist_centre_off_axis_1(irb120, irb120.random_configuration(rng), 0.0)
+        if q is None or not irb120.within_limits(q):
+            continue
+        target = irb120.fk(q)
+        results = [ik.solve(irb120, target, solver=s, seed=0) for s in ("sir", "opw")]
+        keys = []
+        for result in results:
+            assert result.status == "solved" and result.families, q
+            assert all(f.joints == (0,) and "θ1 free" in f.description for f in result.families)
+            for s in result.solutions:
+                err = irb120.fk(s).error(target)
+                assert err.position_m <= 1e-9 and err.rotation_rad <= 1e-9
+            keys.append(
+                {
+                    (round(m[1], 6), round(m[2], 6), np.sign(round(m[4], 9)))
+                    for m in result.solutions
+                }
+            )
+        assert keys[1] <= keys[0], (q, keys)
+        assert (round(q[1], 6), round(q[2], 6), np.sign(round(q[4], 9))) in keys[0]
+        checked += 1
+
+
 @pytest.mark.parametrize("distance", [1e-9, 1e-7, 1e-6, 1e-5])
 def test_next_to_the_shoulder_singularity(irb120, distance):
     """Wrist centre 1e-9 to 1e-5 m from axis 1: every isolated solution (within 0.5 µm SIR

@@ -55,19 +55,20 @@ class IKStats:
 
 @dataclass(frozen=True)
 class SolutionFamily:
-    """A continuous set of solutions at a singular pose, of the form ``θ_i - s·θ_j = value``
+    """A continuous set of solutions at a singular pose: of the form ``θ_i - s·θ_j = value``
     with every other joint fixed (collinear axes i and j, e.g. the IRB 120's θ4 + θ6 at
-    θ5 = 0, where ``s = -1``).
+    θ5 = 0, where ``s = -1``), or one joint free with others following it (the wrist centre on
+    axis 1: θ1 free, θ4–θ6 change with it; ``joints == (0,)``, ``sign == 0``, ``value`` NaN).
 
     Attributes:
-        joints: the two joint indices (0-based) moving along the family.
-        sign: ``s`` in the fixed combination ``θ_i - s·θ_j``.
-        value: the fixed value of that combination [rad].
+        joints: the joint indices (0-based) moving along the family: two, or the free one.
+        sign: ``s`` in the fixed combination ``θ_i - s·θ_j`` (0 for one free joint).
+        value: the fixed value of that combination [rad] (NaN for one free joint).
         description: the combination in words, e.g. ``"θ4 + θ6 = 1.234 rad"``.
         members: (m, dof) representatives spread along the family inside the limits.
     """
 
-    joints: tuple[int, int]
+    joints: tuple[int, ...]
     sign: int
     value: float
     description: str

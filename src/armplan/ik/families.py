@@ -19,7 +19,7 @@ from ..pose import Pose
 from ..robot.model import Robot
 from .base import SolutionFamily
 
-__all__ = ["RANK_TOL", "find_families", "null_pairs"]
+__all__ = ["RANK_TOL", "find_families", "null_pairs", "shoulder_families"]
 
 RANK_TOL = 1e-7  # smallest/largest singular value below this: singular
 
@@ -80,6 +80,23 @@ def find_families(
         families.extend(_sheets(robot, frame, target, q, i, j, s, members, verify_tol))
     out = regular + [m for f in families for m in f.members]
     return tuple(families), (np.array(out) if out else np.empty((0, robot.dof)))
+
+
+def shoulder_families(Q: NDArray[np.float64]) -> tuple[SolutionFamily, ...]:
+    """The families of solutions ``Q`` (k, dof) whose θ1 is free (the wrist centre on axis 1):
+    one per arm solution (θ2, θ3) and wrist branch (the sign of θ5), its members the rows."""
+    keys = np.round(np.column_stack([Q[:, 1:3], np.sign(np.round(Q[:, 4], 9))]), 6)
+    families = []
+    for key in np.unique(keys, axis=0):
+        members = Q[(keys == key).all(axis=1)]
+        theta2, theta3 = key[:2] + 0.0  # no "-0.000000"
+        branch = {1.0: "θ5 > 0", -1.0: "θ5 < 0"}.get(float(key[2]), "θ5 = 0")
+        text = (
+            f"θ1 free: the wrist centre lies on axis 1 (θ2 = {theta2:.6f}, θ3 = {theta3:.6f} "
+            f"rad, {branch}; θ4–θ6 follow θ1)"
+        )
+        families.append(SolutionFamily((0,), 0, float("nan"), text, members))
+    return tuple(families)
 
 
 def _sheets(

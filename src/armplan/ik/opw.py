@@ -13,6 +13,9 @@ Next to the wrist singularity the rule of :mod:`armplan.ik.wrist` holds: a branc
 atan2 of terms of size ~θ5: known to ~1e-16/θ5 rad, the pose to rounding); at or below it the
 branch is put on the singular set (θ5 = 0, θ4 = 0, θ6 from the rest) and reported as a family
 θ4 + θ6 = const (:func:`~armplan.ik.families.find_families`, members spread inside the limits).
+The shoulder likewise: with the wrist centre within ``singular_tol`` [m] of axis 1 (b = 0), θ1
+is free and the branches of ``family_members`` azimuths over its limits are reported as
+families (:func:`~armplan.ik.families.shoulder_families`).
 The candidates (2π copies included) are checked by one batched FK call.
 """
 
@@ -28,7 +31,7 @@ from ..errors import InvalidArgumentError
 from ..pose import Pose
 from ..robot.opw import OPWParameters
 from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
-from .families import find_families
+from .families import find_families, shoulder_families
 from .refine import pose_errors_batch, refine_batch
 from .solutions import merge_duplicates, periodic_copies
 from .wrist import FAMILY_TOL
@@ -63,12 +66,16 @@ class OPWOptions:
 
 
 def opw_branches(
-    params: OPWParameters, target: Pose, singular_tol: float = FAMILY_TOL
+    params: OPWParameters,
+    target: Pose,
+    singular_tol: float = FAMILY_TOL,
+    base: float | None = None,
 ) -> NDArray[np.float64]:
     """The (up to 8) analytic branches (k, 6) [rad] of ``target``, unwrapped, before joint
     limits. Branches whose triangle does not close (out of reach) are absent; branches with
     |sin θ5| <= ``singular_tol`` are put on the singular set (θ4 = θ5 = 0, see the module
-    doc)."""
+    doc). ``base`` replaces the wrist centre's azimuth (a member of the shoulder's family,
+    where the wrist centre lies on axis 1 and the azimuth is undefined)."""
     R, p = target.rotation, target.position
     a1, a2, b, c1, c2, c3, c4 = (
         params.a1,
@@ -84,7 +91,8 @@ def opw_branches(
     if radial < 0:
         return np.empty((0, 6))
     nx1 = math.sqrt(radial) - a1
-    base = math.atan2(c[1], c[0])
+    if base is None:
+        base = math.atan2(c[1], c[0])
     tz = c[2] - c1
     k = math.hypot(a2, c3)
     out: list[list[float]] = []
@@ -136,8 +144,14 @@ def polished_branches(robot, target: Pose, singular_tol: float = FAMILY_TOL) -> 
     return _branches(robot, target, singular_tol)[0]
 
 
+def _on_axis_1(params: OPWParameters, target: Pose, tol: float) -> bool:
+    """Whether the wrist centre lies within ``tol`` [m] of axis 1 (possible when b = 0)."""
+    c = target.position - params.c4 * target.rotation[:, 2]
+    return params.b == 0 and math.hypot(c[0], c[1]) <= tol
+
+
 def _branches(
-    robot, target: Pose, singular_tol: float
+    robot, target: Pose, singular_tol: float, members: int = 8
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """The analytic branches (k, 6) and their FK position and rotation errors (k,), those off
     the wrist's singular set and off by more than 1e-12 polished by two Gauss–Newton steps:
@@ -145,7 +159,14 @@ def _branches(
     folded), where the closed form alone left FK residuals up to 2e-9 m (θ3 within 1e-7 rad
     of the stretched arm: every branch failed the 1e-9 check); after the polish they are at
     rounding level."""
-    branches = opw_branches(robot.opw, target, singular_tol)
+    if _on_axis_1(robot.opw, target, singular_tol):  # θ1 free: ``members`` azimuths
+        sign, offset = robot.opw.signs[0], robot.opw.offsets[0]
+        azimuths = np.linspace(robot.lower[0], robot.upper[0], members) * sign - offset
+        branches = np.concatenate(
+            [opw_branches(robot.opw, target, singular_tol, float(t)) for t in azimuths]
+        )
+    else:
+        branches = opw_branches(robot.opw, target, singular_tol)
     if len(branches) == 0:
         return branches, np.empty(0), np.empty(0)
     batch = robot.fk_batch(branches)
@@ -180,7 +201,7 @@ def solve_opw(problem: IKProblem, opts: OPWOptions) -> IKResult:
             f"solver 'opw' needs OPW parameters for base → tool0; robot {robot.name!r} "
             f"{'has none' if robot.opw is None else 'has them for tool0 only'}"
         )
-    branches, pos, rot = _branches(robot, target, opts.singular_tol)
+    branches, pos, rot = _branches(robot, target, opts.singular_tol, opts.family_members)
     good = (pos <= opts.verify_tol) & (rot <= opts.verify_tol)
     # 2π copies reproduce their branch's pose: they share its errors
     kept, source = periodic_copies(robot, branches[good])
@@ -202,7 +223,9 @@ def solve_opw(problem: IKProblem, opts: OPWOptions) -> IKResult:
     theta5 = Q[:, 4] * robot.opw.signs[4] - robot.opw.offsets[4]
     singular = np.abs(np.sin(theta5)) <= opts.singular_tol
     families: tuple = ()
-    if singular.any():
+    if _on_axis_1(robot.opw, target, opts.singular_tol):
+        families = shoulder_families(Q)
+    elif singular.any():
         families, Q = find_families(
             robot, "tool0", target, Q, opts.family_members, opts.verify_tol, singular
         )

@@ -31,7 +31,7 @@ from ..errors import InvalidArgumentError
 from ..robot.model import Robot
 from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
 from .branches import branch_labels
-from .families import find_families
+from .families import find_families, shoulder_families
 from .grid_filter import RESAMPLING_SCHEMES
 from .refine import RefineResult, pose_errors_batch, refine_batch
 from .sir_search import Candidates, generic_search, uniform_search, wrist_search
@@ -172,6 +172,7 @@ def _search(problem: IKProblem, opts: SIROptions) -> tuple[Candidates, Spherical
             rng,
             opts.draws,
             opts.refine,
+            opts.family_members,
         ), wrist
     schedule, draws = generic_defaults(robot.dof)
     return generic_search(
@@ -234,12 +235,15 @@ def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
     if len(solutions) == 0:
         i_best = int(np.argmin(refined.position_errors + refined.rotation_errors))
         return _unreachable(robot, target, frame, stats, found.levels, refined.Q[i_best])
-    singular = None
-    if wrist is not None:  # the closed-form wrist's rule decides
-        singular = singular_distance(wrist, solutions[:, 3:]) <= FAMILY_TOL
-    families, members = find_families(
-        robot, frame, target, solutions, opts.family_members, opts.verify_tol, singular
-    )
+    if found.shoulder:
+        families, members = shoulder_families(solutions), solutions
+    else:
+        singular = None
+        if wrist is not None:  # the closed-form wrist's rule decides
+            singular = singular_distance(wrist, solutions[:, 3:]) <= FAMILY_TOL
+        families, members = find_families(
+            robot, frame, target, solutions, opts.family_members, opts.verify_tol, singular
+        )
     if families:  # representatives replaced the raw members: errors anew
         solutions = members
         batch = robot.fk_batch(solutions, frame)

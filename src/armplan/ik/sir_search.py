@@ -20,7 +20,7 @@ from ..robot.model import Robot
 from .grid_filter import LevelStats, cluster_estimates, grid_filter
 from .solutions import canonical, merge_duplicates, search_bounds
 from .structure import SphericalWrist
-from .wrist import wrist_solutions
+from .wrist import FAMILY_TOL, wrist_solutions
 
 __all__ = ["Candidates", "generic_search", "uniform_search", "wrist_search"]
 
@@ -34,6 +34,7 @@ class Candidates:
     evaluations: int
     refined: bool = False
     best_q: NDArray[np.float64] | None = None  # lowest-error particle seen (for residuals)
+    shoulder: bool = False  # the wrist centre on axis 1: Q are members of θ1-free families
 
 
 def _angle_between(Ra: NDArray[np.float64], Rb: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -43,6 +44,10 @@ def _angle_between(Ra: NDArray[np.float64], Rb: NDArray[np.float64]) -> NDArray[
 
 
 MAX_STEP = 0.3  # largest Newton step per joint [rad]
+# [m] an arm solution places the wrist centre this close: Newton iterates to rounding
+# (~1e-15), so a row left above it stalled on a wrong point, though its pose may still pass
+# the 1e-9 FK check (1e-10 m from axis 1, θ1 off by 0.2 rad moves the wrist centre 2e-11 m)
+ARM_TOL = 1e-12
 Residual = Callable[[NDArray[np.float64], NDArray[np.intp]], tuple[NDArray, NDArray]]
 
 
@@ -164,7 +169,7 @@ def _partners(
         ]
     )
     found, err = _newton3(residual, seeds, *_arm_window(robot))
-    return np.concatenate([Q3, found[err < 1e-9]])
+    return np.concatenate([Q3, found[err < ARM_TOL]])
 
 
 def _octants(X: NDArray[np.float64], cell: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -192,10 +197,17 @@ def wrist_search(
     rng: np.random.Generator,
     draws: Sequence[int] | None = None,
     refine: bool = True,
+    members: int = 8,
 ) -> Candidates:
     """Joints 1–3 place the wrist centre (the filter, then damped Newton with ``refine``;
     without it the filter's estimates are used as they are), then joints 4–6 give the
-    orientation in closed form for each arm solution (:mod:`armplan.ik.wrist`)."""
+    orientation in closed form for each arm solution (:mod:`armplan.ik.wrist`).
+
+    The shoulder's singular set, decided as the wrist's: with the wrist centre at most
+    :data:`~armplan.ik.wrist.FAMILY_TOL` [m] from axis 1, θ1 is free; each distinct (θ2, θ3)
+    then gives ``members`` values of θ1 spread over its limits, the wrist solved for each
+    (``shoulder`` is set: the caller reports them as families). Farther from the axis the
+    solutions are isolated, θ1 known to ~1e-15 m / the distance."""
     lo, hi = search_bounds(robot)
     w_local = wrist.point_in_wrist_frame
     goal = target.position + target.rotation @ wrist.point_in_tool
@@ -230,7 +242,7 @@ def wrist_search(
     if refine:
         start = Q3
         Q3, residual = _refine_point(robot, wrist, goal, start)
-        failed = start[residual >= 1e-9]
+        failed = start[residual >= ARM_TOL]
         if len(failed):  # from the octants of their cells (see _octants)
             cell = (hi[:3] - lo[:3]) / np.prod(schedule)
             more, more_residual = _refine_point(robot, wrist, goal, _octants(failed, cell))
@@ -238,15 +250,21 @@ def wrist_search(
         evaluations += 10 * len(Q3)
         if np.any(residual < np.inf):
             best[:3] = Q3[int(np.argmin(residual))]
-        Q3 = Q3[residual < 1e-9]
+        Q3 = Q3[residual < ARM_TOL]
         if len(Q3):
             Q3 = _partners(robot, wrist, goal, Q3)
     if len(Q3) == 0:
         return Candidates(np.empty((0, robot.dof)), arm.levels, evaluations, best_q=best)
     padded = np.zeros((len(Q3), robot.dof))
     padded[:, :3] = Q3
-    keep = merge_duplicates(canonical(robot, padded)[:, :3], 1e-7)
-    Q3 = Q3[keep]
+    shoulder = refine and _on_axis_1(robot, wrist, goal)
+    if shoulder:  # any θ1 will do: one per (θ2, θ3), then spread
+        distinct = Q3[merge_duplicates(canonical(robot, padded)[:, 1:3], 1e-7)]
+        spread = np.linspace(robot.lower[0], robot.upper[0], members)
+        Q3 = np.repeat(distinct, members, axis=0)
+        Q3[:, 0] = np.tile(spread, len(distinct))
+    else:
+        Q3 = Q3[merge_duplicates(canonical(robot, padded)[:, :3], 1e-7)]
 
     padded = np.zeros((len(Q3), robot.dof))
     padded[:, :3] = Q3
@@ -256,7 +274,14 @@ def wrist_search(
     if len(Q456):
         best[3:] = Q456[0]
     Q = np.concatenate([Q3[problems], Q456], axis=1)
-    return Candidates(Q, arm.levels, evaluations, refined=refine, best_q=best)
+    return Candidates(Q, arm.levels, evaluations, refined=refine, best_q=best, shoulder=shoulder)
+
+
+def _on_axis_1(robot: Robot, wrist: SphericalWrist, point: NDArray[np.float64]) -> bool:
+    """Whether ``point`` (the wrist centre's target) lies within FAMILY_TOL [m] of axis 1."""
+    _, axes = robot.chain.frame_batch_axes(np.zeros((1, robot.dof)), wrist.wrist_frame, 1)
+    axis, origin = axes[0][0][0], axes[0][1][0]
+    return bool(np.linalg.norm(np.cross(point - origin, axis)) <= FAMILY_TOL)
 
 
 _CACHE: weakref.WeakKeyDictionary[Robot, dict[tuple, Any]] = weakref.WeakKeyDictionary()
