@@ -656,3 +656,32 @@ def test_bench_plan_param_syntax_and_png_robots_are_checked(small_suite, tmp_pat
     err = capsys.readouterr().err
     assert "--png: planning figures draw a point robot's map or a planar 2R arm's" in err
     assert not Path("x.png").exists()
+
+
+def test_bench_ik_against_tracik_pose_by_pose(capsys, tmp_path):
+    """``bench ik --vs tracik``: both times per pose in one run, their ratio, recall against
+    OPW (SIR's 100 %), a table and the JSON record."""
+    pytest.importorskip("pytracik")
+    out_file = tmp_path / "vs.json"
+    code, out, _ = run(
+        capsys,
+        "bench",
+        "ik",
+        "--vs",
+        "tracik",
+        "--n",
+        "4",
+        "--seeds",
+        "3",
+        "--quiet",
+        "--json",
+        str(out_file),
+    )
+    assert code == 0 and "SIR / TRAC-IK" in out and "recall mod 2π" in out
+    record = json.loads(out_file.read_text())
+    figures = record["results"]
+    assert record["poses_done"] == 4 and figures["sir_recall"] == 1.0
+    assert 0 < figures["tracik_recall"] <= figures["tracik_recall_mod_2pi"] <= 1
+    assert figures["ratio_of_medians"] == pytest.approx(
+        figures["sir_time_median_s"] / figures["tracik_time_median_s"]
+    )

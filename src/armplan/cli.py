@@ -244,7 +244,14 @@ def cmd_bench(args: argparse.Namespace) -> int:
             print(f"wrote {report.write_json_atomic(args.json, record)}")
         return 130 if record["interrupted"] else 0
     robot = _robot(args)
-    if args.bench == "ik":
+    if args.bench == "ik" and args.vs:
+        from .bench.ik_vs import VsConfig, format_vs_report, run_vs_tracik
+
+        record = run_vs_tracik(
+            robot, VsConfig(args.robot, args.n, args.seeds, args.seed), progress=not args.quiet
+        )
+        print(format_vs_report(record))
+    elif args.bench == "ik":
         from .bench.ik import IKBenchConfig, format_ik_report, run_ik_benchmark
 
         record = run_ik_benchmark(
@@ -533,6 +540,12 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="NAME=VALUE",
         help="solver option for the measured solver, e.g. kappa=0.3 or schedule=8,3 (repeat)",
     )
+    b.add_argument(
+        "--vs",
+        choices=["tracik"],
+        help="SIR against TRAC-IK's seeded solves, pose by pose (pip install 'armplan[bench]')",
+    )
+    b.add_argument("--seeds", type=_positive, default=20, help="with --vs: TRAC-IK solves per pose")
     b = bsub.add_parser("fk", help="FK per call and batched, vs raw Pinocchio")
     b.add_argument("--n", type=_positive, default=10_000)
     b.add_argument("--repeats", type=_positive, default=7)
