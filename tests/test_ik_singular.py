@@ -42,8 +42,8 @@ def _on_family(q, families):
 def _check(robot, q, slack):
     """SIR's and OPW's answers for the pose of ``q``: both solved, every solution exact and
     inside the limits, no two of SIR's closer than the merge distance, every OPW solution in
-    SIR's list (to ``slack`` (6,) per joint) or on one of SIR's families, and the pose's own
-    configuration among them."""
+    SIR's list (to ``slack`` (6,) per joint) or on one of SIR's families, as many of each, and
+    the pose's own configuration among them."""
     target = robot.fk(q)
     sir = ik.solve(robot, target, solver="sir", seed=0)
     opw = ik.solve(robot, target, solver="opw")
@@ -63,6 +63,7 @@ def _check(robot, q, slack):
 
     missing = [o for o in opw.solutions if not known(o)]
     assert not missing, (q, missing, S)
+    assert len(S) == len(opw.solutions), (q, S, opw.solutions)  # no near-copies either side
     assert known(q), (q, S)
     return sir, opw
 

@@ -49,9 +49,10 @@ REACH_TOL = 1e-9
 class OPWOptions:
     """Options of the ``"opw"`` solver: ``verify_tol`` [m and rad] for the FK check,
     ``singular_tol`` [rad]: |θ5| at or below it is a family (see the module doc),
-    ``family_members``: representatives per family, ``duplicate_tol`` [rad]: solutions closer
-    than this in every joint are one, as in SIR (next to the elbow singularity the two elbow
-    branches come closer than that: the lower-residual one is kept)."""
+    ``family_members``: representatives per family, ``duplicate_tol`` [rad]: arm solutions
+    (joints 1-3) and then solutions closer than this in every joint are one, as in SIR (next
+    to the elbow singularity the two elbow branches come closer than that: the lower-residual
+    one is kept)."""
 
     verify_tol: float = 1e-9
     singular_tol: float = FAMILY_TOL
@@ -218,6 +219,11 @@ def solve_opw(problem: IKProblem, opts: OPWOptions) -> IKResult:
             problem.frame,
             stats,
         )
+    # as in SIR: arm solutions (joints 1-3) closer than duplicate_tol are one, with the wrist
+    # solutions of the best of them (two elbow branches 2e-6 rad apart: one arm)
+    arms = kept[merge_duplicates(kept[:, :3], opts.duplicate_tol, pos + rot), :3]
+    own = np.array([np.abs(arms - q[:3]).max(axis=1).min() <= 1e-9 for q in kept], dtype=bool)
+    kept, pos, rot = kept[own], pos[own], rot[own]
     unique = merge_duplicates(kept, opts.duplicate_tol, pos + rot)
     Q, pos, rot = kept[unique], pos[unique], rot[unique]
     theta5 = Q[:, 4] * robot.opw.signs[4] - robot.opw.offsets[4]

@@ -173,6 +173,7 @@ def _search(problem: IKProblem, opts: SIROptions) -> tuple[Candidates, Spherical
             opts.draws,
             opts.refine,
             opts.family_members,
+            opts.duplicate_tol,
         ), wrist
     schedule, draws = generic_defaults(robot.dof)
     return generic_search(

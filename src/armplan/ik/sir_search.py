@@ -47,7 +47,7 @@ MAX_STEP = 0.3  # largest Newton step per joint [rad]
 # [m] an arm solution places the wrist centre this close: Newton iterates to rounding
 # (~1e-15), so a row left above it stalled on a wrong point, though its pose may still pass
 # the 1e-9 FK check (1e-10 m from axis 1, θ1 off by 0.2 rad moves the wrist centre 2e-11 m)
-ARM_TOL = 1e-12
+ARM_TOL = 1e-14
 Residual = Callable[[NDArray[np.float64], NDArray[np.intp]], tuple[NDArray, NDArray]]
 
 
@@ -198,6 +198,7 @@ def wrist_search(
     draws: Sequence[int] | None = None,
     refine: bool = True,
     members: int = 8,
+    merge: float = 1e-5,
 ) -> Candidates:
     """Joints 1–3 place the wrist centre (the filter, then damped Newton with ``refine``;
     without it the filter's estimates are used as they are), then joints 4–6 give the
@@ -207,7 +208,9 @@ def wrist_search(
     :data:`~armplan.ik.wrist.FAMILY_TOL` [m] from axis 1, θ1 is free; each distinct (θ2, θ3)
     then gives ``members`` values of θ1 spread over its limits, the wrist solved for each
     (``shoulder`` is set: the caller reports them as families). Farther from the axis the
-    solutions are isolated, θ1 known to ~1e-15 m / the distance."""
+    solutions are isolated, θ1 known to ~1e-15 m / the distance. Arm solutions closer than
+    ``merge`` (SIR's ``duplicate_tol``) in every joint are one: 1e-9 m from axis 1, two
+    Newton rows ended 1.3e-6 rad apart in θ1 (rounding), and their wrists 1.02e-5 apart."""
     lo, hi = search_bounds(robot)
     w_local = wrist.point_in_wrist_frame
     goal = target.position + target.rotation @ wrist.point_in_tool
@@ -259,12 +262,12 @@ def wrist_search(
     padded[:, :3] = Q3
     shoulder = refine and _on_axis_1(robot, wrist, goal)
     if shoulder:  # any θ1 will do: one per (θ2, θ3), then spread
-        distinct = Q3[merge_duplicates(canonical(robot, padded)[:, 1:3], 1e-7)]
+        distinct = Q3[merge_duplicates(canonical(robot, padded)[:, 1:3], merge)]
         spread = np.linspace(robot.lower[0], robot.upper[0], members)
         Q3 = np.repeat(distinct, members, axis=0)
         Q3[:, 0] = np.tile(spread, len(distinct))
     else:
-        Q3 = Q3[merge_duplicates(canonical(robot, padded)[:, :3], 1e-7)]
+        Q3 = Q3[merge_duplicates(canonical(robot, padded)[:, :3], merge)]
 
     padded = np.zeros((len(Q3), robot.dof))
     padded[:, :3] = Q3
