@@ -66,6 +66,20 @@ def _wrap(x, circle):
 
 
 @numba.njit(cache=True, nogil=True)
+def _tested(grid, strides, scratch, here, segment, origins, moves, free, n, counters):
+    """Whether the segment ``here`` → ``here + segment`` is free on ``grid``; recorded as row
+    ``n`` of the slice's records and counted."""
+    blocked, clearance, shape, wrap, lower, cell = grid
+    ok, looked = segment_free(
+        blocked, clearance, shape, wrap, lower, cell, strides, here, segment, scratch
+    )
+    origins[n], moves[n], free[n] = here, segment, ok
+    counters[LOOKED] += looked
+    counters[MOTIONS] += 1
+    return ok
+
+
+@numba.njit(cache=True, nogil=True)
 def walk_slice(
     blocked,
     clearance,
@@ -97,6 +111,7 @@ def walk_slice(
     expression is the Python walk's, in its order."""
     strides = grid_strides(shape)
     scratch = segment_scratch(2)
+    grid = (blocked, clearance, shape, wrap, lower, cell)
     capacity = budget + batch_turns + 1  # a slice ends after a sight line and a batch at most
     origins = np.empty((capacity, 2))
     moves = np.empty((capacity, 2))
@@ -115,13 +130,8 @@ def walk_slice(
                 move[j] = goal[j] - here[j]
                 if circle[j]:
                     move[j] = _wrap(move[j], True)
-            ok, looked = segment_free(
-                blocked, clearance, shape, wrap, lower, cell, strides, here, move, scratch
-            )
-            origins[n], moves[n], free[n] = here, move, ok
+            ok = _tested(grid, strides, scratch, here, move, origins, moves, free, n, counters)
             n += 1
-            counters[LOOKED] += looked
-            counters[MOTIONS] += 1
             if ok:
                 points[p] = goal
                 p += 1
@@ -150,13 +160,8 @@ def walk_slice(
             if not reach >= step * (1 - 1e-12):
                 continue
             segment = move * reach
-            ok, looked = segment_free(
-                blocked, clearance, shape, wrap, lower, cell, strides, here, segment, scratch
-            )
-            origins[n], moves[n], free[n] = here, segment, ok
+            ok = _tested(grid, strides, scratch, here, segment, origins, moves, free, n, counters)
             n += 1
-            counters[LOOKED] += looked
-            counters[MOTIONS] += 1
             if ok:
                 found = k
                 break
