@@ -225,3 +225,22 @@ def test_solve_many_is_order_independent(irb120):
     np.testing.assert_array_equal(batch[1].solutions, again[1].solutions)
     with pytest.raises(armplan.InvalidArgumentError, match="no option"):
         ik.solve_many(irb120, targets, solver="sir", bogus=1)
+
+
+def test_the_compiled_arm_newton_finds_what_the_numpy_path_finds(irb120):
+    """SIR with the arm's Newton in numba (the default) and in numpy (arm_kernel=False): the
+    same solutions on 100 random poses and next to the three singular sets."""
+    rng = np.random.default_rng(21)
+    poses = list(irb120.random_configurations(100, seed=22))
+    for column, value in ((4, 1e-8), (2, -np.pi / 2 + np.arctan(0.07 / 0.302) + 1e-6)):
+        for _ in range(10):
+            q = irb120.random_configuration(rng)
+            q[column] = value
+            poses.append(q)
+    for i, q in enumerate(poses):
+        target = irb120.fk(q)
+        fast = ik.solve(irb120, target, solver="sir", seed=i)
+        slow = ik.solve(irb120, target, solver="sir", seed=i, arm_kernel=False)
+        assert fast.status == slow.status == "solved"
+        assert len(fast.solutions) == len(slow.solutions), i
+        assert _missing(slow.solutions, fast.solutions) == 0, i

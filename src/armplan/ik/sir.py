@@ -83,6 +83,8 @@ class SIROptions:
             rad); default 0 for arms with 6 or fewer joints, 0.1 rad for redundant ones.
         max_candidates: most candidates refined (best-weighted first).
         family_members: representatives returned per singular family.
+        arm_kernel: the wrist-partitioned arm's Newton in numba (:mod:`armplan.ik.arm_kernel`);
+            False runs the numpy path it is measured against.
     """
 
     schedule: tuple[int, ...] = (12,)
@@ -103,6 +105,7 @@ class SIROptions:
     min_separation: float | None = None
     max_candidates: int = 512
     family_members: int = 8
+    arm_kernel: bool = True
 
     def __post_init__(self) -> None:
         for name in ("draws", "generic_draws"):
@@ -174,6 +177,7 @@ def _search(problem: IKProblem, opts: SIROptions) -> tuple[Candidates, Spherical
             opts.refine,
             opts.family_members,
             opts.duplicate_tol,
+            opts.arm_kernel,
         ), wrist
     schedule, draws = generic_defaults(robot.dof)
     return generic_search(

@@ -17,6 +17,7 @@ from numpy.typing import NDArray
 
 from ..pose import Pose
 from ..robot.model import Robot
+from .arm_kernel import arm_chain, arm_newton
 from .grid_filter import LevelStats, cluster_estimates, grid_filter
 from .solutions import canonical, merge_duplicates, search_bounds
 from .structure import SphericalWrist
@@ -101,10 +102,17 @@ def _newton3(
 
 
 def _refine_point(
-    robot: Robot, wrist: SphericalWrist, target_point: NDArray[np.float64], Q3: NDArray[np.float64]
+    robot: Robot,
+    wrist: SphericalWrist,
+    target_point: NDArray[np.float64],
+    Q3: NDArray[np.float64],
+    kernel: bool = True,
 ) -> tuple[NDArray, NDArray]:
-    """Joints 1–3 placing the wrist centre at ``target_point``: rows (c, 3), residuals [m]."""
+    """Joints 1–3 placing the wrist centre at ``target_point``: rows (c, 3), residuals [m];
+    by the compiled :mod:`armplan.ik.arm_kernel` or, without ``kernel``, :func:`_newton3`."""
     lo, hi = _arm_window(robot)
+    if kernel:
+        return arm_newton(arm_chain(robot, wrist), target_point, Q3, lo, hi, 40, MAX_STEP)
     return _newton3(_arm_residual(robot, wrist, target_point), Q3, lo, hi)
 
 
@@ -139,7 +147,11 @@ FOLD_PROBE = 1e-4  # [rad] finite-difference step for σ_min's slope
 
 
 def _partners(
-    robot: Robot, wrist: SphericalWrist, target_point: NDArray[np.float64], Q3: NDArray[np.float64]
+    robot: Robot,
+    wrist: SphericalWrist,
+    target_point: NDArray[np.float64],
+    Q3: NDArray[np.float64],
+    kernel: bool = True,
 ) -> NDArray[np.float64]:
     """``Q3`` (c, 3) with the solutions found next to those near a singular set of the arm.
 
@@ -168,7 +180,7 @@ def _partners(
             (Q3[near, None, :] + steps[None, :, None] * v[:, None, :]).reshape(-1, 3),
         ]
     )
-    found, err = _newton3(residual, seeds, *_arm_window(robot))
+    found, err = _refine_point(robot, wrist, target_point, seeds, kernel)
     return np.concatenate([Q3, found[err < ARM_TOL]])
 
 
@@ -199,6 +211,7 @@ def wrist_search(
     refine: bool = True,
     members: int = 8,
     merge: float = 1e-5,
+    arm_kernel: bool = True,
 ) -> Candidates:
     """Joints 1–3 place the wrist centre (the filter, then damped Newton with ``refine``;
     without it the filter's estimates are used as they are), then joints 4–6 give the
@@ -244,18 +257,19 @@ def wrist_search(
     Q3 = _blobs(arm, kappa)[1]
     if refine:
         start = Q3
-        Q3, residual = _refine_point(robot, wrist, goal, start)
+        Q3, residual = _refine_point(robot, wrist, goal, start, arm_kernel)
         failed = start[residual >= ARM_TOL]
         if len(failed):  # from the octants of their cells (see _octants)
             cell = (hi[:3] - lo[:3]) / np.prod(schedule)
-            more, more_residual = _refine_point(robot, wrist, goal, _octants(failed, cell))
+            seeds = _octants(failed, cell)
+            more, more_residual = _refine_point(robot, wrist, goal, seeds, arm_kernel)
             Q3, residual = np.concatenate([Q3, more]), np.concatenate([residual, more_residual])
         evaluations += 10 * len(Q3)
         if np.any(residual < np.inf):
             best[:3] = Q3[int(np.argmin(residual))]
         Q3 = Q3[residual < ARM_TOL]
         if len(Q3):
-            Q3 = _partners(robot, wrist, goal, Q3)
+            Q3 = _partners(robot, wrist, goal, Q3, arm_kernel)
     if len(Q3) == 0:
         return Candidates(np.empty((0, robot.dof)), arm.levels, evaluations, best_q=best)
     padded = np.zeros((len(Q3), robot.dof))

@@ -1,0 +1,244 @@
+"""The arm half of a wrist-partitioned SIR solve (joints 1–3 placing the wrist centre) as one
+numba kernel: the wrist centre's FK, its 3×3 Jacobian and the Newton iterations of
+:func:`~armplan.ik.sir_search._newton3`, row by row.
+
+Why a kernel: the numpy path walks the generic chain (:meth:`Chain.frame_batch_axes`) and
+takes a dozen small array calls per Newton round, ~18 rounds a pose; its cost is the calls,
+not the arithmetic. The kernel does the same iterations — Gauss–Newton on the square system,
+Levenberg–Marquardt once a step cuts the residual by less than 10 %, the same caps, clipping
+and stopping rules — with the chain's joint placements unrolled once per robot
+(:func:`arm_chain`). ``SIROptions(arm_kernel=False)`` keeps the numpy path, which ``bench ik``
+can time beside it (``--option arm_kernel=0``); a test checks both reach the same solutions.
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+from numpy.typing import NDArray
+
+from ..robot.model import Robot
+from .structure import SphericalWrist
+
+__all__ = ["ArmChain", "arm_chain", "arm_newton"]
+
+
+@dataclass(frozen=True)
+class ArmChain:
+    """The joints from the base to joint 4's frame (at θ4 = 0), for the kernel: per joint its
+    placement (k, 3, 3), (k, 3), unit axis (k, 3) and which arm joint moves it (k,) (-1: held
+    at zero); then the frame's offset and the wrist centre in it."""
+
+    rotations: NDArray[np.float64]
+    translations: NDArray[np.float64]
+    axes: NDArray[np.float64]
+    columns: NDArray[np.int64]
+    frame_rotation: NDArray[np.float64]
+    frame_translation: NDArray[np.float64]
+    point: NDArray[np.float64]
+
+
+_CHAINS: weakref.WeakKeyDictionary[Robot, ArmChain] = weakref.WeakKeyDictionary()
+
+
+def arm_chain(robot: Robot, wrist: SphericalWrist) -> ArmChain:
+    """The :class:`ArmChain` of ``robot``'s wrist partition (cached per robot)."""
+    if robot not in _CHAINS:
+        path = robot.chain._path(wrist.wrist_frame)
+        joints = [robot.chain.joints[jid - 1] for jid in path.chain]
+        _CHAINS[robot] = ArmChain(
+            np.array([j.placement_rotation for j in joints]),
+            np.array([j.placement_translation for j in joints]),
+            np.array([j.axis for j in joints]),
+            np.array([j.idx_v if j.idx_v < 3 else -1 for j in joints], dtype=np.int64),
+            np.array(path.rotation),
+            np.array(path.translation),
+            np.array(wrist.point_in_wrist_frame, dtype=np.float64),
+        )
+    return _CHAINS[robot]
+
+
+def arm_newton(
+    chain: ArmChain,
+    goal: NDArray[np.float64],
+    X: NDArray[np.float64],
+    lo: NDArray[np.float64],
+    hi: NDArray[np.float64],
+    iterations: int,
+    max_step: float,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Newton from each row of ``X`` (c, 3) to joints placing the wrist centre at ``goal``:
+    the rows and their residual norms [m] (see :func:`~armplan.ik.sir_search._newton3`)."""
+    return _newton_kernel(
+        chain.rotations,
+        chain.translations,
+        chain.axes,
+        chain.columns,
+        chain.frame_rotation,
+        chain.frame_translation,
+        chain.point,
+        np.asarray(goal, dtype=np.float64),
+        np.array(X, dtype=np.float64),
+        np.asarray(lo, dtype=np.float64),
+        np.asarray(hi, dtype=np.float64),
+        int(iterations),
+        float(max_step),
+    )
+
+
+@numba.njit(cache=True, nogil=True)
+def _turn(R, axis, angle, out):
+    """out = R · Rot(axis, angle) (Rodrigues), all 3×3, without allocating."""
+    c, s = np.cos(angle), np.sin(angle)
+    x, y, z = axis[0], axis[1], axis[2]
+    t = 1.0 - c
+    r00, r01, r02 = c + x * x * t, x * y * t - z * s, x * z * t + y * s
+    r10, r11, r12 = y * x * t + z * s, c + y * y * t, y * z * t - x * s
+    r20, r21, r22 = z * x * t - y * s, z * y * t + x * s, c + z * z * t
+    for i in range(3):
+        a0, a1, a2 = R[i, 0], R[i, 1], R[i, 2]
+        out[i, 0] = a0 * r00 + a1 * r10 + a2 * r20
+        out[i, 1] = a0 * r01 + a1 * r11 + a2 * r21
+        out[i, 2] = a0 * r02 + a1 * r12 + a2 * r22
+
+
+@numba.njit(cache=True, nogil=True)
+def _times(R, B, out):
+    """out = R · B for 3×3 matrices, without allocating."""
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = R[i, 0] * B[0, j] + R[i, 1] * B[1, j] + R[i, 2] * B[2, j]
+
+
+@numba.njit(cache=True, nogil=True)
+def _advance(p, R, v):
+    """p += R · v, in place."""
+    p0 = R[0, 0] * v[0] + R[0, 1] * v[1] + R[0, 2] * v[2]
+    p1 = R[1, 0] * v[0] + R[1, 1] * v[1] + R[1, 2] * v[2]
+    p2 = R[2, 0] * v[0] + R[2, 1] * v[1] + R[2, 2] * v[2]
+    p[0] += p0
+    p[1] += p1
+    p[2] += p2
+
+
+@numba.njit(cache=True, nogil=True)
+def _residual(chain, goal, x, work, e, J):
+    """The error goal − wrist centre into ``e`` (3,) and the Jacobian into ``J`` (3, 3) at arm
+    joints ``x``; ``work`` holds the scratch arrays (see :func:`_newton_kernel`)."""
+    rotations, translations, axes, columns, frame_R, frame_t, point_local = chain
+    R, T, p, axis_world, origin = work
+    R[:] = 0.0
+    R[0, 0] = R[1, 1] = R[2, 2] = 1.0
+    p[:] = 0.0
+    for k in range(len(columns)):
+        _advance(p, R, translations[k])
+        _times(R, rotations[k], T)
+        R[:] = T
+        c = columns[k]
+        if c >= 0:
+            for i in range(3):
+                axis_world[c, i] = (
+                    R[i, 0] * axes[k, 0] + R[i, 1] * axes[k, 1] + R[i, 2] * axes[k, 2]
+                )
+                origin[c, i] = p[i]
+            _turn(R, axes[k], x[c], T)
+            R[:] = T
+    _advance(p, R, frame_t)
+    _times(R, frame_R, T)
+    _advance(p, T, point_local)  # p is now the wrist centre
+    for c in range(3):
+        l0, l1, l2 = p[0] - origin[c, 0], p[1] - origin[c, 1], p[2] - origin[c, 2]
+        a0, a1, a2 = axis_world[c, 0], axis_world[c, 1], axis_world[c, 2]
+        J[0, c] = a1 * l2 - a2 * l1
+        J[1, c] = a2 * l0 - a0 * l2
+        J[2, c] = a0 * l1 - a1 * l0
+    for i in range(3):
+        e[i] = goal[i] - p[i]
+
+
+@numba.njit(cache=True, nogil=True)
+def _solve3(A, b):
+    """A⁻¹ b for a 3×3 ``A`` by Gaussian elimination with partial pivoting; (x, ok)."""
+    M = A.copy()
+    v = b.copy()
+    for col in range(3):
+        pivot = col + np.argmax(np.abs(M[col:, col]))
+        if M[pivot, col] == 0.0:
+            return v, False
+        if pivot != col:
+            for k in range(3):
+                M[col, k], M[pivot, k] = M[pivot, k], M[col, k]
+            v[col], v[pivot] = v[pivot], v[col]
+        for r in range(col + 1, 3):
+            f = M[r, col] / M[col, col]
+            for k in range(col, 3):
+                M[r, k] -= f * M[col, k]
+            v[r] -= f * v[col]
+    out = np.empty(3)
+    for r in range(2, -1, -1):
+        s = v[r]
+        for k in range(r + 1, 3):
+            s -= M[r, k] * out[k]
+        out[r] = s / M[r, r]
+    return out, True
+
+
+@numba.njit(cache=True, nogil=True)
+def _newton_kernel(
+    rotations,
+    translations,
+    axes,
+    columns,
+    frame_R,
+    frame_t,
+    point_local,
+    goal,
+    X,
+    lo,
+    hi,
+    iterations,
+    max_step,
+):
+    chain = (rotations, translations, axes, columns, frame_R, frame_t, point_local)
+    work = (np.empty((3, 3)), np.empty((3, 3)), np.empty(3), np.empty((3, 3)), np.empty((3, 3)))
+    e, J, A = np.empty(3), np.empty((3, 3)), np.empty((3, 3))
+    g = np.empty(3)
+    m = X.shape[0]
+    err = np.full(m, np.inf)
+    for i in range(m):
+        x = X[i].copy()
+        previous = np.inf
+        stalls = 0
+        damped = False
+        for _ in range(iterations):
+            _residual(chain, goal, x, work, e, J)
+            new = np.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
+            slow = new > 0.9 * previous
+            stalls = stalls + 1 if (slow and damped) else 0
+            damped = damped or slow
+            previous = new
+            if not (new >= 1e-15 and stalls < 3):
+                break
+            ok = False
+            if not damped:
+                dx, ok = _solve3(J, e)
+                if not ok:
+                    damped = True
+            if damped:
+                lam = 1e-3 * new * new + 1e-12
+                for r in range(3):
+                    g[r] = J[0, r] * e[0] + J[1, r] * e[1] + J[2, r] * e[2]
+                    for c in range(3):
+                        A[r, c] = J[0, r] * J[0, c] + J[1, r] * J[1, c] + J[2, r] * J[2, c]
+                    A[r, r] += lam
+                dx, ok = _solve3(A, g)
+            biggest = max(abs(dx[0]), abs(dx[1]), abs(dx[2]))
+            scale = max_step / biggest if biggest > max_step else 1.0
+            for c in range(3):
+                x[c] = min(max(x[c] + dx[c] * scale, lo[c]), hi[c])
+        X[i] = x
+        err[i] = previous
+    return X, err
