@@ -60,6 +60,8 @@ def find_families(
     by its representatives. ``singular`` (k,), when the caller knows each row's distance to the
     singular set (the closed-form wrist, :mod:`armplan.ik.wrist`), says which rows may belong
     to a family; otherwise the Jacobian's rank decides (:data:`RANK_TOL`)."""
+    if singular is not None and not singular.any():  # nothing near a singular set
+        return (), Q
     regular: list[NDArray[np.float64]] = []
     groups: dict[tuple, tuple[int, int, int, NDArray[np.float64]]] = {}
     _, J = robot.jacobian_batch(Q, frame)

@@ -165,11 +165,20 @@ def _partners(
     :data:`PARTNER_STEPS` each way for partners the linear model misplaces."""
     residual = _arm_residual(robot, wrist, target_point)
     _, J = residual(Q3, np.arange(len(Q3)))
-    _, sv, Vt = np.linalg.svd(J)
-    near = np.flatnonzero(sv[:, -1] < NEAR_SINGULAR * sv[:, 0])
+    # screen: σ_min < 0.1 σ_max implies |det J| = σ1σ2σ3 < 0.1 σ_max³ <= 0.1 |J|_F³, so only
+    # the rows failing that bound can be near a singular set and get an SVD
+    frobenius = np.sqrt(np.einsum("nij,nij->n", J, J))
+    maybe = np.flatnonzero(np.abs(np.linalg.det(J)) <= NEAR_SINGULAR * frobenius**3)
+    if len(maybe) == 0:
+        return Q3
+    _, sv_maybe, Vt_maybe = np.linalg.svd(J[maybe])
+    close = sv_maybe[:, -1] < NEAR_SINGULAR * sv_maybe[:, 0]
+    near = maybe[close]
     if len(near) == 0:
         return Q3
-    v = Vt[near, -1, :]
+    sv = np.zeros((len(Q3), 3))
+    sv[near] = sv_maybe[close]
+    v = Vt_maybe[close, -1, :]
     _, J_probe = residual(Q3[near] + FOLD_PROBE * v, near)
     slope = (np.linalg.svd(J_probe, compute_uv=False)[:, -1] - sv[near, -1]) / FOLD_PROBE
     mirror = np.clip(-2.0 * sv[near, -1] / np.where(slope == 0, np.inf, slope), -1.0, 1.0)
@@ -296,8 +305,13 @@ def wrist_search(
 
 def _on_axis_1(robot: Robot, wrist: SphericalWrist, point: NDArray[np.float64]) -> bool:
     """Whether ``point`` (the wrist centre's target) lies within FAMILY_TOL [m] of axis 1."""
-    _, axes = robot.chain.frame_batch_axes(np.zeros((1, robot.dof)), wrist.wrist_frame, 1)
-    axis, origin = axes[0][0][0], axes[0][1][0]
+
+    def line() -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        zero = np.zeros((1, robot.dof))
+        _, axes = robot.chain.frame_batch_axes(zero, wrist.wrist_frame, 1)
+        return axes[0][0][0], axes[0][1][0]
+
+    axis, origin = _cached(robot, ("axis 1",), line)
     return bool(np.linalg.norm(np.cross(point - origin, axis)) <= FAMILY_TOL)
 
 

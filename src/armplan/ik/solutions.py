@@ -54,11 +54,18 @@ def merge_duplicates(
     With ``score`` the best (lowest) row of each group is kept. Rows are compared as given:
     wrap them first (:func:`canonical`) where angles may differ by 2π.
     """
+    Q = np.asarray(Q, dtype=np.float64)
     order = np.argsort(score, kind="stable") if score is not None else np.arange(len(Q))
+    if len(Q) == 0:
+        return np.zeros(0, dtype=np.intp)
+    # all pairwise distances at once, then one pass in order: a kept row retires its group
+    distance = np.abs(Q[:, None, :] - Q[None, :, :]).max(axis=2)
+    alive = np.ones(len(Q), dtype=bool)
     kept: list[int] = []
-    for i in order:
-        if not kept or np.min(np.max(np.abs(Q[kept] - Q[i]), axis=1)) > tol:
-            kept.append(int(i))
+    for i in order.tolist():
+        if alive[i]:
+            kept.append(i)
+            alive &= distance[i] > tol
     return np.array(sorted(kept), dtype=np.intp)
 
 

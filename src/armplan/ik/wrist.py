@@ -46,7 +46,7 @@ def wrist_solutions(
     a4, a5, a6 = wrist.axes
     M = R_req @ wrist.rest.T  # (k, 3, 3): e^[a4]θ4 e^[a5]θ5 e^[a6]θ6
     d = M @ a6  # (k, 3): where axis 6 must point
-    cross = np.cross(a4, d)
+    cross = _cross(a4, d)
     delta = np.arctan2(np.linalg.norm(cross, axis=1), np.abs(d @ a4))
     singular = delta <= family_tol
     # subproblem 2: z = α a4 + β a5 ± γ (a4 × a5) with a4·z = x := a4·d, a5·z = y := a5·a6
@@ -55,7 +55,7 @@ def wrist_solutions(
     # (there 1 − x² loses all of them: δ = 1e-9 would give γ = 0, the wrong branch)
     c, y = float(a4 @ a5), float(a5 @ a6)
     x = d @ a4
-    n = np.cross(a4, a5)
+    n = _cross(a4, a5)
     alpha = (x - c * y) / (1.0 - c * c)
     beta = (y - c * x) / (1.0 - c * c)
     sine_sq = np.einsum("ij,ij->i", cross, cross)
@@ -86,7 +86,7 @@ def singular_distance(wrist: SphericalWrist, Q456: NDArray[np.float64]) -> NDArr
     θ5 turns it (θ4 turns both alike, θ6 neither)."""
     a4, a5, a6 = wrist.axes
     turned = _rotation(a5, Q456[:, 1]) @ a6
-    return np.asarray(np.arctan2(np.linalg.norm(np.cross(a4, turned), axis=1), np.abs(turned @ a4)))
+    return np.asarray(np.arctan2(np.linalg.norm(_cross(a4, turned), axis=1), np.abs(turned @ a4)))
 
 
 def _about(
@@ -96,7 +96,19 @@ def _about(
     ``v`` (m, 3), from their parts perpendicular to it."""
     u_p = u - np.outer(u @ axis, axis)
     v_p = v - np.outer(v @ axis, axis)
-    return np.arctan2(np.cross(u_p, v_p) @ axis, np.einsum("ij,ij->i", u_p, v_p))
+    return np.arctan2(_cross(u_p, v_p) @ axis, np.einsum("ij,ij->i", u_p, v_p))
+
+
+def _cross(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
+    """a × b over the last axis (rows broadcast), without numpy.cross's overhead."""
+    return np.stack(
+        [
+            a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
+            a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+            a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0],
+        ],
+        axis=-1,
+    )
 
 
 def _rotation(axis: NDArray[np.float64], angles: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -109,5 +121,5 @@ def _rotation(axis: NDArray[np.float64], angles: NDArray[np.float64]) -> NDArray
 def _perpendicular(axis: NDArray[np.float64]) -> NDArray[np.float64]:
     """A unit vector perpendicular to the unit ``axis``."""
     other = np.eye(3)[int(np.argmin(np.abs(axis)))]
-    u = np.cross(axis, other)
+    u = _cross(axis, other)
     return np.asarray(u / np.linalg.norm(u))
