@@ -93,8 +93,9 @@ class LOSTrace:
             "budget" (``max_steps`` steps taken), "timeout".
         path: the points it stood on, start first (and the goal last when solved).
         reason: a sentence on why it stopped.
-        batches: the candidate segments tested, batch by batch, as (origins (m, dof),
-            displacements (m, dof), free (m,)); :meth:`segments` joins them.
+        batches: the candidate segments tested, in order, as (origins (m, dof),
+            displacements (m, dof), free (m,)) per batched call (per slice of the compiled
+            grid walk); :meth:`segments` joins them.
     """
 
     status: str = "timeout"
@@ -138,10 +139,12 @@ def los_search(
 ) -> LOSTrace:
     """Walk from ``start`` towards ``goal`` with the LOS ``variant`` (one of
     :data:`LOS_VARIANTS`, see the module doc) on ``checker``'s validity; ``stop()`` is polled
-    every step (a time limit). LOSnD's and LOS*'s candidate segments reach ``lookahead``
-    steps ahead (or to the goal's distance, if nearer). With ``patience``, the walk also stops
-    ("stalled") when that many steps have not brought it half a step nearer the goal than it
-    has been. Raises InvalidArgumentError for a bad variant or parameter."""
+    every step and between candidate batches (a time limit; published LOS on a grid checker
+    polls between slices of :data:`SLICE` tested segments). LOSnD's and LOS*'s candidate
+    segments reach ``lookahead`` steps ahead (or to the goal's distance, if nearer). With
+    ``patience``, the walk also stops ("stalled") when that many steps have not brought it
+    half a step nearer the goal than it has been. Raises InvalidArgumentError for a bad variant
+    or parameter."""
     if variant not in LOS_VARIANTS:
         raise InvalidArgumentError(
             f"unknown LOS variant {variant!r}; variants: {', '.join(LOS_VARIANTS)}"

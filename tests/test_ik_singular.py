@@ -76,9 +76,11 @@ def test_next_to_the_wrist_singularity(irb120, theta5):
     for _ in range(20):
         q = irb120.random_configuration(rng)
         q[4] = theta5
-        wrist = 1e-6 + 1e-12 / max(theta5, 1e-300)
-        sir, opw = _check(irb120, q, np.array([1e-6, 1e-6, 1e-6, wrist, 1e-6, wrist]))
         singular = theta5 <= 1e-10
+        # isolated: θ4, θ6 known to ~1e-15/θ5; a family: members compared as they are, or
+        # through the reported family (its joints, sign and value)
+        wrist = 1e-6 if singular else 1e-6 + 1e-12 / theta5
+        sir, opw = _check(irb120, q, np.array([1e-6, 1e-6, 1e-6, wrist, 1e-6, wrist]))
         assert bool(sir.families) == singular and bool(opw.families) == singular
 
 

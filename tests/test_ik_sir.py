@@ -243,4 +243,6 @@ def test_the_compiled_arm_newton_finds_what_the_numpy_path_finds(irb120):
         slow = ik.solve(irb120, target, solver="sir", seed=i, arm_kernel=False)
         assert fast.status == slow.status == "solved"
         assert len(fast.solutions) == len(slow.solutions), i
-        assert _missing(slow.solutions, fast.solutions) == 0, i
+        # next to the elbow the two branches 2e-6 apart are one solution: either may be kept
+        gaps = [np.abs(fast.solutions - s).max(axis=1).min() for s in slow.solutions]
+        assert max(gaps) <= 2e-5, (i, max(gaps))

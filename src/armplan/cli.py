@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import ast
 import json
+import math
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -150,7 +151,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
                         {
                             "joints": list(f.joints),
                             "sign": f.sign,
-                            "value": f.value,
+                            "value": None if math.isnan(f.value) else f.value,
                             "description": f.description,
                         }
                         for f in result.families
@@ -246,6 +247,12 @@ def cmd_bench(args: argparse.Namespace) -> int:
     robot = _robot(args)
     if args.bench == "ik" and args.vs:
         from .bench.ik_vs import VsConfig, format_vs_report, run_vs_tracik
+
+        if args.option or args.solver != "clik":
+            raise InvalidArgumentError(
+                "--vs tracik times SIR with its defaults against TRAC-IK: drop --solver and "
+                "--option"
+            )
 
         record = run_vs_tracik(
             robot, VsConfig(args.robot, args.n, args.seeds, args.seed), progress=not args.quiet

@@ -46,6 +46,10 @@ class VsConfig:
     seeds: int = 20
     seed: int = 0
 
+    def __post_init__(self) -> None:
+        if self.n < 1 or self.seeds < 1:
+            raise InvalidArgumentError(f"n and seeds must be >= 1, got {self.n}, {self.seeds}")
+
 
 def _tracik(robot: Robot) -> tuple[Any, Any]:
     """The ``pytracik`` module and a solver for ``robot``'s chain (root link → end effector)."""
@@ -53,7 +57,7 @@ def _tracik(robot: Robot) -> tuple[Any, Any]:
         import pytracik
     except ImportError:
         raise MissingDependencyError(
-            "bench ik --vs tracik needs pytracik: pip install 'armplan[bench]'"
+            "the TRAC-IK comparison needs pytracik: pip install 'armplan[bench]'"
         ) from None
     root = next(f.name for f in robot.model.frames if f.type == pin.FrameType.BODY)
     solver = pytracik.TRAC_IK(
@@ -74,8 +78,6 @@ def _tracik(robot: Robot) -> tuple[Any, Any]:
 
 def run_vs_tracik(robot: Robot, config: VsConfig, progress: bool = False) -> dict[str, Any]:
     """Run the comparison (see the module doc) and return the JSON-ready record."""
-    if config.n < 1 or config.seeds < 1:
-        raise InvalidArgumentError(f"n and seeds must be >= 1, got {config.n}, {config.seeds}")
     kind = oracle_kind(robot)
     if kind is None:
         raise InvalidArgumentError(f"no reference solution set for {robot.name!r}")
@@ -83,6 +85,10 @@ def run_vs_tracik(robot: Robot, config: VsConfig, progress: bool = False) -> dic
     targets_q = robot.random_configurations(config.n, np.random.default_rng([config.seed, 0]))
     sir_rng = np.random.default_rng([config.seed, 1])
     seed_rng = np.random.default_rng([config.seed, 2])
+    # untimed: numba's kernels load (or compile, on a fresh install) on SIR's first solve
+    warm = robot.fk(targets_q[0])
+    ik.solve(robot, warm, solver="sir", seed=0)
+    pytracik.ik(solver, targets_q[0], *warm.position, *warm.quaternion_wxyz[[1, 2, 3, 0]])
     rows: list[dict[str, float]] = []
     bar = Progress(config.n, f"bench ik {config.robot}: sir vs tracik", progress)
     interrupted = False

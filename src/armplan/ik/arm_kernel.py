@@ -23,7 +23,28 @@ from numpy.typing import NDArray
 from ..robot.model import Robot
 from .structure import SphericalWrist
 
-__all__ = ["ArmChain", "arm_chain", "arm_newton"]
+__all__ = ["NEWTON", "ArmChain", "arm_chain", "arm_newton"]
+
+
+@dataclass(frozen=True)
+class NewtonRules:
+    """The arm Newton's constants, for both paths (the kernel reads them as compile-time
+    constants): a step is slow when it keeps more than ``slow`` of the residual norm; a row
+    switches to Levenberg–Marquardt at its first slow step, with λ = ``damping``·|e|² +
+    ``floor``, and stops after ``stalls`` slow LM steps, below ``rounding`` [m], or after
+    ``iterations``."""
+
+    slow: float = 0.9
+    stalls: int = 3
+    rounding: float = 1e-15
+    damping: float = 1e-3
+    floor: float = 1e-12
+    iterations: int = 40
+
+
+NEWTON = NewtonRules()
+_SLOW, _STALLS, _ROUNDING = NEWTON.slow, NEWTON.stalls, NEWTON.rounding
+_DAMPING, _FLOOR = NEWTON.damping, NEWTON.floor
 
 
 @dataclass(frozen=True)
@@ -216,11 +237,11 @@ def _newton_kernel(
         for _ in range(iterations):
             _residual(chain, goal, x, work, e, J)
             new = np.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
-            slow = new > 0.9 * previous
+            slow = new > _SLOW * previous
             stalls = stalls + 1 if (slow and damped) else 0
             damped = damped or slow
             previous = new
-            if not (new >= 1e-15 and stalls < 3):
+            if not (new >= _ROUNDING and stalls < _STALLS):
                 break
             ok = False
             if not damped:
@@ -228,7 +249,7 @@ def _newton_kernel(
                 if not ok:
                     damped = True
             if damped:
-                lam = 1e-3 * new * new + 1e-12
+                lam = _DAMPING * new * new + _FLOOR
                 for r in range(3):
                     g[r] = J[0, r] * e[0] + J[1, r] * e[1] + J[2, r] * e[2]
                     for c in range(3):

@@ -19,9 +19,12 @@ from ..pose import Pose
 from ..robot.model import Robot
 from .base import SolutionFamily
 
-__all__ = ["RANK_TOL", "find_families", "null_pairs", "shoulder_families"]
+__all__ = ["RANK_TOL", "SHOULDER_TOL", "find_families", "null_pairs", "shoulder_families"]
 
 RANK_TOL = 1e-7  # smallest/largest singular value below this: singular
+# [m] the wrist centre this close to axis 1: θ1 is free (a family); rotating θ1 then moves it
+# by at most twice this, a fifth of the solvers' 1e-9 FK check
+SHOULDER_TOL = 1e-10
 
 
 def null_pairs(J: NDArray[np.float64]) -> list[tuple[int, int, int] | None]:

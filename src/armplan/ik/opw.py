@@ -13,7 +13,7 @@ Next to the wrist singularity the rule of :mod:`armplan.ik.wrist` holds: a branc
 atan2 of terms of size ~θ5: known to ~1e-16/θ5 rad, the pose to rounding); at or below it the
 branch is put on the singular set (θ5 = 0, θ4 = 0, θ6 from the rest) and reported as a family
 θ4 + θ6 = const (:func:`~armplan.ik.families.find_families`, members spread inside the limits).
-The shoulder likewise: with the wrist centre within ``singular_tol`` [m] of axis 1 (b = 0), θ1
+The shoulder likewise: with the wrist centre within ``shoulder_tol`` [m] of axis 1 (b = 0), θ1
 is free and the branches of ``family_members`` azimuths over its limits are reported as
 families (:func:`~armplan.ik.families.shoulder_families`).
 The candidates (2π copies included) are checked by one batched FK call.
@@ -31,7 +31,7 @@ from ..errors import InvalidArgumentError
 from ..pose import Pose
 from ..robot.opw import OPWParameters
 from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
-from .families import find_families, shoulder_families
+from .families import SHOULDER_TOL, find_families, shoulder_families
 from .refine import pose_errors_batch, refine_batch
 from .solutions import merge_duplicates, periodic_copies
 from .wrist import FAMILY_TOL
@@ -49,6 +49,7 @@ REACH_TOL = 1e-9
 class OPWOptions:
     """Options of the ``"opw"`` solver: ``verify_tol`` [m and rad] for the FK check,
     ``singular_tol`` [rad]: |θ5| at or below it is a family (see the module doc),
+    ``shoulder_tol`` [m]: the wrist centre this close to axis 1 makes θ1 free,
     ``family_members``: representatives per family, ``duplicate_tol`` [rad]: arm solutions
     (joints 1-3) and then solutions closer than this in every joint are one, as in SIR (next
     to the elbow singularity the two elbow branches come closer than that: the lower-residual
@@ -56,12 +57,16 @@ class OPWOptions:
 
     verify_tol: float = 1e-9
     singular_tol: float = FAMILY_TOL
+    shoulder_tol: float = SHOULDER_TOL
     family_members: int = 8
     duplicate_tol: float = 1e-5
 
     def __post_init__(self) -> None:
-        if not (self.verify_tol > 0 and self.singular_tol > 0 and self.duplicate_tol > 0):
-            raise InvalidArgumentError("verify_tol, singular_tol and duplicate_tol must be > 0")
+        tolerances = (self.verify_tol, self.singular_tol, self.shoulder_tol, self.duplicate_tol)
+        if not all(t > 0 for t in tolerances):
+            raise InvalidArgumentError(
+                "verify_tol, singular_tol, shoulder_tol and duplicate_tol must be > 0"
+            )
         if int(self.family_members) < 1:
             raise InvalidArgumentError(f"family_members must be >= 1, got {self.family_members}")
 
@@ -152,7 +157,7 @@ def _on_axis_1(params: OPWParameters, target: Pose, tol: float) -> bool:
 
 
 def _branches(
-    robot, target: Pose, singular_tol: float, members: int = 8
+    robot, target: Pose, singular_tol: float, members: int = 8, shoulder_tol: float = SHOULDER_TOL
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """The analytic branches (k, 6) and their FK position and rotation errors (k,), those off
     the wrist's singular set and off by more than 1e-12 polished by two Gauss–Newton steps:
@@ -160,7 +165,7 @@ def _branches(
     folded), where the closed form alone left FK residuals up to 2e-9 m (θ3 within 1e-7 rad
     of the stretched arm: every branch failed the 1e-9 check); after the polish they are at
     rounding level."""
-    if _on_axis_1(robot.opw, target, singular_tol):  # θ1 free: ``members`` azimuths
+    if _on_axis_1(robot.opw, target, shoulder_tol):  # θ1 free: ``members`` azimuths
         sign, offset = robot.opw.signs[0], robot.opw.offsets[0]
         azimuths = np.linspace(robot.lower[0], robot.upper[0], members) * sign - offset
         branches = np.concatenate(
@@ -202,7 +207,9 @@ def solve_opw(problem: IKProblem, opts: OPWOptions) -> IKResult:
             f"solver 'opw' needs OPW parameters for base → tool0; robot {robot.name!r} "
             f"{'has none' if robot.opw is None else 'has them for tool0 only'}"
         )
-    branches, pos, rot = _branches(robot, target, opts.singular_tol, opts.family_members)
+    branches, pos, rot = _branches(
+        robot, target, opts.singular_tol, opts.family_members, opts.shoulder_tol
+    )
     good = (pos <= opts.verify_tol) & (rot <= opts.verify_tol)
     # 2π copies reproduce their branch's pose: they share its errors
     kept, source = periodic_copies(robot, branches[good])
@@ -229,7 +236,7 @@ def solve_opw(problem: IKProblem, opts: OPWOptions) -> IKResult:
     theta5 = Q[:, 4] * robot.opw.signs[4] - robot.opw.offsets[4]
     singular = np.abs(np.sin(theta5)) <= opts.singular_tol
     families: tuple = ()
-    if _on_axis_1(robot.opw, target, opts.singular_tol):
+    if _on_axis_1(robot.opw, target, opts.shoulder_tol):
         families = shoulder_families(Q)
     elif singular.any():
         families, Q = find_families(

@@ -54,11 +54,11 @@ class SIROptions:
     """Options of the ``"sir"`` solver.
 
     Attributes:
-        schedule: divisions per side at each level of each 3-D wrist-partitioned filter.
+        schedule: divisions per side at each level of the wrist-partitioned arm's 3-D filter.
             Default (12,): the level-0 grid is cached per robot, so one fine level costs
             less than several coarse ones (measured on 300–1,000 IRB 120 poses: (12,) 100 %
             recall at ~4.5–5 ms; (8, 3) 100 % at ~6 ms; (6, 4, 2) 100 % at ~8 ms; (10,) 99.7 %).
-        draws: resampling draws per filter at each level (how many cells may survive);
+        draws: resampling draws at each level of that filter (how many cells may survive);
             (64,) with (12,); 24 at level 0 of (8, 3) lost 0.3 % of the solutions.
         generic_schedule, generic_draws: the same for the all-joint filter (UR5, Panda, ...);
             default (6, 2, 2) / (256, 8, 4) up to 6 joints, (4, 2) / (1024, 4) beyond (a
@@ -221,7 +221,7 @@ def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
             stats,
             levels=found.levels,
         )
-    if found.refined:  # the wrist path refines its two halves itself
+    if found.refined:  # the wrist path's solutions are exact already (arm Newton, wrist solved)
         batch = robot.fk_batch(Q, frame)
         pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
         converged = (pos <= opts.position_tol) & (rot <= opts.rotation_tol)

@@ -1,8 +1,10 @@
-"""The searches of the SIR solver: wrist-partitioned (two 3-D filters) and generic (all joints).
+"""The searches of the SIR solver: wrist-partitioned (a 3-D filter for the arm, then the wrist
+in closed form) and generic (one filter over all joints).
 
-Each returns candidate configurations (c, dof), roughly located (to a cell of the last
-level), plus the filter statistics and the number of particle evaluations. Refinement,
-merging and checks happen in :mod:`armplan.ik.sir`.
+Each returns candidate configurations (c, dof) with the filter statistics and the number of
+particle evaluations. The wrist-partitioned search returns exact solutions (its arm refined
+by Newton, its wrist solved); the generic and uniform ones return estimates located to a
+cell of the last level, which :mod:`armplan.ik.sir` refines. Merging and checks happen there.
 """
 
 from __future__ import annotations
@@ -17,11 +19,12 @@ from numpy.typing import NDArray
 
 from ..pose import Pose
 from ..robot.model import Robot
-from .arm_kernel import arm_chain, arm_newton
+from .arm_kernel import NEWTON, arm_chain, arm_newton
+from .families import SHOULDER_TOL
 from .grid_filter import LevelStats, cluster_estimates, grid_filter
 from .solutions import canonical, merge_duplicates, search_bounds
 from .structure import SphericalWrist
-from .wrist import FAMILY_TOL, wrist_solutions
+from .wrist import wrist_solutions
 
 __all__ = ["Candidates", "generic_search", "uniform_search", "wrist_search"]
 
@@ -57,13 +60,13 @@ def _newton3(
     X: NDArray[np.float64],
     lo: NDArray[np.float64],
     hi: NDArray[np.float64],
-    iterations: int = 40,
+    iterations: int = NEWTON.iterations,
 ) -> tuple[NDArray, NDArray]:
     """Newton on 3 joints for many rows at once: ``residual(X_rows, rows) -> (e (m, 3),
     J (m, 3, 3))`` with ``de = -J dX``. Each row takes Gauss–Newton steps on the square system
     (``J dX = e``: J's conditioning, not JᵀJ's, so a row 1e-9 m from the shoulder's singular
     axis still converges); a row whose step cut its residual by less than 10 % switches to
-    Levenberg–Marquardt steps, ``(JᵀJ + λI) dX = Jᵀe`` with ``λ = 1e-3·|e|² + 1e-12``, which
+    Levenberg–Marquardt steps, ``(JᵀJ + λI) dX = Jᵀe`` (constants: :data:`NEWTON`), which
     settle on the nearest point where no exact solution exists by rounding (the arm stretched
     just beyond its reach), where Gauss–Newton steps oscillate. Rows stop at 1e-15 (rounding)
     or after 3 slow LM steps. Returns the rows (c, 3) and their residual norms (c,)."""
@@ -75,25 +78,24 @@ def _newton3(
     for _ in range(iterations):
         e, J = residual(X[active], active)
         new = np.linalg.norm(e, axis=1)
-        slow = new > 0.9 * err[active]
+        slow = new > NEWTON.slow * err[active]
         stalls[active] = np.where(slow & damped[active], stalls[active] + 1, 0)
         damped[active] |= slow
         err[active] = new
-        go = (new >= 1e-15) & (stalls[active] < 3)
+        go = (new >= NEWTON.rounding) & (stalls[active] < NEWTON.stalls)
         if not np.any(go):
             break
         active, e, J = active[go], e[go], J[go]
         dX = np.empty((len(active), 3))
         plain = ~damped[active]
+        exact = plain & (np.linalg.det(J) == 0.0)  # rows exactly on a singular set
+        damped[active[exact]] = True
+        plain &= ~exact
         if plain.any():
-            try:
-                dX[plain] = np.linalg.solve(J[plain], e[plain][:, :, None])[:, :, 0]
-            except np.linalg.LinAlgError:  # a row exactly on a singular set
-                damped[active[plain]] = True
-                plain[:] = False
+            dX[plain] = np.linalg.solve(J[plain], e[plain][:, :, None])[:, :, 0]
         if (~plain).any():
             Jd, ed = J[~plain], e[~plain]
-            lam = 1e-3 * err[active[~plain]] ** 2 + 1e-12
+            lam = NEWTON.damping * err[active[~plain]] ** 2 + NEWTON.floor
             A = np.transpose(Jd, (0, 2, 1)) @ Jd + lam[:, None, None] * np.eye(3)
             dX[~plain] = np.linalg.solve(A, np.einsum("nji,nj->ni", Jd, ed)[:, :, None])[:, :, 0]
         dX *= np.minimum(1.0, MAX_STEP / np.maximum(np.abs(dX).max(axis=1), 1e-300))[:, None]
@@ -112,7 +114,9 @@ def _refine_point(
     by the compiled :mod:`armplan.ik.arm_kernel` or, without ``kernel``, :func:`_newton3`."""
     lo, hi = _arm_window(robot)
     if kernel:
-        return arm_newton(arm_chain(robot, wrist), target_point, Q3, lo, hi, 40, MAX_STEP)
+        return arm_newton(
+            arm_chain(robot, wrist), target_point, Q3, lo, hi, NEWTON.iterations, MAX_STEP
+        )
     return _newton3(_arm_residual(robot, wrist, target_point), Q3, lo, hi)
 
 
@@ -151,9 +155,11 @@ def _partners(
     wrist: SphericalWrist,
     target_point: NDArray[np.float64],
     Q3: NDArray[np.float64],
+    residual: NDArray[np.float64],
     kernel: bool = True,
-) -> NDArray[np.float64]:
-    """``Q3`` (c, 3) with the solutions found next to those near a singular set of the arm.
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """``Q3`` (c, 3) and its ``residual`` (c,) with the solutions found next to those near a
+    singular set of the arm, and theirs.
 
     Two solutions on either side of a fold of the arm's map (the two elbow branches of an
     almost stretched arm) can lie in one filter cell, which yields one candidate: the other
@@ -163,23 +169,23 @@ def _partners(
     linearly to 0 at the fold, t_s = −σ_min / (dσ_min/dt), so Newton starts from
     ``x + 2 t_s v`` (the slope by a finite difference of :data:`FOLD_PROBE`), and from
     :data:`PARTNER_STEPS` each way for partners the linear model misplaces."""
-    residual = _arm_residual(robot, wrist, target_point)
-    _, J = residual(Q3, np.arange(len(Q3)))
+    arm = _arm_residual(robot, wrist, target_point)
+    _, J = arm(Q3, np.arange(len(Q3)))
     # screen: σ_min < 0.1 σ_max implies |det J| = σ1σ2σ3 < 0.1 σ_max³ <= 0.1 |J|_F³, so only
     # the rows failing that bound can be near a singular set and get an SVD
     frobenius = np.sqrt(np.einsum("nij,nij->n", J, J))
     maybe = np.flatnonzero(np.abs(np.linalg.det(J)) <= NEAR_SINGULAR * frobenius**3)
     if len(maybe) == 0:
-        return Q3
+        return Q3, residual
     _, sv_maybe, Vt_maybe = np.linalg.svd(J[maybe])
     close = sv_maybe[:, -1] < NEAR_SINGULAR * sv_maybe[:, 0]
     near = maybe[close]
     if len(near) == 0:
-        return Q3
+        return Q3, residual
     sv = np.zeros((len(Q3), 3))
     sv[near] = sv_maybe[close]
     v = Vt_maybe[close, -1, :]
-    _, J_probe = residual(Q3[near] + FOLD_PROBE * v, near)
+    _, J_probe = arm(Q3[near] + FOLD_PROBE * v, near)
     slope = (np.linalg.svd(J_probe, compute_uv=False)[:, -1] - sv[near, -1]) / FOLD_PROBE
     mirror = np.clip(-2.0 * sv[near, -1] / np.where(slope == 0, np.inf, slope), -1.0, 1.0)
     steps = np.concatenate([PARTNER_STEPS, -np.asarray(PARTNER_STEPS)])
@@ -190,7 +196,8 @@ def _partners(
         ]
     )
     found, err = _refine_point(robot, wrist, target_point, seeds, kernel)
-    return np.concatenate([Q3, found[err < ARM_TOL]])
+    good = err < ARM_TOL
+    return np.concatenate([Q3, found[good]]), np.concatenate([residual, err[good]])
 
 
 def _octants(X: NDArray[np.float64], cell: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -227,11 +234,12 @@ def wrist_search(
     orientation in closed form for each arm solution (:mod:`armplan.ik.wrist`).
 
     The shoulder's singular set, decided as the wrist's: with the wrist centre at most
-    :data:`~armplan.ik.wrist.FAMILY_TOL` [m] from axis 1, θ1 is free; each distinct (θ2, θ3)
+    :data:`SHOULDER_TOL` [m] from axis 1, θ1 is free; each distinct (θ2, θ3)
     then gives ``members`` values of θ1 spread over its limits, the wrist solved for each
     (``shoulder`` is set: the caller reports them as families). Farther from the axis the
     solutions are isolated, θ1 known to ~1e-15 m / the distance. Arm solutions closer than
-    ``merge`` (SIR's ``duplicate_tol``) in every joint are one: 1e-9 m from axis 1, two
+    ``merge`` (SIR's ``duplicate_tol``) in every joint are one, the lowest-residual one kept,
+    as in OPW: 1e-9 m from axis 1, two
     Newton rows ended 1.3e-6 rad apart in θ1 (rounding), and their wrists 1.02e-5 apart."""
     lo, hi = search_bounds(robot)
     w_local = wrist.point_in_wrist_frame
@@ -276,35 +284,35 @@ def wrist_search(
         evaluations += 10 * len(Q3)
         if np.any(residual < np.inf):
             best[:3] = Q3[int(np.argmin(residual))]
-        Q3 = Q3[residual < ARM_TOL]
+        Q3, residual = Q3[residual < ARM_TOL], residual[residual < ARM_TOL]
         if len(Q3):
-            Q3 = _partners(robot, wrist, goal, Q3, arm_kernel)
+            Q3, residual = _partners(robot, wrist, goal, Q3, residual, arm_kernel)
+    else:
+        residual = np.zeros(len(Q3))
     if len(Q3) == 0:
         return Candidates(np.empty((0, robot.dof)), arm.levels, evaluations, best_q=best)
     padded = np.zeros((len(Q3), robot.dof))
     padded[:, :3] = Q3
     shoulder = refine and _on_axis_1(robot, wrist, goal)
     if shoulder:  # any θ1 will do: one per (θ2, θ3), then spread
-        distinct = Q3[merge_duplicates(canonical(robot, padded)[:, 1:3], merge)]
+        distinct = Q3[merge_duplicates(canonical(robot, padded)[:, 1:3], merge, residual)]
         spread = np.linspace(robot.lower[0], robot.upper[0], members)
         Q3 = np.repeat(distinct, members, axis=0)
         Q3[:, 0] = np.tile(spread, len(distinct))
     else:
-        Q3 = Q3[merge_duplicates(canonical(robot, padded)[:, :3], merge)]
+        Q3 = Q3[merge_duplicates(canonical(robot, padded)[:, :3], merge, residual)]
 
     padded = np.zeros((len(Q3), robot.dof))
     padded[:, :3] = Q3
     R_pre = robot.chain.frame_batch(padded, wrist.wrist_frame).rotation
     R_req = np.transpose(R_pre, (0, 2, 1)) @ target.rotation
-    Q456, problems, _ = wrist_solutions(wrist, R_req)
-    if len(Q456):
-        best[3:] = Q456[0]
+    Q456, problems = wrist_solutions(wrist, R_req)
     Q = np.concatenate([Q3[problems], Q456], axis=1)
     return Candidates(Q, arm.levels, evaluations, refined=refine, best_q=best, shoulder=shoulder)
 
 
 def _on_axis_1(robot: Robot, wrist: SphericalWrist, point: NDArray[np.float64]) -> bool:
-    """Whether ``point`` (the wrist centre's target) lies within FAMILY_TOL [m] of axis 1."""
+    """Whether ``point`` (the wrist centre's target) lies within SHOULDER_TOL [m] of axis 1."""
 
     def line() -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         zero = np.zeros((1, robot.dof))
@@ -312,7 +320,7 @@ def _on_axis_1(robot: Robot, wrist: SphericalWrist, point: NDArray[np.float64]) 
         return axes[0][0][0], axes[0][1][0]
 
     axis, origin = _cached(robot, ("axis 1",), line)
-    return bool(np.linalg.norm(np.cross(point - origin, axis)) <= FAMILY_TOL)
+    return bool(np.linalg.norm(_cross_rows((point - origin)[None], axis[None])) <= SHOULDER_TOL)
 
 
 _CACHE: weakref.WeakKeyDictionary[Robot, dict[tuple, Any]] = weakref.WeakKeyDictionary()

@@ -39,10 +39,10 @@ FAMILY_TOL = 1e-10  # [rad] at or below this distance from the singular set, a f
 
 def wrist_solutions(
     wrist: SphericalWrist, R_req: NDArray[np.float64], family_tol: float = FAMILY_TOL
-) -> tuple[NDArray[np.float64], NDArray[np.intp], NDArray[np.bool_]]:
-    """The wrist angles (m, 3) reaching each required rotation of ``R_req`` (k, 3, 3), the row
-    of ``R_req`` each answers (m,), and which are family members (m,) (see the module doc).
-    Angles are in (-π, π]; limits are applied by the caller."""
+) -> tuple[NDArray[np.float64], NDArray[np.intp]]:
+    """The wrist angles (m, 3) reaching each required rotation of ``R_req`` (k, 3, 3) and the
+    row of ``R_req`` each answers (m,) (see the module doc; :func:`singular_distance` tells
+    the family members). Angles are in (-π, π]; limits are applied by the caller."""
     a4, a5, a6 = wrist.axes
     M = R_req @ wrist.rest.T  # (k, 3, 3): e^[a4]θ4 e^[a5]θ5 e^[a6]θ6
     d = M @ a6  # (k, 3): where axis 6 must point
@@ -78,7 +78,7 @@ def wrist_solutions(
     rest = np.transpose(R45, (0, 2, 1)) @ M[row]  # e^[a6]θ6
     u = _perpendicular(a6)
     theta6 = _about(a6, np.broadcast_to(u, z.shape), rest @ u)
-    return np.stack([theta4, theta5, theta6], axis=1), row.astype(np.intp), singular[row]
+    return np.stack([theta4, theta5, theta6], axis=1), row.astype(np.intp)
 
 
 def singular_distance(wrist: SphericalWrist, Q456: NDArray[np.float64]) -> NDArray[np.float64]:

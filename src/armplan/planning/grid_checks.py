@@ -115,11 +115,11 @@ class GridChecker(Checker):
 
 @numba.njit(cache=True, nogil=True)
 def _segments_kernel(blocked, clearance, shape, wrap, lower, cell, A, D, first):
-    """:func:`supercover` of each segment, walked from its start (grid line crossings in the
-    order the segment meets them, as a DDA does) and looked up cell by cell until a blocked
-    one: the free flags (m,) (with ``first``, rows after the first free one read False) and
-    the number of cells looked up. The crossing parameters are computed as in
-    :func:`supercover`, so the cells and the verdicts are the same."""
+    """:func:`segment_free` for each segment (its supercover walked from its start, jumping
+    over free space by the clearance, until a blocked cell): the free flags (m,) (with
+    ``first``, rows after the first free one read False) and the number of cells looked up.
+    The crossing parameters are computed as in :func:`supercover`, so the verdicts are the
+    same."""
     m, dof = A.shape
     free = np.zeros(m, np.bool_)
     looked = 0
