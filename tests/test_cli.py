@@ -685,3 +685,19 @@ def test_bench_ik_against_tracik_pose_by_pose(capsys, tmp_path):
     assert figures["ratio_of_medians"] == pytest.approx(
         figures["sir_time_median_s"] / figures["tracik_time_median_s"]
     )
+
+
+def test_bench_ik_against_tracik_refuses_what_it_would_ignore(capsys, monkeypatch):
+    """``--vs tracik`` times SIR with its defaults: --option or --solver is an error naming
+    them; a bad size and a missing pytracik get their own messages."""
+    from armplan.bench.ik_vs import VsConfig, run_vs_tracik
+
+    code, _, err = run(capsys, "bench", "ik", "--vs", "tracik", "--option", "kappa=0.3")
+    assert code == 2 and "drop --solver and --option" in err
+    code, _, err = run(capsys, "bench", "ik", "--vs", "tracik", "--solver", "sir")
+    assert code == 2 and "drop --solver and --option" in err
+    with pytest.raises(armplan.InvalidArgumentError, match="n and seeds must be >= 1"):
+        VsConfig("irb120", n=0)
+    monkeypatch.setitem(sys.modules, "pytracik", None)  # import now raises ImportError
+    with pytest.raises(armplan.errors.MissingDependencyError, match=r"armplan\[bench\]"):
+        run_vs_tracik(armplan.load_robot("irb120"), VsConfig("irb120", n=1))

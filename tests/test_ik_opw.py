@@ -55,3 +55,10 @@ def test_out_of_reach_is_unreachable(irb120):
 def test_opw_needs_parameters(ur5):
     with pytest.raises(armplan.InvalidArgumentError, match="OPW parameters"):
         ik.solve(ur5, ur5.fk(np.zeros(6)), solver="opw")
+
+
+def test_opw_tolerance_options_are_checked(irb120):
+    target = irb120.fk(np.zeros(6))
+    for name in ("verify_tol", "singular_tol", "shoulder_tol", "duplicate_tol"):
+        with pytest.raises(armplan.InvalidArgumentError, match="shoulder_tol and duplicate_tol"):
+            ik.solve(irb120, target, solver="opw", **{name: 0.0})
