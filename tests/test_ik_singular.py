@@ -187,3 +187,26 @@ def test_the_regression_set_of_the_2000_hardest_poses(irb120):
         missing += len(reference) - matched(irb120, reference, found.solutions, "opw")
         extra += len(found.solutions) - matched(irb120, found.solutions, reference, "opw")
     assert missing == 0 and extra == 0, (missing, extra)
+
+
+def test_a_cell_whose_newton_row_walks_off_is_searched_again(irb120):
+    """A filter cell by θ1's lower limit held the solution θ = (-2.854, 0.318, -1.919) of
+    the arm; Newton from the cell's estimate walked 3.1 rad to another solution, and only a
+    stalled row's restarts had found the first. Cells no arm solution explains are now
+    searched from their octants (``sir_search._explained``)."""
+    q = np.array(
+        [
+            0.287786481134,
+            0.299297128935,
+            -1.919359884862,
+            0.8942214751,
+            -1.99153783533,
+            -3.37102122224,
+        ]
+    )
+    target = irb120.fk(q)
+    reference = ik.solve(irb120, target, solver="opw").solutions
+    for kernel in (True, False):
+        found = ik.solve(irb120, target, solver="sir", seed=2246, arm_kernel=kernel)
+        assert len(reference) == 15
+        assert matched(irb120, reference, found.solutions, "opw") == len(reference), kernel

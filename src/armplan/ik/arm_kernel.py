@@ -1,12 +1,13 @@
 """The arm half of a wrist-partitioned SIR solve (joints 1–3 placing the wrist centre) as one
-numba kernel: the wrist centre's FK, its 3×3 Jacobian and the Newton iterations of
-:func:`~armplan.ik.sir_search._newton3`, row by row.
+numba kernel: the wrist centre's FK, its 3×3 Jacobian and the iterations of
+:func:`armplan.ik.lm.minimise` with ``gauss_newton=True`` and the rules :data:`~armplan.ik.lm.LM`,
+row by row.
 
 Why a kernel: the numpy path walks the generic chain (:meth:`Chain.frame_batch_axes`) and
 takes a dozen small array calls per Newton round, ~18 rounds a pose; its cost is the calls,
 not the arithmetic. The kernel does the same iterations — Gauss–Newton on the square system,
-Levenberg–Marquardt once a step cuts the residual by less than 10 %, the same caps, clipping
-and stopping rules — with the chain's joint placements unrolled once per robot
+Levenberg–Marquardt from the first slow step, the same caps, clipping and stopping rules —
+with the chain's joint placements unrolled once per robot
 (:func:`arm_chain`). ``SIROptions(arm_kernel=False)`` keeps the numpy path, which ``bench ik``
 can time beside it (``--option arm_kernel=0``); a test checks both reach the same solutions.
 """
@@ -21,30 +22,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..robot.model import Robot
+from .lm import LM
 from .structure import SphericalWrist
 
-__all__ = ["NEWTON", "ArmChain", "arm_chain", "arm_newton"]
+__all__ = ["ITERATIONS", "ROUNDING", "ArmChain", "arm_chain", "arm_newton"]
 
 
-@dataclass(frozen=True)
-class NewtonRules:
-    """The arm Newton's constants, for both paths (the kernel reads them as compile-time
-    constants): a step is slow when it keeps more than ``slow`` of the residual norm; a row
-    switches to Levenberg–Marquardt at its first slow step, with λ = ``damping``·|e|² +
-    ``floor``, and stops after ``stalls`` slow LM steps, below ``rounding`` [m], or after
-    ``iterations``."""
-
-    slow: float = 0.9
-    stalls: int = 3
-    rounding: float = 1e-15
-    damping: float = 1e-3
-    floor: float = 1e-12
-    iterations: int = 40
-
-
-NEWTON = NewtonRules()
-_SLOW, _STALLS, _ROUNDING = NEWTON.slow, NEWTON.stalls, NEWTON.rounding
-_DAMPING, _FLOOR = NEWTON.damping, NEWTON.floor
+ROUNDING = 1e-15  # [m] an arm row stops once its wrist centre is this close (rounding)
+ITERATIONS = 40  # Newton steps per arm row at most
+_SLOW, _STALLS, _DAMPING, _FLOOR, _MAX_STEP = LM.slow, LM.stalls, LM.damping, LM.floor, LM.max_step
 
 
 @dataclass(frozen=True)
@@ -88,11 +74,9 @@ def arm_newton(
     X: NDArray[np.float64],
     lo: NDArray[np.float64],
     hi: NDArray[np.float64],
-    iterations: int,
-    max_step: float,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Newton from each row of ``X`` (c, 3) to joints placing the wrist centre at ``goal``:
-    the rows and their residual norms [m] (see :func:`~armplan.ik.sir_search._newton3`)."""
+    """Newton from each row of ``X`` (c, 3) to joints placing the wrist centre at ``goal``,
+    each step clipped into [lo, hi]: the rows and their residual norms [m]."""
     return _newton_kernel(
         chain.rotations,
         chain.translations,
@@ -105,8 +89,6 @@ def arm_newton(
         np.array(X, dtype=np.float64),
         np.asarray(lo, dtype=np.float64),
         np.asarray(hi, dtype=np.float64),
-        int(iterations),
-        float(max_step),
     )
 
 
@@ -220,8 +202,6 @@ def _newton_kernel(
     X,
     lo,
     hi,
-    iterations,
-    max_step,
 ):
     chain = (rotations, translations, axes, columns, frame_R, frame_t, point_local)
     work = (np.empty((3, 3)), np.empty((3, 3)), np.empty(3), np.empty((3, 3)), np.empty((3, 3)))
@@ -231,17 +211,19 @@ def _newton_kernel(
     err = np.full(m, np.inf)
     for i in range(m):
         x = X[i].copy()
-        previous = np.inf
+        previous = reference = np.inf
         stalls = 0
         damped = False
-        for _ in range(iterations):
+        for step in range(ITERATIONS + 1):
             _residual(chain, goal, x, work, e, J)
             new = np.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
-            slow = new > _SLOW * previous
-            stalls = stalls + 1 if (slow and damped) else 0
-            damped = damped or slow
+            if new <= _SLOW * reference or not damped:
+                reference, stalls = new, 0
+            else:
+                stalls += 1
+            damped = damped or new > _SLOW * previous
             previous = new
-            if not (new >= _ROUNDING and stalls < _STALLS):
+            if new < ROUNDING or stalls >= _STALLS or step == ITERATIONS:
                 break
             ok = False
             if not damped:
@@ -257,7 +239,7 @@ def _newton_kernel(
                     A[r, r] += lam
                 dx, ok = _solve3(A, g)
             biggest = max(abs(dx[0]), abs(dx[1]), abs(dx[2]))
-            scale = max_step / biggest if biggest > max_step else 1.0
+            scale = _MAX_STEP / biggest if biggest > _MAX_STEP else 1.0
             for c in range(3):
                 x[c] = min(max(x[c] + dx[c] * scale, lo[c]), hi[c])
         X[i] = x

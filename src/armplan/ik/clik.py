@@ -1,15 +1,13 @@
 """Closed-loop inverse kinematics (CLIK) on Pinocchio: damped least squares on the log6 error.
 
 Each iteration takes the frame error ``e = log6(oMf^-1 · oMtarget)`` (a twist in the frame's
-own axes), the Jacobian ``J = Jlog6(e) · J_local`` and the Levenberg–Marquardt step
-``dq = J^T (J J^T + λ I)^-1 e`` with ``λ = damping · |e|² + 1e-12`` (large far from the target,
-vanishing near it, so the last steps are Gauss–Newton and converge quadratically). Steps are
-shortened to ``max_step`` rad and the result is clipped into the joint limits. Plain CLIK
-ignores limits and clipping alone can stall against one, so an attempt that does not converge
-within ``max_iterations`` is restarted from a random in-limit configuration drawn from the
-seeded generator (up to ``restarts`` attempts in all); an attempt whose error has not dropped
-by 1 % over ``stall_iterations`` iterations (typically: pinned against a limit) is restarted
-early.
+own axes), the Jacobian ``J = Jlog6(e) · J_local`` and the damped step of armplan's one
+Levenberg–Marquardt core (:func:`armplan.ik.lm.minimise`, rules :data:`~armplan.ik.lm.LM`),
+clipped into the joint limits. Plain CLIK ignores limits and clipping alone can stall against
+one, so an attempt that does not converge within ``max_iterations`` is restarted from a random
+in-limit configuration drawn from the seeded generator (up to ``restarts`` attempts in all);
+an attempt the core gives up on (slow steps in a row: typically pinned against a limit) is
+restarted early.
 
 CLIK cannot prove a pose unreachable: when every attempt fails the status is
 ``"max_iterations"`` with the best residual seen.
@@ -26,6 +24,7 @@ from numpy.typing import NDArray
 from ..errors import InvalidArgumentError
 from ..rotations import rotation_angle
 from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
+from .lm import LM, LMRules, minimise
 
 __all__ = ["CLIKOptions", "solve_clik"]
 
@@ -37,10 +36,12 @@ class CLIKOptions:
     Attributes:
         max_iterations: iterations per attempt.
         restarts: attempts in all (the first from ``q_current`` when given, else random).
-        damping: λ = damping · |e|² + 1e-12.
+        damping: λ = damping · |e|² + floor (the core's :data:`~armplan.ik.lm.LM` by default,
+            as are ``max_step`` and ``stall_iterations``).
         max_step: largest joint step per iteration [rad].
         position_tol: [m]; rotation_tol: [rad]; both must hold to declare convergence.
-        stall_iterations: restart an attempt whose error stopped falling for this many steps.
+        stall_iterations: restart an attempt after this many slow steps in a row (each keeping
+            more than the core's ``slow`` share of the error).
         distinct: run every attempt and return all distinct solutions found (else stop at the
             first).
         distinct_tol: two solutions closer than this in every joint [rad] are the same.
@@ -48,9 +49,9 @@ class CLIKOptions:
 
     max_iterations: int = 60
     restarts: int = 50
-    damping: float = 1e-2
-    max_step: float = 0.5
-    stall_iterations: int = 10
+    damping: float = LM.damping
+    max_step: float = LM.max_step
+    stall_iterations: int = LM.stalls
     position_tol: float = 1e-10
     rotation_tol: float = 1e-10
     distinct: bool = False
@@ -66,6 +67,15 @@ class CLIKOptions:
                 raise InvalidArgumentError(f"{name} must be finite and > 0, got {value}")
 
 
+@dataclass
+class _Seen:
+    """Errors [m], [rad] of the configuration CLIK evaluated last, and the best one so far."""
+
+    best_q: NDArray[np.float64]
+    last: tuple[float, float] = (np.inf, np.inf)
+    best: tuple[float, float] = (np.inf, np.inf)
+
+
 @register_solver("clik", CLIKOptions)
 def solve_clik(problem: IKProblem, opts: CLIKOptions) -> IKResult:
     """Run CLIK with restarts (see the module doc)."""
@@ -73,49 +83,50 @@ def solve_clik(problem: IKProblem, opts: CLIKOptions) -> IKResult:
     model, data = robot.model, robot.model.createData()
     fid = robot.frame_id(problem.frame)
     oMt = pin.SE3(target.rotation, target.position)
+    rules = LMRules(damping=opts.damping, max_step=opts.max_step, stalls=opts.stall_iterations)
+    seen = _Seen(robot.neutral())
+
+    def residual(X: NDArray[np.float64], _rows: NDArray[np.intp]) -> tuple[NDArray, NDArray]:
+        q = X[0]
+        qp = robot.chain.to_pinocchio(q)
+        pin.computeJointJacobians(model, data, qp)  # also the joint placements: one FK pass
+        oMf = pin.updateFramePlacement(model, data, fid)
+        pos_err = float(np.linalg.norm(oMf.translation - target.position))
+        rot_err = rotation_angle(oMf.rotation.T @ target.rotation)
+        seen.last = (pos_err, rot_err)
+        if pos_err + rot_err < sum(seen.best):
+            seen.best, seen.best_q = (pos_err, rot_err), q.copy()
+        fMt = oMf.actInv(oMt)
+        J = pin.Jlog6(fMt) @ pin.getFrameJacobian(model, data, fid, pin.ReferenceFrame.LOCAL)
+        return pin.log6(fMt).vector[None], J[None]
+
+    def converged(_e: NDArray[np.float64], _rows: NDArray[np.intp]) -> NDArray[np.bool_]:
+        ok = seen.last[0] <= opts.position_tol and seen.last[1] <= opts.rotation_tol
+        return np.array([ok])
+
     iterations = fk_evals = 0
     found: list[NDArray[np.float64]] = []
     errors: list[tuple[float, float]] = []
-    best = (np.inf, np.inf, robot.neutral())
     attempt = 0
     for attempt in range(opts.restarts):
         if attempt == 0 and problem.q_current is not None:
-            q = problem.q_current.copy()
+            q0 = robot.clamp(problem.q_current.copy())
         else:
-            q = robot.random_configuration(problem.rng)
-        attempt_best, since_best = np.inf, 0
-        for _ in range(opts.max_iterations):
-            iterations += 1
-            fk_evals += 1
-            pin.forwardKinematics(model, data, robot.chain.to_pinocchio(q))
-            oMf = pin.updateFramePlacement(model, data, fid)
-            pos_err = float(np.linalg.norm(oMf.translation - target.position))
-            rot_err = rotation_angle(oMf.rotation.T @ target.rotation)
-            if pos_err + rot_err < best[0] + best[1]:
-                best = (pos_err, rot_err, q.copy())
-            if pos_err <= opts.position_tol and rot_err <= opts.rotation_tol:
-                if not any(np.all(np.abs(q - s) <= opts.distinct_tol) for s in found):
-                    found.append(q.copy())
-                    errors.append((pos_err, rot_err))
-                break
-            fMt = oMf.actInv(oMt)
-            e = pin.log6(fMt).vector
-            norm = float(np.linalg.norm(e))
-            if norm < 0.99 * attempt_best:
-                attempt_best, since_best = norm, 0
-            else:
-                since_best += 1
-                if since_best >= opts.stall_iterations:
-                    break
-            J = pin.Jlog6(fMt) @ pin.computeFrameJacobian(
-                model, data, robot.chain.to_pinocchio(q), fid, pin.ReferenceFrame.LOCAL
-            )
-            lam = opts.damping * float(e @ e) + 1e-12
-            dq = J.T @ np.linalg.solve(J @ J.T + lam * np.eye(6), e)
-            biggest = float(np.max(np.abs(dq)))
-            if biggest > opts.max_step:
-                dq *= opts.max_step / biggest
-            q = robot.clamp(q + dq)
+            q0 = robot.random_configuration(problem.rng)
+        run = minimise(
+            residual,
+            q0[None],
+            converged=converged,
+            iterations=opts.max_iterations,
+            clip=robot.clamp,
+            rules=rules,
+        )
+        iterations += run.iterations
+        fk_evals += run.evaluations
+        q = run.X[0]
+        if run.converged[0] and not any(np.all(np.abs(q - s) <= opts.distinct_tol) for s in found):
+            found.append(q.copy())
+            errors.append(seen.last)
         if found and not opts.distinct:
             break
     stats = IKStats(iterations=iterations, fk_evaluations=fk_evals, restarts=attempt)
@@ -140,7 +151,7 @@ def solve_clik(problem: IKProblem, opts: CLIKOptions) -> IKResult:
         "clik",
         problem.frame,
         stats,
-        best_q=best[2],
-        best_position_error=best[0],
-        best_rotation_error=best[1],
+        best_q=seen.best_q,
+        best_position_error=seen.best[0],
+        best_rotation_error=seen.best[1],
     )

@@ -1,11 +1,9 @@
 """Batched Levenberg–Marquardt refinement of IK candidates, in numpy.
 
-Every candidate row takes steps ``dq = J^T (J J^T + λ I)^-1 e`` with the error
-``e = [p_t - p; log3(R_t R^T)]`` (base axes) and the frame Jacobian from
-:meth:`Robot.jacobian_batch`, ``λ = damping · |e|² + 1e-12`` (vanishing at the solution, so
-the last steps are Gauss–Newton and converge quadratically), steps capped at ``max_step``
-rad and clipped into the joint limits. Rows stop when both errors are inside the tolerances,
-or give up after ``stall_iterations`` steps in a row that cut their error by less than 10 % (a
+Every candidate row takes the damped steps of :func:`armplan.ik.lm.minimise` (rules:
+:data:`~armplan.ik.lm.LM`) on the error ``e = [p_t - p; log3(R_t R^T)]`` (base axes) with the
+frame Jacobian from :meth:`Robot.jacobian_batch`, clipped into the joint limits. Rows stop when
+both errors are inside the tolerances, or give up after the core's slow steps in a row (a
 candidate pinned against a limit, or in the basin of a solution outside the limits).
 One numpy pass per iteration refines all rows together.
 """
@@ -19,6 +17,7 @@ from numpy.typing import NDArray
 
 from ..pose import Pose
 from ..robot.model import Robot
+from .lm import minimise
 
 __all__ = ["RefineResult", "log3_batch", "pose_errors_batch", "refine_batch"]
 
@@ -65,51 +64,35 @@ def refine_batch(
     max_iterations: int = 30,
     position_tol: float = 1e-10,
     rotation_tol: float = 1e-10,
-    damping: float = 1e-3,
-    max_step: float = 0.3,
-    stall_iterations: int = 4,
     clamp: bool = True,
 ) -> RefineResult:
     """Refine every row of ``Q0`` (k, dof) towards ``target`` (see the module doc);
     ``clamp=False`` ignores the joint limits (polishing solutions that may lie outside)."""
-    limit = robot.clamp if clamp else np.asarray
-    Q = limit(np.array(Q0, dtype=np.float64, copy=True))
-    k = Q.shape[0]
-    pos_err, rot_err = np.full(k, np.inf), np.full(k, np.inf)
-    done = np.zeros(k, dtype=bool)
-    dropped = np.zeros(k, dtype=bool)  # stalled rows (pinned at a limit, wrong basin)
-    stalls = np.zeros(k, dtype=np.intp)
-    iterations = fk_evals = 0
-    eye = np.eye(6)
-    for _ in range(max_iterations + 1):
-        active = np.flatnonzero(~done & ~dropped)
-        if active.size == 0:
-            break
-        batch, J = robot.jacobian_batch(Q[active], frame)
-        fk_evals += active.size
-        dp = target.position - batch.position
-        w, angle = log3_batch(target.rotation @ np.transpose(batch.rotation, (0, 2, 1)))
-        new_pos, new_rot = np.linalg.norm(dp, axis=1), angle
-        slow = (new_pos + new_rot) > 0.9 * (pos_err[active] + rot_err[active])
-        stalls[active] = np.where(slow, stalls[active] + 1, 0)
-        pos_err[active], rot_err[active] = new_pos, new_rot
-        finished = (pos_err[active] <= position_tol) & (rot_err[active] <= rotation_tol)
-        done[active[finished]] = True
-        gave_up = ~finished & (stalls[active] >= stall_iterations)
-        dropped[active[gave_up]] = True
-        if iterations == max_iterations:
-            break
-        go = ~finished & ~gave_up
-        if not np.any(go):
-            break
-        iterations += 1
-        rows = active[go]
-        e = np.concatenate([dp[go], w[go]], axis=1)
-        Jg = J[go]
-        lam = damping * np.einsum("ni,ni->n", e, e) + 1e-12
-        A = Jg @ np.transpose(Jg, (0, 2, 1)) + lam[:, None, None] * eye
-        dq = np.einsum("nji,nj->ni", Jg, np.linalg.solve(A, e[:, :, None])[:, :, 0])
-        biggest = np.max(np.abs(dq), axis=1)
-        dq *= np.minimum(1.0, max_step / np.maximum(biggest, 1e-300))[:, None]
-        Q[rows] = limit(Q[rows] + dq)
-    return RefineResult(Q, pos_err, rot_err, done, iterations, fk_evals)
+
+    def residual(Q: NDArray[np.float64], _rows: NDArray[np.intp]) -> tuple[NDArray, NDArray]:
+        batch, J = robot.jacobian_batch(Q, frame)
+        w, _ = log3_batch(target.rotation @ np.transpose(batch.rotation, (0, 2, 1)))
+        return np.concatenate([target.position - batch.position, w], axis=1), J
+
+    def converged(e: NDArray[np.float64], _rows: NDArray[np.intp]) -> NDArray[np.bool_]:
+        return (np.einsum("ni,ni->n", e[:, :3], e[:, :3]) <= position_tol**2) & (
+            np.einsum("ni,ni->n", e[:, 3:], e[:, 3:]) <= rotation_tol**2
+        )
+
+    limit = robot.clamp if clamp else None
+    Q = np.array(Q0, dtype=np.float64, copy=True)
+    if limit is not None:
+        Q = limit(Q)
+    if len(Q) == 0:
+        empty = np.empty(0)
+        return RefineResult(Q, empty, empty, np.zeros(0, dtype=bool), 0, 0)
+    result = minimise(residual, Q, converged=converged, iterations=max_iterations, clip=limit)
+    e = result.residuals
+    return RefineResult(
+        result.X,
+        np.linalg.norm(e[:, :3], axis=1),
+        np.linalg.norm(e[:, 3:], axis=1),
+        result.converged,
+        result.iterations,
+        result.evaluations,
+    )

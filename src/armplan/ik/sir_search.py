@@ -19,9 +19,10 @@ from numpy.typing import NDArray
 
 from ..pose import Pose
 from ..robot.model import Robot
-from .arm_kernel import NEWTON, arm_chain, arm_newton
+from .arm_kernel import ITERATIONS, ROUNDING, arm_chain, arm_newton
 from .families import SHOULDER_TOL
 from .grid_filter import LevelStats, cluster_estimates, grid_filter
+from .lm import LM, Residual, minimise
 from .solutions import canonical, merge_duplicates, search_bounds
 from .structure import SphericalWrist
 from .wrist import wrist_solutions
@@ -47,60 +48,10 @@ def _angle_between(Ra: NDArray[np.float64], Rb: NDArray[np.float64]) -> NDArray[
     return np.arccos(np.clip(cos, -1.0, 1.0))
 
 
-MAX_STEP = 0.3  # largest Newton step per joint [rad]
 # [m] an arm solution places the wrist centre this close: Newton iterates to rounding
 # (~1e-15), so a row left above it stalled on a wrong point, though its pose may still pass
 # the 1e-9 FK check (1e-10 m from axis 1, θ1 off by 0.2 rad moves the wrist centre 2e-11 m)
 ARM_TOL = 1e-14
-Residual = Callable[[NDArray[np.float64], NDArray[np.intp]], tuple[NDArray, NDArray]]
-
-
-def _newton3(
-    residual: Residual,
-    X: NDArray[np.float64],
-    lo: NDArray[np.float64],
-    hi: NDArray[np.float64],
-    iterations: int = NEWTON.iterations,
-) -> tuple[NDArray, NDArray]:
-    """Newton on 3 joints for many rows at once: ``residual(X_rows, rows) -> (e (m, 3),
-    J (m, 3, 3))`` with ``de = -J dX``. Each row takes Gauss–Newton steps on the square system
-    (``J dX = e``: J's conditioning, not JᵀJ's, so a row 1e-9 m from the shoulder's singular
-    axis still converges); a row whose step cut its residual by less than 10 % switches to
-    Levenberg–Marquardt steps, ``(JᵀJ + λI) dX = Jᵀe`` (constants: :data:`NEWTON`), which
-    settle on the nearest point where no exact solution exists by rounding (the arm stretched
-    just beyond its reach), where Gauss–Newton steps oscillate. Rows stop at 1e-15 (rounding)
-    or after 3 slow LM steps. Returns the rows (c, 3) and their residual norms (c,)."""
-    X = np.array(X, dtype=np.float64, copy=True)
-    err = np.full(len(X), np.inf)
-    stalls = np.zeros(len(X), dtype=np.intp)
-    damped = np.zeros(len(X), dtype=bool)
-    active = np.arange(len(X))
-    for _ in range(iterations):
-        e, J = residual(X[active], active)
-        new = np.linalg.norm(e, axis=1)
-        slow = new > NEWTON.slow * err[active]
-        stalls[active] = np.where(slow & damped[active], stalls[active] + 1, 0)
-        damped[active] |= slow
-        err[active] = new
-        go = (new >= NEWTON.rounding) & (stalls[active] < NEWTON.stalls)
-        if not np.any(go):
-            break
-        active, e, J = active[go], e[go], J[go]
-        dX = np.empty((len(active), 3))
-        plain = ~damped[active]
-        exact = plain & (np.linalg.det(J) == 0.0)  # rows exactly on a singular set
-        damped[active[exact]] = True
-        plain &= ~exact
-        if plain.any():
-            dX[plain] = np.linalg.solve(J[plain], e[plain][:, :, None])[:, :, 0]
-        if (~plain).any():
-            Jd, ed = J[~plain], e[~plain]
-            lam = NEWTON.damping * err[active[~plain]] ** 2 + NEWTON.floor
-            A = np.transpose(Jd, (0, 2, 1)) @ Jd + lam[:, None, None] * np.eye(3)
-            dX[~plain] = np.linalg.solve(A, np.einsum("nji,nj->ni", Jd, ed)[:, :, None])[:, :, 0]
-        dX *= np.minimum(1.0, MAX_STEP / np.maximum(np.abs(dX).max(axis=1), 1e-300))[:, None]
-        X[active] = np.clip(X[active] + dX, lo, hi)
-    return X, err
 
 
 def _refine_point(
@@ -110,17 +61,27 @@ def _refine_point(
     Q3: NDArray[np.float64],
     kernel: bool = True,
 ) -> tuple[NDArray, NDArray]:
-    """Joints 1–3 placing the wrist centre at ``target_point``: rows (c, 3), residuals [m];
-    by the compiled :mod:`armplan.ik.arm_kernel` or, without ``kernel``, :func:`_newton3`."""
+    """Joints 1–3 placing the wrist centre at ``target_point``: rows (c, 3), residuals [m].
+
+    Gauss–Newton on the square 3 × 3 system, damped from a row's first slow step
+    (:func:`armplan.ik.lm.minimise` with ``gauss_newton=True``), to rounding
+    (:data:`~armplan.ik.arm_kernel.ROUNDING`): by the compiled :mod:`armplan.ik.arm_kernel`
+    or, without ``kernel``, in numpy."""
     lo, hi = _arm_window(robot)
     if kernel:
-        return arm_newton(
-            arm_chain(robot, wrist), target_point, Q3, lo, hi, NEWTON.iterations, MAX_STEP
-        )
-    return _newton3(_arm_residual(robot, wrist, target_point), Q3, lo, hi)
+        return arm_newton(arm_chain(robot, wrist), target_point, Q3, lo, hi)
+    result = minimise(
+        _arm_residual(robot, wrist, target_point),
+        Q3,
+        converged=lambda e, _rows: np.einsum("ni,ni->n", e, e) < ROUNDING**2,
+        iterations=ITERATIONS,
+        clip=lambda X: np.clip(X, lo, hi),
+        gauss_newton=True,
+    )
+    return result.X, result.norms
 
 
-LIMIT_SLACK = MAX_STEP  # [rad] Newton may step this far beyond a limit (limits apply after)
+LIMIT_SLACK = LM.max_step  # [rad] Newton may step this far beyond a limit (limits apply after)
 
 
 def _arm_window(robot: Robot) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -200,11 +161,23 @@ def _partners(
     return np.concatenate([Q3, found[good]]), np.concatenate([residual, err[good]])
 
 
+def _explained(
+    starts: NDArray[np.float64], solutions: NDArray[np.float64], cell: NDArray[np.float64]
+) -> NDArray[np.bool_]:
+    """Which ``starts`` (c, 3) have one of the arm ``solutions`` (s, 3) within a cell of
+    them in every joint: a start whose Newton row stalled, or walked off to a solution
+    elsewhere, is still explained when another row found a solution by it."""
+    near = np.abs(starts[:, None, :] - solutions[None, :, :]) <= cell
+    return np.all(near, axis=2).any(axis=1)
+
+
 def _octants(X: NDArray[np.float64], cell: NDArray[np.float64]) -> NDArray[np.float64]:
     """The centres (8c, 3) of the octants of the cells (size ``cell``) centred on the rows of
-    ``X``: where Newton from a cell's estimate fails, the cell may still hold a solution in a
-    corner (one 3e-4 rad inside θ2's limit, 0.44 rad from its cell's estimate in θ1, was
-    lost); a start within a quarter cell of it converges."""
+    ``X``: where Newton from a cell's estimate fails, or leaves the cell for a solution
+    elsewhere, the cell may still hold a solution in a corner (one 3e-4 rad inside θ2's
+    limit, 0.44 rad from its cell's estimate in θ1, was lost; a row started 0.5 rad from a
+    solution by θ1's limit walked 3.1 rad to another); a start within a quarter cell of it
+    converges."""
     signs = np.array(np.meshgrid(*[(-0.25, 0.25)] * 3, indexing="ij")).reshape(3, -1).T
     return (X[:, None, :] + signs[None, :, :] * cell).reshape(-1, 3)
 
@@ -275,9 +248,9 @@ def wrist_search(
     if refine:
         start = Q3
         Q3, residual = _refine_point(robot, wrist, goal, start, arm_kernel)
-        failed = start[residual >= ARM_TOL]
+        cell = (hi[:3] - lo[:3]) / np.prod(schedule)
+        failed = start[~_explained(start, Q3[residual < ARM_TOL], cell)]
         if len(failed):  # from the octants of their cells (see _octants)
-            cell = (hi[:3] - lo[:3]) / np.prod(schedule)
             seeds = _octants(failed, cell)
             more, more_residual = _refine_point(robot, wrist, goal, seeds, arm_kernel)
             Q3, residual = np.concatenate([Q3, more]), np.concatenate([residual, more_residual])
@@ -285,6 +258,8 @@ def wrist_search(
         if np.any(residual < np.inf):
             best[:3] = Q3[int(np.argmin(residual))]
         Q3, residual = Q3[residual < ARM_TOL], residual[residual < ARM_TOL]
+        keep = merge_duplicates(Q3, merge, residual)  # rows reaching one solution: one row
+        Q3, residual = Q3[keep], residual[keep]
         if len(Q3):
             Q3, residual = _partners(robot, wrist, goal, Q3, residual, arm_kernel)
     else:
