@@ -107,3 +107,23 @@ def test_pose_errors():
     with pytest.raises(ShapeError, match=r"\(4, 4\)"):
         Pose.from_matrix(np.eye(3))
     assert Pose.from_quaternion([0, 0, 0], [3, 0, 0, 0], normalize=True).isclose(Pose.identity())
+
+
+def test_printed_quaternions_are_taken_as_meant_and_far_ones_are_not():
+    """A quaternion rounded to four decimals (what `make demo` prints) is rescaled silently
+    and gives the rotation of the exact one to ~1e-4; one off by 1e-2 is still an error; the
+    norm survives components of 1e200 and 1e-160 (scaled by the largest first)."""
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        q = rng.normal(size=4)
+        q /= np.linalg.norm(q)
+        exact = Pose.from_quaternion([0, 0, 0], q)
+        printed = Pose.from_quaternion([0, 0, 0], np.round(q, 4))
+        assert exact.error(printed).rotation_rad < 3e-4
+    with pytest.raises(QuaternionError, match="must be 1 within 0.001"):
+        Pose.from_quaternion([0, 0, 0], [1.01, 0, 0, 0])
+    half = np.sqrt(0.5)
+    huge = Pose.from_quaternion([0, 0, 0], [1e200, 0, 1e200, 0], normalize=True)
+    tiny = Pose.from_quaternion([0, 0, 0], [1e-160, 0, 1e-160, 0], normalize=True)
+    expected = Pose.from_quaternion([0, 0, 0], [half, 0, half, 0])
+    assert huge.isclose(expected) and tiny.isclose(expected)

@@ -18,7 +18,7 @@ from typing import Any, NoReturn
 import numpy as np
 
 from . import ik
-from .errors import ArmplanError, InvalidArgumentError
+from .errors import ArmplanError, InvalidArgumentError, QuaternionError
 from .pose import Pose
 from .robot import Robot, available_robots, load_robot
 
@@ -54,7 +54,10 @@ def _target_pose(args: argparse.Namespace) -> Pose:
     if len(given) > 1:
         raise InvalidArgumentError(f"give one orientation, got --{' and --'.join(given)}")
     if args.quaternion is not None:
-        return Pose.from_quaternion(args.position, args.quaternion, normalize=args.normalize)
+        try:
+            return Pose.from_quaternion(args.position, args.quaternion, normalize=args.normalize)
+        except QuaternionError as exc:
+            raise QuaternionError(str(exc).replace("normalize=True", "--normalize")) from None
     if args.rpy is not None:
         return Pose.from_rpy(args.position, _angles(args.rpy, args.degrees))
     if args.euler is not None:

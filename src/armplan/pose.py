@@ -69,10 +69,11 @@ class Pose:
 
     @classmethod
     def from_quaternion(cls, position: ArrayLike, wxyz: ArrayLike, normalize: bool = False) -> Pose:
-        """Pose from position [m] and a unit quaternion **(w, x, y, z)** (scalar first).
+        """Pose from position [m] and a unit quaternion **(w, x, y, z)** (scalar first); a
+        norm within 1e-3 of 1 (a quaternion printed to four decimals) is rescaled silently.
 
         Raises:
-            QuaternionError: zero quaternion, or norm off 1 by more than 1e-6 without
+            QuaternionError: zero quaternion, or norm off 1 by more than 1e-3 without
                 ``normalize=True``.
         """
         return cls(_vec3(position), rot.matrix_from_quaternion(wxyz, normalize=normalize))

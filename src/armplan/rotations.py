@@ -51,7 +51,9 @@ __all__ = [
 
 EULER_ORDERS = ("ZYX", "ZYZ")
 GIMBAL_EPS = 1e-9
-QUATERNION_NORM_TOL = 1e-6
+# a quaternion within this of unit norm is rescaled silently: one printed to four decimals
+# (pendants, papers, simulators) is off by up to 1e-4; farther off it is an error, not noise
+QUATERNION_NORM_TOL = 1e-3
 ROTATION_TOL = 1e-6
 
 Matrix = NDArray[np.float64]
@@ -90,23 +92,28 @@ def xyzw_to_wxyz(q_xyzw: ArrayLike) -> NDArray[np.float64]:
 def matrix_from_quaternion(q_wxyz: ArrayLike, normalize: bool = False) -> Matrix:
     """Rotation matrix of a unit quaternion given as **(w, x, y, z)**.
 
+    A norm within :data:`QUATERNION_NORM_TOL` (1e-3) of 1 is rescaled silently, so values
+    printed to four or five decimals are taken as meant. The norm is computed after scaling by
+    the largest component, so neither 1e200 nor 1e-160 components overflow or vanish.
+
     Args:
         q_wxyz: quaternion, scalar first.
-        normalize: divide by the norm instead of rejecting a norm off by more than 1e-6.
+        normalize: rescale any non-zero quaternion, however far its norm is from 1.
 
     Raises:
-        QuaternionError: zero quaternion, or norm off unit by more than 1e-6 without
+        QuaternionError: zero quaternion, or norm off unit by more than 1e-3 without
             ``normalize``.
     """
     q = as_array(q_wxyz, (4,), "quaternion (w, x, y, z)")
-    norm = float(np.linalg.norm(q))
-    if norm < 1e-12:
+    largest = float(np.max(np.abs(q)))
+    if largest == 0.0:
         raise QuaternionError("quaternion (w, x, y, z) is zero; a rotation needs a unit quaternion")
-    if abs(norm - 1.0) > QUATERNION_NORM_TOL and not normalize:
+    q = q / largest
+    norm = float(np.linalg.norm(q))
+    if abs(norm * largest - 1.0) > QUATERNION_NORM_TOL and not normalize:
         raise QuaternionError(
-            f"quaternion (w, x, y, z) = {q.tolist()} has norm {norm:.9g}; it must be 1 within "
-            f"{QUATERNION_NORM_TOL:g} (ask for normalisation, normalize=True or --normalize, "
-            "to rescale it)"
+            f"quaternion (w, x, y, z) = {(q * largest).tolist()} has norm {norm * largest:.9g};"
+            f" it must be 1 within {QUATERNION_NORM_TOL:g} (normalize=True rescales it)"
         )
     w, x, y, z = q / norm
     return np.array(
