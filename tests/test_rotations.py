@@ -94,13 +94,15 @@ def test_rotation_angle_precise_at_the_ends(theta):
 
 def test_quaternion_errors():
     with pytest.raises(QuaternionError, match="norm"):
-        rot.matrix_from_quaternion([1.0, 0.0, 0.0, 0.01])
+        rot.matrix_from_quaternion([1.0, 0.0, 0.0, 0.1])  # norm 1.005
     with pytest.raises(QuaternionError, match="zero"):
         rot.matrix_from_quaternion([0.0, 0.0, 0.0, 0.0], normalize=True)
     R = rot.matrix_from_quaternion([2.0, 0.0, 0.0, 0.0], normalize=True)
     np.testing.assert_array_equal(R, np.eye(3))
-    # inside the 1e-6 tolerance the quaternion is accepted and renormalised
-    rot.matrix_from_quaternion([1.0 + 5e-7, 0.0, 0.0, 0.0])
+    # inside the 1e-3 tolerance the quaternion is accepted and renormalised
+    np.testing.assert_array_equal(
+        rot.matrix_from_quaternion([1.0 + 9e-4, 0.0, 0.0, 0.0]), np.eye(3)
+    )
     with pytest.raises(ShapeError, match=r"\(4,\)"):
         rot.matrix_from_quaternion([1.0, 0.0, 0.0])
 

@@ -64,7 +64,7 @@ def _target_pose(args: argparse.Namespace) -> Pose:
         return Pose.from_euler(args.position, _angles(args.euler, args.degrees), args.order)
     raise InvalidArgumentError(
         "an orientation is required: --quaternion W X Y Z, --rpy R P Y "
-        "or --euler A B C [--order ZYX|ZYZ]"
+        "or --euler A B C [--order ZYX|ZYZ]; for a point alone, --mask position (or xy)"
     )
 
 
@@ -128,10 +128,20 @@ def cmd_fk(args: argparse.Namespace) -> int:
 
 def cmd_ik(args: argparse.Namespace) -> int:
     robot = _robot(args)
-    target = _target_pose(args)
+    oriented = any(getattr(args, n) is not None for n in ("quaternion", "rpy", "euler"))
+    if args.mask in ("pose", None) or oriented:
+        target = _target_pose(args)
+    else:  # a point: no orientation to give
+        target = Pose.from_rpy(args.position, [0.0, 0.0, 0.0])
     q_current = None if args.q_current is None else _angles(args.q_current, args.degrees)
     result = ik.solve(
-        robot, target, solver=args.solver, q_current=q_current, seed=args.seed, frame=args.frame
+        robot,
+        target,
+        solver=args.solver,
+        q_current=q_current,
+        seed=args.seed,
+        frame=args.frame,
+        mask=args.mask,
     )
     if args.png:
         from .plots import save_ik_figure
@@ -144,6 +154,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
             json.dumps(
                 {
                     "status": result.status,
+                    "mask": result.mask,
                     "solutions": result.solutions.tolist(),
                     "position_errors": result.position_errors.tolist(),
                     "rotation_errors": result.rotation_errors.tolist(),
@@ -518,6 +529,13 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--rpy", type=float, nargs=3, metavar=("ROLL", "PITCH", "YAW"))
     s.add_argument("--euler", type=float, nargs=3, metavar=("A", "B", "C"))
     s.add_argument("--order", default="ZYX", choices=["ZYX", "ZYZ"])
+    s.add_argument(
+        "--mask",
+        default="pose",
+        choices=list(ik.MASKS),
+        help="what must be reached: the pose, or only the position (any orientation; no "
+        "orientation needed), or x and y (a planar arm)",
+    )
     s.add_argument("--q-current", type=float, nargs="+", help="current configuration")
     s.add_argument("--frame", help="frame the target is for (default: the end effector)")
     s.add_argument("--seed", type=int, default=0)

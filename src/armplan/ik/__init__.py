@@ -19,10 +19,12 @@ from .base import (
     solve_many,
 )
 from .clik import CLIKOptions
+from .mask import MASKS
 from .opw import OPWOptions
 from .sir import SIROptions
 
 __all__ = [
+    "MASKS",
     "CLIKOptions",
     "IKProblem",
     "IKResult",

@@ -20,6 +20,7 @@ from .._checks import as_array, frozen
 from ..errors import InvalidArgumentError, UnknownSolverError
 from ..pose import Pose
 from ..robot.model import Robot
+from .mask import mask_name, task_mask
 
 __all__ = [
     "IKProblem",
@@ -78,13 +79,15 @@ class SolutionFamily:
 @dataclass(frozen=True)
 class IKProblem:
     """What a registered solver receives: the robot, the target of ``frame`` (base frame),
-    an optional current configuration and a seeded generator."""
+    an optional current configuration, a seeded generator and the task mask (which pose
+    components count, :mod:`armplan.ik.mask`)."""
 
     robot: Robot
     target: Pose
     frame: str
     q_current: NDArray[np.float64] | None
     rng: np.random.Generator
+    mask: NDArray[np.bool_] = field(default_factory=lambda: np.ones(6, dtype=bool))
 
 
 @dataclass(frozen=True, eq=False)
@@ -104,6 +107,8 @@ class IKResult:
         families: continuous solution sets at singular poses (their members are also rows of
             ``solutions``).
         levels: per-level statistics of a filtering solver (SIR).
+        mask: the task mask's name (:mod:`armplan.ik.mask`): with ``"position"`` or ``"xy"``
+            the errors are those of the constrained components (rotation error 0).
     """
 
     status: str
@@ -120,6 +125,7 @@ class IKResult:
     labels: tuple[str, ...] = ()
     families: tuple[SolutionFamily, ...] = ()
     levels: tuple[Any, ...] = ()
+    mask: str = "pose"
 
     def __post_init__(self) -> None:
         sols = np.asarray(self.solutions, dtype=np.float64)
@@ -236,12 +242,16 @@ def solve(
     q_current: ArrayLike | None = None,
     seed: int | np.random.Generator | None = None,
     frame: str | None = None,
+    mask: str | Sequence[bool] | None = None,
     **options: Any,
 ) -> IKResult:
     """Solve IK for the pose ``target`` of ``frame`` (default: the robot's end effector).
 
     Args:
         target: a :class:`Pose` or a 4×4 homogeneous matrix, in the base frame.
+        mask: which components count (:mod:`armplan.ik.mask`): ``"pose"`` (default),
+            ``"position"`` (the point, any orientation), ``"xy"`` (a planar arm), or six
+            booleans (x, y, z, rotation ×3).
         solver: a registered name (see :func:`available_solvers`).
         q_current: the robot's configuration (dof,) [rad], inside the limits; solvers start
             from it or rank solutions by it.
@@ -261,11 +271,14 @@ def solve(
     robot.frame_id(frame_name)
     q0 = None if q_current is None else robot.require_within_limits(q_current, "q_current")
     opts = _build_options(solver, entry.options, options)
-    problem = IKProblem(robot, pose, frame_name, q0, np.random.default_rng(seed))
+    task = task_mask(mask)
+    problem = IKProblem(robot, pose, frame_name, q0, np.random.default_rng(seed), task)
     start = time.perf_counter()
     result = entry.fn(problem, opts)
     elapsed = time.perf_counter() - start
-    return dataclasses.replace(result, stats=dataclasses.replace(result.stats, time_s=elapsed))
+    return dataclasses.replace(
+        result, stats=dataclasses.replace(result.stats, time_s=elapsed), mask=mask_name(task)
+    )
 
 
 def solve_many(
@@ -274,6 +287,7 @@ def solve_many(
     solver: str = "sir",
     seed: int | None = None,
     frame: str | None = None,
+    mask: str | Sequence[bool] | None = None,
     **options: Any,
 ) -> list[IKResult]:
     """Solve every pose of ``targets`` (same solver and options); pose ``i`` gets the
@@ -284,10 +298,17 @@ def solve_many(
             f"unknown IK solver {solver!r}; registered: {', '.join(available_solvers())}"
         )
     _build_options(solver, _REGISTRY[solver].options, options)
+    task_mask(mask)
     base = 0 if seed is None else seed
     return [
         solve(
-            robot, t, solver=solver, seed=np.random.default_rng([base, i]), frame=frame, **options
+            robot,
+            t,
+            solver=solver,
+            seed=np.random.default_rng([base, i]),
+            frame=frame,
+            mask=mask,
+            **options,
         )
         for i, t in enumerate(targets)
     ]

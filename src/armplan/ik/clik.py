@@ -86,19 +86,29 @@ def solve_clik(problem: IKProblem, opts: CLIKOptions) -> IKResult:
     rules = LMRules(damping=opts.damping, max_step=opts.max_step, stalls=opts.stall_iterations)
     seen = _Seen(robot.neutral())
 
+    mask = problem.mask
+    full = bool(mask.all())
+    rows = np.flatnonzero(mask)
+
     def residual(X: NDArray[np.float64], _rows: NDArray[np.intp]) -> tuple[NDArray, NDArray]:
         q = X[0]
         qp = robot.chain.to_pinocchio(q)
         pin.computeJointJacobians(model, data, qp)  # also the joint placements: one FK pass
         oMf = pin.updateFramePlacement(model, data, fid)
-        pos_err = float(np.linalg.norm(oMf.translation - target.position))
-        rot_err = rotation_angle(oMf.rotation.T @ target.rotation)
+        dp = target.position - oMf.translation
+        pos_err = float(np.linalg.norm(dp[mask[:3]]))
+        rot_err = rotation_angle(oMf.rotation.T @ target.rotation) if mask[3] else 0.0
         seen.last = (pos_err, rot_err)
         if pos_err + rot_err < sum(seen.best):
             seen.best, seen.best_q = (pos_err, rot_err), q.copy()
-        fMt = oMf.actInv(oMt)
-        J = pin.Jlog6(fMt) @ pin.getFrameJacobian(model, data, fid, pin.ReferenceFrame.LOCAL)
-        return pin.log6(fMt).vector[None], J[None]
+        if full:  # the pose: log6 in the frame's axes
+            fMt = oMf.actInv(oMt)
+            J = pin.Jlog6(fMt) @ pin.getFrameJacobian(model, data, fid, pin.ReferenceFrame.LOCAL)
+            return pin.log6(fMt).vector[None], J[None]
+        # a partial target: the constrained rows of [dp; log3] in base axes
+        J = pin.getFrameJacobian(model, data, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        e = np.concatenate([dp, pin.log3(target.rotation @ oMf.rotation.T)])
+        return e[rows][None], J[rows][None]
 
     def converged(_e: NDArray[np.float64], _rows: NDArray[np.intp]) -> NDArray[np.bool_]:
         ok = seen.last[0] <= opts.position_tol and seen.last[1] <= opts.rotation_tol

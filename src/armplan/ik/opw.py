@@ -207,6 +207,11 @@ def solve_opw(problem: IKProblem, opts: OPWOptions) -> IKResult:
             f"solver 'opw' needs OPW parameters for base → tool0; robot {robot.name!r} "
             f"{'has none' if robot.opw is None else 'has them for tool0 only'}"
         )
+    if not problem.mask.all():
+        raise InvalidArgumentError(
+            "solver 'opw' solves the full pose only (mask 'pose'); use 'sir' or 'clik' for "
+            "a partial target"
+        )
     branches, pos, rot = _branches(
         robot, target, opts.singular_tol, opts.family_members, opts.shoulder_tol
     )

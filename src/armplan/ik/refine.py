@@ -18,6 +18,7 @@ from numpy.typing import NDArray
 from ..pose import Pose
 from ..robot.model import Robot
 from .lm import minimise
+from .mask import masked_errors
 
 __all__ = ["RefineResult", "log3_batch", "pose_errors_batch", "refine_batch"]
 
@@ -47,12 +48,17 @@ def log3_batch(R: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.
 
 
 def pose_errors_batch(
-    position: NDArray[np.float64], rotation: NDArray[np.float64], target: Pose
+    position: NDArray[np.float64],
+    rotation: NDArray[np.float64],
+    target: Pose,
+    mask: NDArray[np.bool_] | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Position errors [m] and rotation angles [rad] of poses (N, 3), (N, 3, 3) to ``target``."""
-    dp = np.linalg.norm(position - target.position, axis=1)
+    """Position errors [m] and rotation angles [rad] of poses (N, 3), (N, 3, 3) to ``target``;
+    with a task ``mask`` those of its constrained components (:mod:`armplan.ik.mask`)."""
     _, angle = log3_batch(target.rotation @ np.transpose(rotation, (0, 2, 1)))
-    return dp, angle
+    if mask is None:
+        return np.linalg.norm(position - target.position, axis=1), angle
+    return masked_errors(position - target.position, angle, mask)
 
 
 def refine_batch(
@@ -65,18 +71,24 @@ def refine_batch(
     position_tol: float = 1e-10,
     rotation_tol: float = 1e-10,
     clamp: bool = True,
+    mask: NDArray[np.bool_] | None = None,
 ) -> RefineResult:
     """Refine every row of ``Q0`` (k, dof) towards ``target`` (see the module doc);
-    ``clamp=False`` ignores the joint limits (polishing solutions that may lie outside)."""
+    ``clamp=False`` ignores the joint limits (polishing solutions that may lie outside);
+    ``mask`` (:mod:`armplan.ik.mask`) keeps the residual's constrained rows only."""
+    rows = np.flatnonzero(np.ones(6, dtype=bool) if mask is None else mask)
+    n_position = int(np.sum(rows < 3))
 
     def residual(Q: NDArray[np.float64], _rows: NDArray[np.intp]) -> tuple[NDArray, NDArray]:
         batch, J = robot.jacobian_batch(Q, frame)
         w, _ = log3_batch(target.rotation @ np.transpose(batch.rotation, (0, 2, 1)))
-        return np.concatenate([target.position - batch.position, w], axis=1), J
+        e = np.concatenate([target.position - batch.position, w], axis=1)
+        return e[:, rows], J[:, rows]
 
     def converged(e: NDArray[np.float64], _rows: NDArray[np.intp]) -> NDArray[np.bool_]:
-        return (np.einsum("ni,ni->n", e[:, :3], e[:, :3]) <= position_tol**2) & (
-            np.einsum("ni,ni->n", e[:, 3:], e[:, 3:]) <= rotation_tol**2
+        p, r = e[:, :n_position], e[:, n_position:]
+        return (np.einsum("ni,ni->n", p, p) <= position_tol**2) & (
+            np.einsum("ni,ni->n", r, r) <= rotation_tol**2
         )
 
     limit = robot.clamp if clamp else None
@@ -90,8 +102,8 @@ def refine_batch(
     e = result.residuals
     return RefineResult(
         result.X,
-        np.linalg.norm(e[:, :3], axis=1),
-        np.linalg.norm(e[:, 3:], axis=1),
+        np.linalg.norm(e[:, :n_position], axis=1),
+        np.linalg.norm(e[:, n_position:], axis=1),
         result.converged,
         result.iterations,
         result.evaluations,

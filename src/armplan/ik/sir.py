@@ -80,7 +80,9 @@ class SIROptions:
             value would report near-copies; distinct IRB 120 solutions were never found
             closer than 2.7e-4 rad on 1,000 poses.
         min_separation: keep solutions at least this far apart (largest joint difference,
-            rad); default 0 for arms with 6 or fewer joints, 0.1 rad for redundant ones.
+            rad); default 0 where the solutions are isolated, 0.1 rad where they form
+            families (more joints than the task's independent components: the Panda's pose,
+            a planar 3R arm's point), which SIR then samples.
         max_candidates: most candidates refined (best-weighted first).
         family_members: representatives returned per singular family.
         arm_kernel: the wrist-partitioned arm's Newton in numba (:mod:`armplan.ik.arm_kernel`);
@@ -155,14 +157,15 @@ def _wrist(robot: Robot, frame: str) -> SphericalWrist | None:
 
 def _search(problem: IKProblem, opts: SIROptions) -> tuple[Candidates, SphericalWrist | None]:
     robot, target, frame, rng = problem.robot, problem.target, problem.frame, problem.rng
-    wrist = _wrist(robot, frame) if opts.structure != "generic" else None
+    full = bool(problem.mask.all())
+    wrist = _wrist(robot, frame) if opts.structure != "generic" and full else None
     if opts.structure == "wrist" and wrist is None:
         raise InvalidArgumentError(
             f"structure='wrist' needs a spherical wrist; {robot.name!r} ({frame}) has none"
         )
     if opts.mode == "uniform":
         return uniform_search(
-            robot, frame, target, opts.particles, opts.rounds, opts.kappa, rng
+            robot, frame, target, opts.particles, opts.rounds, opts.kappa, rng, problem.mask
         ), wrist
     if wrist is not None:
         return wrist_search(
@@ -189,7 +192,62 @@ def _search(problem: IKProblem, opts: SIROptions) -> tuple[Candidates, Spherical
         opts.resampling,
         rng,
         opts.generic_draws or draws,
+        problem.mask,
     ), wrist
+
+
+ROUNDING = 1e-15  # [m], [rad] the polish goes on to this (the arm Newton's rule)
+
+
+def _to_rounding(
+    robot: Robot, frame: str, target, refined: RefineResult, mask: np.ndarray
+) -> RefineResult:
+    """The converged rows refined on to rounding, each kept where that lowered its error.
+
+    Next to a fold of the map (a 2R arm stretched to its reach, an elbow straight) the two
+    branches meet and the error grows with the square of the distance to the fold: rows that
+    stop at the 1e-10 tolerance sit ~1e-5 rad on either side of it and survive the merge as
+    two solutions. Iterated to rounding they come within ~1e-7 rad and merge into the one
+    solution on the fold; elsewhere Gauss–Newton needs about one more step."""
+    ok = np.flatnonzero(refined.converged)
+    more = refine_batch(
+        robot,
+        frame,
+        target,
+        refined.Q[ok],
+        position_tol=ROUNDING,
+        rotation_tol=ROUNDING,
+        mask=mask,
+    )
+    before = refined.position_errors[ok] + refined.rotation_errors[ok]
+    better = more.position_errors + more.rotation_errors <= before
+    Q, pos, rot = refined.Q.copy(), refined.position_errors.copy(), refined.rotation_errors.copy()
+    Q[ok[better]] = more.Q[better]
+    pos[ok[better]], rot[ok[better]] = more.position_errors[better], more.rotation_errors[better]
+    return RefineResult(
+        Q,
+        pos,
+        rot,
+        refined.converged,
+        refined.iterations + more.iterations,
+        refined.fk_evaluations + more.fk_evaluations,
+    )
+
+
+_RANKS: weakref.WeakKeyDictionary[Robot, dict[tuple, int]] = weakref.WeakKeyDictionary()
+
+
+def _redundancy(robot: Robot, frame: str, mask: np.ndarray) -> int:
+    """Joints beyond the independent constrained components: the dimension of the solution
+    families (0: isolated solutions). The masked Jacobian's rank is the largest over a few
+    configurations (a planar arm's height row is zero everywhere)."""
+    ranks = _RANKS.setdefault(robot, {})
+    key = (frame, tuple(mask.tolist()))
+    if key not in ranks:
+        Q = robot.random_configurations(4, np.random.default_rng(0))
+        _, J = robot.jacobian_batch(Q, frame)
+        ranks[key] = int(max(np.linalg.matrix_rank(j[mask]) for j in J))
+    return max(0, robot.dof - ranks[key])
 
 
 def generic_defaults(dof: int) -> tuple[tuple[int, ...], tuple[int, ...]]:
@@ -200,21 +258,21 @@ def generic_defaults(dof: int) -> tuple[tuple[int, ...], tuple[int, ...]]:
 @register_solver("sir", SIROptions)
 def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
     """Run the SIR filter, refine, check and merge (see the module doc)."""
-    robot, target, frame = problem.robot, problem.target, problem.frame
+    robot, target, frame, mask = problem.robot, problem.target, problem.frame, problem.mask
     found, wrist = _search(problem, opts)
     Q = found.Q[: opts.max_candidates]
     stats = IKStats(iterations=len(found.levels), fk_evaluations=found.evaluations)
     if len(Q) == 0:
-        return _unreachable(robot, target, frame, stats, found.levels, found.best_q)
+        return _unreachable(robot, target, frame, stats, found.levels, found.best_q, mask)
     if not opts.refine:
-        errs = [robot.fk(q, frame).error(target) for q in Q]
-        score = np.array([e.position_m + e.rotation_rad for e in errs])
-        keep = merge_duplicates(canonical(robot, Q), APPROXIMATE_MERGE_RAD, score)
+        batch = robot.fk_batch(Q, frame)
+        pos, rot = pose_errors_batch(batch.position, batch.rotation, target, mask)
+        keep = merge_duplicates(canonical(robot, Q), APPROXIMATE_MERGE_RAD, pos + rot)
         return IKResult(
             IKStatus.APPROXIMATE,
             Q[keep],
-            np.array([errs[i].position_m for i in keep]),
-            np.array([errs[i].rotation_rad for i in keep]),
+            pos[keep],
+            rot[keep],
             target,
             "sir",
             frame,
@@ -228,19 +286,32 @@ def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
         refined = RefineResult(Q, pos, rot, converged, 0, len(Q))
     else:
         refined = refine_batch(
-            robot, frame, target, Q, position_tol=opts.position_tol, rotation_tol=opts.rotation_tol
+            robot,
+            frame,
+            target,
+            Q,
+            position_tol=opts.position_tol,
+            rotation_tol=opts.rotation_tol,
+            mask=mask,
         )
     stats = IKStats(
         iterations=len(found.levels) + refined.iterations,
         fk_evaluations=found.evaluations + refined.fk_evaluations,
     )
     ok = refined.converged
+    if not found.refined and ok.any():
+        refined = _to_rounding(robot, frame, target, refined, mask)
     score = refined.position_errors[ok] + refined.rotation_errors[ok]
-    solutions, pos, rot = _admissible(robot, frame, target, refined.Q[ok], score, opts)
+    redundant = _redundancy(robot, frame, mask) > 0
+    solutions, pos, rot = _admissible(
+        robot, frame, target, refined.Q[ok], score, opts, mask, redundant
+    )
     if len(solutions) == 0:
         i_best = int(np.argmin(refined.position_errors + refined.rotation_errors))
-        return _unreachable(robot, target, frame, stats, found.levels, refined.Q[i_best])
-    if found.shoulder:
+        return _unreachable(robot, target, frame, stats, found.levels, refined.Q[i_best], mask)
+    if not mask.all():  # a partial target: the solutions, without the pose's singular sets
+        families: tuple = ()
+    elif found.shoulder:
         families, members = shoulder_families(solutions), solutions
     else:
         singular = None
@@ -270,17 +341,24 @@ def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
 
 
 def _unreachable(
-    robot: Robot, target, frame: str, stats: IKStats, levels: tuple, q_best: np.ndarray | None
+    robot: Robot,
+    target,
+    frame: str,
+    stats: IKStats,
+    levels: tuple,
+    q_best: np.ndarray | None,
+    mask: np.ndarray,
 ) -> IKResult:
     """The "unreachable" result, with the residual of the best configuration seen."""
     best: dict = {}
     if q_best is not None:
         q = robot.clamp(q_best)
-        err = robot.fk(q, frame).error(target)
+        batch = robot.fk_batch(q[None], frame)
+        pos, rot = pose_errors_batch(batch.position, batch.rotation, target, mask)
         best = {
             "best_q": q,
-            "best_position_error": err.position_m,
-            "best_rotation_error": err.rotation_rad,
+            "best_position_error": float(pos[0]),
+            "best_rotation_error": float(rot[0]),
         }
     empty = np.empty((0, robot.dof))
     return IKResult(
@@ -298,7 +376,14 @@ def _unreachable(
 
 
 def _admissible(
-    robot: Robot, frame: str, target, Q: np.ndarray, score: np.ndarray, opts: SIROptions
+    robot: Robot,
+    frame: str,
+    target,
+    Q: np.ndarray,
+    score: np.ndarray,
+    opts: SIROptions,
+    mask: np.ndarray,
+    redundant: bool,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Merge duplicates (keeping the lowest ``score``), list 2π copies, keep what FK reproduces
     inside the limits: solutions and their position and rotation errors."""
@@ -309,12 +394,12 @@ def _admissible(
     if len(Q) == 0:
         return none
     batch = robot.fk_batch(Q, frame)
-    pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
+    pos, rot = pose_errors_batch(batch.position, batch.rotation, target, mask)
     good = (pos <= opts.verify_tol) & (rot <= opts.verify_tol)
     Q, pos, rot = Q[good], pos[good], rot[good]
     separation = opts.min_separation
     if separation is None:
-        separation = 0.1 if robot.dof > 6 else 0.0
+        separation = 0.1 if redundant else 0.0
     if separation > 0 and len(Q):
         keep = merge_duplicates(Q, separation, pos + rot)
         Q, pos, rot = Q[keep], pos[keep], rot[keep]

@@ -329,15 +329,21 @@ def _norm_cross(a: NDArray, b: NDArray) -> NDArray:
     return np.sqrt(cx * cx + cy * cy + cz * cz)
 
 
-def _pose_error_fn(robot: Robot, frame_id: int, target: Pose):
+def _pose_error_fn(robot: Robot, frame_id: int, target: Pose, mask: NDArray[np.bool_]):
+    """Each particle's (position, rotation) error and their bounds over a cell of half-widths
+    ``h``; the masked components only (a free rotation: error 0)."""
     revolute = np.array([j.kind == "revolute" for j in robot.chain.joints])
+    axes_kept = mask[:3]
 
     def error(
         centres: NDArray, _problems: NDArray, h: NDArray, _level: int = 0
     ) -> tuple[NDArray, NDArray]:
         b, axes = robot.chain.frame_batch_axes(centres, frame_id, robot.dof)
-        dp = np.linalg.norm(b.position - target.position, axis=1)
-        rot = _angle_between(b.rotation, np.broadcast_to(target.rotation, b.rotation.shape))
+        dp = np.linalg.norm((b.position - target.position)[:, axes_kept], axis=1)
+        if mask[3]:
+            rot = _angle_between(b.rotation, np.broadcast_to(target.rotation, b.rotation.shape))
+        else:
+            rot = np.zeros(len(centres))
         pos_bound = np.zeros(len(centres))
         for k, (axis, origin) in enumerate(axes):
             lever = _norm_cross(axis, b.position - origin) if revolute[k] else 1.0
@@ -357,13 +363,14 @@ def generic_search(
     resampling: str,
     rng: np.random.Generator,
     draws: Sequence[int] | None = None,
+    mask: NDArray[np.bool_] | None = None,
 ) -> Candidates:
-    """One filter over all joints on the full pose error (UR5, Panda, any chain)."""
+    """One filter over all joints on the pose error, or its ``mask``ed part (UR5, Panda, a
+    planar arm reaching a point, any chain)."""
     lo, hi = search_bounds(robot)
     fid = robot.frame_id(frame)
-    out = grid_filter(
-        lo, hi, 1, _pose_error_fn(robot, fid, target), schedule, kappa, rng, resampling, draws
-    )
+    error = _pose_error_fn(robot, fid, target, np.ones(6, bool) if mask is None else mask)
+    out = grid_filter(lo, hi, 1, error, schedule, kappa, rng, resampling, draws)
     estimates = _blobs(out, kappa)[1] if len(out.centres) else np.empty((0, robot.dof))
     return Candidates(estimates, out.levels, sum(s.particles for s in out.levels), best_q=out.best)
 
@@ -376,12 +383,13 @@ def uniform_search(
     rounds: int,
     kappa: float,
     rng: np.random.Generator,
+    mask: NDArray[np.bool_] | None = None,
 ) -> Candidates:
     """Attempt 1 (the baseline): uniform random particles over the whole search window,
     weighted and resampled, then jittered by a Gaussian that shrinks each round."""
     lo, hi = search_bounds(robot)
     fid = robot.frame_id(frame)
-    error = _pose_error_fn(robot, fid, target)
+    error = _pose_error_fn(robot, fid, target, np.ones(6, bool) if mask is None else mask)
     scale = np.array([0.3, 1.0])  # metres per radian weighting of the two components
     X = lo + (hi - lo) * rng.random((particles, robot.dof))
     spread = (hi - lo) / 4.0
