@@ -475,3 +475,33 @@ def test_planning_on_the_grid_lookup_gives_free_paths(five):
     board = CollisionWorld(five.robot, [Polygon(vertices=BOARD)], link_radius=0.0)
     with pytest.raises(armplan.PlanningError, match="goal lies in a blocked cell"):
         plan(board, np.array([1.0, 0.0]), near, validity="grid", resolution_deg=2.0)
+
+
+@pytest.mark.parametrize("planner", ["RRTConnect", "LOS", "LOS+RRTConnect", "astar"])
+def test_a_goal_set_is_reached_at_one_of_its_goals(five, planner):
+    """Planning to a goal set (every IK solution of a pose): the path ends exactly on the
+    goal it names, is free by the world's check, and a goal set whose nearest goal can be
+    reached directly is solved there (armplan's planners try the nearest first)."""
+    q = five.query("q1")
+    rng = np.random.default_rng(4)
+    free = [x for x in five.robot.random_configurations(60, rng) if not five.world.in_collision(x)]
+    goals = np.array([q.goal, *free[:3]])
+    result = plan(five.world, q.start, goals, planner=planner, time_limit=2.0, seed=1)
+    assert result.solved and 0 <= result.goal_index < len(goals)
+    np.testing.assert_allclose(result.path[-1], goals[result.goal_index], atol=1e-12)
+    checker = MotionChecker(five.world, JointSpace(five.robot))
+    assert revalidate(checker, result.path).valid
+    if planner != "RRTConnect":  # a goal a free straight motion away from the start
+        steps = [0.05 * np.array([math.cos(a), math.sin(a)]) for a in np.linspace(0, 6, 12)]
+        beside = next(q.start + d for d in steps if checker.motion_free(q.start, q.start + d))
+        near = np.array([beside, *goals])
+        first = plan(five.world, q.start, near, planner=planner, time_limit=2.0)
+        assert first.goal_index == 0 and first.goals_tried == 1
+
+
+def test_a_goal_set_row_in_collision_is_named(five):
+    q = five.query("q1")
+    with pytest.raises(armplan.PlanningError, match="goal 1 is in collision"):
+        plan(five.world, q.start, np.array([q.goal, [-1.0, 1.0]]))
+    with pytest.raises(armplan.InvalidArgumentError, match=r"goal set must be \(k, 2\)"):
+        plan(five.world, q.start, np.zeros((0, 2)))

@@ -12,6 +12,7 @@ leaked at exit.
 
 from __future__ import annotations
 
+import dataclasses
 import gc
 import time
 from collections.abc import Mapping
@@ -30,6 +31,7 @@ from ..errors import InvalidArgumentError, PlanningError
 from .checks import MAX_STEP_M, CheckCounts, Checker, MotionChecker, revalidate
 from .grid import conservative_grid
 from .grid_checks import GridChecker
+from .ompl_planners import OMPL_PLANNERS
 from .registry import make_planner
 from .space import JointSpace
 
@@ -86,6 +88,8 @@ class PlanResult:
     simplified: bool
     explored: int
     exploration: Mapping[str, Any] = field(default_factory=dict)
+    goal_index: int = -1
+    goals_tried: int = 1
 
     @property
     def solved(self) -> bool:
@@ -131,6 +135,12 @@ def plan(
     ``planner`` (a name of :func:`~armplan.planning.registry.available_planners`) for at most
     ``time_limit`` seconds; ``seed`` seeds OMPL's random generator (see :func:`seed_ompl`).
 
+    ``goal`` may be a goal set (k, dof), every IK solution of a pose: the path ends at
+    whichever goal the planner reaches (``PlanResult.goal_index``). OMPL's planners get them
+    all at once (``ob.GoalStates``: RRTConnect roots its goal tree at each); armplan's own
+    planners (LOS, A*), which walk towards one goal, try them nearest first (joint-space
+    distance), each attempt given an equal share of the time left.
+
     ``validity``: ``"world"`` checks states and motions with the collision world
     (:class:`~armplan.planning.checks.MotionChecker`); ``"grid"`` looks them up on the
     conservative C-space grid of ``resolution_deg`` (2- and 3-joint robots,
@@ -139,9 +149,88 @@ def plan(
     if not (np.isfinite(time_limit) and time_limit > 0):
         raise InvalidArgumentError(f"time_limit must be > 0 s, got {time_limit}")
     q0 = require_free(world, start, "start", max_step_m)
-    q1 = require_free(world, goal, "goal", max_step_m)
+    goals = _goal_rows(world, goal, max_step_m)
     seed_ompl(seed)
-    setup, space, checker = make_setup(world, q0, q1, max_step_m, validity, resolution_deg)
+
+    def once(rows: NDArray[np.float64], seconds: float) -> PlanResult:
+        return _plan_once(
+            world,
+            q0,
+            rows,
+            seconds,
+            planner=planner,
+            params=params,
+            max_step_m=max_step_m,
+            validity=validity,
+            resolution_deg=resolution_deg,
+            simplify=simplify,
+        )
+
+    if len(goals) == 1 or planner in OMPL_PLANNERS:
+        return once(goals, float(time_limit))
+    space = JointSpace(world.robot)
+    order = np.argsort([space.length(np.stack([q0, g])) for g in goals], kind="stable")
+    deadline = time.perf_counter() + float(time_limit)
+    tried: list[PlanResult] = []
+    for n, i in enumerate(order):
+        share = (deadline - time.perf_counter()) / (len(order) - n)
+        if share <= 0:
+            break
+        result = once(goals[i : i + 1], share)
+        tried.append(dataclasses.replace(result, goal_index=int(i) if result.solved else -1))
+        if result.solved:
+            break
+    if not tried:
+        return once(goals[order[:1]], 1e-3)
+    return _combined(tried)
+
+
+def _goal_rows(world: CollisionWorld, goal: ArrayLike, max_step_m: float) -> NDArray[np.float64]:
+    """The goal (dof,) or goal set (k, dof) as rows, each checked as :func:`require_free`."""
+    dof = world.robot.dof
+    arr = np.asarray(goal, dtype=np.float64)
+    if arr.ndim == 2 and arr.shape[1] == dof and len(arr) >= 1:
+        names = [f"goal {i}" for i in range(len(arr))] if len(arr) > 1 else ["goal"]
+        return np.stack(
+            [require_free(world, g, n, max_step_m) for g, n in zip(arr, names, strict=True)]
+        )
+    if arr.ndim == 2:
+        raise InvalidArgumentError(
+            f"a goal set must be (k, {dof}) with k >= 1, got shape {arr.shape}"
+        )
+    return require_free(world, arr, "goal", max_step_m)[None]
+
+
+def _combined(tried: list[PlanResult]) -> PlanResult:
+    """One result for attempts at a goal set, one goal after the other: the last attempt's
+    outcome (solved, or the last failure), the work and time of all of them."""
+    last = tried[-1]
+    return dataclasses.replace(
+        last,
+        time_s=sum(r.time_s for r in tried),
+        states_checked=sum(r.states_checked for r in tried),
+        motions_checked=sum(r.motions_checked for r in tried),
+        configurations_checked=sum(r.configurations_checked for r in tried),
+        explored=sum(max(r.explored, 0) for r in tried),
+        goals_tried=len(tried),
+    )
+
+
+def _plan_once(
+    world: CollisionWorld,
+    q0: NDArray[np.float64],
+    goals: NDArray[np.float64],
+    time_limit: float,
+    *,
+    planner: str,
+    params: Mapping[str, Any] | None,
+    max_step_m: float,
+    validity: str,
+    resolution_deg: float,
+    simplify: bool,
+) -> PlanResult:
+    """One OMPL solve from ``q0`` to the goal set ``goals`` (k, dof), checked as in :func:`plan`."""
+    setup, space, checker = make_setup(world, q0, goals, max_step_m, validity, resolution_deg)
     exact = (
         checker if isinstance(checker, MotionChecker) else MotionChecker(world, space, max_step_m)
     )
@@ -168,6 +257,10 @@ def plan(
         checked = verdict.configurations
         if not verdict.valid:
             status = "invalid_path"
+    goal_index = -1
+    if status == "solved":
+        gaps = [space.length(np.stack([path[-1], g])) for g in goals]
+        goal_index = int(np.argmin(gaps))
     return PlanResult(
         planner=planner,
         status=status,
@@ -181,6 +274,7 @@ def plan(
         simplified=simplify and status == "solved",
         explored=explored,
         exploration=exploration,
+        goal_index=goal_index,
     )
 
 
@@ -194,7 +288,10 @@ def make_setup(
 ) -> tuple[og.SimpleSetup, JointSpace, Checker]:
     """OMPL's SimpleSetup for ``start`` → ``goal`` in ``world``: the joint space, the state
     validity checker and the motion validator of ``validity`` (see :func:`plan`; no planner
-    yet). With the grid, a start or goal in a blocked cell is a PlanningError."""
+    yet). ``goal`` (dof,) or a goal set (k, dof), given to OMPL as ``ob.GoalStates``; the
+    checker's ``query`` holds the first goal. With the grid, a start or goal in a blocked
+    cell is a PlanningError."""
+    goals = np.atleast_2d(np.asarray(goal, dtype=float))
     space = JointSpace(world.robot)
     checker: Checker
     if validity == "world":
@@ -202,7 +299,8 @@ def make_setup(
     elif validity == "grid":
         grid = conservative_grid(world, resolution_deg)
         checker = GridChecker(grid, space)
-        for name, q in (("start", start), ("goal", goal)):
+        named = [("start", start)] + [("goal", g) for g in goals]
+        for name, q in named:
             if not checker.state_free(q):
                 cells = ", ".join(f"{c:.3g}" for c in grid.cell)
                 finer = (
@@ -219,12 +317,19 @@ def make_setup(
         checker.counts = CheckCounts()
     else:
         raise InvalidArgumentError(f"validity must be 'world' or 'grid', got {validity!r}")
-    checker.query = (np.array(start, dtype=float), np.array(goal, dtype=float))
+    checker.query = (np.array(start, dtype=float), goals[0].copy())
     setup = og.SimpleSetup(space.space)
     si = setup.getSpaceInformation()
     setup.setStateValidityChecker(checker.validity_function())
     si.setMotionValidator(checker.motion_validator(si))
-    setup.setStartAndGoalStates(space.new_state(start), space.new_state(goal))
+    if len(goals) == 1:
+        setup.setStartAndGoalStates(space.new_state(start), space.new_state(goals[0]))
+    else:  # GoalStates copies each state it is given
+        setup.setStartState(space.new_state(start))
+        goal_set = ob.GoalStates(si)
+        for g in goals:
+            goal_set.addState(space.new_state(g))
+        setup.setGoal(goal_set)
     return setup, space, checker
 
 
