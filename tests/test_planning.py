@@ -505,3 +505,23 @@ def test_a_goal_set_row_in_collision_is_named(five):
         plan(five.world, q.start, np.array([q.goal, [-1.0, 1.0]]))
     with pytest.raises(armplan.InvalidArgumentError, match=r"goal set must be \(k, 2\)"):
         plan(five.world, q.start, np.zeros((0, 2)))
+
+
+def test_prm_plans_to_a_goal_set_without_hanging():
+    """ompl 2.0.1's PRM never returns from a GoalStates solve with Python callbacks; plan()
+    gives it the goals one by one (NO_GOAL_SET). Run apart, so a regression fails on the
+    timeout instead of hanging the suite."""
+    code = (
+        "import numpy as np\n"
+        "from armplan.collision import load_scene\n"
+        "from armplan.planning import plan\n"
+        f"scene = load_scene({str(SCENES / 'five_obstacles.yaml')!r})\n"
+        "q = scene.query('q1')\n"
+        "goals = np.array([q.goal, q.goal + [0.05, 0.0]])\n"
+        "r = plan(scene.world, q.start, goals, planner='PRM', time_limit=1.0)\n"
+        "print(r.status, r.goal_index)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    status, index = done.stdout.split()
+    assert status == "solved" and index in ("0", "1")

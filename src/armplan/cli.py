@@ -18,6 +18,7 @@ from typing import Any, NoReturn
 import numpy as np
 
 from . import ik
+from .cli_pipeline import add_commands
 from .errors import ArmplanError, InvalidArgumentError, QuaternionError
 from .pose import Pose
 from .robot import Robot, available_robots, load_robot
@@ -714,6 +715,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=cmd_plan)
+
+    add_commands(sub, _positive_float)
 
     s = sub.add_parser("demo", help="FK and IK of the IRB 120 on built-in defaults")
     s.add_argument("--seed", type=int, default=0)

@@ -36,6 +36,7 @@ from .registry import make_planner
 from .space import JointSpace
 
 __all__ = [
+    "NO_GOAL_SET",
     "PlanResult",
     "explored_states",
     "make_setup",
@@ -46,6 +47,12 @@ __all__ = [
 ]
 
 ou.setLogLevel(ou.LOG_WARN)  # OMPL's Info/Debug lines off; callers may lower the level again
+
+# ompl 2.0.1: PRM and PRMstar given a GoalStates goal never return from solve with armplan's
+# Python validity callbacks (checked on the 2R arm and the IRB 120: the process hangs past the
+# time limit, idle); with one goal they work. RRTConnect, RRT, RRTstar, InformedRRTstar,
+# BITstar, FMT and the KPIECEs plan to a goal set (checked).
+NO_GOAL_SET = ("PRM", "PRMstar")
 
 
 @dataclass(frozen=True)
@@ -137,9 +144,10 @@ def plan(
 
     ``goal`` may be a goal set (k, dof), every IK solution of a pose: the path ends at
     whichever goal the planner reaches (``PlanResult.goal_index``). OMPL's planners get them
-    all at once (``ob.GoalStates``: RRTConnect roots its goal tree at each); armplan's own
-    planners (LOS, A*), which walk towards one goal, try them nearest first (joint-space
-    distance), each attempt given an equal share of the time left.
+    all at once (``ob.GoalStates``: RRTConnect roots its goal tree at each), except those of
+    :data:`NO_GOAL_SET`; armplan's own planners (LOS, A*), which walk towards one goal, and
+    those try them nearest first (joint-space distance), each attempt given an equal share
+    of the time left.
 
     ``validity``: ``"world"`` checks states and motions with the collision world
     (:class:`~armplan.planning.checks.MotionChecker`); ``"grid"`` looks them up on the
@@ -166,7 +174,7 @@ def plan(
             simplify=simplify,
         )
 
-    if len(goals) == 1 or planner in OMPL_PLANNERS:
+    if len(goals) == 1 or (planner in OMPL_PLANNERS and planner not in NO_GOAL_SET):
         return once(goals, float(time_limit))
     space = JointSpace(world.robot)
     order = np.argsort([space.length(np.stack([q0, g])) for g in goals], kind="stable")
@@ -250,7 +258,7 @@ def _plan_once(
         path = solution_array(setup, space)
     elapsed = time.perf_counter() - t0
     del setup, si, chosen
-    gc.collect()
+    gc.collect(1)  # the young generations hold this query's OMPL objects (see module doc)
     checked = 0
     if len(path):
         verdict = revalidate(exact, path)

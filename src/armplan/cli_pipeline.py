@@ -1,0 +1,167 @@
+"""The pipeline's commands: ``armplan plan-pose`` (a pose → all IK solutions → a plan → a
+timed trajectory) and ``armplan view`` (the scene, and a pipeline result, in meshcat)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from typing import Any
+
+import numpy as np
+
+from .errors import InvalidArgumentError, QuaternionError
+from .pose import Pose
+
+__all__ = ["add_commands"]
+
+
+def _goal(args: argparse.Namespace, scene: Any) -> tuple[Any, Any]:
+    """(goal, start) from ``--query`` or ``--goal-position``/orientation and ``--start``."""
+    robot = scene.robot
+    start = None
+    if args.start is not None:
+        values = np.asarray(args.start, dtype=np.float64)
+        start = np.deg2rad(values) if args.degrees else values
+    if args.query is not None:
+        if args.goal_position is not None:
+            raise InvalidArgumentError("give --query NAME or --goal-position, not both")
+        query = scene.query(args.query)
+        return robot.fk(query.goal), query.start if start is None else start
+    if args.goal_position is None:
+        return None, start
+    position = list(args.goal_position)
+    given = [n for n in ("goal_quaternion", "goal_rpy") if getattr(args, n) is not None]
+    if len(given) > 1:
+        raise InvalidArgumentError("give one orientation: --goal-quaternion or --goal-rpy")
+    if not given:  # a point: (x, y) for a planar arm, (x, y, z) otherwise
+        if len(position) not in (2, 3):
+            raise InvalidArgumentError(
+                f"--goal-position takes X Y (planar arms) or X Y Z, got {len(position)} values"
+            )
+        return np.array(position), start
+    if len(position) != 3:
+        raise InvalidArgumentError("an oriented goal needs --goal-position X Y Z")
+    if args.goal_quaternion is not None:
+        try:
+            return Pose.from_quaternion(position, args.goal_quaternion), start
+        except QuaternionError as exc:
+            raise QuaternionError(str(exc).replace(" (normalize=True rescales it)", "")) from None
+    rpy = np.deg2rad(args.goal_rpy) if args.degrees else np.asarray(args.goal_rpy)
+    return Pose.from_rpy(position, rpy), start
+
+
+def cmd_plan_pose(args: argparse.Namespace) -> int:
+    from .collision import load_scene
+    from .pipeline import plan_to_pose
+
+    scene = load_scene(args.scene)
+    goal, start = _goal(args, scene)
+    if goal is None:
+        raise InvalidArgumentError("give the goal: --goal-position X Y Z [orientation], or --query")
+    result = plan_to_pose(
+        scene,
+        goal,
+        start,
+        ik=args.ik,
+        planner=args.planner,
+        choose=args.choose,
+        seed=args.seed,
+        time_limit=args.time,
+    )
+    written = _outputs(args, scene, result)
+    if args.json:
+        record = result.to_json()
+        record["files"] = written
+        print(json.dumps(record))
+    else:
+        print(result.summary())
+        for path in written:
+            print(f"wrote {path}")
+    return 0 if result.solved else 1
+
+
+def cmd_view(args: argparse.Namespace) -> int:
+    from .collision import load_scene
+    from .viz import SceneView, view_result
+
+    scene = load_scene(args.scene)
+    goal, start = _goal(args, scene)
+    if goal is not None:
+        from .pipeline import plan_to_pose
+
+        result = plan_to_pose(scene, goal, start, seed=args.seed)
+        print(result.summary())
+        view = view_result(scene, result)
+    else:
+        view = SceneView(scene)
+        if start is not None:
+            view.show(start)
+    with view:
+        if args.html:
+            print(f"wrote {view.save_html(args.html)}")
+            return 0
+        print(f"meshcat viewer: {view.url}  (Ctrl-C to stop)", flush=True)
+        while True:  # the server lives as long as this process
+            time.sleep(3600)
+
+
+def _outputs(args: argparse.Namespace, scene: Any, result: Any) -> list[str]:
+    """The figure and viewer page asked for, written; their paths."""
+    written = []
+    if args.png:
+        from .plots.pipeline import save_pipeline_figure
+
+        written.append(str(save_pipeline_figure(scene, result, args.png)))
+    if args.html:
+        from .viz import view_result
+
+        with view_result(scene, result) as view:
+            written.append(str(view.save_html(args.html)))
+    return written
+
+
+def _goal_arguments(s: argparse.ArgumentParser) -> None:
+    s.add_argument("--scene", required=True, help="scene file (.yaml/.yml/.json)")
+    s.add_argument(
+        "--goal-position",
+        type=float,
+        nargs="+",
+        metavar="X",
+        help="X Y Z [m] of the tool (X Y for a planar arm's point)",
+    )
+    s.add_argument("--goal-quaternion", type=float, nargs=4, metavar=("W", "X", "Y", "Z"))
+    s.add_argument("--goal-rpy", type=float, nargs=3, metavar=("ROLL", "PITCH", "YAW"))
+    s.add_argument(
+        "--query", metavar="NAME", help="a query of the scene: its start, and its goal's pose"
+    )
+    s.add_argument("--start", type=float, nargs="+", metavar="Q", help="start configuration")
+    s.add_argument("--degrees", action="store_true", help="angles in degrees")
+    s.add_argument("--seed", type=int, default=0)
+
+
+def add_commands(sub: Any, positive_float: Any) -> None:
+    """Add ``plan-pose`` and ``view`` to the CLI's subparsers."""
+    s = sub.add_parser(
+        "plan-pose", help="to a pose: every IK solution, the free ones, a plan, a trajectory"
+    )
+    _goal_arguments(s)
+    s.add_argument("--ik", default="sir", help="IK solver for all solutions (sir, opw)")
+    s.add_argument("--planner", default="LOS+RRTConnect", help="a planner (armplan plan)")
+    s.add_argument(
+        "--choose",
+        default="all",
+        choices=["all", "nearest", "shortest"],
+        help="plan to every free IK solution at once (default), to the nearest, or to each "
+        "and keep the shortest",
+    )
+    s.add_argument("--time", type=positive_float, default=1.0, help="planning time [s]")
+    s.add_argument("--json", action="store_true", help="the report as JSON on stdout")
+    s.add_argument("--html", metavar="FILE", help="write the viewer page (meshcat, offline)")
+    s.add_argument("--png", metavar="FILE", help="write the figure (paths, joints over time)")
+    s.set_defaults(func=cmd_plan_pose)
+
+    s = sub.add_parser("view", help="the scene (and a plan to a pose) in the meshcat viewer")
+    _goal_arguments(s)
+    s.add_argument("--html", metavar="FILE", help="write a self-contained page and exit")
+    s.set_defaults(func=cmd_view)

@@ -1,0 +1,381 @@
+"""Plan to a pose: every IK solution of the goal → the collision-free ones → a plan to them
+→ a trajectory timed within the joint limits → the tool's path.
+
+Peers take one IK answer and plan to it, and fail when that one is blocked. Here the goal is
+the whole free solution set: by default every free solution is a goal of one planning query
+(``choose="all"``: OMPL's ``GoalStates``, or armplan's planners trying them nearest first),
+or the nearest free solution to the start (``"nearest"``, the peers' way), or the shortest
+plan over all free solutions (``"shortest"``, one query per solution).
+
+Failures are data: :class:`PipelineResult` carries a status and a message naming what went
+wrong — ``"goal_unreachable"`` (IK has no solution), ``"goal_in_collision"`` (every solution
+collides or is too close to an obstacle, the pairs listed), ``"start_in_collision"``,
+``"no_path"`` (no plan within the time) — and whatever was found up to there.
+
+Limits: joint velocity limits from the robot (its URDF), acceleration limits
+:data:`ACCELERATION_PER_VELOCITY` × the velocity limits unless given.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .._checks import frozen
+from ..collision.scene import Scene, load_scene
+from ..errors import InvalidArgumentError, PlanningError
+from ..ik import IKResult, solve
+from ..planning import JointSpace, MotionChecker, PlanResult, plan
+from ..planning.checks import MAX_STEP_M
+from ..pose import Pose
+from .goals import GoalSolution, classify, outside_limits
+from .trajectory import Trajectory, time_parameterise
+
+__all__ = [
+    "ACCELERATION_PER_VELOCITY",
+    "CHOICES",
+    "STATUSES",
+    "PipelineResult",
+    "plan_to_pose",
+]
+
+ACCELERATION_PER_VELOCITY = 2.0  # [1/s] default acceleration limit = 2 × velocity limit
+CHOICES = ("all", "nearest", "shortest")
+STATUSES = ("solved", "goal_unreachable", "goal_in_collision", "start_in_collision", "no_path")
+
+
+@dataclass(frozen=True)
+class PipelineResult:
+    """What :func:`plan_to_pose` found (see the module doc).
+
+    Attributes:
+        status: one of :data:`STATUSES`; ``message`` says what happened in a sentence.
+        start: the start configuration (dof,); ``goal`` the target pose.
+        ik: the goal's IK result; ``solutions``: each solution and what became of it
+            (free, collision, too_close, outside_limits).
+        chosen: the index in ``solutions`` of the goal the path reaches (-1: none).
+        plan: the planning result (None before planning); ``trajectory`` the timed
+            trajectory and ``tool_path`` (n, 3) the tool's positions along it [m].
+        timings: seconds spent in "ik", "classify", "plan", "trajectory" and "total".
+    """
+
+    status: str
+    message: str
+    start: NDArray[np.float64]
+    goal: Pose
+    ik: IKResult | None
+    solutions: tuple[GoalSolution, ...]
+    chosen: int
+    plan: PlanResult | None
+    trajectory: Trajectory | None
+    tool_path: NDArray[np.float64]
+    choose: str
+    planner: str
+    timings: Mapping[str, float] = field(default_factory=dict)
+
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+    def counts(self) -> dict[str, int]:
+        """How many goal solutions ended in each class."""
+        out = {"free": 0, "collision": 0, "too_close": 0, "outside_limits": 0}
+        for s in self.solutions:
+            out[s.status] += 1
+        return out
+
+    def summary(self) -> str:
+        """A few lines for a terminal."""
+        c = self.counts()
+        lines = [
+            f"{self.status}: {self.message}",
+            f"  IK solutions {len(self.solutions)}: {c['free']} free, {c['collision']} in "
+            f"collision, {c['too_close']} too close, {c['outside_limits']} outside the limits",
+        ]
+        if self.plan is not None:
+            lines.append(
+                f"  plan ({self.planner}, goals: {self.choose}): {self.plan.status}, "
+                f"{1e3 * self.plan.time_s:.1f} ms, length {self.plan.length:.3f}"
+            )
+        if self.trajectory is not None:
+            peak = ", ".join(f"{v:.2f}" for v in self.trajectory.peak_velocities)
+            lines.append(
+                f"  trajectory ({self.trajectory.method}): {self.trajectory.duration:.3f} s, "
+                f"peak joint speeds [{peak}] rad/s"
+            )
+        return "\n".join(lines)
+
+    def to_json(self) -> dict[str, Any]:
+        """The result as JSON-ready data (SI units, radians)."""
+        traj = self.trajectory
+        return {
+            "status": self.status,
+            "message": self.message,
+            "start": self.start.tolist(),
+            "goal": {
+                "position": self.goal.position.tolist(),
+                "quaternion_wxyz": self.goal.quaternion_wxyz.tolist(),
+            },
+            "solutions": [
+                {
+                    "q": s.q.tolist(),
+                    "status": s.status,
+                    "pair": list(s.pair) if s.pair else None,
+                    "clearance_m": None if np.isnan(s.clearance) else s.clearance,
+                    "label": s.label,
+                }
+                for s in self.solutions
+            ],
+            "chosen": self.chosen,
+            "choose": self.choose,
+            "planner": self.planner,
+            "plan": None
+            if self.plan is None
+            else {
+                "status": self.plan.status,
+                "time_s": self.plan.time_s,
+                "length": None if np.isnan(self.plan.length) else self.plan.length,
+                "path": self.plan.path.tolist(),
+                "goals_tried": self.plan.goals_tried,
+            },
+            "trajectory": None
+            if traj is None
+            else {
+                "method": traj.method,
+                "duration_s": traj.duration,
+                "times": traj.times.tolist(),
+                "positions": traj.positions.tolist(),
+                "peak_velocities": traj.peak_velocities.tolist(),
+                "velocity_limits": traj.velocity_limits.tolist(),
+                "acceleration_limits": traj.acceleration_limits.tolist(),
+            },
+            "tool_path": self.tool_path.tolist(),
+            "timings_s": dict(self.timings),
+        }
+
+
+def plan_to_pose(
+    scene: Scene | str | Path,
+    goal: Pose | ArrayLike,
+    start: Pose | ArrayLike | None = None,
+    *,
+    ik: str = "sir",
+    planner: str = "LOS+RRTConnect",
+    choose: str = "all",
+    seed: int = 0,
+    time_limit: float = 1.0,
+    weights: ArrayLike | None = None,
+    velocity_limits: ArrayLike | None = None,
+    acceleration_limits: ArrayLike | None = None,
+    max_step_m: float = MAX_STEP_M,
+    dt: float = 0.01,
+    params: Mapping[str, Any] | None = None,
+) -> PipelineResult:
+    """Plan from ``start`` to the pose ``goal`` in ``scene`` (see the module doc).
+
+    Args:
+        scene: a :class:`~armplan.collision.scene.Scene` or a scene file.
+        goal: a :class:`Pose`, or a point: (x, y) for the ``"xy"`` mask (planar arms),
+            (x, y, z) for ``"position"`` (any orientation).
+        start: a configuration (dof,) [rad], a Pose (its free IK solution nearest the robot's
+            neutral configuration), or None (the neutral configuration).
+        ik: the IK solver for every solution of the goal (``"sir"``; ``"opw"`` where the robot
+            has OPW parameters).
+        planner: a planner name (:func:`armplan.planning.registry.available_planners`).
+        choose: ``"all"``, ``"nearest"`` or ``"shortest"`` (:data:`CHOICES`).
+        time_limit: planning time [s] (for ``"shortest"``: per solution).
+        weights: per-joint weights of the distance ``"nearest"`` ranks by.
+        velocity_limits, acceleration_limits: (dof,) [rad/s], [rad/s²].
+    """
+    t_all = time.perf_counter()
+    if choose not in CHOICES:
+        raise InvalidArgumentError(f"choose must be one of {', '.join(CHOICES)}, got {choose!r}")
+    sc = scene if isinstance(scene, Scene) else load_scene(scene)
+    robot, world = sc.robot, sc.world
+    vmax, amax = _limits(robot, velocity_limits, acceleration_limits)
+    target, mask = _target(goal)
+    timings: dict[str, float] = {}
+
+    def result(status: str, message: str, **found: Any) -> PipelineResult:
+        timings["total"] = time.perf_counter() - t_all
+        values: dict[str, Any] = {
+            "ik": None,
+            "solutions": (),
+            "chosen": -1,
+            "plan": None,
+            "trajectory": None,
+            "tool_path": frozen(np.zeros((0, 3))),
+        }
+        values.update(found)
+        return PipelineResult(
+            status, message, q0, target, choose=choose, planner=planner, timings=timings, **values
+        )
+
+    q0 = robot.neutral()
+    t = time.perf_counter()
+    q0_or_error = _start(world, start, ik, seed, max_step_m)
+    if isinstance(q0_or_error, str):
+        return result("start_in_collision", q0_or_error)
+    q0 = q0_or_error
+    answer = solve(robot, target, solver=ik, seed=seed, mask=mask)
+    timings["ik"] = time.perf_counter() - t
+    if not answer.success:
+        return result(
+            "goal_unreachable",
+            f"IK ({ik}) finds no solution of the goal: {answer.status}, best residual "
+            f"{answer.best_position_error:.3g} m, {answer.best_rotation_error:.3g} rad",
+            ik=answer,
+        )
+    t = time.perf_counter()
+    solutions = classify(world, answer.solutions, answer.labels, max_step_m)
+    if mask == "pose":
+        solutions += outside_limits(world, target)
+    timings["classify"] = time.perf_counter() - t
+    free = [i for i, s in enumerate(solutions) if s.status == "free"]
+    if not free:
+        blocked = "; ".join(
+            f"#{i} {s.describe()}" for i, s in enumerate(solutions) if s.status != "outside_limits"
+        )
+        return result(
+            "goal_in_collision",
+            f"every one of the goal's {len(answer)} IK solutions is blocked: {blocked}",
+            ik=answer,
+            solutions=solutions,
+        )
+    goals = np.array([solutions[i].q for i in free])
+    t = time.perf_counter()
+    run = _planned(world, q0, goals, choose, planner, time_limit, seed, weights, max_step_m, params)
+    timings["plan"] = time.perf_counter() - t
+    found = {"ik": answer, "solutions": solutions, "plan": run}
+    if not run.solved:
+        return result(
+            "no_path",
+            f"{planner} found no path to any of the {len(free)} free goal solution(s) within "
+            f"{time_limit:g} s ({run.status})",
+            **found,
+        )
+    chosen = free[run.goal_index]
+    t = time.perf_counter()
+    checker = MotionChecker(world, JointSpace(robot), max_step_m)
+    trajectory = time_parameterise(checker, run.path, vmax, amax, dt)
+    tool = robot.fk_batch(trajectory.positions).position
+    timings["trajectory"] = time.perf_counter() - t
+    return result(
+        "solved",
+        f"reached IK solution #{chosen} of {len(solutions)} ({len(free)} free) with {planner}; "
+        f"trajectory {trajectory.duration:.2f} s",
+        chosen=chosen,
+        trajectory=trajectory,
+        tool_path=frozen(tool),
+        **found,
+    )
+
+
+def _limits(
+    robot, velocity_limits: ArrayLike | None, acceleration_limits: ArrayLike | None
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    if velocity_limits is None:
+        v = np.asarray(robot.velocity_limits, dtype=np.float64)
+        v = np.where(np.isfinite(v) & (v > 0), v, 1.0)  # a URDF without limits: 1 rad/s
+    else:
+        v = np.asarray(velocity_limits, dtype=np.float64)
+    a = ACCELERATION_PER_VELOCITY * v if acceleration_limits is None else acceleration_limits
+    return v, np.asarray(a, dtype=np.float64)
+
+
+def _target(goal: Pose | ArrayLike) -> tuple[Pose, str]:
+    """The goal as a pose and the IK mask it implies (a point: its position only)."""
+    if isinstance(goal, Pose):
+        return goal, "pose"
+    point = np.asarray(goal, dtype=np.float64).reshape(-1)
+    if point.shape == (2,):
+        return Pose.from_rpy([point[0], point[1], 0.0], [0.0, 0.0, 0.0]), "xy"
+    if point.shape == (3,):
+        return Pose.from_rpy(point, [0.0, 0.0, 0.0]), "position"
+    raise InvalidArgumentError(
+        f"goal must be a Pose or a point (x, y) or (x, y, z), got shape {point.shape}"
+    )
+
+
+def _start(
+    world, start: Pose | ArrayLike | None, ik: str, seed: int, max_step_m: float
+) -> NDArray[np.float64] | str:
+    """The start configuration, or the message saying why there is none that is free."""
+    robot = world.robot
+    if start is None:
+        q = robot.neutral()
+    elif isinstance(start, Pose):
+        answer = solve(robot, start, solver=ik, seed=seed)
+        if not answer.success:
+            return f"the start pose has no IK solution ({answer.status})"
+        classes = classify(world, answer.solutions, answer.labels, max_step_m)
+        free = [s.q for s in classes if s.status == "free"]
+        if not free:
+            blocked = "; ".join(s.describe() for s in classes)
+            return f"every IK solution of the start pose is blocked: {blocked}"
+        q = min(free, key=lambda s: float(np.linalg.norm(s - robot.neutral())))
+    else:
+        q = robot.require_within_limits(start, "start")
+    (verdict,) = classify(world, np.array([q]), (), max_step_m)
+    if verdict.status != "free":
+        return f"the start is {verdict.describe()}"
+    return np.array(q, dtype=np.float64)
+
+
+def _planned(
+    world,
+    q0: NDArray[np.float64],
+    goals: NDArray[np.float64],
+    choose: str,
+    planner: str,
+    time_limit: float,
+    seed: int,
+    weights: ArrayLike | None,
+    max_step_m: float,
+    params: Mapping[str, Any] | None,
+) -> PlanResult:
+    """The plan to the free goals as ``choose`` says; ``goal_index`` indexes ``goals``."""
+
+    def to(rows: NDArray[np.float64]) -> PlanResult:
+        try:
+            return plan(
+                world,
+                q0,
+                rows,
+                planner=planner,
+                time_limit=time_limit,
+                seed=seed,
+                simplify=True,
+                params=params,
+                max_step_m=max_step_m,
+            )
+        except PlanningError as exc:  # never expected: every row was classified free
+            raise PlanningError(f"planning to the free goal solutions failed: {exc}") from None
+
+    if choose == "all":
+        return to(goals)
+    w = np.ones(len(q0)) if weights is None else np.asarray(weights, dtype=np.float64)
+    distance = np.sqrt((((goals - q0) ** 2) * w).sum(axis=1))
+    if choose == "nearest":
+        i = int(np.argmin(distance))
+        one = to(goals[i : i + 1])
+        return _reindexed(one, i)
+    best: PlanResult | None = None
+    for i in np.argsort(distance):
+        one = _reindexed(to(goals[i : i + 1]), int(i))
+        better = one.solved and (best is None or not best.solved or one.length < best.length)
+        if best is None or better:
+            best = one
+    assert best is not None
+    return best
+
+
+def _reindexed(result: PlanResult, index: int) -> PlanResult:
+    return dataclasses.replace(result, goal_index=index if result.solved else -1)
