@@ -204,12 +204,39 @@ def test_bench_interrupt_keeps_finished_results(monkeypatch, irb120):
     assert record["figures"]["success_rate"] == 1.0
 
 
-def test_demo_and_console_script():
-    out = subprocess.run(
-        [sys.executable, "-m", "armplan.cli", "demo"], capture_output=True, text=True, check=True
-    ).stdout
-    assert "reproduces the target pose: True" in out
+def test_demo_and_console_script(tmp_path):
+    """The demo plans both scenes, and every file its summary names exists; the goal pose it
+    prints, typed back (quaternion rounded to four decimals), plans too."""
+    done = subprocess.run(
+        [sys.executable, "-m", "armplan.cli", "demo", "--out", str(tmp_path / "demo")],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    out = done.stdout
+    assert out.count(" solved ") == 2 and "14 collide" in out, out
+    files = [line.strip() for line in out.splitlines() if line.startswith(f"  {tmp_path}")]
+    assert len(files) == 4 and all(Path(f).stat().st_size > 1000 for f in files)
+    command = next(line for line in out.splitlines() if "armplan plan-pose" in line)
+    args = command.split("armplan ", 1)[1].split()
+    again = subprocess.run(
+        [sys.executable, "-m", "armplan.cli", *args],
+        capture_output=True,
+        text=True,
+        cwd=Path(__file__).resolve().parents[1],
+    )
+    assert again.returncode == 0 and again.stdout.startswith("solved"), again.stderr
     assert armplan.__version__
+
+
+def test_the_demo_scene_is_the_shipped_scene_file():
+    """``examples/scenes/irb120_pick.yaml`` and the demo's built-in scene cannot drift."""
+    import yaml
+
+    from armplan.demo import IRB120_PICK
+
+    path = Path(__file__).resolve().parents[1] / "examples" / "scenes" / "irb120_pick.yaml"
+    assert yaml.safe_load(path.read_text()) == IRB120_PICK
 
 
 def test_ik_sir_png_and_labels(capsys, tmp_path, irb120):

@@ -446,7 +446,7 @@ def _save_npy(path: str, grid: np.ndarray) -> None:
 def cmd_demo(args: argparse.Namespace) -> int:
     from .demo import run_demo
 
-    print(run_demo(seed=args.seed))
+    print(run_demo(seed=args.seed, out=args.out))
     return 0
 
 
@@ -718,8 +718,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_commands(sub, _positive_float)
 
-    s = sub.add_parser("demo", help="FK and IK of the IRB 120 on built-in defaults")
+    s = sub.add_parser(
+        "demo", help="plan to a pose on built-in scenes: a 2R arm, the IRB 120 past a crate"
+    )
     s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--out", default="out/demo", help="folder for the figures and pages")
     s.set_defaults(func=cmd_demo)
     return p
 

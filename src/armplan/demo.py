@@ -1,50 +1,142 @@
-"""``make demo`` / ``armplan demo``: FK and IK of the IRB 120 on built-in defaults.
+"""``make demo`` / ``armplan demo``: the pose-to-trajectory pipeline on built-in defaults.
 
-Later issues grow this into the full pipeline (all IK solutions, collision filtering,
-planning, the viewer).
+Two scenes, both built in (no file needed): a planar 2R arm reaching a point among three
+obstacles (both elbow solutions, A* on its C-space), and the IRB 120 reaching past a crate
+that blocks the IK solution nearest its start (the same scene as
+``examples/scenes/irb120_pick.yaml``). For each: all IK solutions, the free ones, a plan to
+them, a TOPP-RA trajectory; a summary table, the figures and the viewer pages under
+``out/demo/``.
 """
 
 from __future__ import annotations
 
+import time
+from pathlib import Path
+from typing import Any
+
 import numpy as np
 
-from . import ik
-from .robot import load_robot
+from .collision.scene import Scene, parse_scene
+from .pipeline import PipelineResult, plan_to_pose
 
-__all__ = ["DEMO_Q_DEG", "run_demo"]
+__all__ = ["IRB120_PICK", "PLANAR_2R", "run_demo"]
 
-DEMO_Q_DEG = (30.0, 20.0, -15.0, 40.0, 50.0, -60.0)
+PLANAR_2R: dict[str, Any] = {
+    "robot": {"name": "planar2r", "l1": 1.0, "l2": 0.8, "link_radius": 0.0},
+    "obstacles": [
+        {"type": "point", "position": [1.45, 0.35], "name": "pin"},
+        {"type": "segment", "points": [[-0.4, 1.2], [0.5, 1.35]], "name": "rail"},
+        {
+            "type": "polygon",
+            "vertices": [[0.9, -0.9], [1.4, -0.7], [1.0, -0.4]],
+            "name": "triangle",
+        },
+    ],
+    "queries": [{"name": "reach", "start": [-47.2, 4.1], "goal": [30.0, 60.0], "degrees": True}],
+}
+PLANAR_2R_GOAL = (0.9, 0.9)  # [m] a point: both elbow solutions reach it
+
+IRB120_PICK: dict[str, Any] = {
+    "robot": {"name": "irb120"},
+    "obstacles": [
+        {
+            "type": "box",
+            "name": "crate",
+            "size": [0.188, 0.078, 0.072],
+            "pose": {"position": [0.112, -0.164, 0.404]},
+        }
+    ],
+    "queries": [
+        {
+            "name": "pick",
+            "degrees": True,
+            "start": [0.0, -20.0, 30.0, 0.0, 60.0, 0.0],
+            "goal": [152.19, -86.61, -67.44, -42.37, -27.68, 82.95],
+        }
+    ],
+}
 
 
-def run_demo(seed: int = 0) -> str:
-    """Run the demo and return its report as text."""
-    robot = load_robot("irb120")
-    q = np.deg2rad(DEMO_Q_DEG)
-    pose = robot.fk(q)
-    lines = [
-        f"{robot.name}: {robot.dof} joints, end effector {robot.ee_frame}",
-        f"FK at q = {list(DEMO_Q_DEG)} deg",
-        f"  position [m]            {np.array2string(pose.position, precision=6)}",
-        f"  quaternion (w, x, y, z) {np.array2string(pose.quaternion_wxyz, precision=6)}",
+def run_demo(seed: int = 0, out: str | Path = "out/demo") -> str:
+    """Run both pipelines, write figures and pages under ``out``; the report as text."""
+    from .plots.pipeline import save_pipeline_figure
+    from .viz import view_result
+
+    folder = Path(out)
+    t0 = time.perf_counter()
+    planar = parse_scene(PLANAR_2R, "<demo: planar 2R>")
+    irb = parse_scene(IRB120_PICK, "<demo: IRB 120 and crate>")
+    pick = irb.query("pick")
+    runs: list[tuple[str, Scene, PipelineResult]] = [
+        (
+            "planar 2R → (0.9, 0.9)",
+            planar,
+            plan_to_pose(
+                planar, PLANAR_2R_GOAL, planar.query("reach").start, planner="astar", seed=seed
+            ),
+        ),
+        (
+            "IRB 120 past the crate",
+            irb,
+            plan_to_pose(irb, irb.robot.fk(pick.goal), pick.start, seed=seed),
+        ),
     ]
-    sir = ik.solve(robot, pose, solver="sir", seed=seed)
-    opw = ik.solve(robot, pose, solver="opw")
-    lines.append(
-        f"IK (sir, no initial guess): {sir.status}, all {len(sir)} solutions in "
-        f"{1e3 * sir.stats.time_s:.2f} ms; the analytic OPW oracle has {len(opw)}"
-    )
-    for sol, label in zip(sir.solutions, sir.labels, strict=True):
-        deg = ", ".join(f"{v:9.4f}" for v in np.rad2deg(sol))
-        lines.append(f"  q = [{deg}] deg  {label}")
-    result = ik.solve(robot, pose, solver="clik", seed=seed)
-    lines.append(
-        f"IK (clik, seed {seed}): {result.status}, {len(result)} solution(s), "
-        f"{1e3 * result.stats.time_s:.2f} ms, {result.stats.iterations} iterations"
-    )
-    for sol, pe, re in zip(
-        result.solutions, result.position_errors, result.rotation_errors, strict=True
-    ):
-        deg = ", ".join(f"{v:.4f}" for v in np.rad2deg(sol))
-        lines.append(f"  q = [{deg}] deg  |dp| = {pe:.1e} m  |dR| = {re:.1e} rad")
-        lines.append(f"  reproduces the target pose: {robot.fk(sol).isclose(pose)}")
+    files: list[Path] = []
+    for (_, scene, result), stem in zip(runs, ("planar2r", "irb120"), strict=True):
+        files.append(save_pipeline_figure(scene, result, folder / f"{stem}.png"))
+        with view_result(scene, result) as view:
+            files.append(view.save_html(folder / f"{stem}.html"))
+    lines = [_table(runs), ""]
+    for name, _, result in runs:
+        lines.append(f"{name}: {result.message}")
+    goal = irb.robot.fk(pick.goal)
+    quaternion = " ".join(f"{v:.4f}" for v in goal.quaternion_wxyz)
+    position = " ".join(f"{v:.4f}" for v in goal.position)
+    lines += [
+        "",
+        "files:",
+        *[f"  {f}" for f in files],
+        "",
+        "the live viewer (meshcat, in the browser; Ctrl-C stops it):",
+        "  armplan view --scene examples/scenes/irb120_pick.yaml --query pick",
+        "the IRB 120 goal from the shell:",
+        f"  armplan plan-pose --scene examples/scenes/irb120_pick.yaml --goal-position {position}"
+        f" --goal-quaternion {quaternion} --start 0 -20 30 0 60 0 --degrees",
+        f"demo wall time {time.perf_counter() - t0:.1f} s",
+    ]
     return "\n".join(lines)
+
+
+def _table(runs: list[tuple[str, Scene, PipelineResult]]) -> str:
+    header = (
+        "scene",
+        "status",
+        "IK solutions",
+        "free",
+        "rejected",
+        "planner",
+        "plan ms",
+        "path length",
+        "trajectory s",
+    )
+    rows = [header]
+    for name, _, r in runs:
+        c = r.counts()
+        plan = r.plan
+        rows.append(
+            (
+                name,
+                r.status,
+                str(len(r.solutions)),
+                str(c["free"]),
+                f"{c['collision']} collide, {c['too_close']} close, {c['outside_limits']} limits",
+                r.planner,
+                f"{1e3 * plan.time_s:.1f}" if plan is not None else "-",
+                f"{plan.length:.3f}" if plan is not None and np.isfinite(plan.length) else "-",
+                f"{r.trajectory.duration:.2f}" if r.trajectory is not None else "-",
+            )
+        )
+    widths = [max(len(row[i]) for row in rows) for i in range(len(header))]
+    text = ["  ".join(v.ljust(w) for v, w in zip(row, widths, strict=True)) for row in rows]
+    text.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(text)
