@@ -34,6 +34,7 @@ bench: $(STAMP)
 	$(BIN)/armplan bench collision --json out/bench/collision.json
 	$(BIN)/armplan bench plan --suite examples/scenes --planners LOS,LOSnD,LOS+RRTConnect,RRTConnect,RRT,PRM,astar --runs 10 --time 1 --out out/bench/plan --plain-baseline
 	$(BIN)/armplan bench plan --suite examples/scenes --planners LOS,LOS+RRTConnect,RRTConnect,astar --runs 10 --time 1 --validity grid --out out/bench/plan_grid
+	$(BIN)/armplan bench pipeline --scene examples/scenes/irb120_pick.yaml --n 100 --seeds 20 --json out/bench/pipeline.json
 
 clean:
 	rm -rf $(VENV) out .pytest_cache .mypy_cache .ruff_cache

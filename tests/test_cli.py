@@ -728,3 +728,29 @@ def test_bench_ik_against_tracik_refuses_what_it_would_ignore(capsys, monkeypatc
     monkeypatch.setitem(sys.modules, "pytracik", None)  # import now raises ImportError
     with pytest.raises(armplan.errors.MissingDependencyError, match=r"armplan\[bench\]"):
         run_vs_tracik(armplan.load_robot("irb120"), VsConfig("irb120", n=1))
+
+
+def test_bench_pipeline_runs_small_and_writes_json(capsys, tmp_path):
+    scene = Path(__file__).resolve().parents[1] / "examples" / "scenes" / "irb120_pick.yaml"
+    out = tmp_path / "pipeline.json"
+    code, text, _ = run(
+        capsys,
+        "bench",
+        "pipeline",
+        "--scene",
+        str(scene),
+        "--n",
+        "3",
+        "--seeds",
+        "1",
+        "--planner",
+        "RRTConnect",
+        "--json",
+        str(out),
+        "--quiet",
+    )
+    assert code == 0 and "goal set (all free IK solutions)" in text
+    record = json.loads(out.read_text())
+    f = record["figures"]
+    assert record["poses_done"] == 3 and f["all_success_rate"] >= f["nearest_success_rate"]
+    assert f["query_seeds"] == 1 and f["query_median_plan_s"] > 0

@@ -236,6 +236,21 @@ def cmd_bench(args: argparse.Namespace) -> int:
         print(format_plan_report(record))
         print(f"wrote {report.write_json_atomic(Path(args.out) / 'summary.json', record)}")
         return 130 if record["interrupted"] else 0
+    if args.bench == "pipeline":
+        from .bench.pipeline import (
+            PipelineBenchConfig,
+            format_pipeline_report,
+            run_pipeline_benchmark,
+        )
+
+        record = run_pipeline_benchmark(
+            PipelineBenchConfig(args.scene, args.n, args.seeds, args.seed, args.planner, args.time),
+            progress=not args.quiet,
+        )
+        print(format_pipeline_report(record))
+        if args.json:
+            print(f"wrote {report.write_json_atomic(args.json, record)}")
+        return 130 if record["interrupted"] else 0
     if args.bench == "collision":
         from .bench.collision import (
             CollisionBenchConfig,
@@ -596,6 +611,18 @@ def build_parser() -> argparse.ArgumentParser:
     b = bsub.add_parser(
         "collision", help="collision checks per second and verdicts, vs raw Pinocchio"
     )
+    p_b = bsub.add_parser(
+        "pipeline", help="plan to a pose: the whole free IK set vs the nearest IK solution"
+    )
+    p_b.add_argument("--scene", default="examples/scenes/irb120_pick.yaml")
+    p_b.add_argument("--n", type=_positive, default=100, help="random reachable goal poses")
+    p_b.add_argument("--seeds", type=_positive, default=20, help="seeds for the scene's query")
+    p_b.add_argument("--planner", default="LOS+RRTConnect")
+    p_b.add_argument("--time", type=_positive_float, default=1.0, help="planning time [s]")
+    p_b.add_argument("--seed", type=int, default=0)
+    p_b.add_argument("--json", metavar="FILE")
+    p_b.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p_b.set_defaults(func=cmd_bench)
     b.add_argument("--scene-dir", help="folder of the scenes (default examples/scenes)")
     b.add_argument(
         "--scenes", nargs="+", default=["irb120_boxes", "panda_pyroboplan"], metavar="NAME"
