@@ -62,3 +62,30 @@ def test_opw_tolerance_options_are_checked(irb120):
     for name in ("verify_tol", "singular_tol", "shoulder_tol", "duplicate_tol"):
         with pytest.raises(armplan.InvalidArgumentError, match="shoulder_tol and duplicate_tol"):
             ik.solve(irb120, target, solver="opw", **{name: 0.0})
+
+
+def test_the_compiled_path_gives_the_numpy_paths_solutions(irb120):
+    """OPW's kernel (the common case compiled) against its numpy path: the same status and
+    solutions in the same order, on random poses and poses next to the wrist's singular set,
+    the stretched arm and the joint limits (where the kernel declines, the numpy path runs)."""
+    rng = np.random.default_rng(21)
+    Q = irb120.random_configurations(400, rng)
+    Q[:60, 4] = rng.choice([0.0, 1e-12, 1e-9, 1e-7, 1e-5], 60)
+    Q[60:120, 2] = -np.pi / 2 + np.arctan(0.07 / 0.302) + rng.choice([1e-9, 1e-7, 1e-5], 60)
+    joints = rng.integers(0, 6, 60)
+    rows = 120 + np.arange(60)
+    Q[rows, joints] = np.where(
+        rng.random(60) < 0.5, irb120.lower[joints] + 1e-4, irb120.upper[joints] - 1e-4
+    )
+    compared = 0
+    for q in Q:
+        target = irb120.fk(q)
+        fast = ik.solve(irb120, target, solver="opw")
+        slow = ik.solve(irb120, target, solver="opw", kernel=False)
+        assert fast.status == slow.status and fast.solutions.shape == slow.solutions.shape, q
+        np.testing.assert_allclose(fast.solutions, slow.solutions, atol=1e-12)
+        assert len(fast.families) == len(slow.families)
+        compared += len(fast.solutions)
+    assert compared > 3000
+    far = ik.solve(irb120, Pose.from_rpy([2.0, 0, 0.5], [0, 0, 0]), solver="opw")
+    assert far.status == "unreachable" and len(far) == 0

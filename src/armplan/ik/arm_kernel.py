@@ -22,6 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..robot.model import Robot
+from .chain_kernel import _advance, _times, _turn, frame_chain
 from .lm import LM
 from .structure import SphericalWrist
 
@@ -54,15 +55,14 @@ _CHAINS: weakref.WeakKeyDictionary[Robot, ArmChain] = weakref.WeakKeyDictionary(
 def arm_chain(robot: Robot, wrist: SphericalWrist) -> ArmChain:
     """The :class:`ArmChain` of ``robot``'s wrist partition (cached per robot)."""
     if robot not in _CHAINS:
-        path = robot.chain._path(wrist.wrist_frame)
-        joints = [robot.chain.joints[jid - 1] for jid in path.chain]
+        chain = frame_chain(robot, wrist.wrist_frame)
         _CHAINS[robot] = ArmChain(
-            np.array([j.placement_rotation for j in joints]),
-            np.array([j.placement_translation for j in joints]),
-            np.array([j.axis for j in joints]),
-            np.array([j.idx_v if j.idx_v < 3 else -1 for j in joints], dtype=np.int64),
-            np.array(path.rotation),
-            np.array(path.translation),
+            chain.rotations,
+            chain.translations,
+            chain.axes,
+            np.where(chain.columns < 3, chain.columns, -1),
+            chain.frame_rotation,
+            chain.frame_translation,
             np.array(wrist.point_in_wrist_frame, dtype=np.float64),
         )
     return _CHAINS[robot]
@@ -90,41 +90,6 @@ def arm_newton(
         np.asarray(lo, dtype=np.float64),
         np.asarray(hi, dtype=np.float64),
     )
-
-
-@numba.njit(cache=True, nogil=True)
-def _turn(R, axis, angle, out):
-    """out = R · Rot(axis, angle) (Rodrigues), all 3×3, without allocating."""
-    c, s = np.cos(angle), np.sin(angle)
-    x, y, z = axis[0], axis[1], axis[2]
-    t = 1.0 - c
-    r00, r01, r02 = c + x * x * t, x * y * t - z * s, x * z * t + y * s
-    r10, r11, r12 = y * x * t + z * s, c + y * y * t, y * z * t - x * s
-    r20, r21, r22 = z * x * t - y * s, z * y * t + x * s, c + z * z * t
-    for i in range(3):
-        a0, a1, a2 = R[i, 0], R[i, 1], R[i, 2]
-        out[i, 0] = a0 * r00 + a1 * r10 + a2 * r20
-        out[i, 1] = a0 * r01 + a1 * r11 + a2 * r21
-        out[i, 2] = a0 * r02 + a1 * r12 + a2 * r22
-
-
-@numba.njit(cache=True, nogil=True)
-def _times(R, B, out):
-    """out = R · B for 3×3 matrices, without allocating."""
-    for i in range(3):
-        for j in range(3):
-            out[i, j] = R[i, 0] * B[0, j] + R[i, 1] * B[1, j] + R[i, 2] * B[2, j]
-
-
-@numba.njit(cache=True, nogil=True)
-def _advance(p, R, v):
-    """p += R · v, in place."""
-    p0 = R[0, 0] * v[0] + R[0, 1] * v[1] + R[0, 2] * v[2]
-    p1 = R[1, 0] * v[0] + R[1, 1] * v[1] + R[1, 2] * v[2]
-    p2 = R[2, 0] * v[0] + R[2, 1] * v[1] + R[2, 2] * v[2]
-    p[0] += p0
-    p[1] += p1
-    p[2] += p2
 
 
 @numba.njit(cache=True, nogil=True)

@@ -276,9 +276,11 @@ def solve(
     start = time.perf_counter()
     result = entry.fn(problem, opts)
     elapsed = time.perf_counter() - start
-    return dataclasses.replace(
-        result, stats=dataclasses.replace(result.stats, time_s=elapsed), mask=mask_name(task)
-    )
+    # the solver's result is its own fresh object: completed in place, not copied and checked
+    # again (dataclasses.replace re-ran __post_init__: a third of an OPW solve's time)
+    object.__setattr__(result, "stats", dataclasses.replace(result.stats, time_s=elapsed))
+    object.__setattr__(result, "mask", mask_name(task))
+    return result
 
 
 def solve_many(
@@ -314,7 +316,24 @@ def solve_many(
     ]
 
 
+_OPTIONS: dict[tuple, Any] = {}  # built options by (solver, options): frozen, so shared
+
+
 def _build_options(solver: str, options_type: type, options: dict[str, Any]) -> Any:
+    try:
+        key: tuple | None = (solver, options_type, tuple(sorted(options.items())))
+        hash(key)
+    except TypeError:  # an unhashable value (a list): built each time
+        key = None
+    if key is not None and key in _OPTIONS:
+        return _OPTIONS[key]
+    built = _new_options(solver, options_type, options)
+    if key is not None and len(_OPTIONS) < 256:
+        _OPTIONS[key] = built
+    return built
+
+
+def _new_options(solver: str, options_type: type, options: dict[str, Any]) -> Any:
     valid = [f.name for f in dataclasses.fields(options_type)]
     unknown = sorted(set(options) - set(valid))
     if unknown:

@@ -32,6 +32,7 @@ from ..pose import Pose
 from ..robot.opw import OPWParameters
 from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
 from .families import SHOULDER_TOL, find_families, shoulder_families
+from .opw_kernel import opw_kernel
 from .refine import pose_errors_batch, refine_batch
 from .solutions import merge_duplicates, periodic_copies
 from .wrist import FAMILY_TOL
@@ -53,13 +54,15 @@ class OPWOptions:
     ``family_members``: representatives per family, ``duplicate_tol`` [rad]: arm solutions
     (joints 1-3) and then solutions closer than this in every joint are one, as in SIR (next
     to the elbow singularity the two elbow branches come closer than that: the lower-residual
-    one is kept)."""
+    one is kept); ``kernel``: the common case in one numba kernel
+    (:mod:`armplan.ik.opw_kernel`; False runs the numpy path it is tested against)."""
 
     verify_tol: float = 1e-9
     singular_tol: float = FAMILY_TOL
     shoulder_tol: float = SHOULDER_TOL
     family_members: int = 8
     duplicate_tol: float = 1e-5
+    kernel: bool = True
 
     def __post_init__(self) -> None:
         tolerances = (self.verify_tol, self.singular_tol, self.shoulder_tol, self.duplicate_tol)
@@ -212,6 +215,19 @@ def solve_opw(problem: IKProblem, opts: OPWOptions) -> IKResult:
             "solver 'opw' solves the full pose only (mask 'pose'); use 'sir' or 'clik' for "
             "a partial target"
         )
+    if (
+        opts.kernel
+        and robot.revolute.all()
+        and not _on_axis_1(robot.opw, target, opts.shoulder_tol)
+    ):
+        fast = opw_kernel(
+            robot, target, opts.singular_tol, REACH_TOL, opts.verify_tol, opts.duplicate_tol
+        )
+        if fast is not None:
+            Q, pos, rot = fast
+            status = IKStatus.SOLVED if len(Q) else IKStatus.UNREACHABLE
+            stats = IKStats(iterations=1, fk_evaluations=8)
+            return IKResult(status, Q, pos, rot, target, "opw", problem.frame, stats)
     branches, pos, rot = _branches(
         robot, target, opts.singular_tol, opts.family_members, opts.shoulder_tol
     )

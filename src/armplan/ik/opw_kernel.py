@@ -1,0 +1,262 @@
+"""The OPW solver's common case in one numba kernel: the closed-form branches, the FK check of
+each against the robot's own chain, every in-limit 2π copy and the two merges of
+:func:`~armplan.ik.opw.solve_opw`, for one pose.
+
+Why a kernel: the numpy path costs ~0.5 ms a pose in a few hundred small array calls (the FK
+check, the copies, the merges) around 8 branches; the same steps on scalars take
+microseconds. The kernel declines — and the numpy path runs — wherever the rare rules apply:
+a branch on the wrist's singular set (a family), one whose FK error exceeds 1e-12 (to be
+polished), or the wrist centre on axis 1 (the shoulder's family). A test holds the kernel to
+the numpy path's solutions, in the same order, on poses of every kind.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+from numpy.typing import NDArray
+
+from ..pose import Pose
+from ..robot.model import Robot
+from .chain_kernel import frame_chain, frame_pose
+
+__all__ = ["opw_kernel"]
+
+TWO_PI = 2.0 * math.pi
+DECLINED = -1  # the kernel's answer where the numpy path must run
+ROUGH = 1e-12  # [m] + [rad] a branch's FK error above this goes to the numpy path's polish
+
+
+def opw_kernel(
+    robot: Robot,
+    target: Pose,
+    singular_tol: float,
+    reach_tol: float,
+    verify_tol: float,
+    duplicate_tol: float,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]] | None:
+    """The in-limit solutions (k, 6) and their position and rotation errors of ``target`` on
+    ``robot`` (with OPW parameters, tool0, revolute joints), or None where the numpy path
+    must decide (see the module doc; the caller checks the shoulder's axis first)."""
+    assert robot.opw is not None and bool(robot.revolute.all())
+    o = robot.opw
+    chain = frame_chain(robot, robot.frame_id("tool0"))
+    Q, pos, rot, n = _solve(
+        np.array([o.a1, o.a2, o.b, o.c1, o.c2, o.c3, o.c4]),
+        np.array(o.offsets, dtype=np.float64),
+        np.array(o.signs, dtype=np.float64),
+        np.ascontiguousarray(target.rotation),
+        np.ascontiguousarray(target.position),
+        chain.rotations,
+        chain.translations,
+        chain.axes,
+        chain.columns,
+        chain.frame_rotation,
+        chain.frame_translation,
+        robot.lower,
+        robot.upper,
+        float(singular_tol),
+        float(reach_tol),
+        float(verify_tol),
+        float(duplicate_tol),
+    )
+    if n == DECLINED:
+        return None
+    return Q[:n], pos[:n], rot[:n]
+
+
+@numba.njit(cache=True, nogil=True)
+def _branches(lengths, R, p, singular_tol, reach_tol, out):
+    """The closed-form branches (θ, before offsets and signs) into ``out`` (8, 6): their number,
+    or DECLINED when one lies on the wrist's singular set. The arithmetic of
+    :func:`armplan.ik.opw.opw_branches`, expression for expression."""
+    a1, a2, b, c1, c2, c3, c4 = lengths
+    cx = p[0] - c4 * R[0, 2]
+    cy = p[1] - c4 * R[1, 2]
+    cz = p[2] - c4 * R[2, 2]
+    radial = cx * cx + cy * cy - b * b
+    if radial < 0:
+        return 0
+    nx1 = math.sqrt(radial) - a1
+    base = math.atan2(cy, cx)
+    tz = cz - c1
+    k = math.hypot(a2, c3)
+    n = 0
+    for arm in range(2):
+        if arm == 0:
+            t1 = base - math.atan2(b, nx1 + a1)
+            reach = nx1
+            phi = math.atan2(nx1, tz)
+        else:
+            t1 = base + math.atan2(b, nx1 + a1) - math.pi
+            reach = nx1 + 2 * a1
+            phi = -math.atan2(nx1 + 2 * a1, tz)
+        s_sq = reach * reach + tz * tz
+        s = math.sqrt(s_sq)
+        if s == 0.0:
+            continue
+        cos2 = (s_sq + c2 * c2 - k * k) / (2 * s * c2)
+        cos3 = (s_sq - c2 * c2 - k * k) / (2 * c2 * k)
+        if abs(cos2) > 1.0 + reach_tol or abs(cos3) > 1.0 + reach_tol:
+            continue
+        acos2 = math.acos(max(-1.0, min(1.0, cos2)))
+        acos3 = math.acos(max(-1.0, min(1.0, cos3)))
+        for sign in (-1.0, 1.0):
+            t2 = sign * acos2 + phi
+            t3 = -sign * acos3 - math.atan2(a2, c3)
+            s1, co1 = math.sin(t1), math.cos(t1)
+            s23, c23 = math.sin(t2 + t3), math.cos(t2 + t3)
+            r03 = np.array(
+                [[c23 * co1, c23 * s1, -s23], [-s1, co1, 0.0], [s23 * co1, s23 * s1, c23]]
+            )
+            m = r03 @ R
+            t5 = math.atan2(math.hypot(m[0, 2], m[1, 2]), m[2, 2])
+            t4 = math.atan2(m[1, 2], m[0, 2])
+            if abs(math.sin(t5)) <= singular_tol:
+                return -1
+            c4_, s4, c5, s5 = math.cos(t4), math.sin(t4), math.cos(t5), math.sin(t5)
+            n00 = c5 * (c4_ * m[0, 0] + s4 * m[1, 0]) - s5 * m[2, 0]
+            n10 = -s4 * m[0, 0] + c4_ * m[1, 0]
+            t6 = math.atan2(n10, n00)
+            row = (t1, t2, t3, t4, t5, t6)
+            for j in range(6):
+                out[n, j] = row[j]
+            flip = (t1, t2, t3, t4 + math.pi, -t5, t6 - math.pi)
+            for j in range(6):
+                out[n + 1, j] = flip[j]
+            n += 2
+    return n
+
+
+@numba.njit(cache=True, nogil=True)
+def _merge(Q, count, score, tol, cols):
+    """:func:`armplan.ik.solutions.merge_duplicates` on the first ``cols`` columns of the first
+    ``count`` rows: keep flags (the lowest score of each group)."""
+    order = np.argsort(score[:count], kind="mergesort")
+    alive = np.ones(count, dtype=np.bool_)
+    keep = np.zeros(count, dtype=np.bool_)
+    for i in order:
+        if not alive[i]:
+            continue
+        keep[i] = True
+        for r in range(count):
+            if alive[r]:
+                far = False
+                for j in range(cols):
+                    if abs(Q[i, j] - Q[r, j]) > tol:
+                        far = True
+                        break
+                if not far:
+                    alive[r] = False
+    return keep
+
+
+@numba.njit(cache=True, nogil=True)
+def _solve(
+    lengths,
+    offsets,
+    signs,
+    R_target,
+    p_target,
+    rotations,
+    translations,
+    axes,
+    columns,
+    frame_R,
+    frame_t,
+    lower,
+    upper,
+    singular_tol,
+    reach_tol,
+    verify_tol,
+    duplicate_tol,
+):
+    raw = np.empty((8, 6))
+    n = _branches(lengths, R_target, p_target, singular_tol, reach_tol, raw)
+    empty = np.empty((0, 6))
+    none = np.empty(0)
+    if n < 0:
+        return empty, none, none, -1
+    R, p, T = np.empty((3, 3)), np.empty(3), np.empty((3, 3))
+    # joints as the robot counts them, each branch checked by the robot's own FK
+    kept = np.empty((n, 6))
+    kept_pos, kept_rot = np.empty(n), np.empty(n)
+    good = 0
+    for i in range(n):
+        q = (raw[i] + offsets) * signs
+        frame_pose(rotations, translations, axes, columns, frame_R, frame_t, q, R, p, T)
+        dp = math.sqrt(
+            (p[0] - p_target[0]) ** 2 + (p[1] - p_target[1]) ** 2 + (p[2] - p_target[2]) ** 2
+        )
+        M = R_target @ R.T
+        v0, v1, v2 = M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]
+        angle = math.atan2(0.5 * math.sqrt(v0 * v0 + v1 * v1 + v2 * v2),
+                           0.5 * (M[0, 0] + M[1, 1] + M[2, 2] - 1.0))  # fmt: skip
+        if dp + angle > 1e-12:
+            return empty, none, none, -1  # to be polished: the numpy path
+        if dp <= verify_tol and angle <= verify_tol:
+            kept[good] = q
+            kept_pos[good], kept_rot[good] = dp, angle
+            good += 1
+    # every in-limit 2π copy, per branch the earlier joints' copies varying slowest
+    tol = 1e-12
+    copies = []
+    sources = []
+    for i in range(good):
+        first = np.empty(6, dtype=np.int64)
+        last = np.empty(6, dtype=np.int64)
+        wrapped = np.empty(6)
+        ok = True
+        for j in range(6):
+            lo, hi = lower[j] - tol, upper[j] + tol
+            lo_f, hi_f = max(lo, -1e3), min(hi, 1e3)
+            if not np.isfinite(lower[j]):
+                lo_f, hi_f = -math.pi, math.pi - 1e-15
+            wrapped[j] = (kept[i, j] + math.pi) % TWO_PI - math.pi
+            first[j] = math.ceil((lo_f - wrapped[j]) / TWO_PI)
+            last[j] = math.floor((hi_f - wrapped[j]) / TWO_PI)
+            if last[j] < first[j]:
+                ok = False
+        if not ok:
+            continue
+        k = first.copy()
+        while True:
+            row = np.empty(6)
+            for j in range(6):
+                row[j] = min(max(wrapped[j] + k[j] * TWO_PI, lower[j]), upper[j])
+            copies.append(row)
+            sources.append(i)
+            j = 5
+            while j >= 0:
+                k[j] += 1
+                if k[j] <= last[j]:
+                    break
+                k[j] = first[j]
+                j -= 1
+            if j < 0:
+                break
+    m = len(copies)
+    Q = np.empty((m, 6))
+    pos, rot, score = np.empty(m), np.empty(m), np.empty(m)
+    for r in range(m):
+        Q[r] = copies[r]
+        pos[r], rot[r] = kept_pos[sources[r]], kept_rot[sources[r]]
+        score[r] = pos[r] + rot[r]
+    # arm solutions (joints 1-3) closer than duplicate_tol are one: the rows of the best keep
+    arms = _merge(Q, m, score, duplicate_tol, 3)
+    own = np.zeros(m, dtype=np.bool_)
+    for r in range(m):
+        for a in range(m):
+            if arms[a]:
+                far = 0.0
+                for j in range(3):
+                    far = max(far, abs(Q[a, j] - Q[r, j]))
+                if far <= 1e-9:
+                    own[r] = True
+                    break
+    Q2, pos2, rot2, score2 = Q[own], pos[own], rot[own], score[own]
+    unique = _merge(Q2, len(Q2), score2, duplicate_tol, 6)
+    out = Q2[unique]
+    return out, pos2[unique], rot2[unique], len(out)
