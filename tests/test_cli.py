@@ -579,6 +579,8 @@ def test_plan_says_why_a_los_walk_ended(capsys):
         "zigzag",
         "--planner",
         "LOS",
+        "--time",
+        "10",
     ]
     assert main([*argv, "--json"]) == 1
     out = json.loads(capsys.readouterr().out)
@@ -754,3 +756,46 @@ def test_bench_pipeline_runs_small_and_writes_json(capsys, tmp_path):
     f = record["figures"]
     assert record["poses_done"] == 3 and f["all_success_rate"] >= f["nearest_success_rate"]
     assert f["query_seeds"] == 1 and f["query_median_plan_s"] > 0
+
+
+def test_plan_pose_arguments(capsys):
+    """The CLI's --choose values are the pipeline's; contradictory goals are refused in one
+    line with exit 2."""
+    from armplan.cli_pipeline import CHOICES
+    from armplan.pipeline import CHOICES as PIPELINE_CHOICES
+
+    assert CHOICES == PIPELINE_CHOICES
+    scene = str(Path(__file__).resolve().parents[1] / "examples" / "scenes" / "irb120_pick.yaml")
+    cases = [
+        (["--query", "pick", "--goal-rpy", "0", "0", "0"], "give --query NAME or the goal"),
+        (["--goal-quaternion", "1", "0", "0", "0"], "an orientation needs --goal-position"),
+        (["--goal-position", "0.3"], "takes X Y (planar arms) or X Y Z"),
+        ([], "give the goal"),
+    ]
+    for extra, message in cases:
+        code, _, err = run(capsys, "plan-pose", "--scene", scene, *extra)
+        assert code == 2 and message in err and "Traceback" not in err, (extra, err)
+
+
+def test_unwritable_outputs_are_refused_before_planning(capsys, tmp_path):
+    scene = str(Path(__file__).resolve().parents[1] / "examples" / "scenes" / "irb120_pick.yaml")
+    for flag, target in (("--html", "/proc/x.html"), ("--png", str(tmp_path))):
+        code, out, err = run(capsys, "plan-pose", "--scene", scene, "--query", "pick", flag, target)
+        assert code == 2 and f"{flag} " in err and "Traceback" not in err, err
+        assert "solved" not in out  # refused before any work
+    code, _, err = run(capsys, "bench", "pipeline", "--json", "/proc/x.json", "--n", "1")
+    assert code == 2 and "--json '/proc/x.json' cannot be written" in err
+
+
+def test_a_closed_pipe_ends_the_command_quietly():
+    """``armplan ik ... | head -1``: no BrokenPipeError traceback."""
+    done = subprocess.run(
+        f"{sys.executable} -m armplan.cli ik --robot irb120 --solver sir --position 0.3 0.1 0.4 "
+        "--mask position | head -1",
+        shell=True,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert done.stdout.startswith("irb120: IK (sir) solved")
+    assert "Traceback" not in done.stderr and "BrokenPipe" not in done.stderr, done.stderr

@@ -94,6 +94,13 @@ def test_masks_that_cannot_be_solved_as_asked_are_refused(arm2r, irb120):
         ik.solve(irb120, Pose.identity(), mask="xyz")
     with pytest.raises(InvalidArgumentError, match="rotation entries must be all"):
         ik.solve(irb120, Pose.identity(), mask=[1, 1, 1, 1, 0, 0])
+    with pytest.raises(InvalidArgumentError, match="constrains nothing"):
+        ik.solve(irb120, Pose.identity(), mask=[0] * 6)
+    for bad in ([1, 1, 1], np.ones((2, 3), dtype=bool), 5, [1, 1, 1, 0, 0, 0.5], ["a"] * 6):
+        with pytest.raises(InvalidArgumentError, match="mask must be a name"):
+            ik.solve(irb120, Pose.identity(), mask=bad)
+    with pytest.raises(InvalidArgumentError, match="structure='wrist' solves full poses"):
+        ik.solve(irb120, Pose.identity(), solver="sir", mask="position", structure="wrist")
 
 
 def test_clik_reaches_a_point_with_a_redundant_arm(irb120):

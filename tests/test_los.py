@@ -21,6 +21,9 @@ from armplan.planning.grid_checks import GridChecker
 SCENES = Path(__file__).parents[1] / "examples" / "scenes"
 
 
+TIME = 10.0  # [s] generous: the walks end on their own; a loaded machine must not time them out
+
+
 def _box_hit(a, b, box):
     """Whether segment a → b meets the closed axis-aligned box ((x0, y0), (x1, y1)): a
     closed-form slab test, independent of coal and of the planners."""
@@ -95,10 +98,10 @@ def test_published_los_on_the_thesis_maps():
     i_shape = load_scene(SCENES / "map_i_shape.yaml")
     for name in ("long_positive", "long_negative"):
         q = i_shape.query(name)
-        assert plan(i_shape.world, q.start, q.goal, planner="LOS").solved
+        assert plan(i_shape.world, q.start, q.goal, planner="LOS", time_limit=TIME).solved
     gap = load_scene(SCENES / "map_gap.yaml")
     q = gap.query("beside_gap")
-    result = plan(gap.world, q.start, q.goal, planner="LOS")
+    result = plan(gap.world, q.start, q.goal, planner="LOS", time_limit=TIME)
     assert result.solved
     crossings = [
         a[1] + (5 - a[0]) * (b[1] - a[1]) / (b[0] - a[0])
@@ -108,7 +111,7 @@ def test_published_los_on_the_thesis_maps():
     assert crossings and all(not 4.9 < y < 5.1 for y in crossings)  # round, not through
     assert result.length > 1.4 * float(np.linalg.norm(q.goal - q.start))
     q = gap.query("below_gap")  # the walk nears the gap before it turns: through it
-    result = plan(gap.world, q.start, q.goal, planner="LOS")
+    result = plan(gap.world, q.start, q.goal, planner="LOS", time_limit=TIME)
     crossings = [
         a[1] + (5 - a[0]) * (b[1] - a[1]) / (b[0] - a[0])
         for a, b in itertools.pairwise(result.path)

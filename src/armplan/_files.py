@@ -8,7 +8,7 @@ import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
-__all__ = ["atomic_write", "atomic_write_text"]
+__all__ = ["atomic_write", "atomic_write_text", "require_writable"]
 
 
 def atomic_write(
@@ -43,3 +43,23 @@ def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+def require_writable(path: str | os.PathLike[str], what: str) -> Path:
+    """``path`` checked before any work: its folder can be made and written to, and it is
+    not a folder itself (InvalidArgumentError naming ``what`` and the reason)."""
+    from .errors import InvalidArgumentError
+
+    target = Path(path)
+    if target.is_dir():
+        raise InvalidArgumentError(f"{what} {str(path)!r} is a folder; give a file name")
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        fd, probe = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        raise InvalidArgumentError(
+            f"{what} {str(path)!r} cannot be written: {exc.strerror or exc}"
+        ) from None
+    return target

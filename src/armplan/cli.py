@@ -10,6 +10,7 @@ import argparse
 import ast
 import json
 import math
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -58,7 +59,7 @@ def _target_pose(args: argparse.Namespace) -> Pose:
         try:
             return Pose.from_quaternion(args.position, args.quaternion, normalize=args.normalize)
         except QuaternionError as exc:
-            raise QuaternionError(str(exc).replace("normalize=True", "--normalize")) from None
+            raise QuaternionError(f"{exc} (--normalize)") from None
     if args.rpy is not None:
         return Pose.from_rpy(args.position, _angles(args.rpy, args.degrees))
     if args.euler is not None:
@@ -237,11 +238,15 @@ def cmd_bench(args: argparse.Namespace) -> int:
         print(f"wrote {report.write_json_atomic(Path(args.out) / 'summary.json', record)}")
         return 130 if record["interrupted"] else 0
     if args.bench == "pipeline":
+        from ._files import require_writable
         from .bench.pipeline import (
             PipelineBenchConfig,
             format_pipeline_report,
             run_pipeline_benchmark,
         )
+
+        if args.json:
+            require_writable(args.json, "--json")
 
         record = run_pipeline_benchmark(
             PipelineBenchConfig(args.scene, args.n, args.seeds, args.seed, args.planner, args.time),
@@ -618,7 +623,7 @@ def build_parser() -> argparse.ArgumentParser:
     p_b.add_argument("--n", type=_positive, default=100, help="random reachable goal poses")
     p_b.add_argument("--seeds", type=_positive, default=20, help="seeds for the scene's query")
     p_b.add_argument("--planner", default="LOS+RRTConnect")
-    p_b.add_argument("--time", type=_positive_float, default=1.0, help="planning time [s]")
+    p_b.add_argument("--time", type=_positive_float, default=5.0, help="planning time [s]")
     p_b.add_argument("--seed", type=int, default=0)
     p_b.add_argument("--json", metavar="FILE")
     p_b.add_argument("--quiet", action="store_true", help="no progress on stderr")
@@ -765,6 +770,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("armplan: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader went away (| head): stop quietly, as cat does
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
 
 
 if __name__ == "__main__":  # pragma: no cover

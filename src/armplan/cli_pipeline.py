@@ -5,15 +5,21 @@ from __future__ import annotations
 
 import argparse
 import json
+import signal
 import time
 from typing import Any
 
 import numpy as np
 
-from .errors import InvalidArgumentError, QuaternionError
+from ._files import require_writable
+from .errors import InvalidArgumentError, JointLimitError
 from .pose import Pose
 
-__all__ = ["add_commands"]
+__all__ = ["CHOICES", "add_commands"]
+
+# armplan.pipeline.CHOICES, written out: importing the pipeline (OMPL, TOPP-RA) here would
+# add a second to every command's start (a test keeps the two equal)
+CHOICES = ("all", "nearest", "shortest")
 
 
 def _goal(args: argparse.Namespace, scene: Any) -> tuple[Any, Any]:
@@ -23,12 +29,15 @@ def _goal(args: argparse.Namespace, scene: Any) -> tuple[Any, Any]:
     if args.start is not None:
         values = np.asarray(args.start, dtype=np.float64)
         start = np.deg2rad(values) if args.degrees else values
+    oriented = args.goal_quaternion is not None or args.goal_rpy is not None
     if args.query is not None:
-        if args.goal_position is not None:
-            raise InvalidArgumentError("give --query NAME or --goal-position, not both")
+        if args.goal_position is not None or oriented:
+            raise InvalidArgumentError("give --query NAME or the goal's pose, not both")
         query = scene.query(args.query)
         return robot.fk(query.goal), query.start if start is None else start
     if args.goal_position is None:
+        if oriented:
+            raise InvalidArgumentError("an orientation needs --goal-position X Y Z")
         return None, start
     position = list(args.goal_position)
     given = [n for n in ("goal_quaternion", "goal_rpy") if getattr(args, n) is not None]
@@ -43,23 +52,29 @@ def _goal(args: argparse.Namespace, scene: Any) -> tuple[Any, Any]:
     if len(position) != 3:
         raise InvalidArgumentError("an oriented goal needs --goal-position X Y Z")
     if args.goal_quaternion is not None:
-        try:
-            return Pose.from_quaternion(position, args.goal_quaternion), start
-        except QuaternionError as exc:
-            raise QuaternionError(str(exc).replace(" (normalize=True rescales it)", "")) from None
+        return Pose.from_quaternion(position, args.goal_quaternion), start
     rpy = np.deg2rad(args.goal_rpy) if args.degrees else np.asarray(args.goal_rpy)
     return Pose.from_rpy(position, rpy), start
+
+
+def _writable(args: argparse.Namespace) -> None:
+    for flag in ("html", "png"):
+        if getattr(args, flag, None):
+            require_writable(getattr(args, flag), f"--{flag}")
 
 
 def cmd_plan_pose(args: argparse.Namespace) -> int:
     from .collision import load_scene
     from .pipeline import plan_to_pose
 
+    _writable(args)
     scene = load_scene(args.scene)
     goal, start = _goal(args, scene)
     if goal is None:
         raise InvalidArgumentError("give the goal: --goal-position X Y Z [orientation], or --query")
-    result = plan_to_pose(
+    result = _hinted(
+        plan_to_pose,
+        args,
         scene,
         goal,
         start,
@@ -85,12 +100,14 @@ def cmd_view(args: argparse.Namespace) -> int:
     from .collision import load_scene
     from .viz import SceneView, view_result
 
+    _writable(args)
     scene = load_scene(args.scene)
     goal, start = _goal(args, scene)
+    signal.signal(signal.SIGTERM, _stop)  # the meshcat server goes with us (the with below)
     if goal is not None:
         from .pipeline import plan_to_pose
 
-        result = plan_to_pose(scene, goal, start, seed=args.seed)
+        result = _hinted(plan_to_pose, args, scene, goal, start, seed=args.seed)
         print(result.summary())
         view = view_result(scene, result)
     else:
@@ -104,6 +121,21 @@ def cmd_view(args: argparse.Namespace) -> int:
         print(f"meshcat viewer: {view.url}  (Ctrl-C to stop)", flush=True)
         while True:  # the server lives as long as this process
             time.sleep(3600)
+
+
+def _stop(_signum: int, _frame: Any) -> None:
+    raise KeyboardInterrupt
+
+
+def _hinted(fn: Any, args: argparse.Namespace, *call: Any, **options: Any) -> Any:
+    """``fn(*call, **options)``; a start outside the limits given in radians gets a hint."""
+    try:
+        return fn(*call, **options)
+    except JointLimitError as exc:
+        far = args.start is not None and max(abs(v) for v in args.start) > 2 * np.pi
+        if far and not args.degrees:
+            raise JointLimitError(f"{exc} (angles in degrees? add --degrees)") from None
+        raise
 
 
 def _outputs(args: argparse.Namespace, scene: Any, result: Any) -> list[str]:
@@ -135,7 +167,13 @@ def _goal_arguments(s: argparse.ArgumentParser) -> None:
     s.add_argument(
         "--query", metavar="NAME", help="a query of the scene: its start, and its goal's pose"
     )
-    s.add_argument("--start", type=float, nargs="+", metavar="Q", help="start configuration")
+    s.add_argument(
+        "--start",
+        type=float,
+        nargs="+",
+        metavar="Q",
+        help="start configuration (default: the query's start, else all joints at zero)",
+    )
     s.add_argument("--degrees", action="store_true", help="angles in degrees")
     s.add_argument("--seed", type=int, default=0)
 
@@ -146,16 +184,23 @@ def add_commands(sub: Any, positive_float: Any) -> None:
         "plan-pose", help="to a pose: every IK solution, the free ones, a plan, a trajectory"
     )
     _goal_arguments(s)
-    s.add_argument("--ik", default="sir", help="IK solver for all solutions (sir, opw)")
+    s.add_argument(
+        "--ik", default="sir", choices=["sir", "opw"], help="IK solver listing every solution"
+    )
     s.add_argument("--planner", default="LOS+RRTConnect", help="a planner (armplan plan)")
     s.add_argument(
         "--choose",
         default="all",
-        choices=["all", "nearest", "shortest"],
+        choices=CHOICES,
         help="plan to every free IK solution at once (default), to the nearest, or to each "
         "and keep the shortest",
     )
-    s.add_argument("--time", type=positive_float, default=1.0, help="planning time [s]")
+    s.add_argument(
+        "--time",
+        type=positive_float,
+        default=5.0,
+        help="planning time [s] (a planner stops when it has a path)",
+    )
     s.add_argument("--json", action="store_true", help="the report as JSON on stdout")
     s.add_argument("--html", metavar="FILE", help="write the viewer page (meshcat, offline)")
     s.add_argument("--png", metavar="FILE", help="write the figure (paths, joints over time)")

@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from ._table import format_table
 from .collision.scene import Scene, parse_scene
 from .pipeline import PipelineResult, plan_to_pose
 
@@ -97,7 +98,8 @@ def run_demo(seed: int = 0, out: str | Path = "out/demo") -> str:
         "files:",
         *[f"  {f}" for f in files],
         "",
-        "the live viewer (meshcat, in the browser; Ctrl-C stops it):",
+        "the commands below run in the venv (. .venv/bin/activate) or wherever armplan is",
+        "installed; the live viewer (meshcat, in the browser; Ctrl-C stops it):",
         "  armplan view --scene examples/scenes/irb120_pick.yaml --query pick",
         "the IRB 120 goal from the shell:",
         f"  armplan plan-pose --scene examples/scenes/irb120_pick.yaml --goal-position {position}"
@@ -108,35 +110,22 @@ def run_demo(seed: int = 0, out: str | Path = "out/demo") -> str:
 
 
 def _table(runs: list[tuple[str, Scene, PipelineResult]]) -> str:
-    header = (
-        "scene",
-        "status",
-        "IK solutions",
-        "free",
-        "rejected",
-        "planner",
-        "plan ms",
-        "path length",
-        "trajectory s",
-    )
-    rows = [header]
+    rows = []
     for name, _, r in runs:
-        c = r.counts()
-        plan = r.plan
+        c, plan = r.counts(), r.plan
         rows.append(
-            (
+            [
                 name,
                 r.status,
-                str(len(r.solutions)),
-                str(c["free"]),
+                len(r.solutions),
+                c["free"],
                 f"{c['collision']} collide, {c['too_close']} close, {c['outside_limits']} limits",
                 r.planner,
                 f"{1e3 * plan.time_s:.1f}" if plan is not None else "-",
                 f"{plan.length:.3f}" if plan is not None and np.isfinite(plan.length) else "-",
                 f"{r.trajectory.duration:.2f}" if r.trajectory is not None else "-",
-            )
+            ]
         )
-    widths = [max(len(row[i]) for row in rows) for i in range(len(header))]
-    text = ["  ".join(v.ljust(w) for v, w in zip(row, widths, strict=True)) for row in rows]
-    text.insert(1, "  ".join("-" * w for w in widths))
-    return "\n".join(text)
+    header = ["scene", "status", "IK solutions", "free", "rejected", "planner", "plan ms",
+              "path length", "trajectory s"]  # fmt: skip
+    return format_table(rows, header)

@@ -104,16 +104,17 @@ def matrix_from_quaternion(q_wxyz: ArrayLike, normalize: bool = False) -> Matrix
         QuaternionError: zero quaternion, or norm off unit by more than 1e-3 without
             ``normalize``.
     """
-    q = as_array(q_wxyz, (4,), "quaternion (w, x, y, z)")
-    largest = float(np.max(np.abs(q)))
+    given = as_array(q_wxyz, (4,), "quaternion (w, x, y, z)")
+    largest = float(np.max(np.abs(given)))
     if largest == 0.0:
         raise QuaternionError("quaternion (w, x, y, z) is zero; a rotation needs a unit quaternion")
-    q = q / largest
+    q = given / largest
     norm = float(np.linalg.norm(q))
     if abs(norm * largest - 1.0) > QUATERNION_NORM_TOL and not normalize:
+        shown = ", ".join(f"{v:.10g}" for v in given)
         raise QuaternionError(
-            f"quaternion (w, x, y, z) = {(q * largest).tolist()} has norm {norm * largest:.9g};"
-            f" it must be 1 within {QUATERNION_NORM_TOL:g} (normalize=True rescales it)"
+            f"quaternion (w, x, y, z) = [{shown}] has norm {norm * largest:.9g};"
+            f" it must be 1 within {QUATERNION_NORM_TOL:g}, unless normalisation is asked for"
         )
     w, x, y, z = q / norm
     return np.array(

@@ -4,7 +4,9 @@ of one scene, in one run; and the planning time of a scene's query over several 
 
 Per goal pose (FK of a random in-limit, collision-free configuration), from the scene's
 first query's start: the goal set (``choose="all"``) and the nearest IK solution, planned only
-when it is free (blocked, the single-answer way has failed). Figures: both success rates,
+when it is free (blocked, the single-answer way has failed). With armplan's planners (the
+default ``LOS+RRTConnect``) the goal set is tried nearest first, so the comparison measures
+what planning past a blocked nearest solution gains. Figures: both success rates,
 the median planning time of each over the poses both solved and their ratio, and the
 median planning time of the scene's first query over ``seeds`` seeds.
 """
@@ -31,7 +33,7 @@ class PipelineBenchConfig:
     seeds: int = 20
     seed: int = 0
     planner: str = "LOS+RRTConnect"
-    time_limit: float = 1.0
+    time_limit: float = 5.0
 
 
 def run_pipeline_benchmark(config: PipelineBenchConfig, progress: bool = False) -> dict[str, Any]:
@@ -45,10 +47,17 @@ def run_pipeline_benchmark(config: PipelineBenchConfig, progress: bool = False) 
     query = scene.queries[0]
     rng = np.random.default_rng(config.seed)
     goals: list[Any] = []
-    while len(goals) < config.n:
+    for _ in range(100 * config.n):
+        if len(goals) == config.n:
+            break
         q = robot.random_configuration(rng)
         if not scene.world.in_collision(q):
             goals.append(robot.fk(q))
+    else:
+        raise InvalidArgumentError(
+            f"{config.scene}: {len(goals)} collision-free configurations in {100 * config.n} "
+            "draws: the scene leaves too little free space to draw goals from"
+        )
     rows: list[dict[str, Any]] = []
     options: dict[str, Any] = {"planner": config.planner, "time_limit": config.time_limit}
 
@@ -60,6 +69,7 @@ def run_pipeline_benchmark(config: PipelineBenchConfig, progress: bool = False) 
             "free": every.counts()["free"],
             "all_solved": every.solved,
             "all_time_s": every.plan.time_s if every.plan is not None else None,
+            "ik_solved": bool(every.ik is not None and every.ik.success),
             "nearest_free": False,
             "nearest_solved": False,
             "nearest_time_s": None,
@@ -84,11 +94,13 @@ def run_pipeline_benchmark(config: PipelineBenchConfig, progress: bool = False) 
         list(range(config.n)), one, f"bench pipeline {scene.source}", progress
     )
     seed_times: list[float] = []
+    seed_solved: list[bool] = []
     if not interrupted:
 
         def seeded(s: int) -> None:
             r = plan_to_pose(scene, robot.fk(query.goal), query.start, seed=s, **options)
-            if r.plan is not None:
+            seed_solved.append(r.solved)
+            if r.solved and r.plan is not None:
                 seed_times.append(r.plan.time_s)
 
         interrupted = run_interruptible(
@@ -107,7 +119,9 @@ def run_pipeline_benchmark(config: PipelineBenchConfig, progress: bool = False) 
         "figures": {
             "all_success_rate": sum(r["all_solved"] for r in rows) / done,
             "nearest_success_rate": sum(r["nearest_solved"] for r in rows) / done,
-            "nearest_blocked_rate": sum(not r["nearest_free"] for r in rows) / done,
+            "nearest_blocked_rate": sum(r["ik_solved"] and not r["nearest_free"] for r in rows)
+            / done,
+            "unreachable_rate": sum(not r["ik_solved"] for r in rows) / done,
             "median_all_plan_s": percentile(t_all, 50),
             "median_nearest_plan_s": percentile(t_near, 50),
             "time_ratio_all_to_nearest": percentile(t_all, 50) / percentile(t_near, 50)
@@ -115,7 +129,8 @@ def run_pipeline_benchmark(config: PipelineBenchConfig, progress: bool = False) 
             else float("nan"),
             "query": query.name,
             "query_median_plan_s": percentile(seed_times, 50),
-            "query_seeds": len(seed_times),
+            "query_seeds": len(seed_solved),
+            "query_solved": sum(seed_solved),
         },
         "rows": rows,
     }
@@ -145,7 +160,7 @@ def format_pipeline_report(record: dict[str, Any]) -> str:
             table,
             f"nearest IK solution blocked on {100 * f['nearest_blocked_rate']:.1f}% of the poses;"
             f" time ratio goal set / nearest {f['time_ratio_all_to_nearest']:.3g}",
-            f"query {f['query']!r}: median planning time {1e3 * f['query_median_plan_s']:.1f} ms"
-            f" over {f['query_seeds']} seeds",
+            f"query {f['query']!r}: solved {f['query_solved']} of {f['query_seeds']} seeds, "
+            f"median planning time {1e3 * f['query_median_plan_s']:.1f} ms",
         ]
     )

@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from .._files import atomic_write
+from .._table import format_table
 
 __all__ = [
     "Progress",
@@ -25,7 +26,16 @@ __all__ = [
     "write_json_atomic",
 ]
 
-_PACKAGES = ("armplan", "pin", "coal", "ompl", "numpy", "meshcat", "example-robot-data")
+_PACKAGES = (
+    "armplan",
+    "pin",
+    "coal",
+    "ompl",
+    "numpy",
+    "meshcat",
+    "example-robot-data",
+    "toppra",
+)
 
 
 def run_metadata() -> dict[str, Any]:
@@ -51,21 +61,6 @@ def run_metadata() -> dict[str, Any]:
 def percentile(values: Sequence[float], q: float) -> float:
     """The q-th percentile of ``values`` (nan when empty)."""
     return float(np.percentile(values, q)) if len(values) else float("nan")
-
-
-def format_table(rows: Sequence[Sequence[Any]], header: Sequence[str]) -> str:
-    """A plain-text table with right-aligned columns."""
-    cells = [[str(h) for h in header]] + [[_cell(v) for v in row] for row in rows]
-    widths = [max(len(r[i]) for r in cells) for i in range(len(header))]
-    lines = ["  ".join(c.rjust(w) for c, w in zip(r, widths, strict=True)) for r in cells]
-    lines.insert(1, "  ".join("-" * w for w in widths))
-    return "\n".join(lines)
-
-
-def _cell(value: Any) -> str:
-    if isinstance(value, float):
-        return f"{value:.4g}"
-    return str(value)
 
 
 def write_json_atomic(path: str | os.PathLike[str], payload: dict[str, Any]) -> Path:

@@ -11,22 +11,25 @@ the rotation is free.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from types import MappingProxyType
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import InvalidArgumentError
 
-__all__ = ["MASKS", "constraints", "mask_name", "masked_errors", "task_mask"]
+__all__ = ["MASKS", "mask_name", "masked_errors", "task_mask"]
 
-MASKS: dict[str, tuple[bool, ...]] = {
-    "pose": (True,) * 6,
-    "position": (True, True, True, False, False, False),
-    "xy": (True, True, False, False, False, False),
-    "xz": (True, False, True, False, False, False),
-    "yz": (False, True, True, False, False, False),
-}
+MASKS: Mapping[str, tuple[bool, ...]] = MappingProxyType(
+    {
+        "pose": (True,) * 6,
+        "position": (True, True, True, False, False, False),
+        "xy": (True, True, False, False, False, False),
+        "xz": (True, False, True, False, False, False),
+        "yz": (False, True, True, False, False, False),
+    }
+)
 
 
 def task_mask(mask: str | Sequence[bool] | NDArray[np.bool_] | None) -> NDArray[np.bool_]:
@@ -40,11 +43,18 @@ def task_mask(mask: str | Sequence[bool] | NDArray[np.bool_] | None) -> NDArray[
                 "(x, y, z, rotation ×3)"
             )
         return np.array(MASKS[mask])
-    values = list(mask)
-    if len(values) != 6 or not all(isinstance(v, (bool, np.bool_)) or v in (0, 1) for v in values):
+    try:
+        values = list(np.asarray(mask).reshape(-1)) if np.ndim(mask) == 1 else None
+    except (TypeError, ValueError):
+        values = None
+    if (
+        values is None
+        or len(values) != 6
+        or not all(isinstance(v, (bool, np.bool_)) or v in (0, 1) for v in values)
+    ):
         raise InvalidArgumentError(
             f"mask must be a name ({', '.join(MASKS)}) or six booleans (x, y, z, rotation ×3), "
-            f"got {values!r}"
+            f"got {mask!r}"
         )
     out = np.array([bool(v) for v in values])
     if len(set(out[3:].tolist())) != 1:
@@ -54,11 +64,6 @@ def task_mask(mask: str | Sequence[bool] | NDArray[np.bool_] | None) -> NDArray[
     if not out.any():
         raise InvalidArgumentError("mask constrains nothing: give at least one axis")
     return out
-
-
-def constraints(mask: NDArray[np.bool_]) -> int:
-    """How many scalar equations the mask imposes."""
-    return int(mask.sum())
 
 
 def mask_name(mask: NDArray[np.bool_]) -> str:

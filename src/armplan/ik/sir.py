@@ -29,10 +29,12 @@ import numpy as np
 
 from ..errors import InvalidArgumentError
 from ..robot.model import Robot
+from .arm_kernel import ROUNDING
 from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
 from .branches import branch_labels
 from .families import find_families, shoulder_families
 from .grid_filter import RESAMPLING_SCHEMES
+from .mask import mask_name
 from .refine import RefineResult, pose_errors_batch, refine_batch
 from .sir_search import Candidates, generic_search, uniform_search, wrist_search
 from .solutions import canonical, expand_periodic, merge_duplicates
@@ -159,6 +161,11 @@ def _search(problem: IKProblem, opts: SIROptions) -> tuple[Candidates, Spherical
     robot, target, frame, rng = problem.robot, problem.target, problem.frame, problem.rng
     full = bool(problem.mask.all())
     wrist = _wrist(robot, frame) if opts.structure != "generic" and full else None
+    if opts.structure == "wrist" and not full:
+        raise InvalidArgumentError(
+            "structure='wrist' solves full poses (it splits the pose between arm and wrist); "
+            f"mask {mask_name(problem.mask)!r} leaves part of it free: use structure='auto'"
+        )
     if opts.structure == "wrist" and wrist is None:
         raise InvalidArgumentError(
             f"structure='wrist' needs a spherical wrist; {robot.name!r} ({frame}) has none"
@@ -196,19 +203,14 @@ def _search(problem: IKProblem, opts: SIROptions) -> tuple[Candidates, Spherical
     ), wrist
 
 
-ROUNDING = 1e-15  # [m], [rad] the polish goes on to this (the arm Newton's rule)
-
-
 def _to_rounding(
     robot: Robot, frame: str, target, refined: RefineResult, mask: np.ndarray
 ) -> RefineResult:
-    """The converged rows refined on to rounding, each kept where that lowered its error.
-
-    Next to a fold of the map (a 2R arm stretched to its reach, an elbow straight) the two
-    branches meet and the error grows with the square of the distance to the fold: rows that
-    stop at the 1e-10 tolerance sit ~1e-5 rad on either side of it and survive the merge as
-    two solutions. Iterated to rounding they come within ~1e-7 rad and merge into the one
-    solution on the fold; elsewhere Gauss–Newton needs about one more step."""
+    """The converged rows refined on to rounding (:data:`~armplan.ik.arm_kernel.ROUNDING`),
+    each kept where that lowered its error. Next to a fold of the map (an arm stretched to
+    its reach) the error grows with the square of the distance to the fold, so rows stopped
+    at the tolerance sit on either side of it, farther apart than the merge distance;
+    iterated to rounding they meet and merge into the one solution on the fold."""
     ok = np.flatnonzero(refined.converged)
     more = refine_batch(
         robot,

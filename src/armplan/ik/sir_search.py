@@ -174,10 +174,8 @@ def _explained(
 def _octants(X: NDArray[np.float64], cell: NDArray[np.float64]) -> NDArray[np.float64]:
     """The centres (8c, 3) of the octants of the cells (size ``cell``) centred on the rows of
     ``X``: where Newton from a cell's estimate fails, or leaves the cell for a solution
-    elsewhere, the cell may still hold a solution in a corner (one 3e-4 rad inside θ2's
-    limit, 0.44 rad from its cell's estimate in θ1, was lost; a row started 0.5 rad from a
-    solution by θ1's limit walked 3.1 rad to another); a start within a quarter cell of it
-    converges."""
+    elsewhere, the cell may still hold a solution in a corner (by a joint limit, or next to
+    another solution); a start within a quarter cell of it converges."""
     signs = np.array(np.meshgrid(*[(-0.25, 0.25)] * 3, indexing="ij")).reshape(3, -1).T
     return (X[:, None, :] + signs[None, :, :] * cell).reshape(-1, 3)
 

@@ -9,9 +9,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._checks import frozen
+from ..angles import wrap_angle
 from ..collision import CollisionWorld
 from ..ik.opw import polished_branches
 from ..ik.solutions import periodic_copies
+from ..planning.checks import MAX_STEP_M
+from ..planning.plan import free_status
 from ..pose import Pose
 
 __all__ = ["GOAL_CLASSES", "GoalSolution", "classify", "outside_limits"]
@@ -47,25 +50,14 @@ def classify(
     world: CollisionWorld,
     Q: NDArray[np.float64],
     labels: tuple[str, ...] = (),
-    max_step_m: float = 0.005,
+    max_step_m: float = MAX_STEP_M,
 ) -> tuple[GoalSolution, ...]:
-    """Each row of ``Q`` (k, dof) classified against ``world``: in collision, nearer to a
-    collision than the motion checks' margin (``max_step_m / 2``, as
-    :func:`armplan.planning.plan.require_free`), or free."""
+    """Each row of ``Q`` (k, dof) classified against ``world`` by the planner's own rule
+    (:func:`armplan.planning.plan.free_status`): in collision, too close for a motion, free."""
     names = labels or ("",) * len(Q)
-    swept = world.expanded(max_step_m / 2)
-    pairs = bool(world.geometry.collisionPairs)
     out = []
     for q, label in zip(Q, names, strict=True):
-        nearest = world.distance(q) if pairs else None
-        pair = nearest.pair if nearest is not None else None
-        clearance = nearest.distance if nearest is not None else float("nan")
-        if world.in_collision(q):
-            status = "collision"
-        elif swept.in_collision(q):
-            status = "too_close"
-        else:
-            status = "free"
+        status, pair, clearance = free_status(world, q, max_step_m)
         out.append(GoalSolution(frozen(np.array(q)), status, pair, clearance, label))
     return tuple(out)
 
@@ -85,5 +77,5 @@ def outside_limits(world: CollisionWorld, target: Pose) -> tuple[GoalSolution, .
     branches = branches[reached]
     _, source = periodic_copies(robot, branches)
     lost = np.setdiff1d(np.arange(len(branches)), source)
-    wrapped = (branches[lost] + np.pi) % (2 * np.pi) - np.pi
+    wrapped = wrap_angle(branches[lost])
     return tuple(GoalSolution(frozen(q), "outside_limits", None, float("nan")) for q in wrapped)

@@ -3,14 +3,17 @@
 
 Peers take one IK answer and plan to it, and fail when that one is blocked. Here the goal is
 the whole free solution set: by default every free solution is a goal of one planning query
-(``choose="all"``: OMPL's ``GoalStates``, or armplan's planners trying them nearest first),
-or the nearest free solution to the start (``"nearest"``, the peers' way), or the shortest
-plan over all free solutions (``"shortest"``, one query per solution).
+(``choose="all"``: OMPL's planners get them at once as ``GoalStates``; armplan's own planners
+— the default ``LOS+RRTConnect`` among them — and PRM try them one after the other, nearest
+first, each with an equal share of the time left), or the nearest free solution to the
+start (``"nearest"``), or the shortest plan over all free solutions (``"shortest"``, one
+query per solution).
 
 Failures are data: :class:`PipelineResult` carries a status and a message naming what went
 wrong — ``"goal_unreachable"`` (IK has no solution), ``"goal_in_collision"`` (every solution
-collides or is too close to an obstacle, the pairs listed), ``"start_in_collision"``,
-``"no_path"`` (no plan within the time) — and whatever was found up to there.
+collides or is too close to an obstacle, the pairs listed), ``"start_unreachable"`` (a start
+pose without IK solution), ``"start_in_collision"``, ``"no_path"`` (no plan within the time,
+or a LOS walk that stopped, with its reason) — and whatever was found up to there.
 
 Limits: joint velocity limits from the robot (its URDF), acceleration limits
 :data:`ACCELERATION_PER_VELOCITY` × the velocity limits unless given.
@@ -28,19 +31,21 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._checks import frozen
+from .._checks import as_array, frozen
 from ..collision.scene import Scene, load_scene
 from ..errors import InvalidArgumentError, PlanningError
 from ..ik import IKResult, solve
 from ..planning import JointSpace, MotionChecker, PlanResult, plan
 from ..planning.checks import MAX_STEP_M
+from ..planning.plan import check_seed
 from ..pose import Pose
 from .goals import GoalSolution, classify, outside_limits
-from .trajectory import Trajectory, time_parameterise
+from .trajectory import Trajectory, check_limits, time_parameterise
 
 __all__ = [
     "ACCELERATION_PER_VELOCITY",
     "CHOICES",
+    "SOLVERS",
     "STATUSES",
     "PipelineResult",
     "plan_to_pose",
@@ -48,7 +53,15 @@ __all__ = [
 
 ACCELERATION_PER_VELOCITY = 2.0  # [1/s] default acceleration limit = 2 × velocity limit
 CHOICES = ("all", "nearest", "shortest")
-STATUSES = ("solved", "goal_unreachable", "goal_in_collision", "start_in_collision", "no_path")
+STATUSES = (
+    "solved",
+    "goal_unreachable",
+    "goal_in_collision",
+    "start_unreachable",
+    "start_in_collision",
+    "no_path",
+)
+SOLVERS = ("sir", "opw")  # the IK solvers that list every solution
 
 
 @dataclass(frozen=True)
@@ -170,7 +183,7 @@ def plan_to_pose(
     planner: str = "LOS+RRTConnect",
     choose: str = "all",
     seed: int = 0,
-    time_limit: float = 1.0,
+    time_limit: float = 5.0,
     weights: ArrayLike | None = None,
     velocity_limits: ArrayLike | None = None,
     acceleration_limits: ArrayLike | None = None,
@@ -182,24 +195,40 @@ def plan_to_pose(
 
     Args:
         scene: a :class:`~armplan.collision.scene.Scene` or a scene file.
-        goal: a :class:`Pose`, or a point: (x, y) for the ``"xy"`` mask (planar arms),
-            (x, y, z) for ``"position"`` (any orientation).
+        goal: a :class:`Pose` or a 4×4 matrix, or a point: (x, y) for the ``"xy"`` mask
+            (planar arms), (x, y, z) for ``"position"`` (any orientation).
         start: a configuration (dof,) [rad], a Pose (its free IK solution nearest the robot's
             neutral configuration), or None (the neutral configuration).
         ik: the IK solver for every solution of the goal (``"sir"``; ``"opw"`` where the robot
             has OPW parameters).
         planner: a planner name (:func:`armplan.planning.registry.available_planners`).
         choose: ``"all"``, ``"nearest"`` or ``"shortest"`` (:data:`CHOICES`).
-        time_limit: planning time [s] (for ``"shortest"``: per solution).
-        weights: per-joint weights of the distance ``"nearest"`` ranks by.
+        time_limit: planning time [s] (for ``"shortest"``: per solution); a planner returns
+            as soon as it has a path, so the limit costs time only when it fails.
+        weights: per-joint weights (dof,) >= 0 of the joint distance ``"nearest"`` ranks by
+            (circle joints the short way round).
         velocity_limits, acceleration_limits: (dof,) [rad/s], [rad/s²].
+        dt: the trajectory's sample spacing [s] before any uniform slow-down.
+
+    Raises:
+        InvalidArgumentError (and its kinds) for bad arguments, before any work is done.
     """
     t_all = time.perf_counter()
     if choose not in CHOICES:
         raise InvalidArgumentError(f"choose must be one of {', '.join(CHOICES)}, got {choose!r}")
+    if ik not in SOLVERS:
+        raise InvalidArgumentError(
+            f"ik must list every solution: one of {', '.join(SOLVERS)}, got {ik!r}"
+        )
+    check_seed(seed)
     sc = scene if isinstance(scene, Scene) else load_scene(scene)
     robot, world = sc.robot, sc.world
     vmax, amax = _limits(robot, velocity_limits, acceleration_limits)
+    if not (np.isfinite(dt) and dt > 0):
+        raise InvalidArgumentError(f"dt must be > 0 s, got {dt}")
+    if not (np.isfinite(time_limit) and time_limit > 0):
+        raise InvalidArgumentError(f"time_limit must be > 0 s, got {time_limit}")
+    w = _weights(robot, weights)
     target, mask = _target(goal)
     timings: dict[str, float] = {}
 
@@ -218,12 +247,11 @@ def plan_to_pose(
             status, message, q0, target, choose=choose, planner=planner, timings=timings, **values
         )
 
-    q0 = robot.neutral()
     t = time.perf_counter()
-    q0_or_error = _start(world, start, ik, seed, max_step_m)
-    if isinstance(q0_or_error, str):
-        return result("start_in_collision", q0_or_error)
-    q0 = q0_or_error
+    q0, blocked_start = _start(world, start, ik, seed, max_step_m)
+    if blocked_start is not None:
+        status, message = blocked_start
+        return result(status, message)
     answer = solve(robot, target, solver=ik, seed=seed, mask=mask)
     timings["ik"] = time.perf_counter() - t
     if not answer.success:
@@ -240,25 +268,25 @@ def plan_to_pose(
     timings["classify"] = time.perf_counter() - t
     free = [i for i, s in enumerate(solutions) if s.status == "free"]
     if not free:
-        blocked = "; ".join(
-            f"#{i} {s.describe()}" for i, s in enumerate(solutions) if s.status != "outside_limits"
-        )
         return result(
             "goal_in_collision",
-            f"every one of the goal's {len(answer)} IK solutions is blocked: {blocked}",
+            f"every one of the goal's {len(answer)} IK solutions inside the limits is blocked: "
+            f"{_blocked_summary(solutions)}",
             ik=answer,
             solutions=solutions,
         )
     goals = np.array([solutions[i].q for i in free])
     t = time.perf_counter()
-    run = _planned(world, q0, goals, choose, planner, time_limit, seed, weights, max_step_m, params)
+    run = _planned(world, q0, goals, choose, planner, time_limit, seed, w, max_step_m, params)
     timings["plan"] = time.perf_counter() - t
     found = {"ik": answer, "solutions": solutions, "plan": run}
     if not run.solved:
+        reason = run.exploration.get("reason")
+        why = f"; the LOS walk stopped: {reason}" if reason else ""
         return result(
             "no_path",
             f"{planner} found no path to any of the {len(free)} free goal solution(s) within "
-            f"{time_limit:g} s ({run.status})",
+            f"{time_limit:g} s ({run.status}{why})",
             **found,
         )
     chosen = free[run.goal_index]
@@ -285,48 +313,81 @@ def _limits(
         v = np.asarray(robot.velocity_limits, dtype=np.float64)
         v = np.where(np.isfinite(v) & (v > 0), v, 1.0)  # a URDF without limits: 1 rad/s
     else:
-        v = np.asarray(velocity_limits, dtype=np.float64)
-    a = ACCELERATION_PER_VELOCITY * v if acceleration_limits is None else acceleration_limits
-    return v, np.asarray(a, dtype=np.float64)
+        v = check_limits(velocity_limits, robot.dof, "velocity_limits")
+    if acceleration_limits is None:
+        return v, ACCELERATION_PER_VELOCITY * v
+    return v, check_limits(acceleration_limits, robot.dof, "acceleration_limits")
+
+
+def _weights(robot, weights: ArrayLike | None) -> NDArray[np.float64]:
+    if weights is None:
+        return np.ones(robot.dof)
+    w = as_array(weights, (robot.dof,), "weights")
+    if np.any(w < 0):
+        raise InvalidArgumentError(f"weights must be >= 0, got {w.tolist()}")
+    return w
 
 
 def _target(goal: Pose | ArrayLike) -> tuple[Pose, str]:
     """The goal as a pose and the IK mask it implies (a point: its position only)."""
     if isinstance(goal, Pose):
         return goal, "pose"
+    if np.shape(goal) == (4, 4):
+        return Pose.from_matrix(goal), "pose"
     point = np.asarray(goal, dtype=np.float64).reshape(-1)
     if point.shape == (2,):
         return Pose.from_rpy([point[0], point[1], 0.0], [0.0, 0.0, 0.0]), "xy"
     if point.shape == (3,):
         return Pose.from_rpy(point, [0.0, 0.0, 0.0]), "position"
     raise InvalidArgumentError(
-        f"goal must be a Pose or a point (x, y) or (x, y, z), got shape {point.shape}"
+        f"goal must be a Pose, a 4×4 matrix or a point (x, y) or (x, y, z), got shape "
+        f"{np.shape(goal)}"
     )
 
 
 def _start(
     world, start: Pose | ArrayLike | None, ik: str, seed: int, max_step_m: float
-) -> NDArray[np.float64] | str:
-    """The start configuration, or the message saying why there is none that is free."""
+) -> tuple[NDArray[np.float64], tuple[str, str] | None]:
+    """The start configuration, and None or the (status, message) saying why it cannot be
+    planned from (the configuration then is the one given, or the neutral one for a pose)."""
     robot = world.robot
-    if start is None:
-        q = robot.neutral()
-    elif isinstance(start, Pose):
+    if isinstance(start, Pose):
         answer = solve(robot, start, solver=ik, seed=seed)
         if not answer.success:
-            return f"the start pose has no IK solution ({answer.status})"
+            reason = f"the start pose has no IK solution ({answer.status})"
+            return robot.neutral(), ("start_unreachable", reason)
         classes = classify(world, answer.solutions, answer.labels, max_step_m)
         free = [s.q for s in classes if s.status == "free"]
         if not free:
-            blocked = "; ".join(s.describe() for s in classes)
-            return f"every IK solution of the start pose is blocked: {blocked}"
+            blocked = f"every IK solution of the start pose is blocked: {_blocked_summary(classes)}"
+            return robot.neutral(), ("start_in_collision", blocked)
         q = min(free, key=lambda s: float(np.linalg.norm(s - robot.neutral())))
+    elif start is None:
+        q = robot.neutral()
     else:
         q = robot.require_within_limits(start, "start")
     (verdict,) = classify(world, np.array([q]), (), max_step_m)
     if verdict.status != "free":
-        return f"the start is {verdict.describe()}"
-    return np.array(q, dtype=np.float64)
+        return np.array(q, dtype=np.float64), (
+            "start_in_collision",
+            f"the start is {verdict.describe()}",
+        )
+    return np.array(q, dtype=np.float64), None
+
+
+def _blocked_summary(solutions: tuple[GoalSolution, ...]) -> str:
+    """What blocks the solutions, by kind and pair, most frequent first: a line, however many
+    solutions there are."""
+    counts: dict[str, int] = {}
+    for s in solutions:
+        if s.status in ("collision", "too_close") and s.pair is not None:
+            kind = "collide" if s.status == "collision" else "too close"
+            key = f"{s.pair[0]} against {s.pair[1]} ({kind})"
+            counts[key] = counts.get(key, 0) + 1
+    ranked = sorted(counts.items(), key=lambda item: -item[1])
+    shown = ", ".join(f"{n}× {key}" for key, n in ranked[:4])
+    more = f", and {len(ranked) - 4} more pairs" if len(ranked) > 4 else ""
+    return shown + more
 
 
 def _planned(
@@ -337,7 +398,7 @@ def _planned(
     planner: str,
     time_limit: float,
     seed: int,
-    weights: ArrayLike | None,
+    weights: NDArray[np.float64],
     max_step_m: float,
     params: Mapping[str, Any] | None,
 ) -> PlanResult:
@@ -361,8 +422,9 @@ def _planned(
 
     if choose == "all":
         return to(goals)
-    w = np.ones(len(q0)) if weights is None else np.asarray(weights, dtype=np.float64)
-    distance = np.sqrt((((goals - q0) ** 2) * w).sum(axis=1))
+    space = JointSpace(world.robot)
+    gaps = np.array([space.difference(q0, g) for g in goals])
+    distance = np.sqrt(((gaps**2) * weights).sum(axis=1))
     if choose == "nearest":
         i = int(np.argmin(distance))
         one = to(goals[i : i + 1])

@@ -17,16 +17,17 @@ trajectory through its corners cuts them, so:
 
 Circle joints (the planar arms' ±π joints) are unwrapped for the spline and wrapped back in
 the samples. TOPP-RA enforces the limits at its grid points only: between them the spline's
-curvature lets accelerations overshoot (by 10 % with 200 points, 1.7 % with 1,000, on the
-2R arm's paths). The samples are re-checked and, where one exceeds a limit, the whole
-trajectory is slowed uniformly by the factor k that brings it back (times × k, velocities
-/ k, accelerations / k²), so every sample is within the limits.
+curvature lets accelerations overshoot a little. The samples are re-checked and, where one
+exceeds a limit, the whole trajectory is slowed uniformly by the factor k that brings it back
+(times × k, so samples ``dt·k`` apart; velocities / k, accelerations / k²): every sample is
+within the limits.
 """
 
 from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import toppra
@@ -38,10 +39,11 @@ from .._checks import frozen
 from ..errors import InvalidArgumentError, PlanningError
 from ..planning.checks import MotionChecker, revalidate
 
-__all__ = ["DENSE_RAD", "Trajectory", "time_parameterise"]
+__all__ = ["DENSE_RAD", "Trajectory", "check_limits", "time_parameterise"]
 
 DENSE_RAD = 0.05  # [rad] spacing of the densified polyline the spline goes through
 GRID_POINTS = 1000  # TOPP-RA's grid points at least (its limits hold exactly there)
+TINY_RAD = 1e-6  # [rad] a shorter path is timed in closed form (TOPP-RA fails on it)
 
 
 @dataclass(frozen=True)
@@ -80,8 +82,8 @@ def time_parameterise(
     acceleration_limits: NDArray[np.float64],
     dt: float = 0.01,
 ) -> Trajectory:
-    """The trajectory along ``path`` (k, dof) (see the module doc), sampled every ``dt`` s,
-    collision-free by ``checker``'s world.
+    """The trajectory along ``path`` (k, dof) (see the module doc), sampled every ``dt`` s
+    (``dt·k`` after a uniform slow-down), collision-free by ``checker``'s world.
 
     Raises:
         InvalidArgumentError: limits not positive and finite, or of the wrong length.
@@ -89,8 +91,8 @@ def time_parameterise(
             limits and a path at rest at its ends).
     """
     dof = checker.space.robot.dof
-    vmax = _limits(velocity_limits, dof, "velocity_limits")
-    amax = _limits(acceleration_limits, dof, "acceleration_limits")
+    vmax = check_limits(velocity_limits, dof, "velocity_limits")
+    amax = check_limits(acceleration_limits, dof, "acceleration_limits")
     if not (np.isfinite(dt) and dt > 0):
         raise InvalidArgumentError(f"dt must be > 0 s, got {dt}")
     points = _unwrapped(checker, np.asarray(path, dtype=np.float64))
@@ -100,6 +102,8 @@ def time_parameterise(
         return Trajectory(
             frozen(np.zeros(1)), frozen(q), frozen(zero), frozen(zero), 0.0, "spline", vmax, amax
         )
+    if np.abs(points[-1] - points[0]).max() + np.abs(np.diff(points, axis=0)).sum() < TINY_RAD:
+        return _tiny(checker, points, vmax, amax)
     smooth = _timed([_densified(points)], vmax, amax, dt)
     samples = checker.space.wrap(smooth[1])
     if revalidate(checker, samples).valid:
@@ -108,13 +112,44 @@ def time_parameterise(
     return _trajectory(corners, checker.space.wrap(corners[1]), "stop_at_corners", vmax, amax)
 
 
-def _limits(values: NDArray[np.float64], dof: int, name: str) -> NDArray[np.float64]:
+def check_limits(values: Any, dof: int, name: str) -> NDArray[np.float64]:
+    """``values`` as (dof,) limits, each finite and > 0 (InvalidArgumentError naming them)."""
     arr = np.asarray(values, dtype=np.float64).reshape(-1)
     if arr.shape != (dof,) or not np.all(np.isfinite(arr)) or np.any(arr <= 0):
         raise InvalidArgumentError(
             f"{name} must be {dof} finite values > 0, got {np.asarray(values).tolist()}"
         )
     return frozen(arr)
+
+
+def _tiny(
+    checker: MotionChecker,
+    points: NDArray[np.float64],
+    vmax: NDArray[np.float64],
+    amax: NDArray[np.float64],
+) -> Trajectory:
+    """A path under :data:`TINY_RAD` (a start a rounding error from its goal): one straight
+    move from the first to the last point, bang-bang at the acceleration limits (the
+    slowest joint sets T = 2·sqrt(d/a)), sampled at its start, middle and end."""
+    d = np.abs(points[-1] - points[0])
+    T = float(2.0 * np.sqrt(np.max(d / amax)))
+    mid = 0.5 * (points[0] + points[-1])
+    positions = checker.space.wrap(np.stack([points[0], mid, points[-1]]))
+    move = points[-1] - points[0]
+    peak = move * (2.0 / T) if T > 0 else np.zeros_like(mid)
+    push = move * (4.0 / T**2) if T > 0 else np.zeros_like(mid)
+    velocities = np.stack([np.zeros_like(mid), peak, np.zeros_like(mid)])
+    accelerations = np.stack([push, np.zeros_like(mid), -push])  # + to the middle, − after
+    return Trajectory(
+        frozen(np.array([0.0, T / 2, T])),
+        frozen(positions),
+        frozen(velocities),
+        frozen(accelerations),
+        T,
+        "tiny",
+        vmax,
+        amax,
+    )
 
 
 def _unwrapped(checker: MotionChecker, path: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -151,12 +186,14 @@ def _timed(
     start = 0.0
     for piece in pieces:
         s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(piece, axis=0), axis=1))])
-        geometric = toppra.SplineInterpolator(s / s[-1], piece, bc_type="clamped")
+        # s in radians of joint travel, not normalised: q'(s) stays O(1) however short the
+        # piece (normalised to [0, 1], a 1e-4 rad path left TOPP-RA without a solution)
+        geometric = toppra.SplineInterpolator(s, piece, bc_type="clamped")
         constraints = [
             toppra.constraint.JointVelocityConstraint(np.stack([-vmax, vmax], axis=1)),
             toppra.constraint.JointAccelerationConstraint(np.stack([-amax, amax], axis=1)),
         ]
-        grid = np.linspace(0.0, 1.0, max(GRID_POINTS, 4 * len(piece)))
+        grid = np.linspace(0.0, s[-1], max(GRID_POINTS, 4 * len(piece)))
         solver = toppra.algorithm.TOPPRA(
             constraints, geometric, gridpoints=grid, parametrizer="ParametrizeConstAccel"
         )

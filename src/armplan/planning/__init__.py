@@ -12,7 +12,7 @@ from .checks import (
 )
 from .grid import PlanningGrid, conservative_grid
 from .ompl_planners import OMPL_PLANNERS, make_ompl_planner
-from .plan import PlanResult, plan, require_free
+from .plan import PlanResult, free_status, plan, require_free
 from .registry import (
     available_planners,
     make_planner,
@@ -35,6 +35,7 @@ __all__ = [
     "available_planners",
     "checker_of",
     "conservative_grid",
+    "free_status",
     "make_ompl_planner",
     "make_planner",
     "plan",

@@ -7,7 +7,8 @@ approximate — whose path has been re-checked state by state and motion by moti
 (:func:`~armplan.planning.checks.revalidate`). Bad queries raise: a start or goal of the
 wrong length, outside the limits (JointLimitError) or in collision (PlanningError naming the
 pair). OMPL objects live only inside one call, so nothing is left for nanobind to report as
-leaked at exit.
+leaked at exit: each query ends with a collection of the young generations, where its
+objects are (a full collection took 64 ms in a process holding a pipeline's objects).
 """
 
 from __future__ import annotations
@@ -38,7 +39,9 @@ from .space import JointSpace
 __all__ = [
     "NO_GOAL_SET",
     "PlanResult",
+    "check_seed",
     "explored_states",
+    "free_status",
     "make_setup",
     "plan",
     "require_free",
@@ -103,6 +106,23 @@ class PlanResult:
         return self.status == "solved"
 
 
+def free_status(
+    world: CollisionWorld, q: NDArray[np.float64], max_step_m: float = MAX_STEP_M
+) -> tuple[str, tuple[str, str] | None, float]:
+    """Whether ``q`` can be planned from or to: ``"free"``, ``"collision"``, or
+    ``"too_close"`` (nearer to a collision than the motion checks' margin, ``max_step_m / 2``:
+    no checked motion could leave or reach it); the closest pair and its signed distance [m]
+    (None and NaN when the world has no pairs)."""
+    nearest = world.distance(q) if world.geometry.collisionPairs else None
+    pair = nearest.pair if nearest is not None else None
+    distance = nearest.distance if nearest is not None else float("nan")
+    if world.in_collision(q):
+        return "collision", pair, distance
+    if world.expanded(max_step_m / 2).in_collision(q):
+        return "too_close", pair, distance
+    return "free", pair, distance
+
+
 def require_free(
     world: CollisionWorld, q: ArrayLike, name: str, max_step_m: float = MAX_STEP_M
 ) -> NDArray[np.float64]:
@@ -110,14 +130,14 @@ def require_free(
     collides, or if it is nearer to a collision than the motion checks' margin (half of
     ``max_step_m``: no motion could leave or reach it)."""
     arr = world.robot.require_within_limits(q, name)
-    nearest = world.distance(arr) if world.geometry.collisionPairs else None
-    if world.in_collision(arr) and nearest is not None:
+    status, pair, distance = free_status(world, arr, max_step_m)
+    if status == "collision" and pair is not None:
         # no depth: coal measures it through a planar prism's thickness, not in the plane
-        raise PlanningError(f"{name} is in collision: {nearest.pair[0]} against {nearest.pair[1]}")
-    if world.expanded(max_step_m / 2).in_collision(arr) and nearest is not None:
+        raise PlanningError(f"{name} is in collision: {pair[0]} against {pair[1]}")
+    if status == "too_close" and pair is not None:
         raise PlanningError(
-            f"{name} is {1e3 * nearest.distance:.3g} mm from a collision ({nearest.pair[0]} "
-            f"against {nearest.pair[1]}); motions keep max_step_m / 2 = "
+            f"{name} is {1e3 * distance:.3g} mm from a collision ({pair[0]} "
+            f"against {pair[1]}); motions keep max_step_m / 2 = "
             f"{1e3 * max_step_m / 2:.3g} mm clear, so none could leave or reach it: move it, "
             "or plan with a smaller step (max_step_m=..., armplan plan --max-step-mm)"
         )
@@ -188,8 +208,9 @@ def plan(
         tried.append(dataclasses.replace(result, goal_index=int(i) if result.solved else -1))
         if result.solved:
             break
-    if not tried:
-        return once(goals[order[:1]], 1e-3)
+    if not tried:  # no time left for any attempt: the nearest goal, for its status
+        last = once(goals[order[:1]], 1e-3)
+        return dataclasses.replace(last, goal_index=int(order[0]) if last.solved else -1)
     return _combined(tried)
 
 
@@ -258,7 +279,7 @@ def _plan_once(
         path = solution_array(setup, space)
     elapsed = time.perf_counter() - t0
     del setup, si, chosen
-    gc.collect(1)  # the young generations hold this query's OMPL objects (see module doc)
+    gc.collect(1)  # this query's OMPL objects are young: free them now (nanobind's exit check)
     checked = 0
     if len(path):
         verdict = revalidate(exact, path)
@@ -375,13 +396,19 @@ def _status(outcome: ob.PlannerStatus, setup: og.SimpleSetup) -> str:
     return "solved" if setup.haveExactSolutionPath() else "approximate"
 
 
+def check_seed(seed: object) -> int:
+    """``seed`` as a planning seed: an integer in [0, 2**31) (InvalidArgumentError else)."""
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or not 0 <= seed < 2**31:
+        raise InvalidArgumentError(f"seed must be an integer in [0, 2**31), got {seed!r}")
+    return int(seed)
+
+
 def seed_ompl(seed: int) -> None:
     """Seed OMPL's random generators for the planner made next: same seed, same run. OMPL
     reseeds its seed generator on every call but logs an error after the first random number
     has been drawn (its seeds are meant to be set once), so the log is silenced around the
     call; OMPL refuses 0, so seed s is given to it as s + 1."""
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or not 0 <= seed < 2**31:
-        raise InvalidArgumentError(f"seed must be an integer in [0, 2**31), got {seed!r}")
+    check_seed(seed)
     level = ou.getLogLevel()
     ou.setLogLevel(ou.LOG_NONE)
     try:

@@ -3,7 +3,8 @@
 A planar 2R arm: the workspace beside the C-space (the thesis's figures 7.1–7.4): the
 obstacles and their C-obstacles in matching colours, the arm at the start (black) and at each
 IK solution of the goal (green where free, red where blocked), the planned path in both
-spaces — a path straight in the C-space is not straight in the workspace. Other robots: joint
+spaces (the timed trajectory) — a path straight in the C-space is not straight in the
+workspace. Other robots: joint
 positions and velocities over the trajectory's time, with the limits dashed.
 """
 
@@ -57,12 +58,14 @@ def _planar(plt: Any, scene: Scene, result: Any) -> Any:
         pts = _skeleton(robot, q)
         ax_w.plot(pts[:, 0], pts[:, 1], "-o", color=color, lw=3, ms=4, label=label)
         ax_c.plot(*seam_pieces(np.asarray(q)[None], lo)[0][0], "o", color=color, ms=9, mfc="w")
-    if result.plan is not None and len(result.plan.path):
-        Q = densify(result.plan.path)
-        tool = robot.fk_batch(Q).position
+    if result.trajectory is not None:  # what the robot does: the timed trajectory
+        tool = result.tool_path
         ax_w.plot(tool[:, 0], tool[:, 1], "--", color="m", lw=1.8, label="tool path")
-        for piece in seam_pieces(Q, lo):
+        for piece in seam_pieces(result.trajectory.positions, lo):
             ax_c.plot(piece[:, 0], piece[:, 1], "-", color="m", lw=2)
+    elif result.plan is not None and len(result.plan.path):  # a path that was not timed
+        for piece in seam_pieces(densify(result.plan.path), lo):
+            ax_c.plot(piece[:, 0], piece[:, 1], "--", color="m", lw=2)
     goal = result.goal.position
     ax_w.plot(goal[0], goal[1], "*", color="m", ms=14, label="goal")
     reach = float(np.max(np.linalg.norm(_skeleton(robot, np.zeros(2))[:, :2], axis=1)))

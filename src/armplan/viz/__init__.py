@@ -18,6 +18,7 @@ from __future__ import annotations
 import contextlib
 import io
 import math
+import subprocess
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -27,14 +28,16 @@ import pinocchio as pin
 from numpy.typing import NDArray
 
 from .._files import atomic_write_text
+from ..collision.scene import PLANAR
 from ..errors import MissingDependencyError
 from ..planning.space import sweep_radii
+from .screenshot import chromium, screenshot
 
 if TYPE_CHECKING:
     from ..collision.scene import Scene
     from ..pipeline import GoalSolution, PipelineResult
 
-__all__ = ["COLOURS", "VISIBLE_RADIUS", "SceneView", "view_result"]
+__all__ = ["COLOURS", "VISIBLE_RADIUS", "SceneView", "chromium", "screenshot", "view_result"]
 
 VISIBLE_RADIUS = 0.012  # × the robot's reach: drawn radius of zero-thickness links and points
 COLOURS = {
@@ -75,6 +78,13 @@ class SceneView:
         self.world = scene.world
         with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its URL: see .url
             self.viewer = mc.Visualizer(zmq_url=zmq_url)
+        try:
+            self._build()
+        except BaseException:
+            self.close()  # the server subprocess must not outlive a failed view
+            raise
+
+    def _build(self) -> None:
         self.viewer.delete()
         geometry = self.world.geometry
         self._reach = float(np.max(sweep_radii(self.robot))) or 1.0
@@ -156,7 +166,11 @@ class SceneView:
         process = getattr(self.viewer.window, "server_proc", None)
         if process is not None and process.poll() is None:
             process.terminate()
-            process.wait(timeout=5)
+            try:
+                process.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                process.kill()
+                process.wait(timeout=5)
 
     def __enter__(self) -> SceneView:
         return self
@@ -170,7 +184,7 @@ class SceneView:
         """Put the camera where the robot's reach fills the view (meshcat's camera node is
         y-up: (x, z, -y) of the base frame), looking at the base."""
         reach = self._reach
-        if self.scene.link_radius is not None:  # a planar arm: from above
+        if self.robot.name in PLANAR:  # a planar arm: from above
             x, y, z = 0.05 * reach, -0.35 * reach, 2.6 * reach
         else:
             x, y, z = 1.6 * reach, -1.4 * reach, 1.1 * reach
@@ -271,65 +285,13 @@ def view_result(scene: Scene, result: PipelineResult, zmq_url: str | None = None
     path and the trajectory's animation (or the robot at the start when nothing was
     planned)."""
     view = SceneView(scene, zmq_url)
-    view.add_ghosts(result.solutions)
-    view.show(result.start)
-    if result.trajectory is not None:
-        view.add_path(result.tool_path)
-        view.animate(result.trajectory.times, result.trajectory.positions)
+    try:
+        view.add_ghosts(result.solutions)
+        view.show(result.start)
+        if result.trajectory is not None:
+            view.add_path(result.tool_path)
+            view.animate(result.trajectory.times, result.trajectory.positions)
+    except BaseException:
+        view.close()
+        raise
     return view
-
-
-CHROMIUM_FLAGS = (
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-)
-
-
-def chromium() -> str | None:
-    """The headless browser the screenshots use (Debian's ``chromium``), or None."""
-    import shutil
-
-    return shutil.which("chromium") or shutil.which("chromium-browser")
-
-
-def screenshot(
-    html: str | Path, png: str | Path, size: tuple[int, int] = (800, 600), budget_ms: int = 8000
-) -> Path:
-    """A PNG of the static page ``html`` by headless Chromium (a screenshot of the live page
-    races meshcat's websocket; the static page has everything in it).
-
-    Raises:
-        MissingDependencyError: no Chromium (``apt-get install chromium``).
-        ArmplanError: Chromium ran but wrote no picture (its stderr in the message).
-    """
-    import subprocess
-    import tempfile
-
-    from ..errors import ArmplanError
-
-    browser = chromium()
-    if browser is None:
-        raise MissingDependencyError(
-            "screenshots need Chromium on the PATH (Debian: apt-get install chromium)"
-        )
-    target = Path(png).resolve()
-    target.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory() as profile:
-        command = [
-            browser,
-            *CHROMIUM_FLAGS,
-            f"--user-data-dir={profile}",
-            f"--screenshot={target}",
-            f"--window-size={size[0]},{size[1]}",
-            f"--virtual-time-budget={budget_ms}",
-            Path(html).resolve().as_uri(),
-        ]
-        run = subprocess.run(command, capture_output=True, text=True, timeout=120, check=False)
-    if not target.is_file():
-        raise ArmplanError(f"Chromium wrote no screenshot ({run.returncode}): {run.stderr[-500:]}")
-    return target
