@@ -121,11 +121,12 @@ def _table(runs: list[tuple[str, Scene, PipelineResult]]) -> str:
                 c["free"],
                 f"{c['collision']} collide, {c['too_close']} close, {c['outside_limits']} limits",
                 r.planner,
-                f"{1e3 * plan.time_s:.1f}" if plan is not None else "-",
+                f"{1e3 * plan.solve_time_s:.1f}" if plan is not None else "-",
+                f"{1e3 * plan.simplify_time_s:.1f}" if plan is not None else "-",
                 f"{plan.length:.3f}" if plan is not None and np.isfinite(plan.length) else "-",
                 f"{r.trajectory.duration:.2f}" if r.trajectory is not None else "-",
             ]
         )
     header = ["scene", "status", "IK solutions", "free", "rejected", "planner", "plan ms",
-              "path length", "trajectory s"]  # fmt: skip
+              "simplify ms", "path length", "trajectory s"]  # fmt: skip
     return format_table(rows, header)

@@ -8,7 +8,9 @@ when it is free (blocked, the single-answer way has failed). With armplan's plan
 default ``LOS+RRTConnect``) the goal set is tried nearest first, so the comparison measures
 what planning past a blocked nearest solution gains. Figures: both success rates,
 the median planning time of each over the poses both solved and their ratio, and the
-median planning time of the scene's first query over ``seeds`` seeds.
+median planning time of the scene's first query over ``seeds`` seeds. Planning times are the
+planners' own (``PlanResult.solve_time_s``); OMPL's simplification of the path is reported
+beside them.
 """
 
 from __future__ import annotations
@@ -68,7 +70,7 @@ def run_pipeline_benchmark(config: PipelineBenchConfig, progress: bool = False) 
             "ik_solutions": len(every.solutions),
             "free": every.counts()["free"],
             "all_solved": every.solved,
-            "all_time_s": every.plan.time_s if every.plan is not None else None,
+            "all_time_s": every.plan.solve_time_s if every.plan is not None else None,
             "ik_solved": bool(every.ik is not None and every.ik.success),
             "nearest_free": False,
             "nearest_solved": False,
@@ -87,7 +89,9 @@ def run_pipeline_benchmark(config: PipelineBenchConfig, progress: bool = False) 
                     **options,
                 )
                 row["nearest_solved"] = single.solved
-                row["nearest_time_s"] = single.plan.time_s if single.plan is not None else None
+                row["nearest_time_s"] = (
+                    single.plan.solve_time_s if single.plan is not None else None
+                )
         rows.append(row)
 
     interrupted = run_interruptible(
@@ -95,13 +99,15 @@ def run_pipeline_benchmark(config: PipelineBenchConfig, progress: bool = False) 
     )
     seed_times: list[float] = []
     seed_solved: list[bool] = []
+    seed_simplify: list[float] = []
     if not interrupted:
 
         def seeded(s: int) -> None:
             r = plan_to_pose(scene, robot.fk(query.goal), query.start, seed=s, **options)
             seed_solved.append(r.solved)
             if r.solved and r.plan is not None:
-                seed_times.append(r.plan.time_s)
+                seed_times.append(r.plan.solve_time_s)
+                seed_simplify.append(r.plan.simplify_time_s)
 
         interrupted = run_interruptible(
             list(range(config.seeds)), seeded, "bench pipeline: query seeds", progress
@@ -129,6 +135,7 @@ def run_pipeline_benchmark(config: PipelineBenchConfig, progress: bool = False) 
             else float("nan"),
             "query": query.name,
             "query_median_plan_s": percentile(seed_times, 50),
+            "query_median_simplify_s": percentile(seed_simplify, 50),
             "query_seeds": len(seed_solved),
             "query_solved": sum(seed_solved),
         },
@@ -151,7 +158,7 @@ def format_pipeline_report(record: dict[str, Any]) -> str:
                 1e3 * f["median_nearest_plan_s"],
             ],
         ],
-        ["planning to", "success", "median plan ms (both solved)"],
+        ["planning to", "success", "median planner ms (both solved)"],
     )
     return "\n".join(
         [
@@ -161,6 +168,7 @@ def format_pipeline_report(record: dict[str, Any]) -> str:
             f"nearest IK solution blocked on {100 * f['nearest_blocked_rate']:.1f}% of the poses;"
             f" time ratio goal set / nearest {f['time_ratio_all_to_nearest']:.3g}",
             f"query {f['query']!r}: solved {f['query_solved']} of {f['query_seeds']} seeds, "
-            f"median planning time {1e3 * f['query_median_plan_s']:.1f} ms",
+            f"median planning time {1e3 * f['query_median_plan_s']:.1f} ms (+ "
+            f"{1e3 * f['query_median_simplify_s']:.1f} ms simplifying the path)",
         ]
     )

@@ -115,7 +115,8 @@ class PipelineResult:
         if self.plan is not None:
             lines.append(
                 f"  plan ({self.planner}, goals: {self.choose}): {self.plan.status}, "
-                f"{1e3 * self.plan.time_s:.1f} ms, length {self.plan.length:.3f}"
+                f"{1e3 * self.plan.solve_time_s:.1f} ms (+ {1e3 * self.plan.simplify_time_s:.1f}"
+                f" ms simplifying), length {self.plan.length:.3f}"
             )
         if self.trajectory is not None:
             peak = ", ".join(f"{v:.2f}" for v in self.trajectory.peak_velocities)
@@ -154,6 +155,8 @@ class PipelineResult:
             else {
                 "status": self.plan.status,
                 "time_s": self.plan.time_s,
+                "solve_time_s": self.plan.solve_time_s,
+                "simplify_time_s": self.plan.simplify_time_s,
                 "length": None if np.isnan(self.plan.length) else self.plan.length,
                 "path": self.plan.path.tolist(),
                 "goals_tried": self.plan.goals_tried,

@@ -100,6 +100,12 @@ class PlanResult:
     exploration: Mapping[str, Any] = field(default_factory=dict)
     goal_index: int = -1
     goals_tried: int = 1
+    simplify_time_s: float = 0.0
+
+    @property
+    def solve_time_s(self) -> float:
+        """The planner's own time [s]: :attr:`time_s` without the simplification."""
+        return self.time_s - self.simplify_time_s
 
     @property
     def solved(self) -> bool:
@@ -237,6 +243,7 @@ def _combined(tried: list[PlanResult]) -> PlanResult:
     return dataclasses.replace(
         last,
         time_s=sum(r.time_s for r in tried),
+        simplify_time_s=sum(r.simplify_time_s for r in tried),
         states_checked=sum(r.states_checked for r in tried),
         motions_checked=sum(r.motions_checked for r in tried),
         configurations_checked=sum(r.configurations_checked for r in tried),
@@ -273,9 +280,12 @@ def _plan_once(
     report = getattr(chosen, "exploration", None)
     exploration = dict(report()) if callable(report) else {}
     path = np.zeros((0, world.robot.dof))
+    simplifying = 0.0
     if status in ("solved", "approximate"):
         if simplify and status == "solved":
+            t_simplify = time.perf_counter()
             setup.simplifySolution()
+            simplifying = time.perf_counter() - t_simplify
         path = solution_array(setup, space)
     elapsed = time.perf_counter() - t0
     del setup, si, chosen
@@ -304,6 +314,7 @@ def _plan_once(
         explored=explored,
         exploration=exploration,
         goal_index=goal_index,
+        simplify_time_s=simplifying,
     )
 
 
