@@ -32,7 +32,7 @@ from ..pose import Pose
 from ..robot.opw import OPWParameters
 from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
 from .families import SHOULDER_TOL, find_families, shoulder_families
-from .opw_kernel import opw_kernel
+from .opw_kernel import branches, opw_kernel
 from .refine import pose_errors_batch, refine_batch
 from .solutions import merge_duplicates, periodic_copies
 from .wrist import FAMILY_TOL
@@ -85,67 +85,19 @@ def opw_branches(
     |sin θ5| <= ``singular_tol`` are put on the singular set (θ4 = θ5 = 0, see the module
     doc). ``base`` replaces the wrist centre's azimuth (a member of the shoulder's family,
     where the wrist centre lies on axis 1 and the azimuth is undefined)."""
-    R, p = target.rotation, target.position
-    a1, a2, b, c1, c2, c3, c4 = (
-        params.a1,
-        params.a2,
-        params.b,
-        params.c1,
-        params.c2,
-        params.c3,
-        params.c4,
+    lengths = np.array([params.a1, params.a2, params.b, params.c1, params.c2, params.c3, params.c4])
+    out = np.empty((8, 6))
+    n = branches(
+        lengths,
+        np.ascontiguousarray(target.rotation),
+        np.ascontiguousarray(target.position),
+        float(singular_tol),
+        REACH_TOL,
+        np.nan if base is None else float(base),
+        False,
+        out,
     )
-    c = p - c4 * R[:, 2]
-    radial = c[0] ** 2 + c[1] ** 2 - b * b
-    if radial < 0:
-        return np.empty((0, 6))
-    nx1 = math.sqrt(radial) - a1
-    if base is None:
-        base = math.atan2(c[1], c[0])
-    tz = c[2] - c1
-    k = math.hypot(a2, c3)
-    out: list[list[float]] = []
-    arms = (
-        (base - math.atan2(b, nx1 + a1), nx1, math.atan2(nx1, tz)),
-        (base + math.atan2(b, nx1 + a1) - math.pi, nx1 + 2 * a1, -math.atan2(nx1 + 2 * a1, tz)),
-    )
-    for t1, reach, phi in arms:
-        s_sq = reach * reach + tz * tz
-        s = math.sqrt(s_sq)
-        if s == 0.0:
-            continue
-        cos2 = (s_sq + c2 * c2 - k * k) / (2 * s * c2)
-        cos3 = (s_sq - c2 * c2 - k * k) / (2 * c2 * k)
-        if abs(cos2) > 1.0 + REACH_TOL or abs(cos3) > 1.0 + REACH_TOL:
-            continue
-        acos2 = math.acos(max(-1.0, min(1.0, cos2)))
-        acos3 = math.acos(max(-1.0, min(1.0, cos3)))
-        for sign in (-1.0, 1.0):
-            t2 = sign * acos2 + phi
-            t3 = -sign * acos3 - math.atan2(a2, c3)
-            s1, co1 = math.sin(t1), math.cos(t1)
-            s23, c23 = math.sin(t2 + t3), math.cos(t2 + t3)
-            # the wrist's rotation R36 = R03ᵀ R = Rz(θ4) Ry(θ5) Rz(θ6)
-            R03_t = np.array(
-                [[c23 * co1, c23 * s1, -s23], [-s1, co1, 0.0], [s23 * co1, s23 * s1, c23]]
-            )
-            R36 = R03_t @ R
-            # tool z in the forearm frame is (sin θ5 cos θ4, sin θ5 sin θ4, cos θ5): its part
-            # off the forearm axis gives sin θ5 without the cancellation of sqrt(1 - m²)
-            t5 = math.atan2(math.hypot(R36[0, 2], R36[1, 2]), R36[2, 2])
-            t4 = math.atan2(R36[1, 2], R36[0, 2])
-            if abs(math.sin(t5)) <= singular_tol:  # on the singular set: one family member
-                t4 = t5 = 0.0
-            # θ6 from what θ4 and θ5 leave (not from its own atan2: next to the singularity
-            # θ4 and θ6 are each known to ~1e-16/θ5 only, their sum to rounding)
-            c4, s4, c5, s5 = math.cos(t4), math.sin(t4), math.cos(t5), math.sin(t5)
-            n00 = c5 * (c4 * R36[0, 0] + s4 * R36[1, 0]) - s5 * R36[2, 0]
-            n10 = -s4 * R36[0, 0] + c4 * R36[1, 0]
-            t6 = math.atan2(n10, n00)
-            out.append([t1, t2, t3, t4, t5, t6])
-            out.append([t1, t2, t3, t4 + math.pi, -t5, t6 - math.pi])
-    theta = np.array(out).reshape(-1, 6)
-    return (theta + np.array(params.offsets)) * np.array(params.signs)
+    return (out[:n] + np.array(params.offsets)) * np.array(params.signs)
 
 
 def polished_branches(robot, target: Pose, singular_tol: float = FAMILY_TOL) -> NDArray[np.float64]:

@@ -22,7 +22,7 @@ from ..pose import Pose
 from ..robot.model import Robot
 from .chain_kernel import frame_chain, frame_pose
 
-__all__ = ["opw_kernel"]
+__all__ = ["branches", "opw_kernel"]
 
 TWO_PI = 2.0 * math.pi
 DECLINED = -1  # the kernel's answer where the numpy path must run
@@ -68,10 +68,13 @@ def opw_kernel(
 
 
 @numba.njit(cache=True, nogil=True)
-def _branches(lengths, R, p, singular_tol, reach_tol, out):
-    """The closed-form branches (θ, before offsets and signs) into ``out`` (8, 6): their number,
-    or DECLINED when one lies on the wrist's singular set. The arithmetic of
-    :func:`armplan.ik.opw.opw_branches`, expression for expression."""
+def branches(lengths, R, p, singular_tol, reach_tol, base, decline, out):
+    """The closed-form branches (θ, before offsets and signs) into ``out`` (8, 6); their number.
+
+    ``base`` replaces the wrist centre's azimuth unless NaN (the shoulder's family). A branch
+    with |sin θ5| <= ``singular_tol`` lies on the wrist's singular set: with ``decline`` the
+    answer is DECLINED, else it is put on the set (θ4 = θ5 = 0, θ6 from the rest). The one
+    closed form: :func:`armplan.ik.opw.opw_branches` calls it too."""
     a1, a2, b, c1, c2, c3, c4 = lengths
     cx = p[0] - c4 * R[0, 2]
     cy = p[1] - c4 * R[1, 2]
@@ -80,7 +83,8 @@ def _branches(lengths, R, p, singular_tol, reach_tol, out):
     if radial < 0:
         return 0
     nx1 = math.sqrt(radial) - a1
-    base = math.atan2(cy, cx)
+    if math.isnan(base):
+        base = math.atan2(cy, cx)
     tz = cz - c1
     k = math.hypot(a2, c3)
     n = 0
@@ -115,7 +119,9 @@ def _branches(lengths, R, p, singular_tol, reach_tol, out):
             t5 = math.atan2(math.hypot(m[0, 2], m[1, 2]), m[2, 2])
             t4 = math.atan2(m[1, 2], m[0, 2])
             if abs(math.sin(t5)) <= singular_tol:
-                return -1
+                if decline:
+                    return DECLINED
+                t4 = t5 = 0.0
             c4_, s4, c5, s5 = math.cos(t4), math.sin(t4), math.cos(t5), math.sin(t5)
             n00 = c5 * (c4_ * m[0, 0] + s4 * m[1, 0]) - s5 * m[2, 0]
             n10 = -s4 * m[0, 0] + c4_ * m[1, 0]
@@ -174,7 +180,7 @@ def _solve(
     duplicate_tol,
 ):
     raw = np.empty((8, 6))
-    n = _branches(lengths, R_target, p_target, singular_tol, reach_tol, raw)
+    n = branches(lengths, R_target, p_target, singular_tol, reach_tol, np.nan, True, raw)
     empty = np.empty((0, 6))
     none = np.empty(0)
     if n < 0:
