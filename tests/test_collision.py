@@ -4,6 +4,8 @@ GJK warm-start pitfall."""
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -416,3 +418,47 @@ def test_margin_collides_exactly_within_the_distance(scene_name):
     np.testing.assert_array_equal(wide.in_collision_batch(Q), near)
     with pytest.raises(armplan.InvalidArgumentError, match="margin must be >= 0"):
         CollisionWorld(scene.robot, margin=-0.1)
+
+
+@pytest.mark.parametrize("third_y", [1e-13, 1e-11, 1e-9, 1e-8])
+def test_thin_shapes_are_refused_before_coal_sees_them(third_y):
+    """coal 3.0.3's convex hull crashed the process (exit 139) on these: now one error naming
+    the shape, before coal is called."""
+    from armplan.collision import ConvexMesh, Polygon
+
+    with pytest.raises(armplan.InvalidArgumentError, match="polygon vertices: the shape is flat"):
+        Polygon(vertices=[[1.0, 0.0], [1.5, 0.0], [1.5, third_y]])
+    with pytest.raises(armplan.InvalidArgumentError, match="convex mesh vertices: the shape is"):
+        ConvexMesh(vertices=[[0, 0, 0], [1, 0, 0], [0, 1, 0], [0.3, 0.3, third_y * 0.1]])
+    with pytest.raises(armplan.InvalidArgumentError, match=r"within ±1e\+06 m"):
+        Polygon(vertices=[[1e200, 0.0], [0.0, 1e200], [0.0, 0.0]])
+
+
+def test_near_degenerate_shapes_never_crash_the_process():
+    """A fuzz of thin, tiny, huge and nearly flat polygons and meshes, in a process of its own
+    (a crash there is a failed test, not a dead suite): each is refused with an armplan error
+    or becomes part of a world whose checks run."""
+    code = (
+        "import numpy as np, armplan\n"
+        "from armplan.collision import CollisionWorld, ConvexMesh, Polygon\n"
+        "rng = np.random.default_rng(3)\n"
+        "arm = armplan.load_robot('planar2r')\n"
+        "made = refused = 0\n"
+        "for k in range(300):\n"
+        "    scale = 10.0 ** rng.uniform(-9, 7)\n"
+        "    thin = 10.0 ** rng.uniform(-14, 0)\n"
+        "    tri = np.array([[0, 0], [1, 0], [rng.uniform(0, 1), thin]]) * scale + 1.0\n"
+        "    mesh = np.vstack([np.eye(3), [[0, 0, 0]], [[0.3, 0.3, thin]]]) * scale\n"
+        "    for make in (lambda: Polygon(vertices=tri), lambda: ConvexMesh(vertices=mesh)):\n"
+        "        try:\n"
+        "            world = CollisionWorld(arm, [make()], link_radius=0.0)\n"
+        "            world.in_collision(np.zeros(2))\n"
+        "            made += 1\n"
+        "        except armplan.ArmplanError:\n"
+        "            refused += 1\n"
+        "print(made, refused)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, (done.returncode, done.stderr[-2000:])
+    made, refused = map(int, done.stdout.split())
+    assert made > 50 and refused > 50

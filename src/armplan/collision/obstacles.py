@@ -31,6 +31,7 @@ __all__ = [
     "is_convex",
     "polygon_check",
     "signed_area",
+    "solid_check",
     "triangulate",
 ]
 
@@ -171,8 +172,33 @@ class Segment(Obstacle):
         return Pose((a + b) / 2, np.column_stack([x, np.cross(z, x), z]))
 
 
+COORDINATE_LIMIT = 1e6  # [m] |coordinate| of an obstacle's vertices at most
+FLATNESS_LIMIT = 1e-6  # a hull thinner than this share of its extent is not a volume
+
+
+def solid_check(points: NDArray[np.float64], name: str) -> None:
+    """Raise InvalidArgumentError unless the points (k, 3) span a volume coal's convex hull
+    can take: coordinates within ±:data:`COORDINATE_LIMIT` m and the smallest extent at
+    least :data:`FLATNESS_LIMIT` of the largest (coal 3.0.3's hull crashes the process, exit
+    139, on a triangle 1e-8 thick or a tetrahedron 1e-9 off flat; checked)."""
+    if not np.all(np.isfinite(points)) or np.max(np.abs(points)) > COORDINATE_LIMIT:
+        raise InvalidArgumentError(
+            f"{name}: coordinates must be finite and within ±{COORDINATE_LIMIT:g} m, got up to "
+            f"{float(np.max(np.abs(points))):.3g}"
+        )
+    centred = points - points.mean(axis=0)
+    sigma = np.linalg.svd(centred, compute_uv=False) if len(points) >= 3 else np.zeros(1)
+    if len(sigma) < 3 or sigma[0] == 0 or sigma[-1] < FLATNESS_LIMIT * sigma[0]:
+        ratio = float(sigma[-1] / sigma[0]) if len(sigma) == 3 and sigma[0] > 0 else 0.0
+        raise InvalidArgumentError(
+            f"{name}: the shape is flat (thickness {ratio:.3g} of its size; at least "
+            f"{FLATNESS_LIMIT:g} is needed): give it some thickness, or model it as a segment"
+        )
+
+
 def _hull(points: NDArray[np.float64]) -> coal.CollisionGeometry:
     """coal's convex hull of points (k, 3); coal wants a std::vector of Vec3s."""
+    solid_check(points, "convex shape")
     vec = coal.StdVec_Vec3s()
     for p in points:
         vec.append(np.asarray(p, dtype=np.float64))
@@ -209,6 +235,11 @@ def polygon_check(vertices: NDArray[np.float64], name: str = "polygon") -> None:
     k = len(vertices)
     if k < 3:
         raise InvalidArgumentError(f"{name} needs >= 3 vertices, got {k}")
+    if np.max(np.abs(vertices)) > COORDINATE_LIMIT:
+        raise InvalidArgumentError(
+            f"{name}: coordinates must be within ±{COORDINATE_LIMIT:g} m, got up to "
+            f"{float(np.max(np.abs(vertices))):.3g}"
+        )
     if len({tuple(v) for v in vertices.tolist()}) < k:
         raise InvalidArgumentError(f"{name} repeats a vertex")
     for i in range(k):
@@ -284,10 +315,15 @@ class Polygon(Obstacle):
         polygon_check(v, "polygon vertices")
         object.__setattr__(self, "vertices", frozen(v))
         object.__setattr__(self, "height", _positive(self.height, "polygon height"))
+        for piece in self.pieces():
+            solid_check(self._prism_points(piece), "polygon vertices")
+
+    def _prism_points(self, v: NDArray[np.float64]) -> NDArray[np.float64]:
+        h = self.height / 2
+        return np.array([[x, y, z] for x, y in v for z in (-h, h)])
 
     def _prism(self, v: NDArray[np.float64]) -> coal.CollisionGeometry:
-        h = self.height / 2
-        return _hull(np.array([[x, y, z] for x, y in v for z in (-h, h)]))
+        return _hull(self._prism_points(v))
 
     def pieces(self) -> list[NDArray[np.float64]]:
         """Convex pieces (m, 2): the polygon itself when convex, else its triangles."""
@@ -307,6 +343,7 @@ class ConvexMesh(Obstacle):
         v = as_array(self.vertices, (None, 3), "convex mesh vertices")
         if len(v) < 4 or np.linalg.matrix_rank(v[1:] - v[0]) < 3:
             raise InvalidArgumentError("a convex mesh needs >= 4 vertices spanning a volume")
+        solid_check(v, "convex mesh vertices")
         object.__setattr__(self, "vertices", frozen(v))
 
     def shape(self) -> coal.CollisionGeometry:
