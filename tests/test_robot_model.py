@@ -309,3 +309,34 @@ def test_jacobian_batch_prismatic_unaligned_and_continuous():
     _, J = robot.jacobian_batch(Q)
     for i, q in enumerate(Q):
         np.testing.assert_allclose(J[i], robot.jacobian(q), atol=1e-12)
+
+
+def test_public_calls_are_safe_from_threads(irb120):
+    """Four threads calling fk, jacobian and a collision world's checks at once give exactly
+    the single-threaded answers (one shared Pinocchio Data gave 9 wrong poses in 8,000)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from armplan.collision import Box, CollisionWorld
+
+    world = CollisionWorld(
+        irb120, [Box(size=[0.2, 0.2, 0.2], pose=Pose.from_rpy([0.4, 0, 0.3], [0, 0, 0]))]
+    )
+    Q = irb120.random_configurations(2000, np.random.default_rng(8))
+    expected = [irb120.fk(q).matrix for q in Q]
+    jac = [irb120.jacobian(q) for q in Q[:200]]
+    hits = [world.in_collision(q) for q in Q]
+
+    def work(k: int) -> tuple[int, int, int]:
+        wrong_fk = sum(
+            not np.array_equal(irb120.fk(q).matrix, e) for q, e in zip(Q, expected, strict=True)
+        )
+        wrong_j = sum(
+            not np.array_equal(irb120.jacobian(q), j) for q, j in zip(Q[:200], jac, strict=True)
+        )
+        wrong_c = sum(world.in_collision(q) != h for q, h in zip(Q, hits, strict=True))
+        return wrong_fk, wrong_j, wrong_c
+
+    with ThreadPoolExecutor(4) as pool:
+        results = list(pool.map(work, range(4)))
+    assert results == [(0, 0, 0)] * 4
+    assert 0 < sum(hits) < len(hits)  # the box is hit by some configurations: a real check

@@ -46,6 +46,7 @@ Three pitfalls of the pinned wheels (pin 4.1 / coal 3.0.3), all switched off by
 
 from __future__ import annotations
 
+import threading
 import warnings
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
@@ -206,23 +207,16 @@ class CollisionWorld:
         for a, b in pairs:
             if (a, b) not in fixed:
                 geom.addCollisionPair(pin.CollisionPair(a, b))
-        self._data = robot.model.createData()
         obstacle_ids = {i for ids in self._obstacle_ids.values() for i in ids}
         # every robot point moves by at most the margin: two links may close twice that
         self.pair_margins = tuple(
             self.margin * (1.0 if p.first in obstacle_ids or p.second in obstacle_ids else 2.0)
             for p in geom.collisionPairs
         )
-        self._gdata = reliable_requests(geom.createData(), self.pair_margins)
         # coal's broad phase does not place zero-volume boxes (points, zero-radius capsules):
         # such worlds are checked pair by pair
         self.broadphase = all(_has_volume(o.geometry) for o in geom.geometryObjects)
-        self._manager = (
-            pin.BroadPhaseManager_SSaPCollisionManager(robot.model, geom, self._gdata)
-            if self.broadphase
-            else None
-        )
-        self._pool: Any = None
+        self._local = threading.local()  # Data, GeometryData, broad phase, pool per thread
 
     def every_pair_geometry(self) -> pin.GeometryModel:
         """A copy of the checked geometry with the pairs decided at construction put back:
@@ -397,6 +391,41 @@ class CollisionWorld:
             obj.geometry = shape
 
     # queries ----------------------------------------------------------------------------------
+    # per-thread state: Pinocchio's Data and GeometryData are written by every check, so two
+    # threads sharing them read each other's placements
+    @property
+    def _data(self) -> pin.Data:
+        return self._thread_state()[0]
+
+    @property
+    def _gdata(self) -> pin.GeometryData:
+        return self._thread_state()[1]
+
+    @property
+    def _manager(self) -> Any:
+        return self._thread_state()[2]
+
+    @property
+    def _pool(self) -> Any:
+        return getattr(self._local, "pool", None)
+
+    @_pool.setter
+    def _pool(self, pool: Any) -> None:
+        self._local.pool = pool
+
+    def _thread_state(self) -> tuple[Any, Any, Any]:
+        state = getattr(self._local, "state", None)
+        if state is None:
+            data = self.robot.model.createData()
+            gdata = reliable_requests(self.geometry.createData(), self.pair_margins)
+            manager = (
+                pin.BroadPhaseManager_SSaPCollisionManager(self.robot.model, self.geometry, gdata)
+                if self.broadphase
+                else None
+            )
+            state = self._local.state = (data, gdata, manager)
+        return state
+
     def _pin_q(self, q: ArrayLike) -> NDArray[np.float64]:
         return self.robot.to_pinocchio(q)
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import re
+import threading
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Literal
@@ -73,7 +74,7 @@ class Robot:
         self.package_dirs = tuple(package_dirs)
         self.locked_joints = tuple(locked_joints)
         self._full_model = full_model if full_model is not None else model
-        self._data = model.createData()
+        self._local = threading.local()  # Pinocchio Data per thread: see _data
         self.chain = Chain(model)
         self.frame_names = tuple(f.name for f in model.frames)
         self.joint_names = tuple(model.names[1:])
@@ -261,6 +262,16 @@ class Robot:
 
     def _frame_or_ee(self, frame: str | None) -> int:
         return self.ee_frame_id if frame is None else self.frame_id(frame)
+
+    @property
+    def _data(self) -> pin.Data:
+        """This thread's Pinocchio Data: one shared Data let a second thread's FK overwrite
+        the first's between its two Pinocchio calls (four threads, 8,000 calls: 9 wrong
+        poses), so each thread computes in its own."""
+        data = getattr(self._local, "data", None)
+        if data is None:
+            data = self._local.data = self.model.createData()
+        return data
 
     def fk(self, q: ArrayLike, frame: str | None = None) -> Pose:
         """Pose of ``frame`` (default: the end-effector frame) in the base frame."""
