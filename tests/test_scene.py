@@ -205,3 +205,35 @@ def test_bad_queries_are_named(queries, words):
 def test_bad_point_robots(robot, words):
     with pytest.raises(SceneError, match=words):
         parse_scene({"robot": robot}, "s.yaml")
+
+
+@pytest.mark.parametrize(
+    ("robot", "message"),
+    [
+        ({"name": "planar2r", "lenghts": [1, 1]}, r"unknown field\(s\) \['lenghts'\] for planar2r"),
+        ({"name": "planar2r", "link_raduis": 0.1}, r"\['link_raduis'\]"),
+        ({"name": "planar2r", "degree": True, "limits": [[-90, 90]] * 2}, r"\['degree'\]"),
+        ({"name": "planar2r", "degrees": "no", "limits": [[-1, 1]] * 2}, "must be true or false"),
+        ({"name": "irb120", "limits": [[0, 1]] * 6}, r"\['limits'\] for irb120; valid: name"),
+    ],
+)
+def test_misspelt_or_misplaced_robot_fields_are_errors(robot, message):
+    """A key that would be ignored (and a limit then read in the wrong unit) is an error
+    naming the valid ones."""
+    with pytest.raises(SceneError, match=message):
+        parse_scene({"robot": robot})
+
+
+def test_degrees_must_be_a_boolean_in_poses():
+    spec = {
+        "robot": {"name": "irb120"},
+        "obstacles": [
+            {
+                "type": "box",
+                "size": [0.1] * 3,
+                "pose": {"position": [1, 1, 1], "rpy": [0, 0, 90], "degrees": "yes"},
+            }
+        ],
+    }
+    with pytest.raises(SceneError, match=r"obstacles\[0\].pose.degrees: must be true or false"):
+        parse_scene(spec)

@@ -59,6 +59,8 @@ __all__ = ["OBSTACLE_TYPES", "Scene", "SceneError", "load_scene", "parse_scene"]
 
 PLANAR = {"planar2r": 2, "planar3r": 3}
 POINT2D_KEYS = ("name", "bounds", "radius")
+PLANAR_KEYS = ("name", "lengths", "link_radius", "limits", "degrees")  # and l1, l2[, l3]
+URDF_ROBOT_KEYS = ("name", "urdf", "srdf", "link_radius", "inflation")
 TOP_LEVEL_KEYS = ("robot", "frames", "obstacles", "allowed_collisions", "queries")
 
 
@@ -87,6 +89,23 @@ class Scene:
         raise SceneError(f"{self.source}: no query {name!r}; queries: {names}")
 
 
+def _only(spec: Mapping, valid: tuple[str, ...], source: str, where: str, what: str) -> None:
+    """Every key of ``spec`` is one of ``valid`` (a misspelt key must not be ignored)."""
+    unknown = sorted(str(k) for k in set(spec) - set(valid))
+    if unknown:
+        raise _fail(
+            source, where, f"unknown field(s) {unknown} for {what}; valid: {', '.join(valid)}"
+        )
+
+
+def _flag(spec: Mapping, key: str, source: str, where: str) -> bool:
+    """``spec[key]`` as a YAML boolean (absent: False); ``"no"`` or 1 is an error, not True."""
+    value = spec.get(key, False)
+    if not isinstance(value, bool):
+        raise _fail(source, f"{where}.{key}", f"must be true or false, got {value!r}")
+    return value
+
+
 def _fail(source: str, where: str, message: str) -> SceneError:
     return SceneError(f"{source}: {where}: {message}")
 
@@ -107,6 +126,7 @@ def _pose(spec: Any, source: str, where: str) -> Pose:
     orientations = [k for k in ("quaternion_wxyz", "rpy", "matrix") if k in spec]
     if len(orientations) > 1:
         raise _fail(source, where, f"give one orientation, got {orientations}")
+    degrees = _flag(spec, "degrees", source, where)
     try:
         if "matrix" in spec:
             return Pose.from_matrix(spec["matrix"])
@@ -116,7 +136,7 @@ def _pose(spec: Any, source: str, where: str) -> Pose:
         if "quaternion_wxyz" in spec:
             return Pose.from_quaternion(position, spec["quaternion_wxyz"])
         rpy = np.asarray(spec.get("rpy", [0.0, 0.0, 0.0]), dtype=float)
-        return Pose.from_rpy(position, np.deg2rad(rpy) if spec.get("degrees") else rpy)
+        return Pose.from_rpy(position, np.deg2rad(rpy) if degrees else rpy)
     except (ArmplanError, TypeError, ValueError) as exc:
         raise _fail(source, where, str(exc)) from None
 
@@ -229,6 +249,7 @@ def _robot(spec: Any, source: str, folder: Path | None) -> tuple[Robot, float | 
         return robot, point_radius, 0.0
     if name in PLANAR:
         n = PLANAR[name]
+        _only(spec, (*PLANAR_KEYS, *(f"l{i + 1}" for i in range(n))), source, "robot", name)
         if "lengths" in spec:
             lengths = [float(v) for v in spec["lengths"]]
         else:
@@ -249,7 +270,7 @@ def _robot(spec: Any, source: str, folder: Path | None) -> tuple[Robot, float | 
                     "robot.limits",
                     f"needs {n} [lower, upper] pairs, got {spec['limits']!r}",
                 ) from None
-            if spec.get("degrees"):
+            if _flag(spec, "degrees", source, "robot"):
                 pairs = np.radians(pairs)
             limits = [(float(lo), float(hi)) for lo, hi in pairs]
         try:
@@ -257,6 +278,7 @@ def _robot(spec: Any, source: str, folder: Path | None) -> tuple[Robot, float | 
         except ArmplanError as exc:
             raise _fail(source, "robot", str(exc)) from None
         return robot, planar_radius, 0.0
+    _only(spec, URDF_ROBOT_KEYS, source, "robot", name or "a URDF robot")
     target = (
         _relative(spec["urdf"], folder, source, "robot.urdf") if "urdf" in spec else spec["name"]
     )
