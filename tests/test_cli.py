@@ -799,3 +799,20 @@ def test_a_closed_pipe_ends_the_command_quietly():
     )
     assert done.stdout.startswith("irb120: IK (sir) solved")
     assert "Traceback" not in done.stderr and "BrokenPipe" not in done.stderr, done.stderr
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["ik", "--position", "0.3", "0", "0.5", "--rpy", "0", "0", "0", "--seed", "-1"],
+        ["bench", "ik", "--n", "2", "--seed", "-1"],
+        ["demo", "--seed", "abc"],
+        ["bench", "pipeline", "--n", "1", "--seed", "2147483648"],
+    ],
+)
+def test_bad_seeds_are_one_line_errors(capsys, argv):
+    with pytest.raises(SystemExit) as stop:
+        main(argv)
+    assert stop.value.code == 2
+    err = capsys.readouterr().err
+    assert "argument --seed: must be" in err and "Traceback" not in err

@@ -140,3 +140,12 @@ def test_solve_errors(irb120):
         ik.solve(irb120, target, frame="hand")
     with pytest.raises(armplan.RotationError):
         ik.solve(irb120, np.diag([1.0, 1.0, 2.0, 1.0]))
+
+
+@pytest.mark.parametrize("seed", [-1, "abc", 1.5, True])
+def test_bad_seeds_are_refused(irb120, seed):
+    target = irb120.fk(irb120.neutral())
+    with pytest.raises(InvalidArgumentError, match="seed must be None, a whole number >= 0"):
+        ik.solve(irb120, target, seed=seed)
+    with pytest.raises(InvalidArgumentError, match="seed must be None"):
+        ik.solve_many(irb120, [target], seed=seed)

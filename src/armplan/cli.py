@@ -510,6 +510,17 @@ def _positive_float(text: str) -> float:
     return value
 
 
+def _seed(text: str) -> int:
+    """A seed: a whole number in [0, 2**31) (OMPL's and numpy's common range)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
+    if not 0 <= value < 2**31:
+        raise argparse.ArgumentTypeError(f"must be in [0, 2**31), got {value}")
+    return value
+
+
 def _positive(text: str) -> int:
     value = int(text)
     if value < 1:
@@ -559,7 +570,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.add_argument("--q-current", type=float, nargs="+", help="current configuration")
     s.add_argument("--frame", help="frame the target is for (default: the end effector)")
-    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--seed", type=_seed, default=0)
     s.add_argument("--degrees", action="store_true")
     s.add_argument("--json", action="store_true")
     s.add_argument("--png", metavar="FILE", help="save a figure: ghost arms (+ SIR uncertainty)")
@@ -601,7 +612,7 @@ def build_parser() -> argparse.ArgumentParser:
     for b in list(bsub.choices.values()):
         b.add_argument("--robot", default="irb120")
         b.add_argument("--srdf", help="SRDF with the robot's disabled collision pairs")
-        b.add_argument("--seed", type=int, default=0)
+        b.add_argument("--seed", type=_seed, default=0)
         b.add_argument("--json", metavar="FILE", help="write the record here")
         b.add_argument("--quiet", action="store_true", help="no progress on stderr")
         b.set_defaults(func=cmd_bench)
@@ -624,7 +635,7 @@ def build_parser() -> argparse.ArgumentParser:
     p_b.add_argument("--seeds", type=_positive, default=20, help="seeds for the scene's query")
     p_b.add_argument("--planner", default="LOS+RRTConnect")
     p_b.add_argument("--time", type=_positive_float, default=5.0, help="planning time [s]")
-    p_b.add_argument("--seed", type=int, default=0)
+    p_b.add_argument("--seed", type=_seed, default=0)
     p_b.add_argument("--json", metavar="FILE")
     p_b.add_argument("--quiet", action="store_true", help="no progress on stderr")
     p_b.set_defaults(func=cmd_bench)
@@ -638,7 +649,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     b.add_argument("--repeats", type=_positive, default=3)
     b.add_argument("--threads", type=_positive, default=2)
-    b.add_argument("--seed", type=int, default=0)
+    b.add_argument("--seed", type=_seed, default=0)
     b.add_argument("--json", metavar="FILE")
     b.add_argument("--quiet", action="store_true", help="no progress on stderr")
     b.set_defaults(func=cmd_bench)
@@ -651,7 +662,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument(
         "--out", default="out/bench/plan", help="folder for logs/, plan.db, summary.json"
     )
-    b.add_argument("--seed", type=int, default=0)
+    b.add_argument("--seed", type=_seed, default=0)
     b.add_argument("--no-simplify", action="store_true", help="do not simplify the paths")
     b.add_argument(
         "--plain-baseline",
@@ -713,7 +724,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--goal", type=float, nargs="+", metavar="Q")
     s.add_argument("--query", metavar="NAME", help="a query of the scene file instead")
     s.add_argument("--time", type=_positive_float, default=1.0, help="time limit [s]")
-    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--seed", type=_seed, default=0)
     s.add_argument("--simplify", action="store_true", help="simplify the path (OMPL)")
     s.add_argument(
         "--max-step-mm",
@@ -748,12 +759,12 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=cmd_plan)
 
-    add_commands(sub, _positive_float)
+    add_commands(sub, _positive_float, _seed)
 
     s = sub.add_parser(
         "demo", help="plan to a pose on built-in scenes: a 2R arm, the IRB 120 past a crate"
     )
-    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--seed", type=_seed, default=0)
     s.add_argument("--out", default="out/demo", help="folder for the figures and pages")
     s.set_defaults(func=cmd_demo)
     return p

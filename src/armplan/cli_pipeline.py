@@ -153,7 +153,7 @@ def _outputs(args: argparse.Namespace, scene: Any, result: Any) -> list[str]:
     return written
 
 
-def _goal_arguments(s: argparse.ArgumentParser) -> None:
+def _goal_arguments(s: argparse.ArgumentParser, seed: Any) -> None:
     s.add_argument("--scene", required=True, help="scene file (.yaml/.yml/.json)")
     s.add_argument(
         "--goal-position",
@@ -175,15 +175,15 @@ def _goal_arguments(s: argparse.ArgumentParser) -> None:
         help="start configuration (default: the query's start, else all joints at zero)",
     )
     s.add_argument("--degrees", action="store_true", help="angles in degrees")
-    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--seed", type=seed, default=0)
 
 
-def add_commands(sub: Any, positive_float: Any) -> None:
+def add_commands(sub: Any, positive_float: Any, seed: Any) -> None:
     """Add ``plan-pose`` and ``view`` to the CLI's subparsers."""
     s = sub.add_parser(
         "plan-pose", help="to a pose: every IK solution, the free ones, a plan, a trajectory"
     )
-    _goal_arguments(s)
+    _goal_arguments(s, seed)
     s.add_argument(
         "--ik", default="sir", choices=["sir", "opw"], help="IK solver listing every solution"
     )
@@ -207,6 +207,6 @@ def add_commands(sub: Any, positive_float: Any) -> None:
     s.set_defaults(func=cmd_plan_pose)
 
     s = sub.add_parser("view", help="the scene (and a plan to a pose) in the meshcat viewer")
-    _goal_arguments(s)
+    _goal_arguments(s, seed)
     s.add_argument("--html", metavar="FILE", help="write a self-contained page and exit")
     s.set_defaults(func=cmd_view)

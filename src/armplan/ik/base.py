@@ -272,7 +272,7 @@ def solve(
     q0 = None if q_current is None else robot.require_within_limits(q_current, "q_current")
     opts = _build_options(solver, entry.options, options)
     task = task_mask(mask)
-    problem = IKProblem(robot, pose, frame_name, q0, np.random.default_rng(seed), task)
+    problem = IKProblem(robot, pose, frame_name, q0, _generator(seed), task)
     start = time.perf_counter()
     result = entry.fn(problem, opts)
     elapsed = time.perf_counter() - start
@@ -301,6 +301,8 @@ def solve_many(
         )
     _build_options(solver, _REGISTRY[solver].options, options)
     task_mask(mask)
+    if seed is not None:
+        _generator(seed)  # the same check as solve's
     base = 0 if seed is None else seed
     return [
         solve(
@@ -314,6 +316,17 @@ def solve_many(
         )
         for i, t in enumerate(targets)
     ]
+
+
+def _generator(seed: int | np.random.Generator | None) -> np.random.Generator:
+    """numpy's generator of ``seed``: None, a whole number >= 0, or a Generator."""
+    if seed is None or isinstance(seed, np.random.Generator):
+        return np.random.default_rng(seed)
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
+        raise InvalidArgumentError(
+            f"seed must be None, a whole number >= 0 or a numpy Generator, got {seed!r}"
+        )
+    return np.random.default_rng(int(seed))
 
 
 _OPTIONS: dict[tuple, Any] = {}  # built options by (solver, options): frozen, so shared
