@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import rotations as rot
 from ._checks import as_array, frozen
-from .errors import InvalidArgumentError
+from .errors import InvalidArgumentError, ShapeError
 
 __all__ = ["Pose", "PoseError"]
 
@@ -151,10 +151,17 @@ class Pose:
     def transform_points(self, points: ArrayLike) -> NDArray[np.float64]:
         """Map points (N, 3) or (3,) from this frame into the parent frame."""
         pts = np.asarray(points, dtype=np.float64)
+        if pts.ndim not in (1, 2) or pts.shape[-1] != 3:
+            raise ShapeError(f"points must be (3,) or (N, 3), got shape {pts.shape}")
         return pts @ self.rotation.T + self.position
 
     def error(self, other: Pose) -> PoseError:
         """Translation error ``|p_a - p_b|`` [m] and the angle of ``R_a^T R_b`` [rad]."""
+        if not isinstance(other, Pose):
+            raise InvalidArgumentError(
+                f"error() compares two Poses, got {type(other).__name__} (Pose.from_matrix for "
+                "a 4×4 array)"
+            )
         return PoseError(
             float(np.linalg.norm(self.position - other.position)),
             rot.rotation_angle(self.rotation.T @ other.rotation),

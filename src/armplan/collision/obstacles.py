@@ -8,6 +8,7 @@ symmetrically about z = 0. Shapes of zero size are exact for coal's GJK distance
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import coal
@@ -39,7 +40,10 @@ BASE = "base"
 
 
 def _positive(value: float, name: str, allow_zero: bool = False) -> float:
-    v = float(value)
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise InvalidArgumentError(f"{name} must be a number [m], got {value!r}") from None
     if not np.isfinite(v) or v < 0 or (v == 0 and not allow_zero):
         bound = ">= 0" if allow_zero else "> 0"
         raise InvalidArgumentError(f"{name} must be finite and {bound} m, got {value}")
@@ -71,6 +75,8 @@ class Box(Obstacle):
     size: tuple[float, float, float] = (0.1, 0.1, 0.1)
 
     def __post_init__(self) -> None:
+        if isinstance(self.size, str) or not isinstance(self.size, Sequence | np.ndarray):
+            raise InvalidArgumentError(f"box size needs 3 values [m], got {self.size!r}")
         object.__setattr__(self, "size", tuple(_positive(s, "box size") for s in self.size))
         if len(self.size) != 3:
             raise InvalidArgumentError(f"box size needs 3 values [m], got {self.size}")

@@ -46,6 +46,7 @@ Three pitfalls of the pinned wheels (pin 4.1 / coal 3.0.3), all switched off by
 
 from __future__ import annotations
 
+import numbers
 import threading
 import warnings
 from collections.abc import Iterable, Mapping, Sequence
@@ -162,6 +163,22 @@ class CollisionWorld:
             )
         if not (np.isfinite(margin) and margin >= 0):
             raise InvalidArgumentError(f"margin must be >= 0 m, got {margin}")
+        numeric = isinstance(inflation, numbers.Real) and not isinstance(inflation, bool)
+        if not (numeric and np.isfinite(inflation) and inflation >= 0):
+            raise InvalidArgumentError(f"inflation must be a number >= 0 m, got {inflation!r}")
+        if isinstance(obstacles, Obstacle) or not isinstance(obstacles, Iterable):
+            raise InvalidArgumentError(
+                f"obstacles must be a list of obstacles, got {type(obstacles).__name__} (wrap a "
+                "single one in a list)"
+            )
+        bad = [type(o).__name__ for o in obstacles if not isinstance(o, Obstacle)]
+        if bad:
+            raise InvalidArgumentError(f"obstacles must be Obstacle objects, got {bad}")
+        for name, pose in dict(frames or {}).items():
+            if not isinstance(pose, Pose):
+                raise InvalidArgumentError(
+                    f"frames[{name!r}] must be a Pose (base ← frame), got {type(pose).__name__}"
+                )
         self.robot = robot
         self.margin = float(margin)
         self.inflation = float(inflation)

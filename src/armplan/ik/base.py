@@ -195,7 +195,12 @@ class IKResult:
         d = self.distances(q, weights)
         if max_jump is not None:
             dof = self.solutions.shape[1]
-            jump = np.broadcast_to(np.asarray(max_jump, dtype=np.float64), (dof,))
+            raw = np.asarray(max_jump, dtype=np.float64)
+            if raw.shape not in ((), (dof,)) or np.any(np.isnan(raw)) or np.any(raw < 0):
+                raise InvalidArgumentError(
+                    f"max_jump must be one value or {dof} values >= 0 [rad], got {raw.tolist()}"
+                )
+            jump = np.broadcast_to(raw, (dof,))
             ok = np.all(np.abs(self.solutions - np.asarray(q)) <= jump, axis=1)
             d = np.where(ok, d, np.inf)
             if not np.any(ok):

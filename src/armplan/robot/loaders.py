@@ -150,7 +150,14 @@ def load_robot(
         MissingMeshError: a referenced mesh does not exist.
         SRDFError: the SRDF cannot be read or names links the robot does not have.
     """
+    if isinstance(name_or_path, bytes) or not isinstance(name_or_path, str | os.PathLike):
+        raise UnknownRobotError(
+            f"a robot is a name, a URDF file path or URDF XML text (str), got "
+            f"{type(name_or_path).__name__}"
+        )
     text = os.fspath(name_or_path)
+    if not isinstance(text, str):
+        raise UnknownRobotError("a robot path must be text, not bytes")
     dirs = [os.fspath(d) for d in package_dirs]
     srdf_path = None if srdf is None else Path(os.fspath(srdf)).expanduser()
     if text.lstrip().startswith("<"):
@@ -178,8 +185,13 @@ def load_robot(
         return _from_entry(
             key, ERD_ROBOTS[key], folder, share, dirs, ee_frame, locked_joints, srdf_path
         )
-    path = Path(text).expanduser()
-    if path.is_file():
+    try:
+        path = Path(text).expanduser()
+        found = path.is_file()
+    except (OSError, RuntimeError) as exc:  # a name too long, ~user without a home
+        shown = text if len(text) <= 80 else text[:77] + "..."
+        raise URDFError(f"robot {shown!r} is neither a name nor a readable path: {exc}") from None
+    if found:
         return robot_from_file(
             path,
             package_dirs=dirs,
