@@ -127,3 +127,26 @@ def test_printed_quaternions_are_taken_as_meant_and_far_ones_are_not():
     tiny = Pose.from_quaternion([0, 0, 0], [1e-160, 0, 1e-160, 0], normalize=True)
     expected = Pose.from_quaternion([0, 0, 0], [half, 0, half, 0])
     assert huge.isclose(expected) and tiny.isclose(expected)
+
+
+def test_rounded_rotation_matrices_are_projected_and_far_ones_refused(irb120):
+    """A 4×4 target rounded to 8 decimals is solved by every solver (kept as given it was
+    "unreachable" for SIR on 29 of 30 poses and for OPW and CLIK on all); the stored rotation
+    is the nearest one (orthonormal to rounding); 1e-2 off orthonormal is still an error."""
+    from armplan import ik
+    from armplan.errors import RotationError
+
+    rng = np.random.default_rng(2)
+    for q in irb120.random_configurations(10, rng):
+        T = np.round(irb120.fk(q).matrix, 8)
+        pose = Pose.from_matrix(T)
+        assert np.abs(pose.rotation.T @ pose.rotation - np.eye(3)).max() < 1e-14
+        assert np.abs(pose.rotation - T[:3, :3]).max() < 1e-8
+        for solver in ("sir", "opw", "clik"):
+            assert ik.solve(irb120, T, solver=solver, seed=0).success, solver
+    R = np.eye(3)
+    R[0, 1] = 1e-2
+    with pytest.raises(RotationError, match="not orthonormal"):
+        Pose.from_rotation([0, 0, 0], R)
+    exact = Pose.from_rpy([0, 0, 0], [0.3, 0.2, 0.1])
+    assert np.array_equal(Pose.from_rotation([0, 0, 0], exact.rotation).rotation, exact.rotation)

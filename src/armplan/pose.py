@@ -37,7 +37,8 @@ class Pose:
     """A pose: ``position`` (3,) [m] and ``rotation`` (3, 3), the frame's axes in the parent.
 
     ``Pose(position, rotation)`` checks shapes, finiteness and that ``rotation`` is a proper
-    rotation (orthonormal within 1e-6, det +1). Arrays are stored read-only.
+    rotation (orthonormal within 1e-3, det +1; a rounded one is projected onto the nearest
+    rotation). Arrays are stored read-only.
     Compose with ``a @ b`` (``a`` then ``b`` expressed in ``a``), invert with :meth:`inverse`.
     """
 

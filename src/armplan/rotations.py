@@ -54,7 +54,10 @@ GIMBAL_EPS = 1e-9
 # a quaternion within this of unit norm is rescaled silently: one printed to four decimals
 # (pendants, papers, simulators) is off by up to 1e-4; farther off it is an error, not noise
 QUATERNION_NORM_TOL = 1e-3
-ROTATION_TOL = 1e-6
+# a matrix within this of orthonormal (max |RᵀR − I|) is projected onto the nearest rotation
+# silently: one printed or rounded (a 4×4 typed to 8 decimals) is off by up to ~1e-8; farther
+# off it is an error. Kept as given, a rounded target was "unreachable" for every solver.
+ROTATION_TOL = 1e-3
 
 Matrix = NDArray[np.float64]
 
@@ -151,7 +154,8 @@ def quaternion_from_matrix(rotation: ArrayLike) -> NDArray[np.float64]:
 def check_rotation(
     rotation: ArrayLike, name: str = "rotation", tol: float = ROTATION_TOL
 ) -> Matrix:
-    """Return ``rotation`` as a (3, 3) array after checking it is orthonormal with det +1.
+    """Return ``rotation`` as a (3, 3) rotation: as given when orthonormal to rounding, else
+    the nearest rotation (polar decomposition, ``U Vᵀ`` of its SVD) when within ``tol``.
 
     Raises:
         RotationError: ``|R^T R - I|`` exceeds ``tol`` or the determinant is not +1.
@@ -165,6 +169,9 @@ def check_rotation(
         raise RotationError(
             f"{name} has determinant {det:.6g}; a rotation needs +1 (is it a reflection?)"
         )
+    if ortho > 1e-14:  # rounded: the nearest rotation, so poses and IK targets are exact
+        U, _, Vt = np.linalg.svd(R)
+        R = U @ Vt
     return R
 
 
