@@ -340,3 +340,11 @@ def test_public_calls_are_safe_from_threads(irb120):
         results = list(pool.map(work, range(4)))
     assert results == [(0, 0, 0)] * 4
     assert 0 < sum(hits) < len(hits)  # the box is hit by some configurations: a real check
+
+
+def test_non_finite_messages_name_the_entry_without_numpy_reprs(irb120):
+    with pytest.raises(NonFiniteError) as err:
+        irb120.fk([0, np.nan, 0, 0, 0, 0])
+    assert str(err.value) == "q must be finite, got q[1] = nan"
+    with pytest.raises(NonFiniteError, match=r"got Q\[1, 2\] = inf$"):
+        irb120.fk_batch(np.array([[0.0] * 6, [0, 0, np.inf, 0, 0, 0]]))

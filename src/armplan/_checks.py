@@ -34,8 +34,9 @@ def as_array(value: ArrayLike, shape: Shape, name: str) -> NDArray[np.float64]:
         else bool(np.isfinite(arr).all())
     )
     if not finite:
-        bad = np.argwhere(~np.isfinite(arr))[0]
-        raise NonFiniteError(f"{name} must be finite, got {arr[tuple(bad)]} at index {tuple(bad)}")
+        bad = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
+        where = f"{name}[{', '.join(map(str, bad))}]"
+        raise NonFiniteError(f"{name} must be finite, got {where} = {float(arr[bad])}")
     return arr
 
 
