@@ -242,3 +242,23 @@ def test_panda_by_path_gets_its_tcp():
     robot = armplan.load_robot(urdf, package_dirs=[share])
     assert robot.ee_frame == "panda_hand_tcp"
     assert armplan.load_robot("irb120").ee_frame_reason == "given"
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"axis": "0 0 0"}, "has axis '0 0 0'; an axis needs three finite numbers"),
+        ({"lo": "1", "hi": "-1"}, "lower limit 1 > upper limit -1"),
+        ({"kind": "fixed"}, "the robot has no movable joint"),
+    ],
+)
+def test_urdf_joints_armplan_would_misread_are_refused(change, message):
+    args = {"axis": "0 0 1", "lo": "-1", "hi": "1", "kind": "revolute"}
+    args.update(change)
+    xml = (
+        '<robot name="t"><link name="a"/><link name="b"/>'
+        '<joint name="j1" type="{kind}"><parent link="a"/><child link="b"/><axis xyz="{axis}"/>'
+        '<limit lower="{lo}" upper="{hi}" effort="1" velocity="1"/></joint></robot>'
+    ).format(**args)
+    with pytest.raises(URDFError, match=message):
+        armplan.load_robot(xml)

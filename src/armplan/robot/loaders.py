@@ -11,6 +11,7 @@ resolve against ``.../cmeel.prefix/share``.
 from __future__ import annotations
 
 import contextlib
+import math
 import os
 import site
 import sys
@@ -280,6 +281,7 @@ def robot_from_xml(
     if root.tag != "robot":
         raise URDFError(f"{source}: the root element is <{root.tag}>, a URDF needs <robot>")
     base_dir = urdf_path.parent if urdf_path is not None else Path.cwd()
+    check_joints(root, source, locked_joints)
     check_meshes(root, source, base_dir, package_dirs)
     with _captured_stderr() as captured:
         try:
@@ -315,6 +317,46 @@ def robot_from_xml(
         full_model=full,
         locked_joints=locked,
     )
+
+
+def check_joints(root: ET.Element, source: str, locked: Sequence[str] = ()) -> None:
+    """Raise URDFError for joints armplan would misread: an axis of zero length (FK returned a
+    pose, the batch FK NaN), limits with lower > upper (random configurations fell outside
+    them), and a robot with no movable joint left (SIR then failed with a TypeError)."""
+    movable = 0
+    for joint in root.iter("joint"):
+        name, kind = joint.get("name", "?"), joint.get("type", "")
+        if kind == "fixed":
+            continue
+        if kind in ("floating", "planar"):  # refused later, by type (UnsupportedRobotError)
+            movable += 1
+            continue
+        axis = joint.find("axis")
+        if axis is not None:
+            try:
+                xyz = [float(v) for v in axis.get("xyz", "1 0 0").split()]
+            except ValueError:
+                raise URDFError(f"{source}: joint {name!r} has a non-numeric axis") from None
+            if len(xyz) != 3 or not all(map(math.isfinite, xyz)) or math.hypot(*xyz) < 1e-12:
+                raise URDFError(
+                    f"{source}: joint {name!r} has axis {axis.get('xyz')!r}; an axis needs three "
+                    "finite numbers, not all zero"
+                )
+        limit = joint.find("limit")
+        if limit is not None and kind in ("revolute", "prismatic"):
+            try:
+                lower = float(limit.get("lower", "0"))
+                upper = float(limit.get("upper", "0"))
+            except ValueError:
+                raise URDFError(f"{source}: joint {name!r} has non-numeric limits") from None
+            if lower > upper:
+                raise URDFError(
+                    f"{source}: joint {name!r} has lower limit {lower:g} > upper limit {upper:g}"
+                )
+        if name not in locked:
+            movable += 1
+    if movable == 0:
+        raise URDFError(f"{source}: the robot has no movable joint (all fixed or locked)")
 
 
 def check_meshes(
