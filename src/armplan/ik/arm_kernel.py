@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..robot.model import Robot
-from .chain_kernel import _advance, _times, _turn, frame_chain
+from .chain_kernel import _advance, frame_chain, walk
 from .lm import LM
 from .structure import SphericalWrist
 
@@ -98,25 +98,8 @@ def _residual(chain, goal, x, work, e, J):
     joints ``x``; ``work`` holds the scratch arrays (see :func:`_newton_kernel`)."""
     rotations, translations, axes, columns, frame_R, frame_t, point_local = chain
     R, T, p, axis_world, origin = work
-    R[:] = 0.0
-    R[0, 0] = R[1, 1] = R[2, 2] = 1.0
-    p[:] = 0.0
-    for k in range(len(columns)):
-        _advance(p, R, translations[k])
-        _times(R, rotations[k], T)
-        R[:] = T
-        c = columns[k]
-        if c >= 0:
-            for i in range(3):
-                axis_world[c, i] = (
-                    R[i, 0] * axes[k, 0] + R[i, 1] * axes[k, 1] + R[i, 2] * axes[k, 2]
-                )
-                origin[c, i] = p[i]
-            _turn(R, axes[k], x[c], T)
-            R[:] = T
-    _advance(p, R, frame_t)
-    _times(R, frame_R, T)
-    _advance(p, T, point_local)  # p is now the wrist centre
+    walk(rotations, translations, axes, columns, frame_R, frame_t, x, R, p, T, axis_world, origin)
+    _advance(p, R, point_local)  # p is now the wrist centre
     for c in range(3):
         l0, l1, l2 = p[0] - origin[c, 0], p[1] - origin[c, 1], p[2] - origin[c, 2]
         a0, a1, a2 = axis_world[c, 0], axis_world[c, 1], axis_world[c, 2]

@@ -13,7 +13,7 @@ from numpy.typing import NDArray
 
 from ..robot.model import Robot
 
-__all__ = ["FrameChain", "frame_chain"]
+__all__ = ["FrameChain", "frame_chain", "frame_pose", "walk"]
 
 
 @dataclass(frozen=True)
@@ -85,9 +85,11 @@ def _advance(p, R, v):
 
 
 @numba.njit(cache=True, nogil=True)
-def frame_pose(rotations, translations, axes, columns, frame_R, frame_t, q, R, p, T):
-    """The frame's pose at configuration ``q`` into ``R`` (3, 3) and ``p`` (3,); ``T`` scratch
-    (3, 3). Revolute joints only (the kernels' robots)."""
+def walk(rotations, translations, axes, columns, frame_R, frame_t, q, R, p, T, axis_world, origin):
+    """The frame's pose at configuration ``q`` into ``R`` (3, 3) and ``p`` (3,), ``T`` scratch
+    (3, 3); on the way, each moving joint's axis and origin in the base frame into row
+    ``columns[k]`` of ``axis_world`` and ``origin``. Joints with column -1 are held at zero.
+    Revolute joints only (the kernels' robots)."""
     R[:] = 0.0
     R[0, 0] = R[1, 1] = R[2, 2] = 1.0
     p[:] = 0.0
@@ -95,8 +97,25 @@ def frame_pose(rotations, translations, axes, columns, frame_R, frame_t, q, R, p
         _advance(p, R, translations[k])
         _times(R, rotations[k], T)
         R[:] = T
-        _turn(R, axes[k], q[columns[k]], T)
-        R[:] = T
+        c = columns[k]
+        if c >= 0:
+            for i in range(3):
+                axis_world[c, i] = (
+                    R[i, 0] * axes[k, 0] + R[i, 1] * axes[k, 1] + R[i, 2] * axes[k, 2]
+                )
+                origin[c, i] = p[i]
+            _turn(R, axes[k], q[c], T)
+            R[:] = T
     _advance(p, R, frame_t)
     _times(R, frame_R, T)
     R[:] = T
+
+
+@numba.njit(cache=True, nogil=True)
+def frame_pose(rotations, translations, axes, columns, frame_R, frame_t, q, R, p, T):
+    """:func:`walk` without the axes: the frame's pose only."""
+    n = len(q)
+    walk(
+        rotations, translations, axes, columns, frame_R, frame_t, q, R, p, T,
+        np.empty((n, 3)), np.empty((n, 3)),
+    )  # fmt: skip
