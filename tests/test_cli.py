@@ -288,6 +288,10 @@ def test_bench_ik_all_small(capsys, tmp_path):
     assert record["unreachable"]["false_solutions"] == 0
     assert set(record["clik_seeds_recall"]) == {"1", "8", "32"}
     assert record["baseline"]["grid"]["recall"] == 1.0
+    batch = record["batch"]  # solve_many against one by one and the numpy path
+    assert "solve_many" in out and batch["poses"] == 4 and batch["identical_to_one_by_one"]
+    assert batch["solutions_batch"] == batch["solutions_numpy_path"] > 0
+    assert batch["numpy_path_over_batch"] > 0
 
 
 def test_cspace_command(capsys, tmp_path):

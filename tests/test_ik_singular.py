@@ -207,6 +207,6 @@ def test_a_cell_whose_newton_row_walks_off_is_searched_again(irb120):
     target = irb120.fk(q)
     reference = ik.solve(irb120, target, solver="opw").solutions
     for kernel in (True, False):
-        found = ik.solve(irb120, target, solver="sir", seed=2246, arm_kernel=kernel)
+        found = ik.solve(irb120, target, solver="sir", seed=2246, kernel=kernel)
         assert len(reference) == 15
         assert matched(irb120, reference, found.solutions, "opw") == len(reference), kernel

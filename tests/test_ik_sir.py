@@ -227,22 +227,115 @@ def test_solve_many_is_order_independent(irb120):
         ik.solve_many(irb120, targets, solver="sir", bogus=1)
 
 
-def test_the_compiled_arm_newton_finds_what_the_numpy_path_finds(irb120):
-    """SIR with the arm's Newton in numba (the default) and in numpy (arm_kernel=False): the
-    same solutions on 100 random poses and next to the three singular sets."""
-    rng = np.random.default_rng(21)
-    poses = list(irb120.random_configurations(100, seed=22))
+def _kinds_of_poses(robot, n_random: int, seed: int) -> list[np.ndarray]:
+    """Configurations of every kind: random, next to the wrist's and the elbow's singular
+    sets, within 1e-3 rad of a limit."""
+    rng = np.random.default_rng(seed)
+    poses = list(robot.random_configurations(n_random, seed=seed + 1))
     for column, value in ((4, 1e-8), (2, -np.pi / 2 + np.arctan(0.07 / 0.302) + 1e-6)):
         for _ in range(10):
-            q = irb120.random_configuration(rng)
+            q = robot.random_configuration(rng)
             q[column] = value
             poses.append(q)
+    for j in range(6):
+        q = robot.random_configuration(rng)
+        q[j] = robot.lower[j] + 1e-3 * rng.random()
+        poses.append(q)
+    return poses
+
+
+def test_the_compiled_path_finds_what_the_numpy_path_finds(irb120):
+    """SIR's wrist path compiled (the default, :mod:`armplan.ik.sir_kernel`) and in numpy
+    (kernel=False): the same solutions, labels, filter statistics and evaluation counts on
+    random poses, next to the singular sets and by the limits."""
+    from armplan.ik.branches import branch_labels
+    from armplan.ik.structure import detect_spherical_wrist
+
+    wrist = detect_spherical_wrist(irb120, "tool0")
+    poses = _kinds_of_poses(irb120, 100, 22)
+    assert len(poses) == 126
     for i, q in enumerate(poses):
         target = irb120.fk(q)
         fast = ik.solve(irb120, target, solver="sir", seed=i)
-        slow = ik.solve(irb120, target, solver="sir", seed=i, arm_kernel=False)
+        slow = ik.solve(irb120, target, solver="sir", seed=i, kernel=False)
         assert fast.status == slow.status == "solved"
         assert len(fast.solutions) == len(slow.solutions), i
         # next to the elbow the two branches 2e-6 apart are one solution: either may be kept
         gaps = [np.abs(fast.solutions - s).max(axis=1).min() for s in slow.solutions]
         assert max(gaps) <= 2e-5, (i, max(gaps))
+        stretched = 110 <= i < 120  # either elbow branch of the one solution may be kept
+        parts = (lambda label: label.split("/")[::2]) if stretched else (lambda label: label)
+        assert sorted(map(parts, fast.labels)) == sorted(map(parts, slow.labels)), i
+        assert fast.labels == branch_labels(irb120, wrist, fast.solutions), i
+        assert fast.levels == slow.levels and fast.families == slow.families == ()
+        assert fast.stats.fk_evaluations == slow.stats.fk_evaluations, i
+        assert np.all(fast.position_errors <= 1e-9) and np.all(fast.rotation_errors <= 1e-9)
+
+
+def test_the_kernel_declines_the_rare_cases_to_the_numpy_path(irb120):
+    """The wrist on its singular set (a family), the wrist centre on axis 1 (the shoulder's
+    family) and a pose out of reach: the kernel declines, and solve gives the numpy path's
+    answer from the same random state."""
+    from armplan.ik import sir_kernel
+    from armplan.ik.structure import detect_spherical_wrist
+
+    wrist = detect_spherical_wrist(irb120, "tool0")
+    model = sir_kernel.wrist_model(irb120, wrist, "tool0", 12)
+    tols = np.array([1e-5, 1e-10, 1e-10, 1e-9, 1e-5])
+    singular = irb120.fk(np.array([0.3, 0.2, 0.1, 0.4, 0.0, 0.5]))
+    far = Pose.from_rpy([2.0, 0.0, 0.5], [0.0, 0.0, 0.0])
+    shoulder = _on_axis_1_pose(irb120)
+    for target in (singular, far, shoulder):
+        answer = sir_kernel.solve_wrist(
+            model, target.rotation, target.position, 0.5, 0.4, 64, tols, 512
+        )
+        assert answer.count == sir_kernel.DECLINED
+        fast = ik.solve(irb120, target, solver="sir", seed=4)
+        slow = ik.solve(irb120, target, solver="sir", seed=4, kernel=False)
+        assert fast.status == slow.status
+        # the same solutions; the numpy path's arm Newton is numba's where kernel=True
+        np.testing.assert_allclose(fast.solutions, slow.solutions, rtol=0, atol=1e-12)
+        assert len(fast.families) == len(slow.families)
+    assert ik.solve(irb120, singular, solver="sir", seed=0).families
+    assert ik.solve(irb120, far, solver="sir", seed=0).status == "unreachable"
+
+
+def _on_axis_1_pose(robot) -> Pose:
+    """A pose whose wrist centre lies on axis 1 (found by bisection on θ2, θ3 = 0)."""
+    from armplan.ik.structure import detect_spherical_wrist
+
+    wrist = detect_spherical_wrist(robot, "tool0")
+
+    def offset(theta2: float) -> float:
+        pose = robot.fk(np.array([0.4, theta2, 0.0, 0.3, 0.6, 0.2]))
+        centre = pose.position + pose.rotation @ wrist.point_in_tool
+        return float(centre[0] * np.cos(0.4) + centre[1] * np.sin(0.4))
+
+    lo, hi = -1.0, 1.0
+    assert offset(lo) * offset(hi) < 0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if offset(lo) * offset(mid) > 0 else (lo, mid)
+    return robot.fk(np.array([0.4, 0.5 * (lo + hi), 0.0, 0.3, 0.6, 0.2]))
+
+
+def test_solve_many_gives_what_solve_gives_one_by_one(irb120, monkeypatch):
+    """The batched path (the kernel over all poses, in two threads' chunks, the declined
+    poses on the numpy path) returns exactly the results of solve with each pose's
+    generator, in order, on a batch mixing every kind of pose."""
+    from armplan.ik import sir_kernel
+
+    monkeypatch.setattr(sir_kernel, "_cores", lambda: 2)
+    configurations = _kinds_of_poses(irb120, 60, 40)
+    targets = [irb120.fk(q) for q in configurations]
+    targets.append(irb120.fk(np.array([0.3, 0.2, 0.1, 0.4, 0.0, 0.5])))  # a family
+    targets.append(Pose.from_rpy([2.0, 0.0, 0.5], [0.0, 0.0, 0.0]))  # out of reach
+    batch = ik.solve_many(irb120, targets, solver="sir", seed=9)
+    assert len(batch) == len(targets)
+    for i, (target, result) in enumerate(zip(targets, batch, strict=True)):
+        alone = ik.solve(irb120, target, solver="sir", seed=np.random.default_rng([9, i]))
+        assert result.status == alone.status, i
+        np.testing.assert_array_equal(result.solutions, alone.solutions)
+        assert result.labels == alone.labels and len(result.families) == len(alone.families)
+        assert result.stats.time_s > 0
+    assert batch[-2].families and batch[-1].status == "unreachable"

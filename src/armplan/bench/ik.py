@@ -8,8 +8,11 @@ the fraction that reproduces the target within ``verify_tol``). Against the refe
 found. With ``--solver all`` the run adds: unreachable targets just outside the workspace
 (false solutions must be 0), CLIK's recall from 1, 8 and 32 seeds, SIR's attempt-1 baseline
 (uniform random particles) at equal budget and at equal recall, and on redundant arms the
-number of solutions pairwise ≥ 0.1 rad apart. Ctrl-C stops the run; the poses finished so far
-are still reported (``interrupted: true``).
+number of solutions pairwise ≥ 0.1 rad apart. Wherever SIR runs, ``batch`` times
+:func:`armplan.ik.solve_many` on the same targets against them one by one and against the
+numpy path (``kernel=False``), in the same run, and checks the batch gives the one-by-one
+results. Ctrl-C stops the run; the poses finished so far are still reported
+(``interrupted: true``).
 """
 
 from __future__ import annotations
@@ -181,12 +184,58 @@ def run_ik_benchmark(robot: Robot, config: IKBenchConfig, progress: bool = False
         record["clik_seeds_recall"] = {
             str(k): v / total if total else float("nan") for k, v in seeds_found.items()
         }
+    if "sir" in solvers and not interrupted:
+        try:
+            record["batch"] = _batch(robot, config, [robot.fk(q) for q in targets_q[:done]])
+        except KeyboardInterrupt:
+            record["interrupted"] = interrupted = True
     if extras and "sir" in solvers and not interrupted:
         record["unreachable"] = _unreachable(robot, config)
         if kind:
             record["baseline"] = _baseline(robot, config, kind)
     record.update(run_metadata())
     return record
+
+
+def _batch(robot: Robot, config: IKBenchConfig, targets: list[Pose]) -> dict[str, Any]:
+    """SIR's :func:`~armplan.ik.solve_many` per pose, against the same poses one by one
+    (each with the generator solve_many gives it) and on the numpy path, in this run."""
+    options = config.options if config.solver == "sir" else {}
+
+    def timed(run: Any) -> tuple[list[ik.IKResult], float]:
+        start = time.perf_counter()
+        out = run()
+        return out, (time.perf_counter() - start) / max(len(targets), 1)
+
+    batch, t_batch = timed(
+        lambda: ik.solve_many(robot, targets, solver="sir", seed=config.seed, **options)
+    )
+    alone, t_alone = timed(
+        lambda: [
+            ik.solve(
+                robot, t, solver="sir", seed=np.random.default_rng([config.seed, i]), **options
+            )
+            for i, t in enumerate(targets)
+        ]
+    )
+    numpy_options = {**options, "kernel": False}
+    slow, t_numpy = timed(
+        lambda: ik.solve_many(robot, targets, solver="sir", seed=config.seed, **numpy_options)
+    )
+    identical = all(
+        np.array_equal(a.solutions, b.solutions) for a, b in zip(batch, alone, strict=True)
+    )
+    return {
+        "poses": len(targets),
+        "batch_ms_per_pose": 1e3 * t_batch,
+        "one_by_one_ms_per_pose": 1e3 * t_alone,
+        "numpy_path_ms_per_pose": 1e3 * t_numpy,
+        "one_by_one_over_batch": t_alone / t_batch if t_batch else float("nan"),
+        "numpy_path_over_batch": t_numpy / t_batch if t_batch else float("nan"),
+        "identical_to_one_by_one": identical,
+        "solutions_batch": sum(len(r) for r in batch),
+        "solutions_numpy_path": sum(len(r) for r in slow),
+    }
 
 
 def _outside_workspace(robot: Robot, config: IKBenchConfig) -> list[Pose]:
@@ -310,6 +359,16 @@ def format_ik_report(record: dict[str, Any]) -> str:
         f"IK benchmark{note}, seed {i['seed']}, reference: {i['oracle'] or 'none'}, {cores} cores",
         format_table(rows, header),
     ]
+    if "batch" in record:
+        b = record["batch"]
+        out.append(
+            f"SIR solve_many on the {b['poses']} poses: {b['batch_ms_per_pose']:.3f} ms/pose; "
+            f"one by one {b['one_by_one_ms_per_pose']:.3f} ms "
+            f"({b['one_by_one_over_batch']:.2f}x), numpy path "
+            f"{b['numpy_path_ms_per_pose']:.3f} ms ({b['numpy_path_over_batch']:.1f}x); "
+            f"identical to one by one: {'yes' if b['identical_to_one_by_one'] else 'NO'}; "
+            f"solutions {b['solutions_batch']} (numpy path {b['solutions_numpy_path']})"
+        )
     if "clik_seeds_recall" in record:
         seeds = record["clik_seeds_recall"]
         out.append(

@@ -26,7 +26,16 @@ from .chain_kernel import _advance, frame_chain, walk
 from .lm import LM
 from .structure import SphericalWrist
 
-__all__ = ["ITERATIONS", "ROUNDING", "ArmChain", "arm_chain", "arm_newton"]
+__all__ = [
+    "ITERATIONS",
+    "ROUNDING",
+    "ArmChain",
+    "arm_chain",
+    "arm_newton",
+    "newton_row",
+    "residual",
+    "scratch",
+]
 
 
 ROUNDING = 1e-15  # [m] an arm row stops once its wrist centre is this close (rounding)
@@ -47,6 +56,19 @@ class ArmChain:
     frame_rotation: NDArray[np.float64]
     frame_translation: NDArray[np.float64]
     point: NDArray[np.float64]
+
+    @property
+    def arrays(self) -> tuple[NDArray, ...]:
+        """The arrays as the kernels take them (:func:`residual`'s ``chain``)."""
+        return (
+            self.rotations,
+            self.translations,
+            self.axes,
+            self.columns,
+            self.frame_rotation,
+            self.frame_translation,
+            self.point,
+        )
 
 
 _CHAINS: weakref.WeakKeyDictionary[Robot, ArmChain] = weakref.WeakKeyDictionary()
@@ -93,9 +115,9 @@ def arm_newton(
 
 
 @numba.njit(cache=True, nogil=True)
-def _residual(chain, goal, x, work, e, J):
+def residual(chain, goal, x, work, e, J):
     """The error goal − wrist centre into ``e`` (3,) and the Jacobian into ``J`` (3, 3) at arm
-    joints ``x``; ``work`` holds the scratch arrays (see :func:`_newton_kernel`)."""
+    joints ``x``; ``work`` holds the scratch arrays (see :func:`scratch`)."""
     rotations, translations, axes, columns, frame_R, frame_t, point_local = chain
     R, T, p, axis_world, origin = work
     walk(rotations, translations, axes, columns, frame_R, frame_t, x, R, p, T, axis_world, origin)
@@ -111,14 +133,21 @@ def _residual(chain, goal, x, work, e, J):
 
 
 @numba.njit(cache=True, nogil=True)
-def _solve3(A, b):
-    """A⁻¹ b for a 3×3 ``A`` by Gaussian elimination with partial pivoting; (x, ok)."""
-    M = A.copy()
-    v = b.copy()
+def _solve3(A, b, M, v, out):
+    """A⁻¹ b for a 3×3 ``A`` by Gaussian elimination with partial pivoting, into ``out``;
+    False where a pivot is zero. ``M`` (3, 3) and ``v`` (3,) are scratch: nothing is
+    allocated (a dozen small allocations per step were most of a Newton row's time)."""
+    for r in range(3):
+        v[r] = b[r]
+        for c in range(3):
+            M[r, c] = A[r, c]
     for col in range(3):
-        pivot = col + np.argmax(np.abs(M[col:, col]))
+        pivot = col
+        for r in range(col + 1, 3):
+            if abs(M[r, col]) > abs(M[pivot, col]):
+                pivot = r
         if M[pivot, col] == 0.0:
-            return v, False
+            return False
         if pivot != col:
             for k in range(3):
                 M[col, k], M[pivot, k] = M[pivot, k], M[col, k]
@@ -128,13 +157,60 @@ def _solve3(A, b):
             for k in range(col, 3):
                 M[r, k] -= f * M[col, k]
             v[r] -= f * v[col]
-    out = np.empty(3)
     for r in range(2, -1, -1):
         s = v[r]
         for k in range(r + 1, 3):
             s -= M[r, k] * out[k]
         out[r] = s / M[r, r]
-    return out, True
+    return True
+
+
+@numba.njit(cache=True, nogil=True)
+def newton_row(chain, goal, x, lo, hi, work, e, J, A, g, M, v, dx):
+    """Newton from ``x`` (3,), updated in place, to joints placing the wrist centre at
+    ``goal``, each step clipped into [lo, hi]; returns the last residual norm [m]. ``chain``
+    is :class:`ArmChain`'s arrays as a tuple; the rest scratch (see :func:`scratch`)."""
+    previous = reference = np.inf
+    stalls = 0
+    damped = False
+    for step in range(ITERATIONS + 1):
+        residual(chain, goal, x, work, e, J)
+        new = np.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
+        if new <= _SLOW * reference or not damped:
+            reference, stalls = new, 0
+        else:
+            stalls += 1
+        damped = damped or new > _SLOW * previous
+        previous = new
+        if new < ROUNDING or stalls >= _STALLS or step == ITERATIONS:
+            break
+        if not damped and not _solve3(J, e, M, v, dx):
+            damped = True
+        if damped:
+            lam = _DAMPING * new * new + _FLOOR
+            for r in range(3):
+                g[r] = J[0, r] * e[0] + J[1, r] * e[1] + J[2, r] * e[2]
+                for c in range(3):
+                    A[r, c] = J[0, r] * J[0, c] + J[1, r] * J[1, c] + J[2, r] * J[2, c]
+                A[r, r] += lam
+            if not _solve3(A, g, M, v, dx):
+                dx[:] = 0.0
+        biggest = max(abs(dx[0]), abs(dx[1]), abs(dx[2]))
+        scale = _MAX_STEP / biggest if biggest > _MAX_STEP else 1.0
+        for c in range(3):
+            x[c] = min(max(x[c] + dx[c] * scale, lo[c]), hi[c])
+    return previous
+
+
+@numba.njit(cache=True, nogil=True)
+def scratch():
+    """The scratch arrays of :func:`newton_row` after ``lo, hi`` (and of :func:`residual`:
+    the first three): (work, e, J, A, g, M, v, dx)."""
+    work = (np.empty((3, 3)), np.empty((3, 3)), np.empty(3), np.empty((3, 3)), np.empty((3, 3)))
+    return (
+        work, np.empty(3), np.empty((3, 3)), np.empty((3, 3)), np.empty(3), np.empty((3, 3)),
+        np.empty(3), np.empty(3),
+    )  # fmt: skip
 
 
 @numba.njit(cache=True, nogil=True)
@@ -152,44 +228,11 @@ def _newton_kernel(
     hi,
 ):
     chain = (rotations, translations, axes, columns, frame_R, frame_t, point_local)
-    work = (np.empty((3, 3)), np.empty((3, 3)), np.empty(3), np.empty((3, 3)), np.empty((3, 3)))
-    e, J, A = np.empty(3), np.empty((3, 3)), np.empty((3, 3))
-    g = np.empty(3)
+    work, e, J, A, g, M, v, dx = scratch()
     m = X.shape[0]
     err = np.full(m, np.inf)
     for i in range(m):
         x = X[i].copy()
-        previous = reference = np.inf
-        stalls = 0
-        damped = False
-        for step in range(ITERATIONS + 1):
-            _residual(chain, goal, x, work, e, J)
-            new = np.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
-            if new <= _SLOW * reference or not damped:
-                reference, stalls = new, 0
-            else:
-                stalls += 1
-            damped = damped or new > _SLOW * previous
-            previous = new
-            if new < ROUNDING or stalls >= _STALLS or step == ITERATIONS:
-                break
-            ok = False
-            if not damped:
-                dx, ok = _solve3(J, e)
-                if not ok:
-                    damped = True
-            if damped:
-                lam = _DAMPING * new * new + _FLOOR
-                for r in range(3):
-                    g[r] = J[0, r] * e[0] + J[1, r] * e[1] + J[2, r] * e[2]
-                    for c in range(3):
-                        A[r, c] = J[0, r] * J[0, c] + J[1, r] * J[1, c] + J[2, r] * J[2, c]
-                    A[r, r] += lam
-                dx, ok = _solve3(A, g)
-            biggest = max(abs(dx[0]), abs(dx[1]), abs(dx[2]))
-            scale = _MAX_STEP / biggest if biggest > _MAX_STEP else 1.0
-            for c in range(3):
-                x[c] = min(max(x[c] + dx[c] * scale, lo[c]), hi[c])
+        err[i] = newton_row(chain, goal, x, lo, hi, work, e, J, A, g, M, v, dx)
         X[i] = x
-        err[i] = previous
     return X, err

@@ -209,27 +209,33 @@ class IKResult:
 
 
 SolverFn = Callable[[IKProblem, Any], IKResult]
+BatchFn = Callable[[list[IKProblem], Any], list[IKResult]]
 
 
 @dataclass(frozen=True)
 class _Entry:
     fn: SolverFn
     options: type
+    many: BatchFn | None = None
 
 
 _REGISTRY: dict[str, _Entry] = {}
 
 
-def register_solver(name: str, options: type) -> Callable[[SolverFn], SolverFn]:
+def register_solver(
+    name: str, options: type, many: BatchFn | None = None
+) -> Callable[[SolverFn], SolverFn]:
     """Decorator registering ``fn(problem, options) -> IKResult`` under ``name``.
 
-    ``options`` is a dataclass whose fields are the solver's keyword options.
+    ``options`` is a dataclass whose fields are the solver's keyword options; ``many``, when
+    given, solves a list of problems (one robot, frame and mask) at once for
+    :func:`solve_many`, with the results ``fn`` would give one by one.
     """
     if not dataclasses.is_dataclass(options):
         raise InvalidArgumentError(f"options of solver {name!r} must be a dataclass type")
 
     def decorator(fn: SolverFn) -> SolverFn:
-        _REGISTRY[name] = _Entry(fn, options)
+        _REGISTRY[name] = _Entry(fn, options, many)
         return fn
 
     return decorator
@@ -271,18 +277,25 @@ def solve(
             f"unknown IK solver {solver!r}; registered: {', '.join(available_solvers())}"
         )
     entry = _REGISTRY[solver]
-    pose = target if isinstance(target, Pose) else Pose.from_matrix(target)
     frame_name = robot.ee_frame if frame is None else frame
     robot.frame_id(frame_name)
     q0 = None if q_current is None else robot.require_within_limits(q_current, "q_current")
     opts = _build_options(solver, entry.options, options)
     task = task_mask(mask)
-    problem = IKProblem(robot, pose, frame_name, q0, _generator(seed), task)
+    problem = IKProblem(robot, _pose(target), frame_name, q0, _generator(seed), task)
     start = time.perf_counter()
     result = entry.fn(problem, opts)
-    elapsed = time.perf_counter() - start
-    # the solver's result is its own fresh object: completed in place, not copied and checked
-    # again (dataclasses.replace re-ran __post_init__: a third of an OPW solve's time)
+    return _completed(result, time.perf_counter() - start, task)
+
+
+def _pose(target: Pose | ArrayLike) -> Pose:
+    return target if isinstance(target, Pose) else Pose.from_matrix(target)
+
+
+def _completed(result: IKResult, elapsed: float, task: NDArray[np.bool_]) -> IKResult:
+    """The solver's result with its time and mask. The result is the solver's own fresh
+    object: completed in place, not copied and checked again (dataclasses.replace re-ran
+    __post_init__: a third of an OPW solve's time)."""
     object.__setattr__(result, "stats", dataclasses.replace(result.stats, time_s=elapsed))
     object.__setattr__(result, "mask", mask_name(task))
     return result
@@ -299,28 +312,38 @@ def solve_many(
 ) -> list[IKResult]:
     """Solve every pose of ``targets`` (same solver and options); pose ``i`` gets the
     generator ``default_rng([seed, i])``, so results do not depend on the batch's order or
-    size. Options are validated once, before the first pose."""
+    size. Options are validated once, before the first pose.
+
+    A solver registered with a batch function (``"sir"``: its compiled kernel over all poses
+    at once, spread over the cores) solves them in one call, with the results one by one
+    would give; each result's ``stats.time_s`` is then its share of the batch's time."""
     if solver not in _REGISTRY:
         raise UnknownSolverError(
             f"unknown IK solver {solver!r}; registered: {', '.join(available_solvers())}"
         )
-    _build_options(solver, _REGISTRY[solver].options, options)
-    task_mask(mask)
+    entry = _REGISTRY[solver]
+    opts = _build_options(solver, entry.options, options)
+    task = task_mask(mask)
     if seed is not None:
         _generator(seed)  # the same check as solve's
+    frame_name = robot.ee_frame if frame is None else frame
+    robot.frame_id(frame_name)
     base = 0 if seed is None else seed
-    return [
-        solve(
-            robot,
-            t,
-            solver=solver,
-            seed=np.random.default_rng([base, i]),
-            frame=frame,
-            mask=mask,
-            **options,
-        )
+    problems = [
+        IKProblem(robot, _pose(t), frame_name, None, np.random.default_rng([base, i]), task)
         for i, t in enumerate(targets)
     ]
+    if entry.many is None or not problems:
+        results = []
+        for problem in problems:
+            start = time.perf_counter()
+            result = entry.fn(problem, opts)
+            results.append(_completed(result, time.perf_counter() - start, task))
+        return results
+    start = time.perf_counter()
+    batch = entry.many(problems, opts)
+    share = (time.perf_counter() - start) / len(problems)
+    return [_completed(result, share, task) for result in batch]
 
 
 def _generator(seed: int | np.random.Generator | None) -> np.random.Generator:

@@ -39,6 +39,7 @@ __all__ = [
     "LevelStats",
     "cluster_cells",
     "grid_filter",
+    "level_grid",
     "resample_grouped",
 ]
 
@@ -83,6 +84,15 @@ def _cell_offsets(n: int, d: int) -> NDArray[np.float64]:
     out = np.array(list(itertools.product(ticks, repeat=d)), dtype=np.float64)
     out.setflags(write=False)
     return out
+
+
+def level_grid(
+    lo: NDArray[np.float64], hi: NDArray[np.float64], n: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Level 0: the centres (n^d, d) of the n parts per side of the box and their half-widths
+    (d,)."""
+    grid = (lo + hi) / 2.0 + _cell_offsets(n, lo.shape[0]) * ((hi - lo) / 2.0)
+    return grid, (hi - lo) / (2.0 * n)
 
 
 def resample_grouped(
@@ -146,9 +156,7 @@ def grid_filter(
             draws keep fewer, better cells.
     """
     d = lo.shape[0]
-    h = (hi - lo) / (2.0 * schedule[0])
-    offsets = _cell_offsets(schedule[0], d)
-    grid = (lo + hi) / 2.0 + offsets * ((hi - lo) / 2.0)
+    grid, h = level_grid(lo, hi, schedule[0])
     centres = np.tile(grid, (n_problems, 1))
     problems = np.repeat(np.arange(n_problems), len(grid))
     group_sizes = np.full(n_problems, len(grid), dtype=np.intp)

@@ -21,10 +21,10 @@ from numpy.typing import NDArray
 from ..pose import Pose
 from ..robot.model import Robot
 from .chain_kernel import frame_chain, frame_pose
+from .solutions_kernel import merge_flags, periodic_rows, pose_error
 
 __all__ = ["branches", "opw_kernel"]
 
-TWO_PI = 2.0 * math.pi
 DECLINED = -1  # the kernel's answer where the numpy path must run
 ROUGH = 1e-12  # [m] + [rad] a branch's FK error above this goes to the numpy path's polish
 
@@ -137,29 +137,6 @@ def branches(lengths, R, p, singular_tol, reach_tol, base, decline, out):
 
 
 @numba.njit(cache=True, nogil=True)
-def _merge(Q, count, score, tol, cols):
-    """:func:`armplan.ik.solutions.merge_duplicates` on the first ``cols`` columns of the first
-    ``count`` rows: keep flags (the lowest score of each group)."""
-    order = np.argsort(score[:count], kind="mergesort")
-    alive = np.ones(count, dtype=np.bool_)
-    keep = np.zeros(count, dtype=np.bool_)
-    for i in order:
-        if not alive[i]:
-            continue
-        keep[i] = True
-        for r in range(count):
-            if alive[r]:
-                far = False
-                for j in range(cols):
-                    if abs(Q[i, j] - Q[r, j]) > tol:
-                        far = True
-                        break
-                if not far:
-                    alive[r] = False
-    return keep
-
-
-@numba.njit(cache=True, nogil=True)
 def _solve(
     lengths,
     offsets,
@@ -193,13 +170,7 @@ def _solve(
     for i in range(n):
         q = (raw[i] + offsets) * signs
         frame_pose(rotations, translations, axes, columns, frame_R, frame_t, q, R, p, T)
-        dp = math.sqrt(
-            (p[0] - p_target[0]) ** 2 + (p[1] - p_target[1]) ** 2 + (p[2] - p_target[2]) ** 2
-        )
-        M = R_target @ R.T
-        v0, v1, v2 = M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]
-        angle = math.atan2(0.5 * math.sqrt(v0 * v0 + v1 * v1 + v2 * v2),
-                           0.5 * (M[0, 0] + M[1, 1] + M[2, 2] - 1.0))  # fmt: skip
+        dp, angle = pose_error(R_target, p_target, R, p)
         if dp + angle > 1e-12:
             return empty, none, none, -1  # to be polished: the numpy path
         if dp <= verify_tol and angle <= verify_tol:
@@ -207,51 +178,12 @@ def _solve(
             kept_pos[good], kept_rot[good] = dp, angle
             good += 1
     # every in-limit 2π copy, per branch the earlier joints' copies varying slowest
-    tol = 1e-12
-    copies = []
-    sources = []
-    for i in range(good):
-        first = np.empty(6, dtype=np.int64)
-        last = np.empty(6, dtype=np.int64)
-        wrapped = np.empty(6)
-        ok = True
-        for j in range(6):
-            lo, hi = lower[j] - tol, upper[j] + tol
-            lo_f, hi_f = max(lo, -1e3), min(hi, 1e3)
-            if not np.isfinite(lower[j]):
-                lo_f, hi_f = -math.pi, math.pi - 1e-15
-            wrapped[j] = (kept[i, j] + math.pi) % TWO_PI - math.pi
-            first[j] = math.ceil((lo_f - wrapped[j]) / TWO_PI)
-            last[j] = math.floor((hi_f - wrapped[j]) / TWO_PI)
-            if last[j] < first[j]:
-                ok = False
-        if not ok:
-            continue
-        k = first.copy()
-        while True:
-            row = np.empty(6)
-            for j in range(6):
-                row[j] = min(max(wrapped[j] + k[j] * TWO_PI, lower[j]), upper[j])
-            copies.append(row)
-            sources.append(i)
-            j = 5
-            while j >= 0:
-                k[j] += 1
-                if k[j] <= last[j]:
-                    break
-                k[j] = first[j]
-                j -= 1
-            if j < 0:
-                break
-    m = len(copies)
-    Q = np.empty((m, 6))
-    pos, rot, score = np.empty(m), np.empty(m), np.empty(m)
-    for r in range(m):
-        Q[r] = copies[r]
-        pos[r], rot[r] = kept_pos[sources[r]], kept_rot[sources[r]]
-        score[r] = pos[r] + rot[r]
+    Q, sources = periodic_rows(kept, good, lower, upper)
+    m = len(Q)
+    pos, rot = kept_pos[sources], kept_rot[sources]
+    score = pos + rot
     # arm solutions (joints 1-3) closer than duplicate_tol are one: the rows of the best keep
-    arms = _merge(Q, m, score, duplicate_tol, 3)
+    arms = merge_flags(Q, m, score, duplicate_tol, 3)
     own = np.zeros(m, dtype=np.bool_)
     for r in range(m):
         for a in range(m):
@@ -263,6 +195,6 @@ def _solve(
                     own[r] = True
                     break
     Q2, pos2, rot2, score2 = Q[own], pos[own], rot[own], score[own]
-    unique = _merge(Q2, len(Q2), score2, duplicate_tol, 6)
+    unique = merge_flags(Q2, len(Q2), score2, duplicate_tol, 6)
     out = Q2[unique]
     return out, pos2[unique], rot2[unique], len(out)

@@ -33,15 +33,16 @@ from .arm_kernel import ROUNDING
 from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
 from .branches import branch_labels
 from .families import find_families, shoulder_families
-from .grid_filter import RESAMPLING_SCHEMES
+from .grid_filter import RESAMPLING_SCHEMES, LevelStats
 from .mask import mask_name
 from .refine import RefineResult, pose_errors_batch, refine_batch
+from .sir_kernel import DECLINED, LABELS, WristSolve, solve_wrist_many, wrist_model
 from .sir_search import Candidates, generic_search, uniform_search, wrist_search
 from .solutions import canonical, expand_periodic, merge_duplicates
 from .structure import SphericalWrist, detect_spherical_wrist
 from .wrist import FAMILY_TOL, singular_distance
 
-__all__ = ["SIROptions", "solve_sir"]
+__all__ = ["SIROptions", "solve_sir", "solve_sir_many"]
 
 MODES = ("grid", "uniform")
 APPROXIMATE_MERGE_RAD = 0.15  # unrefined estimates closer than this are one (about a cell)
@@ -87,8 +88,10 @@ class SIROptions:
             a planar 3R arm's point), which SIR then samples.
         max_candidates: most candidates refined (best-weighted first).
         family_members: representatives returned per singular family.
-        arm_kernel: the wrist-partitioned arm's Newton in numba (:mod:`armplan.ik.arm_kernel`);
-            False runs the numpy path it is measured against.
+        kernel: the wrist-partitioned solve's common case in one numba kernel
+            (:mod:`armplan.ik.sir_kernel`, with the arm's Newton of
+            :mod:`armplan.ik.arm_kernel`); False runs the numpy path it is measured and
+            tested against.
     """
 
     schedule: tuple[int, ...] = (12,)
@@ -109,7 +112,7 @@ class SIROptions:
     min_separation: float | None = None
     max_candidates: int = 512
     family_members: int = 8
-    arm_kernel: bool = True
+    kernel: bool = True
 
     def __post_init__(self) -> None:
         for name in ("draws", "generic_draws"):
@@ -187,7 +190,7 @@ def _search(problem: IKProblem, opts: SIROptions) -> tuple[Candidates, Spherical
             opts.refine,
             opts.family_members,
             opts.duplicate_tol,
-            opts.arm_kernel,
+            opts.kernel,
         ), wrist
     schedule, draws = generic_defaults(robot.dof)
     return generic_search(
@@ -257,9 +260,104 @@ def generic_defaults(dof: int) -> tuple[tuple[int, ...], tuple[int, ...]]:
     return ((6, 2, 2), (256, 8, 4)) if dof <= 6 else ((4, 2), (1024, 4))
 
 
-@register_solver("sir", SIROptions)
+def _kernel_wrist(problem: IKProblem, opts: SIROptions) -> SphericalWrist | None:
+    """The wrist partition where :mod:`armplan.ik.sir_kernel` can take the problem: the
+    method's defaults on what they may vary (one level, systematic resampling, refined,
+    isolated solutions), a full pose, revolute joints; else None (the numpy path)."""
+    robot = problem.robot
+    eligible = (
+        opts.kernel
+        and opts.mode == "grid"
+        and opts.refine
+        and opts.structure != "generic"
+        and opts.resampling == "systematic"
+        and len(opts.schedule) == 1
+        and not opts.min_separation
+        and bool(problem.mask.all())
+        and bool(robot.revolute.all())
+    )
+    return _wrist(robot, problem.frame) if eligible else None
+
+
+def _kernel_results(
+    problems: list[IKProblem], opts: SIROptions, wrist: SphericalWrist
+) -> list[IKResult | None]:
+    """The kernel's results of ``problems`` (one robot and frame), None where it declined;
+    each problem's generator is left as the numpy path needs it (see :func:`solve_sir`)."""
+    first = problems[0]
+    model = wrist_model(first.robot, wrist, first.frame, opts.schedule[0])
+    states = [p.rng.bit_generator.state for p in problems]
+    u = np.array([p.rng.random() for p in problems])
+    tols = np.array(
+        [
+            opts.duplicate_tol,
+            opts.position_tol,
+            opts.rotation_tol,
+            opts.verify_tol,
+            opts.duplicate_tol,
+        ]
+    )
+    R = np.array([p.target.rotation for p in problems])
+    P = np.array([p.target.position for p in problems])
+    solved = solve_wrist_many(model, R, P, u, opts.kappa, opts.draws[0], tols, opts.max_candidates)
+    results: list[IKResult | None] = []
+    for problem, state, answer in zip(problems, states, solved, strict=True):
+        if answer.count == DECLINED:
+            problem.rng.bit_generator.state = state  # the numpy path draws the same uniform
+            results.append(None)
+        else:
+            results.append(_kernel_result(problem, model, answer))
+    return results
+
+
+def _kernel_result(problem: IKProblem, model, answer: WristSolve) -> IKResult:
+    n = model.divisions
+    level = LevelStats(
+        0, n, n**3, answer.alive, answer.alive * model.cell_volume / model.total_volume
+    )
+    return IKResult(
+        IKStatus.SOLVED,
+        answer.Q,
+        answer.position_errors,
+        answer.rotation_errors,
+        problem.target,
+        "sir",
+        problem.frame,
+        IKStats(iterations=1, fk_evaluations=answer.evaluations + answer.candidates),
+        labels=tuple(LABELS[c] for c in answer.labels),
+        levels=(level,),
+    )
+
+
+def solve_sir_many(problems: list[IKProblem], opts: SIROptions) -> list[IKResult]:
+    """:func:`solve_sir` of each problem (one robot and frame), the kernel's share in one call
+    over all of them (:func:`armplan.ik.sir_kernel.solve_wrist_many`, spread over the cores),
+    the declined ones one by one on the numpy path."""
+    if not problems:
+        return []
+    wrist = _kernel_wrist(problems[0], opts)
+    fast: list[IKResult | None] = [None] * len(problems)
+    if wrist is not None:
+        fast = _kernel_results(problems, opts, wrist)
+    return [
+        r if r is not None else _solve_numpy(p, opts) for p, r in zip(problems, fast, strict=True)
+    ]
+
+
+@register_solver("sir", SIROptions, many=solve_sir_many)
 def solve_sir(problem: IKProblem, opts: SIROptions) -> IKResult:
-    """Run the SIR filter, refine, check and merge (see the module doc)."""
+    """Run the SIR filter, refine, check and merge (see the module doc): the common case of a
+    spherical wrist in one compiled kernel (:mod:`armplan.ik.sir_kernel`), which declines
+    the rare cases to the numpy path, from the same random state."""
+    wrist = _kernel_wrist(problem, opts)
+    if wrist is not None:
+        fast = _kernel_results([problem], opts, wrist)[0]
+        if fast is not None:
+            return fast
+    return _solve_numpy(problem, opts)
+
+
+def _solve_numpy(problem: IKProblem, opts: SIROptions) -> IKResult:
     robot, target, frame, mask = problem.robot, problem.target, problem.frame, problem.mask
     found, wrist = _search(problem, opts)
     Q = found.Q[: opts.max_candidates]

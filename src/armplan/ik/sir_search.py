@@ -128,8 +128,11 @@ def _partners(
     random poses lost 8 of 177,828). Where the Jacobian is nearly singular, the partner
     mirrors the solution across the fold: along the weakest direction v, σ_min falls
     linearly to 0 at the fold, t_s = −σ_min / (dσ_min/dt), so Newton starts from
-    ``x + 2 t_s v`` (the slope by a finite difference of :data:`FOLD_PROBE`), and from
-    :data:`PARTNER_STEPS` each way for partners the linear model misplaces."""
+    ``x + 2 t_s v`` (the slope by a finite difference of :data:`FOLD_PROBE`); where Newton
+    from that seed fails (the linear model misplaced the partner), from :data:`PARTNER_STEPS`
+    each way. The steps used to run for every row near a fold: on ~10,000 such rows (random,
+    near-limit and regression poses) they never found a solution the mirror had not, at six
+    Newton rows each, most of a pose's Newton work."""
     arm = _arm_residual(robot, wrist, target_point)
     _, J = arm(Q3, np.arange(len(Q3)))
     # screen: σ_min < 0.1 σ_max implies |det J| = σ1σ2σ3 < 0.1 σ_max³ <= 0.1 |J|_F³, so only
@@ -149,16 +152,15 @@ def _partners(
     _, J_probe = arm(Q3[near] + FOLD_PROBE * v, near)
     slope = (np.linalg.svd(J_probe, compute_uv=False)[:, -1] - sv[near, -1]) / FOLD_PROBE
     mirror = np.clip(-2.0 * sv[near, -1] / np.where(slope == 0, np.inf, slope), -1.0, 1.0)
+    found, err = _refine_point(robot, wrist, target_point, Q3[near] + mirror[:, None] * v, kernel)
+    missed = err >= ARM_TOL
     steps = np.concatenate([PARTNER_STEPS, -np.asarray(PARTNER_STEPS)])
-    seeds = np.concatenate(
-        [
-            Q3[near] + mirror[:, None] * v,
-            (Q3[near, None, :] + steps[None, :, None] * v[:, None, :]).reshape(-1, 3),
-        ]
+    seeds = (Q3[near][missed, None, :] + steps[None, :, None] * v[missed, None, :]).reshape(-1, 3)
+    more, more_err = _refine_point(robot, wrist, target_point, seeds, kernel)
+    return (
+        np.concatenate([Q3, found[~missed], more[more_err < ARM_TOL]]),
+        np.concatenate([residual, err[~missed], more_err[more_err < ARM_TOL]]),
     )
-    found, err = _refine_point(robot, wrist, target_point, seeds, kernel)
-    good = err < ARM_TOL
-    return np.concatenate([Q3, found[good]]), np.concatenate([residual, err[good]])
 
 
 def _explained(
@@ -198,7 +200,7 @@ def wrist_search(
     refine: bool = True,
     members: int = 8,
     merge: float = 1e-5,
-    arm_kernel: bool = True,
+    kernel: bool = True,
 ) -> Candidates:
     """Joints 1–3 place the wrist centre (the filter, then damped Newton with ``refine``;
     without it the filter's estimates are used as they are), then joints 4–6 give the
@@ -213,26 +215,16 @@ def wrist_search(
     as in OPW: 1e-9 m from axis 1, two
     Newton rows ended 1.3e-6 rad apart in θ1 (rounding), and their wrists 1.02e-5 apart."""
     lo, hi = search_bounds(robot)
-    w_local = wrist.point_in_wrist_frame
     goal = target.position + target.rotation @ wrist.point_in_tool
     evaluations = 0
-
-    def arm_points(centres: NDArray) -> tuple[NDArray, NDArray]:
-        """Wrist centres (M, 3) and lever arms (M, 3) of joints 1–3 about them."""
-        Q = np.zeros((len(centres), robot.dof))
-        Q[:, :3] = centres
-        b, axes = robot.chain.frame_batch_axes(Q, wrist.wrist_frame, 3)
-        point = b.position + b.rotation @ w_local
-        levers = np.stack([_norm_cross(a, point - o) for a, o in axes], axis=1)
-        return point, levers
 
     def arm_error(
         centres: NDArray, _problems: NDArray, h: NDArray, level: int
     ) -> tuple[NDArray, NDArray]:
         if level == 0:  # the level-0 grid is the same for every pose: cached per robot
-            point, levers = _cached(robot, ("arm", len(centres)), lambda: arm_points(centres))
+            point, levers = level0_points(robot, wrist, centres)
         else:
-            point, levers = arm_points(centres)
+            point, levers = _arm_points(robot, wrist, centres)
         err = np.linalg.norm(point - goal, axis=1)
         return err[:, None], (levers @ h)[:, None]
 
@@ -245,12 +237,12 @@ def wrist_search(
     Q3 = _blobs(arm, kappa)[1]
     if refine:
         start = Q3
-        Q3, residual = _refine_point(robot, wrist, goal, start, arm_kernel)
+        Q3, residual = _refine_point(robot, wrist, goal, start, kernel)
         cell = (hi[:3] - lo[:3]) / np.prod(schedule)
         failed = start[~_explained(start, Q3[residual < ARM_TOL], cell)]
         if len(failed):  # from the octants of their cells (see _octants)
             seeds = _octants(failed, cell)
-            more, more_residual = _refine_point(robot, wrist, goal, seeds, arm_kernel)
+            more, more_residual = _refine_point(robot, wrist, goal, seeds, kernel)
             Q3, residual = np.concatenate([Q3, more]), np.concatenate([residual, more_residual])
         evaluations += 10 * len(Q3)
         if np.any(residual < np.inf):
@@ -259,7 +251,7 @@ def wrist_search(
         keep = merge_duplicates(Q3, merge, residual)  # rows reaching one solution: one row
         Q3, residual = Q3[keep], residual[keep]
         if len(Q3):
-            Q3, residual = _partners(robot, wrist, goal, Q3, residual, arm_kernel)
+            Q3, residual = _partners(robot, wrist, goal, Q3, residual, kernel)
     else:
         residual = np.zeros(len(Q3))
     if len(Q3) == 0:
@@ -284,15 +276,41 @@ def wrist_search(
     return Candidates(Q, arm.levels, evaluations, refined=refine, best_q=best, shoulder=shoulder)
 
 
-def _on_axis_1(robot: Robot, wrist: SphericalWrist, point: NDArray[np.float64]) -> bool:
-    """Whether ``point`` (the wrist centre's target) lies within SHOULDER_TOL [m] of axis 1."""
+def _arm_points(
+    robot: Robot, wrist: SphericalWrist, centres: NDArray[np.float64]
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Wrist centres (M, 3) at arm joints ``centres`` (M, 3), and the lever arms (M, 3) of
+    joints 1–3 about them."""
+    Q = np.zeros((len(centres), robot.dof))
+    Q[:, :3] = centres
+    b, axes = robot.chain.frame_batch_axes(Q, wrist.wrist_frame, 3)
+    point = b.position + b.rotation @ wrist.point_in_wrist_frame
+    levers = np.stack([_norm_cross(a, point - o) for a, o in axes], axis=1)
+    return point, levers
+
+
+def level0_points(
+    robot: Robot, wrist: SphericalWrist, grid: NDArray[np.float64]
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """:func:`_arm_points` of the level-0 ``grid``, the same for every pose: cached per robot
+    and grid size (the numpy path and :mod:`armplan.ik.sir_kernel` share it)."""
+    return _cached(robot, ("arm", len(grid)), lambda: _arm_points(robot, wrist, grid))
+
+
+def _axis_1(robot: Robot, wrist: SphericalWrist) -> tuple[NDArray[np.float64], NDArray]:
+    """Axis 1's unit direction and a point on it (cached)."""
 
     def line() -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         zero = np.zeros((1, robot.dof))
         _, axes = robot.chain.frame_batch_axes(zero, wrist.wrist_frame, 1)
         return axes[0][0][0], axes[0][1][0]
 
-    axis, origin = _cached(robot, ("axis 1",), line)
+    return _cached(robot, ("axis 1",), line)
+
+
+def _on_axis_1(robot: Robot, wrist: SphericalWrist, point: NDArray[np.float64]) -> bool:
+    """Whether ``point`` (the wrist centre's target) lies within SHOULDER_TOL [m] of axis 1."""
+    axis, origin = _axis_1(robot, wrist)
     return bool(np.linalg.norm(_cross_rows((point - origin)[None], axis[None])) <= SHOULDER_TOL)
 
 
