@@ -90,13 +90,14 @@ def walk(rotations, translations, axes, columns, frame_R, frame_t, q, R, p, T, a
     (3, 3); on the way, each moving joint's axis and origin in the base frame into row
     ``columns[k]`` of ``axis_world`` and ``origin``. Joints with column -1 are held at zero.
     Revolute joints only (the kernels' robots)."""
-    R[:] = 0.0
-    R[0, 0] = R[1, 1] = R[2, 2] = 1.0
-    p[:] = 0.0
+    for i in range(3):
+        p[i] = 0.0
+        for j in range(3):
+            R[i, j] = 1.0 if i == j else 0.0
     for k in range(len(columns)):
         _advance(p, R, translations[k])
         _times(R, rotations[k], T)
-        R[:] = T
+        _copy(T, R)
         c = columns[k]
         if c >= 0:
             for i in range(3):
@@ -105,10 +106,18 @@ def walk(rotations, translations, axes, columns, frame_R, frame_t, q, R, p, T, a
                 )
                 origin[c, i] = p[i]
             _turn(R, axes[k], q[c], T)
-            R[:] = T
+            _copy(T, R)
     _advance(p, R, frame_t)
     _times(R, frame_R, T)
-    R[:] = T
+    _copy(T, R)
+
+
+@numba.njit(cache=True, nogil=True)
+def _copy(A, out):
+    """out = A for 3×3 matrices (a loop: numba compiles ``out[:] = A`` to far more code)."""
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = A[i, j]
 
 
 @numba.njit(cache=True, nogil=True)
