@@ -200,7 +200,7 @@ def test_bench_interrupt_keeps_finished_results(monkeypatch, irb120):
 
     monkeypatch.setattr(bench_ik.ik, "solve", flaky)
     record = bench_ik.run_ik_benchmark(irb120, bench_ik.IKBenchConfig("irb120", n=50))
-    assert record["interrupted"] and record["poses_done"] == 5
+    assert record["interrupted"] and record["poses_done"] == 4  # after one untimed warm-up
     assert record["figures"]["success_rate"] == 1.0
 
 

@@ -127,6 +127,12 @@ def run_ik_benchmark(robot: Robot, config: IKBenchConfig, progress: bool = False
     tallies = {s: _Tally() for s in solvers}
     seeds_found = {k: 0 for k in CLIK_SEEDS}
     extras = config.solver == "all"
+    # untimed: numba's kernels load (or compile, on a fresh install) on a solver's first solve
+    if config.n:
+        warm = robot.fk(targets_q[0])
+        for s in solvers:
+            options = config.options if s == config.solver else {}
+            ik.solve(robot, warm, solver=s, seed=0, **options)
     bar = Progress(config.n, f"bench ik {config.robot}/{config.solver}", progress)
     interrupted, done = False, 0
     try:

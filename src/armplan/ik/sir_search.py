@@ -347,23 +347,36 @@ def _norm_cross(a: NDArray, b: NDArray) -> NDArray:
 
 def _pose_error_fn(robot: Robot, frame_id: int, target: Pose, mask: NDArray[np.bool_]):
     """Each particle's (position, rotation) error and their bounds over a cell of half-widths
-    ``h``; the masked components only (a free rotation: error 0)."""
+    ``h``; the masked components only (a free rotation: error 0). At the filter's level 0
+    (``level == 0``: the same grid for every pose) the frame's poses and the position bounds
+    are computed once per robot, frame and grid: on the UR5 that grid is 6⁶ = 46,656
+    particles, most of a pose's FK work."""
     revolute = np.array([j.kind == "revolute" for j in robot.chain.joints])
     axes_kept = mask[:3]
 
-    def error(
-        centres: NDArray, _problems: NDArray, h: NDArray, _level: int = 0
-    ) -> tuple[NDArray, NDArray]:
+    def poses_and_bounds(centres: NDArray, h: NDArray) -> tuple[NDArray, NDArray, NDArray]:
         b, axes = robot.chain.frame_batch_axes(centres, frame_id, robot.dof)
-        dp = np.linalg.norm((b.position - target.position)[:, axes_kept], axis=1)
-        if mask[3]:
-            rot = _angle_between(b.rotation, np.broadcast_to(target.rotation, b.rotation.shape))
-        else:
-            rot = np.zeros(len(centres))
         pos_bound = np.zeros(len(centres))
         for k, (axis, origin) in enumerate(axes):
             lever = _norm_cross(axis, b.position - origin) if revolute[k] else 1.0
             pos_bound += lever * h[k]
+        return b.position, b.rotation, pos_bound
+
+    def error(
+        centres: NDArray, _problems: NDArray, h: NDArray, level: int = -1
+    ) -> tuple[NDArray, NDArray]:
+        if level == 0:
+            key = ("grid", frame_id, len(centres), tuple(h.tolist()))
+            position, rotation, pos_bound = _cached(
+                robot, key, lambda: poses_and_bounds(centres, h)
+            )
+        else:
+            position, rotation, pos_bound = poses_and_bounds(centres, h)
+        dp = np.linalg.norm((position - target.position)[:, axes_kept], axis=1)
+        if mask[3]:
+            rot = _angle_between(rotation, np.broadcast_to(target.rotation, rotation.shape))
+        else:
+            rot = np.zeros(len(centres))
         rot_bound = np.full(len(centres), float(np.sum(h[revolute])) or 1.0)
         return np.stack([dp, rot], axis=1), np.stack([pos_bound, rot_bound], axis=1)
 
