@@ -13,6 +13,20 @@ from .errors import NonFiniteError, ShapeError
 Shape = Sequence[int | None]
 
 
+def numeric(value: ArrayLike, name: str) -> NDArray[np.float64]:
+    """``value`` as a float64 array of any shape; ShapeError naming ``name`` if it is not
+    numbers (a string, a mapping, ragged lists)."""
+    try:
+        return np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ShapeError(f"{name} must be numbers, got {_short(value)}: {exc}") from None
+
+
+def _short(value: object) -> str:
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
 def as_array(value: ArrayLike, shape: Shape, name: str) -> NDArray[np.float64]:
     """Return ``value`` as a float64 array of ``shape`` (``None`` = any size), checked finite.
 

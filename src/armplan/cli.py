@@ -534,6 +534,9 @@ def build_parser() -> argparse.ArgumentParser:
         description="Kinematics and motion planning for manipulators. "
         "SI units (m, rad) unless --degrees; quaternions are (w, x, y, z).",
     )
+    p.add_argument(
+        "--debug", action="store_true", help="show the traceback of an internal error"
+    )
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     s = sub.add_parser("robots", help="list the robots load_robot knows by name")
@@ -770,8 +773,15 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+INTERNAL_ERROR = 3  # exit status of an unexpected exception (a bug: please report it)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``armplan`` command."""
+    """Entry point of the ``armplan`` command.
+
+    Exit status: 0 done, 1 not solved, 2 bad input (one line ``armplan: error: ...``), 3 an
+    internal error (one line naming the exception; ``--debug`` shows the traceback), 130
+    interrupted, 141 the output pipe closed."""
     args = build_parser().parse_args(argv)
     try:
         return int(args.func(args))
@@ -784,6 +794,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:  # the reader went away (| head): stop quietly, as cat does
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
+    except Exception as exc:
+        if args.debug:
+            raise
+        detail = " ".join(str(exc).split())[:300]
+        print(
+            f"armplan: internal error: {type(exc).__name__}: {detail} "
+            "(a bug; rerun with --debug for the traceback)",
+            file=sys.stderr,
+        )
+        return INTERNAL_ERROR
 
 
 if __name__ == "__main__":  # pragma: no cover

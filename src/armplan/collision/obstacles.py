@@ -15,7 +15,7 @@ import coal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._checks import as_array, frozen
+from .._checks import as_array, frozen, numeric
 from ..errors import InvalidArgumentError
 from ..pose import Pose
 
@@ -133,9 +133,10 @@ class Point(Obstacle):
     position: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
 
     def __post_init__(self) -> None:
-        p = np.asarray(self.position, dtype=np.float64)
+        p = numeric(self.position, "point position")
         p = np.r_[p, 0.0] if p.shape == (2,) else p
-        object.__setattr__(self, "position", frozen(as_array(p, (3,), "point position")))
+        p = _bounded(as_array(p, (3,), "point position"), "point position")
+        object.__setattr__(self, "position", frozen(p))
 
     def shape(self) -> coal.CollisionGeometry:
         return coal.Sphere(0.0)
@@ -145,10 +146,21 @@ class Point(Obstacle):
 
 
 def _planar(points: ArrayLike, name: str) -> NDArray[np.float64]:
-    arr = np.asarray(points, dtype=np.float64)
+    arr = numeric(points, name)
     if arr.ndim == 2 and arr.shape[1] == 3:
         arr = arr[:, :2]
-    return as_array(arr, (None, 2), name)
+    return _bounded(as_array(arr, (None, 2), name), name)
+
+
+def _bounded(points: NDArray[np.float64], name: str) -> NDArray[np.float64]:
+    """``points`` (finite already), refused beyond ±:data:`COORDINATE_LIMIT` m (a unit
+    mistake; 1e300 m overflowed the segment's frame and the C-space's arithmetic)."""
+    if points.size and np.max(np.abs(points)) > COORDINATE_LIMIT:
+        raise InvalidArgumentError(
+            f"{name}: coordinates must be within ±{COORDINATE_LIMIT:g} m, got up to "
+            f"{float(np.max(np.abs(points))):.3g}"
+        )
+    return points
 
 
 @dataclass(frozen=True)
@@ -158,10 +170,10 @@ class Segment(Obstacle):
     points: NDArray[np.float64] = field(default_factory=lambda: np.zeros((2, 3)))
 
     def __post_init__(self) -> None:
-        p = np.asarray(self.points, dtype=np.float64)
+        p = numeric(self.points, "segment points")
         if p.ndim == 2 and p.shape[1] == 2:
             p = np.c_[p, np.zeros(len(p))]
-        p = as_array(p, (2, 3), "segment points")
+        p = _bounded(as_array(p, (2, 3), "segment points"), "segment points")
         if np.linalg.norm(p[1] - p[0]) == 0:
             raise InvalidArgumentError("segment points must differ (use a point obstacle)")
         object.__setattr__(self, "points", frozen(p))

@@ -172,7 +172,7 @@ def _obstacle(entry: Any, index: int, frames: Mapping[str, Pose], source: str) -
     if not isinstance(entry, Mapping):
         raise _fail(source, where, f"an obstacle must be a mapping, got {type(entry).__name__}")
     kind = entry.get("type")
-    if kind not in OBSTACLE_TYPES:
+    if not isinstance(kind, str) or kind not in OBSTACLE_TYPES:
         raise _fail(
             source,
             f"{where}.type",
@@ -192,7 +192,7 @@ def _obstacle(entry: Any, index: int, frames: Mapping[str, Pose], source: str) -
     if missing:
         raise _fail(source, where, f"a {kind} needs field(s) {missing}")
     frame = entry.get("frame", "base")
-    if frame not in frames:
+    if not isinstance(frame, str) or frame not in frames:
         raise _fail(
             source, f"{where}.frame", f"unknown frame {frame!r}; frames: {', '.join(frames)}"
         )
@@ -323,6 +323,8 @@ def parse_scene(data: Any, source: str = "<scene>", folder: Path | None = None) 
     if not isinstance(raw_frames, Mapping):
         raise _fail(source, "frames", "must be a mapping of frame name to pose")
     for name, spec in raw_frames.items():
+        if str(name) == "base":  # one meaning for every method: the robot's base frame
+            raise _fail(source, "frames.base", "'base' is the robot's base frame (reserved)")
         frames[str(name)] = _pose(spec, source, f"frames.{name}")
     raw = data.get("obstacles") or []
     if not isinstance(raw, list):

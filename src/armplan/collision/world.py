@@ -120,6 +120,11 @@ def _se3(pose: Pose) -> pin.SE3:
     return pin.SE3(pose.rotation, pose.position)
 
 
+# [m] a radius (link or inflation) this small is rounding, not a thickness (1e-300 divided by
+# zero in the C-space's curves), this large a unit mistake (1e300 overflowed its sections)
+MIN_RADIUS, MAX_RADIUS = 1e-9, 1e3
+
+
 class CollisionWorld:
     """A robot among obstacles.
 
@@ -164,8 +169,10 @@ class CollisionWorld:
         if not (np.isfinite(margin) and margin >= 0):
             raise InvalidArgumentError(f"margin must be >= 0 m, got {margin}")
         numeric = isinstance(inflation, numbers.Real) and not isinstance(inflation, bool)
-        if not (numeric and np.isfinite(inflation) and inflation >= 0):
-            raise InvalidArgumentError(f"inflation must be a number >= 0 m, got {inflation!r}")
+        if not (numeric and (inflation == 0 or MIN_RADIUS <= inflation <= MAX_RADIUS)):
+            raise InvalidArgumentError(
+                f"inflation must be 0 or in [{MIN_RADIUS:g}, {MAX_RADIUS:g}] m, got {inflation!r}"
+            )
         if isinstance(obstacles, Obstacle) or not isinstance(obstacles, Iterable):
             raise InvalidArgumentError(
                 f"obstacles must be a list of obstacles, got {type(obstacles).__name__} (wrap a "
@@ -189,8 +196,16 @@ class CollisionWorld:
         self.checks = 0  # configurations checked
         self.distance_queries = 0
         if link_radius is not None:
-            if not np.isfinite(link_radius) or link_radius < 0:
-                raise InvalidArgumentError(f"link_radius must be >= 0 m, got {link_radius}")
+            numeric_radius = isinstance(link_radius, numbers.Real) and not isinstance(
+                link_radius, bool
+            )
+            if not (
+                numeric_radius and (link_radius == 0 or MIN_RADIUS <= link_radius <= MAX_RADIUS)
+            ):
+                raise InvalidArgumentError(
+                    f"link_radius must be 0 or in [{MIN_RADIUS:g}, {MAX_RADIUS:g}] m, "
+                    f"got {link_radius!r}"
+                )
             geom = self._stick_links(link_radius)
         else:
             geom = robot.collision_model.copy()

@@ -13,10 +13,14 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from .._checks import as_array
 from ..angles import TWO_PI
 from ..errors import InvalidArgumentError
 
 __all__ = ["CGrid"]
+
+
+MAX_CELLS = 60_000_000  # a 0.05° torus (5.2e7 cells) fits; 0.001° asked numpy for 121 GiB
 
 
 @dataclass(frozen=True)
@@ -29,17 +33,42 @@ class CGrid:
     upper: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
+        if isinstance(self.resolution_deg, bool) or not isinstance(
+            self.resolution_deg, int | float | np.number
+        ):
+            raise InvalidArgumentError(
+                f"resolution_deg must be a number in (0, 90], got {self.resolution_deg!r}"
+            )
         res = float(self.resolution_deg)
         if not math.isfinite(res) or res <= 0 or res > 90:
             raise InvalidArgumentError(f"resolution_deg must be in (0, 90], got {res}")
         if (self.lower is None) != (self.upper is None):
             raise InvalidArgumentError("give both lower and upper limits, or neither")
+        for name in ("lower", "upper"):  # two finite angles each, kept as plain floats
+            if getattr(self, name) is not None:
+                value = as_array(getattr(self, name), (2,), name)
+                object.__setattr__(self, name, (float(value[0]), float(value[1])))
         if (
             self.lower is not None
             and self.upper is not None
             and any(lo >= hi for lo, hi in zip(self.lower, self.upper, strict=True))
         ):
             raise InvalidArgumentError(f"lower {self.lower} must be below upper {self.upper}")
+        spans = (
+            (TWO_PI, TWO_PI)
+            if self.lower is None or self.upper is None
+            else (
+                self.upper[0] - self.lower[0],
+                self.upper[1] - self.lower[1],
+            )
+        )
+        cells = (spans[0] / self.res) * (spans[1] / self.res)  # floats: 1e-300° overflows ints
+        if cells > MAX_CELLS:  # refused before numpy is asked for the arrays
+            raise InvalidArgumentError(
+                f"resolution {res:g}° makes a grid of {cells:.3g} cells, "
+                f"{cells / 2**30:.3g} GiB for its occupancy alone (the C-space builds several "
+                f"arrays that size); at most {MAX_CELLS:.0e} cells: a coarser resolution"
+            )
 
     @property
     def torus(self) -> bool:

@@ -9,14 +9,16 @@ from __future__ import annotations
 
 import dataclasses
 import time
+import typing
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from types import UnionType
 from typing import Any, Final
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._checks import as_array, frozen
+from .._checks import as_array, frozen, numeric
 from ..errors import InvalidArgumentError, UnknownSolverError
 from ..pose import Pose
 from ..robot.model import Robot
@@ -195,7 +197,7 @@ class IKResult:
         d = self.distances(q, weights)
         if max_jump is not None:
             dof = self.solutions.shape[1]
-            raw = np.asarray(max_jump, dtype=np.float64)
+            raw = numeric(max_jump, "max_jump")
             if raw.shape not in ((), (dof,)) or np.any(np.isnan(raw)) or np.any(raw < 0):
                 raise InvalidArgumentError(
                     f"max_jump must be one value or {dof} values >= 0 [rad], got {raw.tolist()}"
@@ -288,8 +290,19 @@ def solve(
     return _completed(result, time.perf_counter() - start, task)
 
 
+TARGET_LIMIT = 1e6  # [m] a target farther from the base is a unit mistake, not a pose
+
+
 def _pose(target: Pose | ArrayLike) -> Pose:
-    return target if isinstance(target, Pose) else Pose.from_matrix(target)
+    """The target as a Pose, refused beyond :data:`TARGET_LIMIT` (1e300 m overflowed the
+    solvers' distances)."""
+    pose = target if isinstance(target, Pose) else Pose.from_matrix(target)
+    if float(np.max(np.abs(pose.position))) > TARGET_LIMIT:
+        raise InvalidArgumentError(
+            f"target position {pose.position.tolist()} is beyond ±{TARGET_LIMIT:g} m of the base "
+            "(metres expected)"
+        )
+    return pose
 
 
 def _completed(result: IKResult, elapsed: float, task: NDArray[np.bool_]) -> IKResult:
@@ -381,4 +394,42 @@ def _new_options(solver: str, options_type: type, options: dict[str, Any]) -> An
         raise InvalidArgumentError(
             f"solver {solver!r} has no option(s) {', '.join(unknown)}; valid: {', '.join(valid)}"
         )
-    return options_type(**options)
+    hints = typing.get_type_hints(options_type)
+    checked = {name: _typed(solver, name, value, hints[name]) for name, value in options.items()}
+    return options_type(**checked)
+
+
+def _typed(solver: str, name: str, value: Any, hint: Any) -> Any:
+    """``value`` as option ``name``'s declared type (bool, int, float, str, a tuple of ints,
+    or None where the type allows it): the options' own checks then test its range. A
+    string "no" for a bool, 2.5 for an int or "abc" for a float is an error naming the type;
+    0 and 1 count as booleans (``--option kernel=0``)."""
+    allowed = (
+        typing.get_args(hint) if typing.get_origin(hint) in (typing.Union, UnionType) else (hint,)
+    )
+    if value is None and type(None) in allowed:
+        return None
+    kinds = [a for a in allowed if a is not type(None)]
+    for kind in kinds:
+        boolean = isinstance(value, bool | np.bool_) or (type(value) is int and value in (0, 1))
+        if kind is bool and boolean:
+            return bool(value)
+        if kind is int and isinstance(value, int | np.integer) and not isinstance(value, bool):
+            return int(value)
+        if (
+            kind is float
+            and isinstance(value, int | float | np.number)
+            and not isinstance(value, bool | np.bool_)
+        ):
+            return float(value)
+        if kind is str and isinstance(value, str):
+            return value
+        if typing.get_origin(kind) is tuple and isinstance(value, tuple | list):
+            return value  # its elements are the options' own check
+    names = {bool: "true or false", int: "a whole number", float: "a number", str: "a string"}
+    wanted = " or ".join(names.get(k, "a tuple of whole numbers") for k in kinds)
+    if type(None) in allowed:
+        wanted += " or None"
+    raise InvalidArgumentError(
+        f"option {name!r} of solver {solver!r} must be {wanted}, got {value!r}"
+    )

@@ -24,6 +24,11 @@ HALF_PI = math.pi / 2
 VISUAL_RADIUS_MIN = 0.02
 
 
+# [m] longer links are a unit mistake (millimetres?): their squares overflow nothing yet, but
+# geometry at 1e300 m does (the C-space's and coal's arithmetic)
+MAX_LENGTH = 1e3
+
+
 def planar_arm_urdf(
     link_lengths: Sequence[float] = DEFAULT_2R,
     link_radius: float = 0.0,
@@ -35,16 +40,18 @@ def planar_arm_urdf(
     joint ``limits`` (lower, upper) [rad] per joint, ±π by default.
 
     Raises:
-        InvalidArgumentError: no links, a length that is not positive, a negative radius, limits
-            not one finite (lower < upper) pair per joint.
+        InvalidArgumentError: no links, a length not in (0, 1e3] m, a radius not in [0, 1e3] m,
+            limits not one finite (lower < upper) pair per joint.
     """
     lengths = [float(v) for v in link_lengths]
     if not lengths:
         raise InvalidArgumentError("a planar arm needs at least one link length")
-    if any(not math.isfinite(v) or v <= 0 for v in lengths):
-        raise InvalidArgumentError(f"link lengths must be finite and > 0 m, got {lengths}")
-    if not math.isfinite(link_radius) or link_radius < 0:
-        raise InvalidArgumentError(f"link_radius must be finite and >= 0 m, got {link_radius}")
+    if any(not math.isfinite(v) or v <= 0 or v > MAX_LENGTH for v in lengths):
+        raise InvalidArgumentError(f"link lengths must be in (0, {MAX_LENGTH:g}] m, got {lengths}")
+    if not math.isfinite(link_radius) or link_radius < 0 or link_radius > MAX_LENGTH:
+        raise InvalidArgumentError(
+            f"link_radius must be in [0, {MAX_LENGTH:g}] m, got {link_radius}"
+        )
     n = len(lengths)
     bounds = [(-math.pi, math.pi)] * n if limits is None else [tuple(map(float, b)) for b in limits]
     if len(bounds) != n or any(
