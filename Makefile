@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 LINTED := src planners tests examples urdf
 
-.PHONY: test demo lint bench clean
+.PHONY: test demo lint bench fuzz clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -23,6 +23,13 @@ test: lint
 
 demo: $(STAMP)
 	$(BIN)/armplan demo
+
+# the long fuzz profile: FUZZ_EXAMPLES inputs per entry point, the tally in out/fuzz.json
+FUZZ_EXAMPLES ?= 5000
+fuzz: $(STAMP)
+	mkdir -p out
+	ARMPLAN_FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) ARMPLAN_FUZZ_REPORT=out/fuzz.json \
+		$(BIN)/python -m pytest -q -s -p no:cacheprovider tests/test_fuzz.py
 
 # the full benchmarks whose figures go into closing notes (JSON under out/bench/)
 bench: $(STAMP)

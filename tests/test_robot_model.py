@@ -278,9 +278,11 @@ def test_planar_arm_closed_form(lengths):
 
 
 def test_planar_builder_errors():
-    with pytest.raises(armplan.InvalidArgumentError, match="> 0"):
+    with pytest.raises(armplan.InvalidArgumentError, match=r"\(0, 1000\] m"):
         planar_arm_urdf((1.0, -0.5))
-    with pytest.raises(armplan.InvalidArgumentError, match=">= 0"):
+    with pytest.raises(armplan.InvalidArgumentError, match=r"\(0, 1000\] m"):
+        planar_arm_urdf((1.0, 1e300))  # a unit mistake; its geometry overflowed
+    with pytest.raises(armplan.InvalidArgumentError, match=r"\[0, 1000\] m"):
         planar_arm_urdf((1.0,), link_radius=-0.1)
     with pytest.raises(armplan.InvalidArgumentError, match="at least one"):
         planar_arm_urdf(())

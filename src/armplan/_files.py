@@ -8,7 +8,7 @@ import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
-__all__ = ["atomic_write", "atomic_write_text", "require_writable"]
+__all__ = ["atomic_write", "atomic_write_text", "read_capped", "require_writable"]
 
 
 def atomic_write(
@@ -63,3 +63,19 @@ def require_writable(path: str | os.PathLike[str], what: str) -> Path:
             f"{what} {str(path)!r} cannot be written: {exc.strerror or exc}"
         ) from None
     return target
+
+
+def read_capped(path: str | os.PathLike[str], limit: int, what: str) -> str:
+    """The text (UTF-8) of the regular file ``path``, at most ``limit`` bytes. A FIFO or a
+    device is refused before it is opened (``--scene`` on a FIFO hung; on /dev/zero it read
+    until MemoryError), a larger file after ``limit + 1`` bytes; both as OSError, which the
+    callers report with the path."""
+    p = Path(path)
+    if p.exists() and not p.is_file():
+        kind = "a folder" if p.is_dir() else "not a regular file (a FIFO or a device?)"
+        raise OSError(f"{what} is {kind}")
+    with open(p, "rb") as stream:
+        data = stream.read(limit + 1)
+    if len(data) > limit:
+        raise OSError(f"{what} is larger than {limit / 2**20:g} MiB")
+    return data.decode("utf-8")

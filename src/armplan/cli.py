@@ -196,6 +196,13 @@ def cmd_ik(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
+    from .bench.report import interrupt_once
+
+    with interrupt_once():  # a second Ctrl-C must not cost the finished rows' JSON
+        return _bench(args)
+
+
+def _bench(args: argparse.Namespace) -> int:
     from .bench import report
 
     if args.bench == "cspace":
@@ -534,9 +541,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Kinematics and motion planning for manipulators. "
         "SI units (m, rad) unless --degrees; quaternions are (w, x, y, z).",
     )
-    p.add_argument(
-        "--debug", action="store_true", help="show the traceback of an internal error"
-    )
+    p.add_argument("--debug", action="store_true", help="show the traceback of an internal error")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     s = sub.add_parser("robots", help="list the robots load_robot knows by name")

@@ -33,7 +33,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..collision import CollisionWorld, load_scene
-from ..collision.scene import Scene
+from ..collision.scene import Scene, shipped_folder
 from ..cspace.analytic import analytic_cspace
 from ..cspace.grid import CGrid
 from ..cspace.morphology import dilate
@@ -48,7 +48,8 @@ FIGURE_SCENES = ("point", "segment", "triangle", "rectangle", "nonconvex", "five
 
 
 def default_scene_dir() -> Path:
-    return Path(__file__).resolve().parents[3] / "examples" / "scenes"
+    """The shipped scenes (package data: found installed as in a checkout)."""
+    return shipped_folder()
 
 
 @dataclass(frozen=True)

@@ -13,10 +13,13 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
+from ..errors import InvalidArgumentError
 from ..robot.model import Robot
 from .report import format_table, run_metadata
 
-__all__ = ["FKBenchConfig", "format_fk_report", "run_fk_benchmark"]
+__all__ = ["MAX_CONFIGURATIONS", "FKBenchConfig", "format_fk_report", "run_fk_benchmark"]
+
+MAX_CONFIGURATIONS = 10_000_000  # ~2 GiB for a 6-joint arm
 
 
 @dataclass(frozen=True)
@@ -38,7 +41,14 @@ def _median_time(fn: Any, repeats: int) -> float:
 
 def run_fk_benchmark(robot: Robot, config: FKBenchConfig) -> dict[str, Any]:
     """Time raw Pinocchio FK, :meth:`Robot.fk` and :meth:`Robot.fk_batch` on ``n``
-    configurations."""
+    configurations. Ctrl-C keeps the timings finished so far (``interrupted``); ``n`` is
+    refused up front beyond :data:`MAX_CONFIGURATIONS`, with the memory it would take."""
+    per = 8 * robot.dof * 2 + 8 * robot.model.nq + 112  # Q, the batch's work, Pinocchio copies
+    if config.n > MAX_CONFIGURATIONS:
+        raise InvalidArgumentError(
+            f"--n {config.n} configurations need ~{config.n * per / 2**30:.3g} GiB; at most "
+            f"{MAX_CONFIGURATIONS:,} (~{MAX_CONFIGURATIONS * per / 2**30:.2g} GiB)"
+        )
     Q = robot.random_configurations(config.n, config.seed)
     Qp = [robot.chain.to_pinocchio(q) for q in Q]
     model, data, fid = robot.model, robot.model.createData(), robot.ee_frame_id
@@ -56,9 +66,14 @@ def run_fk_benchmark(robot: Robot, config: FKBenchConfig) -> dict[str, Any]:
         robot.fk_batch(Q)
 
     n = config.n
-    t_raw = _median_time(raw, config.repeats) / n
-    t_fk = _median_time(wrapped, config.repeats) / n
-    t_batch = _median_time(batch, config.repeats) / n
+    times: dict[str, float | None] = {"raw": None, "fk": None, "batch": None}
+    interrupted = False
+    try:
+        for name, fn in (("raw", raw), ("fk", wrapped), ("batch", batch)):
+            times[name] = _median_time(fn, config.repeats) / n
+    except KeyboardInterrupt:
+        interrupted = True
+    t_raw, t_fk, t_batch = times["raw"], times["fk"], times["batch"]
     worst = float(
         np.max(
             np.abs(
@@ -80,24 +95,34 @@ def run_fk_benchmark(robot: Robot, config: FKBenchConfig) -> dict[str, Any]:
             "pinocchio_per_call_s": t_raw,
             "fk_per_call_s": t_fk,
             "fk_batch_per_config_s": t_batch,
-            "fk_over_pinocchio": t_fk / t_raw,
-            "fk_batch_over_pinocchio": t_batch / t_raw,
+            "fk_over_pinocchio": _ratio(t_fk, t_raw),
+            "fk_batch_over_pinocchio": _ratio(t_batch, t_raw),
             "fk_batch_max_position_diff_m": worst,
         },
+        "interrupted": interrupted,
         **run_metadata(),
     }
+
+
+def _ratio(a: float | None, b: float | None) -> float | None:
+    return None if a is None or b is None else a / b
+
+
+def _us(value: float | None) -> float | str:
+    return "-" if value is None else 1e6 * value
 
 
 def format_fk_report(record: dict[str, Any]) -> str:
     f, i = record["figures"], record["inputs"]
     rows = [
-        ["pinocchio FK (baseline)", 1e6 * f["pinocchio_per_call_s"], 1.0],
-        ["Robot.fk -> Pose", 1e6 * f["fk_per_call_s"], f["fk_over_pinocchio"]],
+        ["pinocchio FK (baseline)", _us(f["pinocchio_per_call_s"]), 1.0],
+        ["Robot.fk -> Pose", _us(f["fk_per_call_s"]), f["fk_over_pinocchio"] or "-"],
         [
             f"Robot.fk_batch, N={i['n']}",
-            1e6 * f["fk_batch_per_config_s"],
-            f["fk_batch_over_pinocchio"],
+            _us(f["fk_batch_per_config_s"]),
+            f["fk_batch_over_pinocchio"] or "-",
         ],
     ]
-    head = f"FK benchmark, {i['robot']}, median of {i['repeats']} repeats\n"
+    note = " (interrupted)" if record.get("interrupted") else ""
+    head = f"FK benchmark{note}, {i['robot']}, median of {i['repeats']} repeats\n"
     return head + format_table(rows, ["method", "µs per configuration", "ratio to baseline"])

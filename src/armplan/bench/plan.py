@@ -39,6 +39,7 @@ from ompl import tools as ot
 from .._files import atomic_write, atomic_write_text
 from ..collision import Scene, load_scene
 from ..collision.queries import Query
+from ..collision.scene import resolve_scene
 from ..errors import InvalidArgumentError, PlanningError
 from ..planning import (
     MAX_STEP_M,
@@ -111,7 +112,7 @@ def suite_problems(suite: str) -> list[Problem]:
         InvalidArgumentError: no such folder or file, or no query in it.
         SceneError, PlanningError: a malformed scene, a query in collision (named).
     """
-    path = Path(suite)
+    path = resolve_scene(suite)  # "examples/scenes" outside a checkout: the shipped scenes
     if path.is_dir():
         files = sorted(p for p in path.iterdir() if p.suffix.lower() in (".yaml", ".yml", ".json"))
     elif path.is_file():

@@ -6,8 +6,11 @@ import datetime as _dt
 import json
 import os
 import platform
+import signal
 import sys
-from collections.abc import Callable, Sequence
+import threading
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -20,6 +23,7 @@ from .._table import format_table
 __all__ = [
     "Progress",
     "format_table",
+    "interrupt_once",
     "percentile",
     "run_interruptible",
     "run_metadata",
@@ -86,6 +90,27 @@ class Progress:
             print(f"\r{self.label}: {done}/{self.total}", end="", file=sys.stderr, flush=True)
             if done == self.total:
                 print(file=sys.stderr)
+
+
+@contextmanager
+def interrupt_once() -> Iterator[None]:
+    """Inside the block the first Ctrl-C raises KeyboardInterrupt (the benchmark stops and
+    keeps its finished rows) and later ones are ignored until the block ends, so the record
+    is still written: two Ctrl-C 20 ms apart used to abort the JSON. Outside the main thread
+    (where signals cannot be handled) it does nothing."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def first(_signum: int, _frame: object) -> None:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGINT, first)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def run_interruptible(

@@ -37,6 +37,7 @@ from typing import Any
 
 import numpy as np
 
+from .._files import read_capped
 from ..errors import ArmplanError, CollisionSetupError
 from ..pose import Pose
 from ..robot.loaders import load_robot
@@ -353,11 +354,45 @@ def parse_scene(data: Any, source: str = "<scene>", folder: Path | None = None) 
     return Scene(robot, world, obstacles, frames, link_radius, source, queries)
 
 
+def shipped_folder() -> Path:
+    """The folder of the scenes shipped with armplan (package data ``armplan.scenes``;
+    ``examples/scenes`` in a checkout)."""
+    from importlib import resources
+
+    return Path(str(resources.files("armplan.scenes")))
+
+
+def shipped_scenes() -> tuple[str, ...]:
+    """The shipped scenes' file names."""
+    return tuple(sorted(p.name for p in shipped_folder().iterdir() if p.suffix in SUFFIXES))
+
+
+SUFFIXES = (".yaml", ".yml", ".json")
+MAX_SCENE_BYTES = 10 * 2**20  # a scene is a few kB: more is not a scene (or /dev/zero)
+
+
+def resolve_scene(path: str | Path) -> Path:
+    """``path`` if it exists; else the shipped scene of that name (``irb120_pick``,
+    ``irb120_pick.yaml`` or ``examples/scenes/irb120_pick.yaml``: the README's commands then
+    work outside a checkout); else ``path`` as given (reading it fails with its name)."""
+    p = Path(path).expanduser()
+    if p.exists():
+        return p
+    folder = shipped_folder()
+    for name in (p.name, p.name + ".yaml"):
+        if (folder / name).is_file() and (p.parent == Path() or p.parent.name == "scenes"):
+            return folder / name
+    if p.name == "scenes" and p.parent.name == "examples":
+        return folder
+    return p
+
+
 def load_scene(path: str | Path) -> Scene:
-    """Read a ``.yaml``/``.yml`` or ``.json`` scene file."""
-    p = Path(path)
+    """Read a ``.yaml``/``.yml`` or ``.json`` scene file (or a shipped one by name, see
+    :func:`resolve_scene`)."""
+    p = resolve_scene(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        text = read_capped(p, MAX_SCENE_BYTES, "scene file")
     except (OSError, UnicodeDecodeError) as exc:
         raise SceneError(f"cannot read scene file {str(p)!r}: {exc}") from None
     import yaml

@@ -427,7 +427,7 @@ def _typed(solver: str, name: str, value: Any, hint: Any) -> Any:
         if typing.get_origin(kind) is tuple and isinstance(value, tuple | list):
             return value  # its elements are the options' own check
     names = {bool: "true or false", int: "a whole number", float: "a number", str: "a string"}
-    wanted = " or ".join(names.get(k, "a tuple of whole numbers") for k in kinds)
+    wanted = " or ".join(names.get(k, "a tuple of ints") for k in kinds)
     if type(None) in allowed:
         wanted += " or None"
     raise InvalidArgumentError(
