@@ -1,0 +1,182 @@
+"""Issue 13's hostile inputs, each by its exact input: one-line errors of armplan's own, no
+traceback, no hang, nothing half-written (the generated ones are in ``test_fuzz.py``)."""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import armplan
+from armplan import ik
+from armplan.cli import INTERNAL_ERROR, main
+from armplan.collision.scene import SceneError, load_scene, parse_scene
+
+
+def run(capsys, *args: str) -> tuple[int, str, str]:
+    try:
+        code = main(list(args))
+    except SystemExit as exc:
+        code = exc.code
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def _one_error_line(err: str) -> str:
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("armplan: error:"), lines
+    return lines[0]
+
+
+@pytest.mark.parametrize(
+    ("option", "message"),
+    [
+        ("kappa=abc", "must be a number"),
+        ("max_iterations=2.5", "must be a whole number"),
+        ("refine='no'", "must be true or false"),
+    ],
+)
+def test_solver_options_of_the_wrong_type(capsys, option, message):
+    solver = "clik" if option.startswith("max_iterations") else "sir"
+    code, _, err = run(
+        capsys, "bench", "ik", "--n", "1", "--solver", solver, "--option", option, "--quiet"
+    )
+    assert code == 2 and message in _one_error_line(err)
+
+
+def test_option_types_in_the_api(irb120):
+    target = irb120.fk(np.zeros(6))
+    with pytest.raises(armplan.InvalidArgumentError, match="whole number"):
+        ik.solve(irb120, target, "clik", max_iterations=None)
+    assert ik.solve(irb120, target, "sir", kernel=0).success  # 0 and 1 count as booleans
+
+
+@pytest.mark.parametrize(("resolution", "size"), [("0.001", "121 GiB"), ("1e-300", "inf")])
+def test_grids_too_large_are_refused_before_allocation(capsys, resolution, size):
+    code, _, err = run(
+        capsys, "cspace", "--scene", "examples/scenes/point.yaml", "--resolution", resolution
+    )
+    line = _one_error_line(err)
+    assert code == 2 and size in line and "cells" in line
+
+
+def test_bench_fk_refuses_a_billion_configurations(capsys):
+    code, _, err = run(capsys, "bench", "fk", "--n", "1000000000")
+    line = _one_error_line(err)
+    assert code == 2 and "GiB" in line and "10,000,000" in line
+
+
+def test_bench_fk_keeps_finished_timings_on_ctrl_c(monkeypatch, irb120):
+    from armplan.bench import fk
+
+    calls = {"n": 0}
+    real = fk._median_time
+
+    def stopped(run, repeats):
+        calls["n"] += 1
+        if calls["n"] == 2:
+            raise KeyboardInterrupt
+        return real(run, repeats)
+
+    monkeypatch.setattr(fk, "_median_time", stopped)
+    record = fk.run_fk_benchmark(irb120, fk.FKBenchConfig("irb120", n=20, repeats=1))
+    assert record["interrupted"]
+    assert record["figures"]["pinocchio_per_call_s"] > 0
+    assert record["figures"]["fk_per_call_s"] is None
+    assert "interrupted" in fk.format_fk_report(record)
+
+
+def test_a_second_ctrl_c_is_ignored_while_a_benchmark_finishes():
+    from armplan.bench.report import interrupt_once
+
+    with interrupt_once():
+        with pytest.raises(KeyboardInterrupt):
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(1)
+        os.kill(os.getpid(), signal.SIGINT)  # ignored: the record is being written
+        time.sleep(0.05)
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_an_unexpected_exception_is_one_line_with_status_3(capsys, monkeypatch):
+    import armplan.cli as cli
+
+    def broken(_args):
+        raise ZeroDivisionError("float division by zero")
+
+    monkeypatch.setattr(cli, "cmd_robots", broken)
+    code, _, err = run(capsys, "robots")
+    assert code == INTERNAL_ERROR
+    assert err.strip().splitlines() == [
+        "armplan: internal error: ZeroDivisionError: float division by zero (a bug; rerun "
+        "with --debug for the traceback)"
+    ]
+    with pytest.raises(ZeroDivisionError):
+        main(["--debug", "robots"])
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="no FIFOs here")
+def test_a_scene_on_a_fifo_or_a_device_is_refused_not_read(tmp_path):
+    fifo = tmp_path / "scene.yaml"
+    os.mkfifo(fifo)
+    done: list[BaseException] = []
+
+    def load() -> None:
+        try:
+            load_scene(fifo)
+        except SceneError as exc:
+            done.append(exc)
+
+    reader = threading.Thread(target=load, daemon=True)
+    reader.start()
+    reader.join(5)
+    assert done and "not a regular file" in str(done[0])  # a hang fails here
+    with pytest.raises(SceneError, match="not a regular file"):
+        load_scene("/dev/zero")
+    with pytest.raises(SceneError, match="a folder"):
+        load_scene(tmp_path)
+
+
+def test_scene_fields_found_by_the_fuzz_suite(tmp_path):
+    base = {"robot": {"name": "planar2r", "l1": 1.0, "l2": 0.8}}
+    bad = [
+        ({**base, "obstacles": [{"type": ["point"], "position": [1, 1]}]}, "obstacle type"),
+        ({**base, "frames": {"base": {"position": [0, 0, 1]}}}, "reserved"),
+        ({"robot": {"name": "planar2r", "l1": 1e300, "l2": 0.8}}, r"\(0, 1000\] m"),
+        ({"robot": {"name": "planar2r", "link_radius": 1e-300}}, r"0 or in \[1e-09, 1000\] m"),
+        ({**base, "obstacles": [{"type": "point", "position": [1e300, 0]}]}, "±1e\\+06 m"),
+        ({**base, "obstacles": [{"type": "point", "position": "a"}]}, "must be numbers"),
+    ]
+    for doc, message in bad:
+        with pytest.raises(SceneError, match=message):
+            parse_scene(doc, "s.yaml")
+
+
+def test_targets_and_arguments_found_by_the_fuzz_suite(irb120):
+    from armplan.collision.obstacles import Point, Segment
+    from armplan.cspace.grid import CGrid
+
+    far = armplan.Pose.from_rpy([1e300, 0, 0], [0, 0, 0])
+    with pytest.raises(armplan.InvalidArgumentError, match="metres expected"):
+        ik.solve(irb120, far, "sir")
+    with pytest.raises(armplan.ShapeError, match="numbers"):
+        Point(position={})
+    with pytest.raises(armplan.ShapeError, match="numbers"):
+        Segment(points="ab")
+    with pytest.raises(armplan.ShapeError, match="lower"):
+        CGrid(lower=True, upper=True)
+    with pytest.raises(armplan.ShapeError, match="numbers"):
+        ik.solve(irb120, irb120.fk(np.zeros(6)), "opw").nearest(np.zeros(6), max_jump="a")
+
+
+def test_shipped_scenes_are_found_by_name(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    for name in ("point", "point.yaml", "examples/scenes/point.yaml"):
+        code, out, _ = run(capsys, "cspace", "--scene", name, "--resolution", "10")
+        assert code == 0 and "C-space" in out
+    code, _, err = run(capsys, "cspace", "--scene", "nowhere.yaml")
+    assert code == 2 and "nowhere.yaml" in _one_error_line(err)
