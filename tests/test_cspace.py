@@ -437,3 +437,59 @@ def test_analytic_needs_stick_links():
     urdf_shapes = CollisionWorld(scene.robot, scene.obstacles)  # no link_radius
     with pytest.raises(armplan.InvalidArgumentError, match="needs stick links"):
         build_cspace(scene, "analytic", 5.0, urdf_shapes)
+
+
+def test_out_of_plane_geometry_is_seen_alike_by_both_methods():
+    """A point 5 m above the arm's plane blocked the analytic C-space only (z was dropped):
+    points, segments and polygons off the plane are sectioned like solids, so the analytic
+    grid matches the sampled reference on each (IoU 1 where nothing meets the plane)."""
+    from armplan.collision.scene import parse_scene
+    from armplan.cspace.scene_cspace import build_cspace
+
+    robot = {"name": "planar2r", "l1": 1.0, "l2": 0.8}
+    cases = {
+        "point above": [{"type": "point", "position": [1.3, 0.5, 5.0]}],
+        "segment above": [{"type": "segment", "points": [[1.2, 0.3, 2.0], [0.2, 1.3, 2.0]]}],
+        "segment through": [{"type": "segment", "points": [[1.2, 0.3, -1.0], [1.2, 0.3, 1.0]]}],
+        "polygon above": [
+            {
+                "type": "polygon",
+                "vertices": [[1, 0], [1.4, 0], [1.2, 0.4]],
+                "pose": {"position": [0, 0, 5.0]},
+            }
+        ],
+        "polygon through": [
+            {
+                "type": "polygon",
+                "vertices": [[1, 0], [1.4, 0], [1.2, 0.4]],
+                "height": 0.2,
+                "pose": {"position": [0, 0, 0.05]},
+            }
+        ],
+    }
+    # what each case is in the plane: nothing, a point, the polygon itself
+    same = {
+        "segment through": [{"type": "point", "position": [1.2, 0.3]}],
+        "polygon through": [{"type": "polygon", "vertices": [[1, 0], [1.4, 0], [1.2, 0.4]]}],
+    }
+
+    def grids(obstacles, name):
+        scene = parse_scene({"robot": robot, "obstacles": obstacles}, name)
+        return build_cspace(scene, "analytic", 2.0).occupied, reference_cspace(scene, 2.0)
+
+    for name, obstacles in cases.items():
+        analytic, reference = grids(obstacles, name)
+        if name in same:
+            in_plane, in_plane_reference = grids(same[name], name)
+            assert analytic.any() and np.array_equal(analytic, in_plane), name
+            assert np.array_equal(reference.sampled.occupied, in_plane_reference.sampled.occupied)
+        else:
+            assert not analytic.any() and not reference.occupied.any(), name
+    tilted = {
+        "type": "polygon",
+        "vertices": [[1, 0], [1.4, 0], [1.2, 0.4]],
+        "pose": {"position": [0, 0, 0], "rpy": [0.3, 0, 0]},
+    }
+    scene = parse_scene({"robot": robot, "obstacles": [tilted]}, "tilted")
+    with pytest.raises(armplan.InvalidArgumentError, match="tilted"):
+        build_cspace(scene, "analytic", 2.0)

@@ -1,6 +1,11 @@
 """Obstacles seen in the plane of a planar arm (z = 0 of the base frame): a point, the edges
 of a segment, a polygon, or the section of a convex solid (box, convex mesh) by that plane, or
-a disk — the section of a sphere, or of a cylinder or capsule whose axis is along z."""
+a disk — the section of a sphere, or of a cylinder or capsule whose axis is along z.
+
+Out-of-plane geometry is sectioned like the rest, so the analytic and the sampled methods
+see the same obstacles: a point off the plane is no obstacle (it used to be projected onto
+the plane: a point 5 m above the arm blocked the analytic C-space only), a segment crossing
+the plane is the crossing point, a polygon's prism counts where the plane passes through it."""
 
 from __future__ import annotations
 
@@ -92,18 +97,51 @@ def plane_section(obstacle: Box | ConvexMesh, T: Pose) -> NDArray[np.float64] | 
     return P[hull.vertices]
 
 
+IN_PLANE = 1e-12  # [m] a point this close to z = 0 lies in the arm's plane
+
+
+def _segment_section(P: NDArray[np.float64]) -> NDArray[np.float64] | Edges:
+    """A segment (2, 3) in the base frame meets the plane z = 0 in itself (lying in it), one
+    point (crossing or touching it), or not at all."""
+    (a, b), (za, zb) = P[:, :2], P[:, 2]
+    if abs(za) < IN_PLANE and abs(zb) < IN_PLANE:
+        return [(a, b)]
+    if za * zb < 0:
+        return a + za / (za - zb) * (b - a)
+    for point, z in ((a, za), (b, zb)):
+        if abs(z) < IN_PLANE:
+            return point.copy()
+    return []
+
+
+def _prism_section(polygon: Polygon, T: Pose) -> Edges:
+    """A polygon's prism (``height`` about its plane) parallel to the arm's plane: the polygon
+    where the plane z = 0 passes through the prism, nothing where it passes above or below.
+    A tilted prism's section is refused (it may fall apart into pieces): the sampled method
+    takes it."""
+    normal = T.rotation[:, 2]
+    if abs(abs(float(normal[2])) - 1.0) > 1e-9:
+        raise InvalidArgumentError(
+            f"polygon {polygon.name!r} is tilted against the arm's plane: the analytic C-space "
+            "takes polygons parallel to it (use the sampled method)"
+        )
+    if abs(float(T.position[2])) > polygon.height / 2:
+        return []
+    v = T.transform_points(np.c_[polygon.vertices, np.zeros(len(polygon.vertices))])[:, :2]
+    return [(v[i], v[(i + 1) % len(v)]) for i in range(len(v))]
+
+
 def planar_shape(obstacle: Obstacle, frame_pose: Pose) -> NDArray[np.float64] | Edges | Disk:
     """The obstacle in the arm's plane (base frame), its frame at ``frame_pose``: a point (2,),
     its edges (a polygon's in order, closed; none if it misses the plane) or a disk."""
     T = frame_pose @ obstacle.pose
     if isinstance(obstacle, Point):
-        return T.transform_points(obstacle.position)[:2]
+        p = T.transform_points(obstacle.position)
+        return p[:2] if abs(float(p[2])) < IN_PLANE else []
     if isinstance(obstacle, Segment):
-        pts = T.transform_points(obstacle.points)[:, :2]
-        return [(pts[0], pts[1])]
+        return _segment_section(T.transform_points(obstacle.points))
     if isinstance(obstacle, Polygon):
-        v = T.transform_points(np.c_[obstacle.vertices, np.zeros(len(obstacle.vertices))])[:, :2]
-        return [(v[i], v[(i + 1) % len(v)]) for i in range(len(v))]
+        return _prism_section(obstacle, T)
     if isinstance(obstacle, Box | ConvexMesh):
         section = plane_section(obstacle, T)
         if section is None:
