@@ -263,7 +263,6 @@ TOKENS = [
     "out.png",
     "folder",
     "missing/x.json",
-    "/dev/null",
     "position",
     "xy",
     "range=0.5",

@@ -7,6 +7,7 @@ import os
 import signal
 import threading
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -180,3 +181,39 @@ def test_shipped_scenes_are_found_by_name(capsys, tmp_path, monkeypatch):
         assert code == 0 and "C-space" in out
     code, _, err = run(capsys, "cspace", "--scene", "nowhere.yaml")
     assert code == 2 and "nowhere.yaml" in _one_error_line(err)
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="no FIFOs here")
+def test_outputs_onto_a_fifo_are_written_through_not_replaced(capsys, tmp_path):
+    """``--json`` onto a FIFO (or /dev/stdout, /dev/null) writes through it: the rename of an
+    atomic write used to put a regular file in place of /dev/null when run as root."""
+    fifo = tmp_path / "out.json"
+    os.mkfifo(fifo)
+    got: list[bytes] = []
+    reader = threading.Thread(target=lambda: got.append(fifo.read_bytes()), daemon=True)
+    reader.start()
+    code, _, err = run(capsys, "bench", "fk", "--n", "5", "--repeats", "1", "--json", str(fifo))
+    reader.join(10)
+    assert code == 0, err
+    assert fifo.is_fifo() and got and b'"benchmark": "fk"' in got[0]
+
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="no /dev/full here")
+def test_a_full_disk_and_a_folder_as_the_output_file(capsys, tmp_path):
+    code, _, err = run(capsys, "bench", "fk", "--n", "5", "--repeats", "1", "--json", "/dev/full")
+    assert code == 2 and "No space left" in _one_error_line(err)
+    assert Path("/dev/full").is_char_device()
+    code, _, err = run(capsys, "bench", "fk", "--n", "5", "--json", str(tmp_path))
+    assert code == 2 and "is a folder" in _one_error_line(err)
+
+
+def test_messages_name_what_was_meant(capsys, tmp_path):
+    code, _, err = run(capsys, "fk", "--robot", str(tmp_path), "--q", "0")
+    assert code == 2 and "is a folder" in _one_error_line(err)
+    code, _, err = run(capsys, "fk", "--q", "90", "0", "0", "0", "0", "0")  # degrees, unsaid
+    assert code == 0 and "note:" in err and "--degrees" in err
+    code, _, err = run(
+        capsys, "plan", "--scene", "examples/scenes/point.yaml", "--start", "100", "20",
+        "--goal", "0", "0",
+    )  # fmt: skip
+    assert code == 2 and "--degrees" in _one_error_line(err)

@@ -15,8 +15,20 @@ def atomic_write(
     path: str | os.PathLike[str], write: Callable[[str], None], suffix: str = ""
 ) -> Path:
     """Call ``write(tmp_path)`` and move the result to ``path`` (parents created), with the
-    permissions a plain ``open`` would give (mkstemp's file is private: 0600)."""
+    permissions a plain ``open`` would give (mkstemp's file is private: 0600).
+
+    A ``path`` that exists and is not a regular file is never replaced: a device or a FIFO
+    (``/dev/stdout``, ``/dev/null``, a pipe) is written through, a folder is an error. The
+    rename used to put a regular file in place of ``/dev/null`` when run as root."""
     target = Path(path)
+    if target.exists() and not target.is_file():
+        if target.is_dir():
+            raise IsADirectoryError(21, "is a folder; give a file name", str(target))
+        try:
+            write(str(target))
+        except OSError as exc:  # named by the file (a full device says only ENOSPC)
+            raise OSError(exc.errno, exc.strerror or str(exc), str(target)) from None
+        return target
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=suffix, dir=target.parent)
     os.close(fd)
@@ -24,6 +36,9 @@ def atomic_write(
         write(tmp)
         os.chmod(tmp, 0o666 & ~_umask())
         os.replace(tmp, target)
+    except OSError as exc:
+        Path(tmp).unlink(missing_ok=True)
+        raise OSError(exc.errno, exc.strerror or str(exc), str(target)) from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
@@ -53,6 +68,8 @@ def require_writable(path: str | os.PathLike[str], what: str) -> Path:
     target = Path(path)
     if target.is_dir():
         raise InvalidArgumentError(f"{what} {str(path)!r} is a folder; give a file name")
+    if target.exists() and not target.is_file():
+        return target  # a device or a FIFO: written through (see atomic_write)
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
         fd, probe = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)

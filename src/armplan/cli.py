@@ -20,7 +20,7 @@ import numpy as np
 
 from . import ik
 from .cli_pipeline import add_commands
-from .errors import ArmplanError, InvalidArgumentError, QuaternionError
+from .errors import ArmplanError, InvalidArgumentError, JointLimitError, QuaternionError
 from .pose import Pose
 from .robot import Robot, available_robots, load_robot
 
@@ -112,6 +112,10 @@ def _robot(args: argparse.Namespace) -> Robot:
 def cmd_fk(args: argparse.Namespace) -> int:
     robot = _robot(args)
     q = _joints(args.q, args.degrees, robot, "--q")
+    try:  # FK takes any configuration; one far outside the limits is worth a note
+        robot.require_within_limits(q, "--q", degrees=args.degrees)
+    except JointLimitError as exc:
+        print(f"armplan: note: {exc}", file=sys.stderr)
     pose = robot.fk(q, frame=args.frame)
     if args.json:
         print(json.dumps(_pose_json(pose)))
@@ -779,6 +783,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 INTERNAL_ERROR = 3  # exit status of an unexpected exception (a bug: please report it)
+OUTPUT_FILES = ("json", "png", "npy", "html")  # options naming a file a command writes
+
+
+def _outputs_writable(args: argparse.Namespace) -> None:
+    """Every output file of the command checked before any work (a read-only folder, a
+    folder given as the file): a benchmark no longer runs for minutes to fail at the end."""
+    from ._files import require_writable
+
+    for dest in OUTPUT_FILES:
+        value = getattr(args, dest, None)
+        if isinstance(value, str):  # --json is a flag in some commands
+            require_writable(value, f"--{dest}")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -789,6 +805,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     interrupted, 141 the output pipe closed."""
     args = build_parser().parse_args(argv)
     try:
+        _outputs_writable(args)
         return int(args.func(args))
     except ArmplanError as exc:
         print(f"armplan: error: {' '.join(str(exc).split())}", file=sys.stderr)
@@ -799,6 +816,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:  # the reader went away (| head): stop quietly, as cat does
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
+    except OSError as exc:  # the system refused a read or a write: a full disk, a folder, ...
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"armplan: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 2
     except Exception as exc:
         if args.debug:
             raise

@@ -200,6 +200,8 @@ def load_robot(
             locked_joints=locked_joints or (),
             srdf_path=srdf_path,
         )
+    if path.is_dir():
+        raise URDFError(f"robot {text!r} is a folder; give a URDF file in it or a robot name")
     if path.suffix.lower() in (".urdf", ".xml") or os.sep in text:
         raise URDFError(f"URDF file {text!r} does not exist")
     names = ", ".join(available_robots())

@@ -217,9 +217,13 @@ class Robot:
                 if not self.revolute[i]
                 else ((180 / np.pi, "deg") if degrees else (1.0, "rad"))
             )
+            hint = ""
+            if self.revolute[i] and not degrees and abs(arr[i]) > 2 * np.pi:
+                hint = " (degrees? say so: --degrees on the command line, degrees: true in a scene)"
             raise JointLimitError(
                 f"{name}[{i}] ({self.joint_names[i]}) = {arr[i] * scale:.6g} {unit} is outside "
                 f"its limits [{self.lower[i] * scale:.6g}, {self.upper[i] * scale:.6g}] {unit}"
+                + hint
             )
         return arr
 
