@@ -217,3 +217,20 @@ def test_messages_name_what_was_meant(capsys, tmp_path):
         "--goal", "0", "0",
     )  # fmt: skip
     assert code == 2 and "--degrees" in _one_error_line(err)
+
+
+def test_a_urdf_whose_mesh_file_is_not_a_mesh(tmp_path):
+    from armplan.collision import CollisionWorld
+
+    (tmp_path / "notamesh.stl").write_text("hello, not a mesh")
+    (tmp_path / "m.urdf").write_text(
+        '<robot name="m"><link name="base"/><link name="l1"><collision><geometry>'
+        '<mesh filename="notamesh.stl"/></geometry></collision></link>'
+        '<joint name="j1" type="revolute"><parent link="base"/><child link="l1"/>'
+        '<axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>'
+        "</robot>"
+    )
+    robot = armplan.load_robot(str(tmp_path / "m.urdf"))
+    with pytest.raises(armplan.URDFError, match="cannot be loaded") as caught:
+        CollisionWorld(robot, [])
+    assert "\n" not in str(caught.value)

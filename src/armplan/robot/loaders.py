@@ -398,8 +398,16 @@ def build_geometry(robot: Robot, kind: pin.GeometryType) -> pin.GeometryModel:
     if robot.urdf_path is not None:
         dirs.append(str(robot.urdf_path.parent))
     full = robot._full_model
-    with _captured_stderr():
-        geom = pin.buildGeomFromUrdfString(full, robot.urdf_xml, kind, package_dirs=dirs)
+    with _captured_stderr() as said:
+        try:
+            geom = pin.buildGeomFromUrdfString(full, robot.urdf_xml, kind, package_dirs=dirs)
+        except (ValueError, RuntimeError) as exc:  # coal's mesh loader: a file not a mesh
+            reason = " ".join(("".join(said) or str(exc)).split())[:300]
+            source = robot.urdf_path or "the URDF"
+            raise URDFError(
+                f"{source}: a {kind.name.lower()} mesh cannot be loaded (not a mesh file?): "
+                f"{reason}"
+            ) from None
     if robot.locked_joints:
         q_ref = np.clip(pin.neutral(full), full.lowerPositionLimit, full.upperPositionLimit)
         ids = [full.getJointId(j) for j in robot.locked_joints]
