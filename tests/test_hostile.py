@@ -234,3 +234,38 @@ def test_a_urdf_whose_mesh_file_is_not_a_mesh(tmp_path):
     with pytest.raises(armplan.URDFError, match="cannot be loaded") as caught:
         CollisionWorld(robot, [])
     assert "\n" not in str(caught.value)
+
+
+@pytest.mark.parametrize("delay", [0.1, 0.3])
+def test_ctrl_c_while_the_command_starts_is_quiet(delay):
+    """Ctrl-C during the imports (numpy, Pinocchio, numba: the first half second) printed a
+    traceback from inside an import; the entry point (armplan._entry) ends it quietly."""
+    import subprocess
+    import sys
+
+    script = Path(sys.executable).parent / "armplan"
+    if not script.exists():
+        pytest.skip("the console script is not installed beside this interpreter")
+    proc = subprocess.Popen(
+        [str(script), "bench", "fk", "--n", "100000", "--quiet"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    time.sleep(delay)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130 and "Traceback" not in err
+    assert err.strip().splitlines()[-1] == "armplan: interrupted"
+
+
+def test_import_armplan_is_light():
+    """``import armplan`` loads no numpy, Pinocchio or numba until they are used (PEP 562),
+    so the command's Ctrl-C handling is in place before the heavy imports."""
+    import subprocess
+    import sys
+
+    code = "import sys, armplan; print('numpy' in sys.modules, 'pinocchio' in sys.modules)"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.stdout.split() == ["False", "False"], done.stderr
+    assert armplan.Pose is not None and "load_robot" in dir(armplan)

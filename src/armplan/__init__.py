@@ -10,7 +10,8 @@ Quick start::
 Conventions: SI units (m, rad); quaternions ordered (w, x, y, z); poses in the base frame.
 """
 
-from . import ik
+from typing import TYPE_CHECKING, Any
+
 from ._version import __version__
 from .errors import (
     ArmplanError,
@@ -31,9 +32,43 @@ from .errors import (
     UnsupportedRobotError,
     URDFError,
 )
-from .ik import IKResult, IKStatus
-from .pose import Pose, PoseError
-from .robot import FKBatch, Robot, available_robots, load_robot
+
+if TYPE_CHECKING:
+    from . import ik
+    from .ik import IKResult, IKStatus
+    from .pose import Pose, PoseError
+    from .robot import FKBatch, Robot, available_robots, load_robot
+
+# the rest loads on first use (PEP 562): ``import armplan`` is light, so the command can set
+# up its Ctrl-C handling before numpy, Pinocchio and numba load (see armplan._entry)
+_LAZY = {
+    "ik": ("armplan.ik", None),
+    "IKResult": ("armplan.ik", "IKResult"),
+    "IKStatus": ("armplan.ik", "IKStatus"),
+    "Pose": ("armplan.pose", "Pose"),
+    "PoseError": ("armplan.pose", "PoseError"),
+    "FKBatch": ("armplan.robot", "FKBatch"),
+    "Robot": ("armplan.robot", "Robot"),
+    "available_robots": ("armplan.robot", "available_robots"),
+    "load_robot": ("armplan.robot", "load_robot"),
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _LAZY:
+        raise AttributeError(f"module 'armplan' has no attribute {name!r}")
+    import importlib
+
+    module_name, attribute = _LAZY[name]
+    module = importlib.import_module(module_name)
+    value = module if attribute is None else getattr(module, attribute)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = [
     "ArmplanError",
