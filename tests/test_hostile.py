@@ -269,3 +269,22 @@ def test_import_armplan_is_light():
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.stdout.split() == ["False", "False"], done.stderr
     assert armplan.Pose is not None and "load_robot" in dir(armplan)
+
+
+def test_one_json_option_everywhere(capsys, tmp_path):
+    """``--json`` alone prints the record and nothing else; ``--json FILE`` writes it and
+    prints the usual text, in the commands (a flag before) and the benchmarks (FILE only)."""
+    import json
+
+    fk = ["fk", "--q", "0", "0", "0", "0", "0", "0"]
+    code, out, _ = run(capsys, *fk, "--json")
+    assert code == 0 and set(json.loads(out)) >= {"position", "quaternion_wxyz"}
+    code, out, _ = run(capsys, *fk, "--json", str(tmp_path / "fk.json"))
+    assert code == 0 and "position [m]" in out and "wrote" in out
+    assert "matrix" in json.loads((tmp_path / "fk.json").read_text())
+    bench = ["bench", "fk", "--n", "5", "--repeats", "1"]
+    code, out, _ = run(capsys, *bench, "--json")
+    assert code == 0 and json.loads(out)["benchmark"] == "fk"
+    code, out, _ = run(capsys, *bench, "--json", str(tmp_path / "b.json"))
+    assert code == 0 and "ratio to baseline" in out
+    assert json.loads((tmp_path / "b.json").read_text())["benchmark"] == "fk"

@@ -19,6 +19,7 @@ from typing import Any, NoReturn
 import numpy as np
 
 from . import ik
+from ._emit import JSON_ARG, JSON_OPTS, emit
 from .cli_pipeline import add_commands
 from .errors import ArmplanError, InvalidArgumentError, JointLimitError, QuaternionError
 from .pose import Pose
@@ -96,12 +97,13 @@ def _fmt_q(q: np.ndarray, degrees: bool, revolute: np.ndarray | None = None) -> 
 
 def cmd_robots(args: argparse.Namespace) -> int:
     robots = available_robots()
-    if args.json:
-        print(json.dumps(robots, indent=2))
-    else:
+
+    def text() -> None:
         width = max(map(len, robots))
         for name, desc in robots.items():
             print(f"{name.ljust(width)}  {desc}")
+
+    emit(args, robots, text)
     return 0
 
 
@@ -117,18 +119,19 @@ def cmd_fk(args: argparse.Namespace) -> int:
     except JointLimitError as exc:
         print(f"armplan: note: {exc}", file=sys.stderr)
     pose = robot.fk(q, frame=args.frame)
-    if args.json:
-        print(json.dumps(_pose_json(pose)))
-        return 0
-    frame = args.frame or robot.ee_frame
-    print(f"{robot.name}: {frame} at q = {_fmt_q(q, args.degrees, robot.revolute)}")
-    print(f"  position [m]            {np.array2string(pose.position, precision=9)}")
-    print(f"  quaternion (w, x, y, z) {np.array2string(pose.quaternion_wxyz, precision=9)}")
-    rpy = np.rad2deg(pose.rpy) if args.degrees else pose.rpy
-    print(
-        f"  rpy [{'deg' if args.degrees else 'rad'}]               "
-        f"{np.array2string(rpy, precision=6)}"
-    )
+
+    def text() -> None:
+        frame = args.frame or robot.ee_frame
+        print(f"{robot.name}: {frame} at q = {_fmt_q(q, args.degrees, robot.revolute)}")
+        print(f"  position [m]            {np.array2string(pose.position, precision=9)}")
+        print(f"  quaternion (w, x, y, z) {np.array2string(pose.quaternion_wxyz, precision=9)}")
+        rpy = np.rad2deg(pose.rpy) if args.degrees else pose.rpy
+        print(
+            f"  rpy [{'deg' if args.degrees else 'rad'}]               "
+            f"{np.array2string(rpy, precision=6)}"
+        )
+
+    emit(args, _pose_json(pose), text)
     return 0
 
 
@@ -153,50 +156,61 @@ def cmd_ik(args: argparse.Namespace) -> int:
         from .plots import save_ik_figure
 
         path = save_ik_figure(robot, result, args.png)
-        if not args.json:
+        if args.json is not True:
             print(f"figure: {path}")
-    if args.json:
+    record = {
+        "status": result.status,
+        "mask": result.mask,
+        "solutions": result.solutions.tolist(),
+        "position_errors": result.position_errors.tolist(),
+        "rotation_errors": result.rotation_errors.tolist(),
+        "time_s": result.stats.time_s,
+        "iterations": result.stats.iterations,
+        "labels": list(result.labels),
+        "families": [
+            {
+                "joints": list(f.joints),
+                "sign": f.sign,
+                "value": None if math.isnan(f.value) else f.value,
+                "description": f.description,
+            }
+            for f in result.families
+        ],
+    }
+
+    def text() -> None:
         print(
-            json.dumps(
-                {
-                    "status": result.status,
-                    "mask": result.mask,
-                    "solutions": result.solutions.tolist(),
-                    "position_errors": result.position_errors.tolist(),
-                    "rotation_errors": result.rotation_errors.tolist(),
-                    "time_s": result.stats.time_s,
-                    "iterations": result.stats.iterations,
-                    "labels": list(result.labels),
-                    "families": [
-                        {
-                            "joints": list(f.joints),
-                            "sign": f.sign,
-                            "value": None if math.isnan(f.value) else f.value,
-                            "description": f.description,
-                        }
-                        for f in result.families
-                    ],
-                }
+            f"{robot.name}: IK ({args.solver}) {result.status}, {len(result)} solution(s), "
+            f"{1e3 * result.stats.time_s:.2f} ms, {result.stats.iterations} iterations"
+        )
+        labels = result.labels or ("",) * len(result)
+        for s, pe, re, label in zip(
+            result.solutions, result.position_errors, result.rotation_errors, labels, strict=True
+        ):
+            print(f"  {_fmt_q(s, args.degrees)}  |dp| {pe:.2e} m  |dR| {re:.2e} rad  {label}")
+        for family in result.families:
+            print(f"  singular family: {family.description}, {len(family.members)} members shown")
+        if not result.success:
+            print(
+                f"  best residual: {result.best_position_error:.3e} m, "
+                f"{result.best_rotation_error:.3e} rad"
             )
-        )
-        return 0 if result.success else 1
-    print(
-        f"{robot.name}: IK ({args.solver}) {result.status}, {len(result)} solution(s), "
-        f"{1e3 * result.stats.time_s:.2f} ms, {result.stats.iterations} iterations"
-    )
-    labels = result.labels or ("",) * len(result)
-    for s, pe, re, label in zip(
-        result.solutions, result.position_errors, result.rotation_errors, labels, strict=True
-    ):
-        print(f"  {_fmt_q(s, args.degrees)}  |dp| {pe:.2e} m  |dR| {re:.2e} rad  {label}")
-    for family in result.families:
-        print(f"  singular family: {family.description}, {len(family.members)} members shown")
-    if not result.success:
-        print(
-            f"  best residual: {result.best_position_error:.3e} m, "
-            f"{result.best_rotation_error:.3e} rad"
-        )
+
+    emit(args, record, text)
     return 0 if result.success else 1
+
+
+def _bench_out(args: argparse.Namespace, record: dict[str, Any], table: str) -> None:
+    """A benchmark's result: the table (and with ``--json FILE`` the record written there,
+    atomically); with ``--json`` alone the record on stdout instead."""
+    from .bench.report import write_json_atomic
+
+    if args.json is True:
+        print(json.dumps(record))
+        return
+    print(table)
+    if isinstance(args.json, str):
+        print(f"wrote {write_json_atomic(args.json, record)}")
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -220,9 +234,7 @@ def _bench(args: argparse.Namespace) -> int:
             ),
             progress=not args.quiet,
         )
-        print(format_cspace_report(record))
-        if args.json:
-            print(f"wrote {report.write_json_atomic(args.json, record)}")
+        _bench_out(args, record, format_cspace_report(record))
         return 130 if record["interrupted"] else 0
     if args.bench == "plan":
         from .bench.plan import PlanBenchConfig, format_plan_report, run_plan_benchmark
@@ -249,23 +261,17 @@ def _bench(args: argparse.Namespace) -> int:
         print(f"wrote {report.write_json_atomic(Path(args.out) / 'summary.json', record)}")
         return 130 if record["interrupted"] else 0
     if args.bench == "pipeline":
-        from ._files import require_writable
         from .bench.pipeline import (
             PipelineBenchConfig,
             format_pipeline_report,
             run_pipeline_benchmark,
         )
 
-        if args.json:
-            require_writable(args.json, "--json")
-
         record = run_pipeline_benchmark(
             PipelineBenchConfig(args.scene, args.n, args.seeds, args.seed, args.planner, args.time),
             progress=not args.quiet,
         )
-        print(format_pipeline_report(record))
-        if args.json:
-            print(f"wrote {report.write_json_atomic(args.json, record)}")
+        _bench_out(args, record, format_pipeline_report(record))
         return 130 if record["interrupted"] else 0
     if args.bench == "collision":
         from .bench.collision import (
@@ -286,9 +292,7 @@ def _bench(args: argparse.Namespace) -> int:
             ),
             progress=not args.quiet,
         )
-        print(format_collision_report(record))
-        if args.json:
-            print(f"wrote {report.write_json_atomic(args.json, record)}")
+        _bench_out(args, record, format_collision_report(record))
         return 130 if record["interrupted"] else 0
     robot = _robot(args)
     if args.bench == "ik" and args.vs:
@@ -303,7 +307,7 @@ def _bench(args: argparse.Namespace) -> int:
         record = run_vs_tracik(
             robot, VsConfig(args.robot, args.n, args.seeds, args.seed), progress=not args.quiet
         )
-        print(format_vs_report(record))
+        _bench_out(args, record, format_vs_report(record))
     elif args.bench == "ik":
         from .bench.ik import IKBenchConfig, format_ik_report, run_ik_benchmark
 
@@ -320,14 +324,12 @@ def _bench(args: argparse.Namespace) -> int:
             ),
             progress=not args.quiet,
         )
-        print(format_ik_report(record))
+        _bench_out(args, record, format_ik_report(record))
     else:
         from .bench.fk import FKBenchConfig, format_fk_report, run_fk_benchmark
 
         record = run_fk_benchmark(robot, FKBenchConfig(args.robot, args.n, args.repeats, args.seed))
-        print(format_fk_report(record))
-    if args.json:
-        print(f"wrote {report.write_json_atomic(args.json, record)}")
+        _bench_out(args, record, format_fk_report(record))
     return 130 if record.get("interrupted") else 0
 
 
@@ -373,9 +375,8 @@ def cmd_cspace(args: argparse.Namespace) -> int:
         save_cspace_figure(
             scene, args.png, args.method, args.resolution, link_radius=args.link_radius
         )
-    if args.json:
-        print(json.dumps(record))
-    else:
+
+    def text() -> None:
         print(
             f"{args.scene}: {result.method} C-space {result.occupied.shape} at "
             f"{args.resolution:g}°, {100 * result.occupied_fraction:.2f} % occupied, "
@@ -386,6 +387,8 @@ def cmd_cspace(args: argparse.Namespace) -> int:
                 f"  IoU with the other method: {record['iou']:.4f} "
                 f"({1e3 * record['other_time_s']:.1f} ms)"
             )
+
+    emit(args, record, text)
     return 0
 
 
@@ -433,7 +436,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
         from .plots.planning import save_plan_figure
 
         figure = save_plan_figure(scene, {result.planner: result}, args.png, start, goal)
-        if not args.json:
+        if args.json is not True:
             print(f"figure: {figure}")
     record = {
         "solved": result.solved,
@@ -452,9 +455,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
     }
     if "stop" in result.exploration:  # a LOS walk: why it ended
         record["los"] = {k: result.exploration[k] for k in ("stop", "reason")}
-    if args.json:
-        print(json.dumps(record))
-    else:
+
+    def text() -> None:
         print(
             f"{args.scene}: {result.planner} {result.status} in {1e3 * result.time_s:.1f} ms, "
             f"{len(result.path)} states, length {result.length:.4f} {_length_unit(scene.robot)}, "
@@ -465,6 +467,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
             print(f"  LOS walk: {record['los']['stop']} ({record['los']['reason']})")
         for q in result.path:
             print(f"  {_fmt_q(q, args.degrees, scene.robot.revolute)}")
+
+    emit(args, record, text)
     return 0 if result.solved else 1
 
 
@@ -549,7 +553,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     s = sub.add_parser("robots", help="list the robots load_robot knows by name")
-    s.add_argument("--json", action="store_true")
+    s.add_argument(*JSON_ARG, **JSON_OPTS)
     s.set_defaults(func=cmd_robots)
 
     s = sub.add_parser("fk", help="forward kinematics of one configuration")
@@ -557,7 +561,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--q", type=float, nargs="+", required=True, help="joint values")
     s.add_argument("--frame", help="frame (default: the end effector)")
     s.add_argument("--degrees", action="store_true", help="angles in and out in degrees")
-    s.add_argument("--json", action="store_true", help="JSON in SI units")
+    s.add_argument(*JSON_ARG, **JSON_OPTS)
     s.set_defaults(func=cmd_fk)
 
     s.add_argument("--srdf", help="SRDF with the robot's disabled collision pairs")
@@ -584,7 +588,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--frame", help="frame the target is for (default: the end effector)")
     s.add_argument("--seed", type=_seed, default=0)
     s.add_argument("--degrees", action="store_true")
-    s.add_argument("--json", action="store_true")
+    s.add_argument(*JSON_ARG, **JSON_OPTS)
     s.add_argument("--png", metavar="FILE", help="save a figure: ghost arms (+ SIR uncertainty)")
     s.set_defaults(func=cmd_ik)
 
@@ -625,14 +629,14 @@ def build_parser() -> argparse.ArgumentParser:
         b.add_argument("--robot", default="irb120")
         b.add_argument("--srdf", help="SRDF with the robot's disabled collision pairs")
         b.add_argument("--seed", type=_seed, default=0)
-        b.add_argument("--json", metavar="FILE", help="write the record here")
+        b.add_argument(*JSON_ARG, **JSON_OPTS)
         b.add_argument("--quiet", action="store_true", help="no progress on stderr")
         b.set_defaults(func=cmd_bench)
     b = bsub.add_parser("cspace", help="analytic vs sampled C-spaces, thick links, check rates")
     b.add_argument("--scene-dir", help="folder of the figure scenes (default examples/scenes)")
     b.add_argument("--repeats", type=_positive, default=5)
     b.add_argument("--resolutions", type=float, nargs="+", default=[1.0, 0.5])
-    b.add_argument("--json", metavar="FILE")
+    b.add_argument(*JSON_ARG, **JSON_OPTS)
     b.add_argument("--quiet", action="store_true", help="no progress on stderr")
     b.set_defaults(func=cmd_bench)
 
@@ -648,7 +652,7 @@ def build_parser() -> argparse.ArgumentParser:
     p_b.add_argument("--planner", default="LOS+RRTConnect")
     p_b.add_argument("--time", type=_positive_float, default=5.0, help="planning time [s]")
     p_b.add_argument("--seed", type=_seed, default=0)
-    p_b.add_argument("--json", metavar="FILE")
+    p_b.add_argument(*JSON_ARG, **JSON_OPTS)
     p_b.add_argument("--quiet", action="store_true", help="no progress on stderr")
     p_b.set_defaults(func=cmd_bench)
     b.add_argument("--scene-dir", help="folder of the scenes (default examples/scenes)")
@@ -662,7 +666,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--repeats", type=_positive, default=3)
     b.add_argument("--threads", type=_positive, default=2)
     b.add_argument("--seed", type=_seed, default=0)
-    b.add_argument("--json", metavar="FILE")
+    b.add_argument(*JSON_ARG, **JSON_OPTS)
     b.add_argument("--quiet", action="store_true", help="no progress on stderr")
     b.set_defaults(func=cmd_bench)
 
@@ -721,7 +725,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.add_argument("--png", metavar="FILE", help="workspace | C-space figure")
     s.add_argument("--npy", metavar="FILE", help="boolean grid [i1, i2]")
-    s.add_argument("--json", action="store_true")
+    s.add_argument(*JSON_ARG, **JSON_OPTS)
     s.set_defaults(func=cmd_cspace)
 
     s = sub.add_parser("plan", help="a collision-free path between two configurations")
@@ -768,7 +772,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="the path on the map (point robot) or the C-space (2R arm), with what the planner "
         "explored (A*'s cells, LOS's sight lines)",
     )
-    s.add_argument("--json", action="store_true")
+    s.add_argument(*JSON_ARG, **JSON_OPTS)
     s.set_defaults(func=cmd_plan)
 
     add_commands(sub, _positive_float, _seed)

@@ -4,13 +4,13 @@ timed trajectory) and ``armplan view`` (the scene, and a pipeline result, in mes
 from __future__ import annotations
 
 import argparse
-import json
 import signal
 import time
 from typing import Any
 
 import numpy as np
 
+from ._emit import JSON_ARG, JSON_OPTS, emit
 from ._files import require_writable
 from .errors import InvalidArgumentError, JointLimitError
 from .pose import Pose
@@ -85,14 +85,15 @@ def cmd_plan_pose(args: argparse.Namespace) -> int:
         time_limit=args.time,
     )
     written = _outputs(args, scene, result)
-    if args.json:
-        record = result.to_json()
-        record["files"] = written
-        print(json.dumps(record))
-    else:
+    record = result.to_json()
+    record["files"] = written
+
+    def text() -> None:
         print(result.summary())
         for path in written:
             print(f"wrote {path}")
+
+    emit(args, record, text)
     return 0 if result.solved else 1
 
 
@@ -201,7 +202,7 @@ def add_commands(sub: Any, positive_float: Any, seed: Any) -> None:
         default=5.0,
         help="planning time [s] (a planner stops when it has a path)",
     )
-    s.add_argument("--json", action="store_true", help="the report as JSON on stdout")
+    s.add_argument(*JSON_ARG, **JSON_OPTS)
     s.add_argument("--html", metavar="FILE", help="write the viewer page (meshcat, offline)")
     s.add_argument("--png", metavar="FILE", help="write the figure (paths, joints over time)")
     s.set_defaults(func=cmd_plan_pose)
