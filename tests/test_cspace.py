@@ -441,8 +441,10 @@ def test_analytic_needs_stick_links():
 
 def test_out_of_plane_geometry_is_seen_alike_by_both_methods():
     """A point 5 m above the arm's plane blocked the analytic C-space only (z was dropped):
-    points, segments and polygons off the plane are sectioned like solids, so the analytic
-    grid matches the sampled reference on each (IoU 1 where nothing meets the plane)."""
+    points, segments and polygons off the plane are sectioned like solids. Where nothing
+    meets the plane both methods' grids are empty; a segment through the plane gives the
+    analytic grid of its crossing point, a prism through it that of its polygon in the plane
+    (and the sampled grids agree with those too)."""
     from armplan.collision.scene import parse_scene
     from armplan.cspace.scene_cspace import build_cspace
 

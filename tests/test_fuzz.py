@@ -64,10 +64,16 @@ def _report() -> Iterator[None]:
             print(f"\nfuzz {entry}: {sum(counts.values())} inputs, {dict(counts)}")
 
 
+class Hang(BaseException):
+    """An input ran too long: a BaseException, so no ``except OSError`` or ``except
+    Exception`` in the code under test can turn it into an ordinary error (TimeoutError is
+    an OSError, which the CLI reports as exit 2)."""
+
+
 @contextmanager
 def _time_limit(seconds: int) -> Iterator[None]:
     def hang(*_: Any) -> None:
-        raise TimeoutError(f"an input ran longer than {seconds} s")
+        raise Hang(f"an input ran longer than {seconds} s")
 
     old = signal.signal(signal.SIGALRM, hang)
     signal.alarm(seconds)

@@ -252,10 +252,19 @@ def test_the_compiled_path_finds_what_the_numpy_path_finds(irb120):
     from armplan.ik.structure import detect_spherical_wrist
 
     wrist = detect_spherical_wrist(irb120, "tool0")
+    from armplan.ik import sir_kernel
+
     poses = _kinds_of_poses(irb120, 100, 22)
     assert len(poses) == 126
+    model = sir_kernel.wrist_model(irb120, wrist, "tool0", 12)
+    tols = np.array([1e-5, 1e-10, 1e-10, 1e-9, 1e-5])
+    answered = 0
     for i, q in enumerate(poses):
         target = irb120.fk(q)
+        direct = sir_kernel.solve_wrist(
+            model, target.rotation, target.position, 0.5, 0.4, 64, tols, 512
+        )
+        answered += direct.count != sir_kernel.DECLINED
         fast = ik.solve(irb120, target, solver="sir", seed=i)
         slow = ik.solve(irb120, target, solver="sir", seed=i, kernel=False)
         assert fast.status == slow.status == "solved"
@@ -270,6 +279,7 @@ def test_the_compiled_path_finds_what_the_numpy_path_finds(irb120):
         assert fast.levels == slow.levels and fast.families == slow.families == ()
         assert fast.stats.fk_evaluations == slow.stats.fk_evaluations, i
         assert np.all(fast.position_errors <= 1e-9) and np.all(fast.rotation_errors <= 1e-9)
+    assert answered >= 100  # the kernel itself answered (random poses), not only the numpy path
 
 
 def test_the_kernel_declines_the_rare_cases_to_the_numpy_path(irb120):

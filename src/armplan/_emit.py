@@ -6,10 +6,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["JSON_ARG", "JSON_OPTS", "emit"]
+__all__ = ["JSON_ARG", "JSON_OPTS", "emit", "json_text"]
 
 JSON_ARG = ("--json",)
 JSON_OPTS: dict[str, Any] = {
@@ -20,14 +21,33 @@ JSON_OPTS: dict[str, Any] = {
 }
 
 
+def _strict(value: Any) -> Any:
+    """``value`` with NaN and infinities as None, numpy scalars as Python ones."""
+    if isinstance(value, dict):
+        return {k: _strict(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_strict(v) for v in value]
+    if hasattr(value, "item") and not isinstance(value, str | bytes):  # numpy scalars
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def json_text(record: Any, indent: int | None = None) -> str:
+    """``record`` as strict JSON: a NaN (no solution, nothing timed) is ``null``, so every
+    JSON parser reads it (``json.dumps`` wrote ``NaN``)."""
+    return json.dumps(_strict(record), indent=indent, allow_nan=False)
+
+
 def emit(args: argparse.Namespace, record: Any, text: Callable[[], None]) -> None:
     """The command's result: ``record`` as JSON on stdout with ``--json``; else ``text()``,
     and with ``--json FILE`` the record written there."""
     if args.json is True:
-        print(json.dumps(record))
+        print(json_text(record))
         return
     text()
     if isinstance(args.json, str):
         from ._files import atomic_write_text
 
-        print(f"wrote {atomic_write_text(args.json, json.dumps(record, indent=2))}")
+        print(f"wrote {atomic_write_text(args.json, json_text(record, indent=2) + chr(10))}")

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import argparse
 import ast
-import json
 import math
 import os
 import sys
@@ -114,7 +113,7 @@ def _robot(args: argparse.Namespace) -> Robot:
 def cmd_fk(args: argparse.Namespace) -> int:
     robot = _robot(args)
     q = _joints(args.q, args.degrees, robot, "--q")
-    try:  # FK takes any configuration; one far outside the limits is worth a note
+    try:  # FK takes any configuration; one outside the limits is worth a note
         robot.require_within_limits(q, "--q", degrees=args.degrees)
     except JointLimitError as exc:
         print(f"armplan: note: {exc}", file=sys.stderr)
@@ -201,16 +200,8 @@ def cmd_ik(args: argparse.Namespace) -> int:
 
 
 def _bench_out(args: argparse.Namespace, record: dict[str, Any], table: str) -> None:
-    """A benchmark's result: the table (and with ``--json FILE`` the record written there,
-    atomically); with ``--json`` alone the record on stdout instead."""
-    from .bench.report import write_json_atomic
-
-    if args.json is True:
-        print(json.dumps(record))
-        return
-    print(table)
-    if isinstance(args.json, str):
-        print(f"wrote {write_json_atomic(args.json, record)}")
+    """A benchmark's result through :func:`~armplan._emit.emit`: its table as the text."""
+    emit(args, record, lambda: print(table))
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -797,7 +788,7 @@ def _outputs_writable(args: argparse.Namespace) -> None:
 
     for dest in OUTPUT_FILES:
         value = getattr(args, dest, None)
-        if isinstance(value, str):  # --json is a flag in some commands
+        if isinstance(value, str):  # --json alone is True (print), not a file
             require_writable(value, f"--{dest}")
 
 

@@ -49,7 +49,8 @@ FIGURE_SCENES = ("point", "segment", "triangle", "rectangle", "nonconvex", "five
 
 def default_scene_dir() -> Path:
     """The shipped scenes (package data: found installed as in a checkout)."""
-    return shipped_folder()
+    folder = shipped_folder()
+    return folder if folder is not None else Path("examples/scenes")
 
 
 @dataclass(frozen=True)

@@ -46,7 +46,7 @@ def run_fk_benchmark(robot: Robot, config: FKBenchConfig) -> dict[str, Any]:
     per = 8 * robot.dof * 2 + 8 * robot.model.nq + 112  # Q, the batch's work, Pinocchio copies
     if config.n > MAX_CONFIGURATIONS:
         raise InvalidArgumentError(
-            f"--n {config.n} configurations need ~{config.n * per / 2**30:.3g} GiB; at most "
+            f"n = {config.n} configurations need ~{config.n * per / 2**30:.3g} GiB; at most "
             f"{MAX_CONFIGURATIONS:,} (~{MAX_CONFIGURATIONS * per / 2**30:.2g} GiB)"
         )
     Q = robot.random_configurations(config.n, config.seed)

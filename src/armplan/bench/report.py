@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import datetime as _dt
-import json
 import os
 import platform
 import signal
@@ -70,10 +69,11 @@ def percentile(values: Sequence[float], q: float) -> float:
 def write_json_atomic(path: str | os.PathLike[str], payload: dict[str, Any]) -> Path:
     """Write ``payload`` as JSON via a temporary file and a rename: never a half-written file."""
 
+    from .._emit import json_text
+
     def write(tmp: str) -> None:
         with open(tmp, "w", encoding="utf-8") as fh:
-            json.dump(payload, fh, indent=2, sort_keys=False)
-            fh.write("\n")
+            fh.write(json_text(payload, indent=2) + "\n")
 
     return atomic_write(path, write, ".json")
 

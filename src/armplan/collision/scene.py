@@ -354,36 +354,45 @@ def parse_scene(data: Any, source: str = "<scene>", folder: Path | None = None) 
     return Scene(robot, world, obstacles, frames, link_radius, source, queries)
 
 
-def shipped_folder() -> Path:
+def shipped_folder() -> Path | None:
     """The folder of the scenes shipped with armplan (package data ``armplan.scenes``;
-    ``examples/scenes`` in a checkout)."""
+    ``examples/scenes`` in a checkout), None where it is not installed (``PYTHONPATH=src``)."""
     from importlib import resources
 
-    return Path(str(resources.files("armplan.scenes")))
-
-
-def shipped_scenes() -> tuple[str, ...]:
-    """The shipped scenes' file names."""
-    return tuple(sorted(p.name for p in shipped_folder().iterdir() if p.suffix in SUFFIXES))
+    try:
+        return Path(str(resources.files("armplan.scenes")))
+    except ModuleNotFoundError:
+        return None
 
 
 SUFFIXES = (".yaml", ".yml", ".json")
 MAX_SCENE_BYTES = 10 * 2**20  # a scene is a few kB: more is not a scene (or /dev/zero)
 
 
-def resolve_scene(path: str | Path) -> Path:
-    """``path`` if it exists; else the shipped scene of that name (``irb120_pick``,
-    ``irb120_pick.yaml`` or ``examples/scenes/irb120_pick.yaml``: the README's commands then
-    work outside a checkout); else ``path`` as given (reading it fails with its name)."""
-    p = Path(path).expanduser()
-    if p.exists():
-        return p
+def shipped_scenes() -> tuple[str, ...]:
+    """The shipped scenes' file names."""
     folder = shipped_folder()
-    for name in (p.name, p.name + ".yaml"):
-        if (folder / name).is_file() and (p.parent == Path() or p.parent.name == "scenes"):
-            return folder / name
-    if p.name == "scenes" and p.parent.name == "examples":
+    if folder is None:
+        return ()
+    return tuple(sorted(p.name for p in folder.iterdir() if p.suffix in SUFFIXES))
+
+
+def resolve_scene(path: str | Path) -> Path:
+    """``path`` if it exists; else, for a bare name (``irb120_pick``, ``point.yaml``) or the
+    README's ``examples/scenes/NAME`` outside a checkout, the shipped scene of that name;
+    else ``path`` as given (reading it then fails naming it). A missing file in any other
+    folder is never replaced by a shipped one."""
+    p = Path(path).expanduser()
+    folder = shipped_folder()
+    if p.exists() or folder is None:
+        return p
+    if p == Path("examples/scenes"):
         return folder
+    if p.parent not in (Path(), Path("examples/scenes")):
+        return p
+    for name in (p.name, *(p.name + suffix for suffix in SUFFIXES)):
+        if (folder / name).is_file():
+            return folder / name
     return p
 
 

@@ -337,6 +337,11 @@ def solve_many(
     entry = _REGISTRY[solver]
     opts = _build_options(solver, entry.options, options)
     task = task_mask(mask)
+    if isinstance(seed, np.random.Generator):
+        raise InvalidArgumentError(
+            "solve_many takes a whole number seed (pose i gets default_rng([seed, i])), "
+            "not a Generator"
+        )
     if seed is not None:
         _generator(seed)  # the same check as solve's
     frame_name = robot.ee_frame if frame is None else frame
@@ -375,7 +380,9 @@ _OPTIONS: dict[tuple, Any] = {}  # built options by (solver, options): frozen, s
 
 def _build_options(solver: str, options_type: type, options: dict[str, Any]) -> Any:
     try:
-        key: tuple | None = (solver, options_type, tuple(sorted(options.items())))
+        # with each value's type: True == 1 == 1.0 would share one cached (checked) result
+        items = tuple(sorted((k, type(v).__name__, v) for k, v in options.items()))
+        key: tuple | None = (solver, options_type, items)
         hash(key)
     except TypeError:  # an unhashable value (a list): built each time
         key = None
@@ -394,22 +401,30 @@ def _new_options(solver: str, options_type: type, options: dict[str, Any]) -> An
         raise InvalidArgumentError(
             f"solver {solver!r} has no option(s) {', '.join(unknown)}; valid: {', '.join(valid)}"
         )
-    hints = typing.get_type_hints(options_type)
-    checked = {name: _typed(solver, name, value, hints[name]) for name, value in options.items()}
+    try:
+        hints = typing.get_type_hints(options_type)
+    except (NameError, TypeError):  # a registered class whose annotations do not resolve
+        return options_type(**options)
+    checked = {
+        name: _typed(solver, name, value, hints.get(name, Any)) for name, value in options.items()
+    }
     return options_type(**checked)
 
 
 def _typed(solver: str, name: str, value: Any, hint: Any) -> Any:
     """``value`` as option ``name``'s declared type (bool, int, float, str, a tuple of ints,
-    or None where the type allows it): the options' own checks then test its range. A
-    string "no" for a bool, 2.5 for an int or "abc" for a float is an error naming the type;
-    0 and 1 count as booleans (``--option kernel=0``)."""
+    or None where the type allows it; other annotations are left to the options' own
+    checks, which also test every range). A string "no" for a bool, 2.5 for an int or "abc"
+    for a float is an error naming the type; 0 and 1 count as booleans."""
     allowed = (
         typing.get_args(hint) if typing.get_origin(hint) in (typing.Union, UnionType) else (hint,)
     )
     if value is None and type(None) in allowed:
         return None
     kinds = [a for a in allowed if a is not type(None)]
+    known = (bool, int, float, str)
+    if any(k not in known and typing.get_origin(k) is not tuple for k in kinds):
+        return value  # an annotation this check does not know
     for kind in kinds:
         boolean = isinstance(value, bool | np.bool_) or (type(value) is int and value in (0, 1))
         if kind is bool and boolean:
@@ -421,7 +436,10 @@ def _typed(solver: str, name: str, value: Any, hint: Any) -> Any:
             and isinstance(value, int | float | np.number)
             and not isinstance(value, bool | np.bool_)
         ):
-            return float(value)
+            try:
+                return float(value)
+            except OverflowError:  # an int beyond float range
+                break
         if kind is str and isinstance(value, str):
             return value
         if typing.get_origin(kind) is tuple and isinstance(value, tuple | list):

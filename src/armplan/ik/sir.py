@@ -12,9 +12,10 @@ Levenberg–Marquardt (:mod:`armplan.ik.refine`) to 1e-10 m / 1e-10 rad. Attempt
 method, uniform random particles over the whole joint space, is kept as ``mode="uniform"``
 for comparison.
 
-A candidate becomes a solution only if Pinocchio FK reproduces the target within
-``verify_tol`` inside the joint limits; duplicates are merged (angles compared modulo 2π on
-joints whose range exceeds 2π), then every in-limit 2π copy is listed. With no admissible
+A candidate becomes a solution only if FK reproduces the target within ``verify_tol`` inside
+the joint limits (Pinocchio's on the numpy path, the same chain compiled on the kernel's);
+duplicates are merged (angles compared modulo 2π on joints whose range exceeds 2π), then
+every in-limit 2π copy is listed. With no admissible
 candidate the status is ``"unreachable"`` with the best residual. Singular poses whose
 solution set is a continuous family are reported in ``families`` (:mod:`armplan.ik.families`);
 for a spherical wrist the closed form's rule decides which (δ <= 1e-10 rad).
@@ -45,6 +46,7 @@ from .wrist import FAMILY_TOL, singular_distance
 __all__ = ["SIROptions", "solve_sir", "solve_sir_many"]
 
 MODES = ("grid", "uniform")
+BATCH = 2048  # poses per kernel call in solve_many (~4.6 kB of output arrays each)
 APPROXIMATE_MERGE_RAD = 0.15  # unrefined estimates closer than this are one (about a cell)
 STRUCTURES = ("auto", "wrist", "generic")
 _WRISTS: weakref.WeakKeyDictionary[Robot, dict[str, SphericalWrist | None]] = (
@@ -76,7 +78,7 @@ class SIROptions:
         refine: refine candidates to the tolerances; off returns the filter's own estimates
             (cell centres, merged within 0.15 rad) with status "approximate".
         position_tol [m], rotation_tol [rad]: refinement tolerances.
-        verify_tol: admissibility bound on the Pinocchio FK residual [m and rad].
+        verify_tol: admissibility bound on the FK residual [m and rad].
         duplicate_tol: two solutions closer than this in every joint [rad] are one (the
             lower-residual one is kept). Near an elbow singularity the tolerance ball of a
             solution is ~1e-5 rad wide (the residual grows quadratically there), so a tighter
@@ -299,7 +301,12 @@ def _kernel_results(
     )
     R = np.array([p.target.rotation for p in problems])
     P = np.array([p.target.position for p in problems])
-    solved = solve_wrist_many(model, R, P, u, opts.kappa, opts.draws[0], tols, opts.max_candidates)
+    solved = []
+    for start in range(0, len(problems), BATCH):  # bounded memory, and Ctrl-C between chunks
+        part = slice(start, start + BATCH)
+        solved += solve_wrist_many(
+            model, R[part], P[part], u[part], opts.kappa, opts.draws[0], tols, opts.max_candidates
+        )
     results: list[IKResult | None] = []
     for problem, state, answer in zip(problems, states, solved, strict=True):
         if answer.count == DECLINED:

@@ -199,16 +199,18 @@ def solve_wrist_many(
     pos, rot = np.zeros((n, CAPACITY)), np.zeros((n, CAPACITY))
     labels = np.zeros((n, CAPACITY), dtype=np.int64)
     stats = np.zeros((n, 4), dtype=np.int64)
-    R = np.ascontiguousarray(R, dtype=np.float64)
-    p = np.ascontiguousarray(p, dtype=np.float64)
-    u = np.asarray(u, dtype=np.float64)
-    tols = np.asarray(tols, dtype=np.float64)
+    # fresh writable copies: a read-only array (a Pose's frozen rotation) is another numba
+    # type, and each type is another ~35 s compile
+    R = np.array(R, dtype=np.float64, order="C")
+    p = np.array(p, dtype=np.float64, order="C")
+    u = np.array(u, dtype=np.float64)
+    tols = np.array(tols, dtype=np.float64)
 
     def run(start: int, stop: int) -> None:
         _poses(model.arrays, R, p, u, float(kappa), int(draws), tols, int(max_candidates),
                Q, pos, rot, labels, stats, start, stop)  # fmt: skip
 
-    workers = min(_cores(), -(-n // MIN_CHUNK))
+    workers = max(1, min(_cores(), n // MIN_CHUNK))
     if workers <= 1:
         run(0, n)
     else:  # the kernel releases the GIL: one chunk of poses per core
@@ -327,7 +329,7 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
         return  # no cell alive: the unreachable result
     counts = np.zeros(n_grid, dtype=np.int64)
     for r in range(draws):
-        position = 0.0 + total * ((u + r) / draws)
+        position = total * ((u + r) / draws)
         counts[min(np.searchsorted(cum, position, side="right"), n_grid - 1)] += 1
     alive = np.flatnonzero(counts > 0)
     stats[1] = len(alive)

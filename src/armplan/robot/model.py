@@ -219,7 +219,7 @@ class Robot:
             )
             hint = ""
             if self.revolute[i] and not degrees and abs(arr[i]) > 2 * np.pi:
-                hint = " (degrees? say so: --degrees on the command line, degrees: true in a scene)"
+                hint = " (in degrees? it is read in radians)"
             raise JointLimitError(
                 f"{name}[{i}] ({self.joint_names[i]}) = {arr[i] * scale:.6g} {unit} is outside "
                 f"its limits [{self.lower[i] * scale:.6g}, {self.upper[i] * scale:.6g}] {unit}"
