@@ -3,6 +3,7 @@ never sees a half-written file, and an interrupted write leaves nothing behind."
 
 from __future__ import annotations
 
+import errno
 import os
 import tempfile
 from collections.abc import Callable
@@ -23,7 +24,7 @@ def atomic_write(
     target = Path(path)
     if target.exists() and not target.is_file():
         if target.is_dir():
-            raise IsADirectoryError(21, "is a folder; give a file name", str(target))
+            raise IsADirectoryError(errno.EISDIR, "is a folder; give a file name", str(target))
         try:
             write(str(target))
         except OSError as exc:  # named by the file (a full device says only ENOSPC)

@@ -98,6 +98,7 @@ def plane_section(obstacle: Box | ConvexMesh, T: Pose) -> NDArray[np.float64] | 
 
 
 IN_PLANE = 1e-12  # [m] a point this close to z = 0 lies in the arm's plane
+PARALLEL_TOL = 1e-9  # a prism whose axis is this close to z (1 − |cos|) is parallel to it
 
 
 def _segment_section(P: NDArray[np.float64]) -> NDArray[np.float64] | Edges:
@@ -120,7 +121,7 @@ def _prism_section(polygon: Polygon, T: Pose) -> Edges:
     A tilted prism's section is refused (it may fall apart into pieces): the sampled method
     takes it."""
     normal = T.rotation[:, 2]
-    if abs(abs(float(normal[2])) - 1.0) > 1e-9:
+    if abs(abs(float(normal[2])) - 1.0) > PARALLEL_TOL:
         raise InvalidArgumentError(
             f"polygon {polygon.name!r} is tilted against the arm's plane: the analytic C-space "
             "takes polygons parallel to it (use the sampled method)"

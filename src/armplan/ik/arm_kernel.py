@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..robot.model import Robot
-from .chain_kernel import _advance, frame_chain, walk
+from .chain_kernel import _advance, frame_chain, walk, walk_arrays
 from .lm import LM
 from .structure import SphericalWrist
 
@@ -60,15 +60,7 @@ class ArmChain:
     @property
     def arrays(self) -> tuple[NDArray, ...]:
         """The arrays as the kernels take them (:func:`residual`'s ``chain``)."""
-        return (
-            self.rotations,
-            self.translations,
-            self.axes,
-            self.columns,
-            self.frame_rotation,
-            self.frame_translation,
-            self.point,
-        )
+        return (*walk_arrays(self), self.point)
 
 
 _CHAINS: weakref.WeakKeyDictionary[Robot, ArmChain] = weakref.WeakKeyDictionary()
@@ -99,14 +91,8 @@ def arm_newton(
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Newton from each row of ``X`` (c, 3) to joints placing the wrist centre at ``goal``,
     each step clipped into [lo, hi]: the rows and their residual norms [m]."""
-    return _newton_kernel(
-        chain.rotations,
-        chain.translations,
-        chain.axes,
-        chain.columns,
-        chain.frame_rotation,
-        chain.frame_translation,
-        chain.point,
+    return _newton_kernel(  # type: ignore[call-arg]  # the stub knows no *args
+        *chain.arrays,
         np.asarray(goal, dtype=np.float64),
         np.array(X, dtype=np.float64),
         np.asarray(lo, dtype=np.float64),

@@ -17,7 +17,25 @@ from ..angles import wrap_angle
 from ..robot.model import Robot
 from .structure import SphericalWrist
 
-__all__ = ["branch_labels"]
+__all__ = ["LABELS", "SINGULAR_WRIST", "branch_labels", "joint_1_frame"]
+
+SINGULAR_WRIST = 1e-9  # [rad] |θ5| below this: the wrist label "singular"
+# every label, in the order of the compiled path's codes: shoulder * 6 + elbow * 3 + wrist
+LABELS = tuple(
+    f"{s}/{e}/{w}"
+    for s in ("front", "back")
+    for e in ("up", "down")
+    for w in ("noflip", "flip", "singular")
+)
+
+
+def joint_1_frame(robot: Robot) -> int:
+    """The Pinocchio frame of joint 1 (its x axis names the shoulder's side)."""
+    return next(
+        i
+        for i, f in enumerate(robot.model.frames)
+        if f.type == pin.FrameType.JOINT and f.parentJoint == robot.chain.joints[0].index
+    )
 
 
 def branch_labels(robot: Robot, wrist: SphericalWrist, Q: NDArray[np.float64]) -> tuple[str, ...]:
@@ -27,17 +45,12 @@ def branch_labels(robot: Robot, wrist: SphericalWrist, Q: NDArray[np.float64]) -
     b, axes = robot.chain.frame_batch_axes(Q, wrist.wrist_frame, 3)
     W = b.position + b.rotation @ wrist.point_in_wrist_frame
     (_, _), (y2, S), (_, E) = axes
-    first = next(
-        i
-        for i, f in enumerate(robot.model.frames)
-        if f.type == pin.FrameType.JOINT and f.parentJoint == robot.chain.joints[0].index
-    )
-    x1 = robot.chain.frame_batch(Q, first).rotation[:, :, 0]
+    x1 = robot.chain.frame_batch(Q, joint_1_frame(robot)).rotation[:, :, 0]
     front = np.einsum("ni,ni->n", W - S, x1) >= 0
     up = np.einsum("ni,ni->n", np.cross(E - S, W - S), y2) >= 0
     t5 = wrap_angle(Q[:, 4])
     labels = []
     for f, u, t in zip(front, up, t5, strict=True):
-        wrist_name = "singular" if abs(t) < 1e-9 else ("noflip" if t > 0 else "flip")
+        wrist_name = "singular" if abs(t) < SINGULAR_WRIST else ("noflip" if t > 0 else "flip")
         labels.append(f"{'front' if f else 'back'}/{'up' if u else 'down'}/{wrist_name}")
     return tuple(labels)

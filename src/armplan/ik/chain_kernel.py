@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import weakref
 from dataclasses import dataclass
+from typing import Any
 
 import numba
 import numpy as np
@@ -13,7 +14,7 @@ from numpy.typing import NDArray
 
 from ..robot.model import Robot
 
-__all__ = ["FrameChain", "frame_chain", "frame_pose", "walk"]
+__all__ = ["FrameChain", "frame_chain", "frame_pose", "walk", "walk_arrays"]
 
 
 @dataclass(frozen=True)
@@ -27,6 +28,23 @@ class FrameChain:
     columns: NDArray[np.int64]
     frame_rotation: NDArray[np.float64]
     frame_translation: NDArray[np.float64]
+
+    @property
+    def arrays(self) -> tuple[NDArray, ...]:
+        """The arrays in :func:`walk`'s order (the kernels take them as a tuple)."""
+        return walk_arrays(self)
+
+
+def walk_arrays(chain: FrameChain | Any) -> tuple[NDArray, ...]:
+    """A chain's arrays in :func:`walk`'s order, of any object with those six fields."""
+    return (
+        chain.rotations,
+        chain.translations,
+        chain.axes,
+        chain.columns,
+        chain.frame_rotation,
+        chain.frame_translation,
+    )
 
 
 _CHAINS: weakref.WeakKeyDictionary[Robot, dict[int, FrameChain]] = weakref.WeakKeyDictionary()

@@ -44,6 +44,9 @@ __all__ = [
 ]
 
 RESAMPLING_SCHEMES = ("systematic", "multinomial")
+MARGIN = 1.5  # normalised error above which a cell is taken to be empty (see the module doc)
+TOUCHING = 1.0001  # cells whose centres are this many widths apart, or closer, touch
+BOUND_FLOOR = 1e-300  # an error bound of 0 (a particle on a singular set) divides as this
 
 ErrorFn = Callable[
     [NDArray[np.float64], NDArray[np.intp], NDArray[np.float64], int],
@@ -139,7 +142,7 @@ def grid_filter(
     rng: np.random.Generator,
     resampling: str = "systematic",
     draws: Sequence[int] | None = None,
-    margin: float = 1.5,
+    margin: float = MARGIN,
 ) -> FilterOutput:
     """Run the hierarchical filter (see the module doc).
 
@@ -175,7 +178,7 @@ def grid_filter(
         i_best = int(np.argmin(total))
         if total[i_best] < best_error:
             best, best_error = centres[i_best].copy(), float(total[i_best])
-        ratio = errors / np.maximum(bounds, 1e-300)
+        ratio = errors / np.maximum(bounds, BOUND_FLOOR)
         feasible = np.all(ratio <= margin, axis=1)
         logw = -0.5 * np.sum((ratio / kappa) ** 2, axis=1)
         weights = np.where(feasible, np.exp(logw), 0.0)
@@ -221,7 +224,7 @@ def cluster_estimates(
     mean of the centres of the cells touching it (the SIR estimate of the solution in that
     neighbourhood; the representative's own centre when no weights are given)."""
     order = np.argsort(score, kind="stable")
-    step = 2.0 * half_widths * 1.0001
+    step = 2.0 * half_widths * TOUCHING
     suppressed = np.zeros(len(centres), dtype=bool)
     reps: list[int] = []
     estimates: list[NDArray[np.float64]] = []

@@ -43,18 +43,13 @@ def opw_kernel(
     assert robot.opw is not None and bool(robot.revolute.all())
     o = robot.opw
     chain = frame_chain(robot, robot.frame_id("tool0"))
-    Q, pos, rot, n = _solve(
+    Q, pos, rot, n = _solve(  # type: ignore[call-arg]  # the stub knows no *args
         np.array([o.a1, o.a2, o.b, o.c1, o.c2, o.c3, o.c4]),
         np.array(o.offsets, dtype=np.float64),
         np.array(o.signs, dtype=np.float64),
         np.ascontiguousarray(target.rotation),
         np.ascontiguousarray(target.position),
-        chain.rotations,
-        chain.translations,
-        chain.axes,
-        chain.columns,
-        chain.frame_rotation,
-        chain.frame_translation,
+        *chain.arrays,
         robot.lower,
         robot.upper,
         float(singular_tol),

@@ -32,12 +32,12 @@ from ..errors import InvalidArgumentError
 from ..robot.model import Robot
 from .arm_kernel import ROUNDING
 from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
-from .branches import branch_labels
+from .branches import LABELS, branch_labels
 from .families import find_families, shoulder_families
 from .grid_filter import RESAMPLING_SCHEMES, LevelStats
 from .mask import mask_name
 from .refine import RefineResult, pose_errors_batch, refine_batch
-from .sir_kernel import DECLINED, LABELS, WristSolve, solve_wrist_many, wrist_model
+from .sir_kernel import DECLINED, WristModel, WristSolve, solve_wrist_many, wrist_model
 from .sir_search import Candidates, generic_search, uniform_search, wrist_search
 from .solutions import canonical, expand_periodic, merge_duplicates
 from .structure import SphericalWrist, detect_spherical_wrist
@@ -317,7 +317,8 @@ def _kernel_results(
     return results
 
 
-def _kernel_result(problem: IKProblem, model, answer: WristSolve) -> IKResult:
+def _kernel_result(problem: IKProblem, model: WristModel, answer: WristSolve) -> IKResult:
+    """The IKResult of the kernel's answer, with the numpy path's level statistics."""
     n = model.divisions
     level = LevelStats(
         0, n, n**3, answer.alive, answer.alive * model.cell_volume / model.total_volume

@@ -36,36 +36,31 @@ from numpy.typing import NDArray
 
 from ..robot.model import Robot
 from .arm_kernel import arm_chain, newton_row, residual, scratch
+from .branches import SINGULAR_WRIST, joint_1_frame
 from .chain_kernel import frame_chain, frame_pose, walk
 from .families import SHOULDER_TOL
-from .grid_filter import level_grid
+from .grid_filter import BOUND_FLOOR, MARGIN, TOUCHING, level_grid
 from .sir_search import (
     ARM_TOL,
     FOLD_PROBE,
     NEAR_SINGULAR,
+    NEWTON_EVALUATIONS,
+    OCTANT,
     PARTNER_STEPS,
-    _arm_window,
-    _axis_1,
+    arm_window,
+    axis_1,
     level0_points,
 )
 from .solutions import periodic_mask, search_bounds
-from .solutions_kernel import merge_flags, periodic_rows, pose_error
+from .solutions_kernel import canonical_rows, merge_flags, periodic_rows, pose_error, wrap
 from .structure import SphericalWrist
-from .wrist import FAMILY_TOL, _perpendicular
+from .wrist import FAMILY_TOL, REACH_TOL, perpendicular
 
-__all__ = ["DECLINED", "LABELS", "WristModel", "solve_wrist", "solve_wrist_many", "wrist_model"]
+__all__ = ["DECLINED", "WristModel", "WristSolve", "solve_wrist", "solve_wrist_many", "wrist_model"]
 
 DECLINED = -1  # the kernel's answer where the numpy path must run
 CAPACITY = 64  # solutions per pose the kernel returns at most (else it declines)
 MIN_CHUNK = 32  # poses per thread at least: fewer are not worth a thread's start
-# label codes: shoulder (front 0, back 1) * 6 + elbow (up 0, down 1) * 3 + wrist (0, 1, 2)
-LABELS = tuple(
-    f"{s}/{e}/{w}"
-    for s in ("front", "back")
-    for e in ("up", "down")
-    for w in ("noflip", "flip", "singular")
-)
-MARGIN = 1.5  # grid_filter's default: normalised error above which a cell is empty
 _STEPS = np.array(PARTNER_STEPS + tuple(-s for s in PARTNER_STEPS))  # both ways, in order
 
 
@@ -96,20 +91,20 @@ def wrist_model(robot: Robot, wrist: SphericalWrist, frame: str, divisions: int)
         lo, hi = search_bounds(robot)
         grid, half = level_grid(lo[:3], hi[:3], divisions)
         points, levers = level0_points(robot, wrist, grid)
-        window_lo, window_hi = _arm_window(robot)
-        axis, origin = _axis_1(robot, wrist)
+        window_lo, window_hi = arm_window(robot)
+        axis, origin = axis_1(robot, wrist)
         tool = frame_chain(robot, robot.frame_id(frame))
-        first = frame_chain(robot, _joint_1_frame(robot))
+        first = frame_chain(robot, joint_1_frame(robot))
         arrays = (
             grid,
             points,
             levers @ half,
             arm_chain(robot, wrist).arrays,
-            _chain_arrays(tool),
-            _chain_arrays(first),
+            tool.arrays,
+            first.arrays,
             np.ascontiguousarray(wrist.axes, dtype=np.float64),
             np.ascontiguousarray(wrist.rest, dtype=np.float64),
-            _perpendicular(wrist.axes[2]),
+            perpendicular(wrist.axes[2]),
             np.asarray(wrist.point_in_tool, dtype=np.float64),
             robot.lower.copy(),
             robot.upper.copy(),
@@ -125,28 +120,6 @@ def wrist_model(robot: Robot, wrist: SphericalWrist, frame: str, divisions: int)
             arrays, float(np.prod(2.0 * half)), float(np.prod(hi[:3] - lo[:3])), divisions
         )
     return models[key]
-
-
-def _chain_arrays(chain) -> tuple:
-    return (
-        chain.rotations,
-        chain.translations,
-        chain.axes,
-        chain.columns,
-        chain.frame_rotation,
-        chain.frame_translation,
-    )
-
-
-def _joint_1_frame(robot: Robot) -> int:
-    """The Pinocchio frame of joint 1 (its x axis names the shoulder's side)."""
-    import pinocchio as pin
-
-    return next(
-        i
-        for i, f in enumerate(robot.model.frames)
-        if f.type == pin.FrameType.JOINT and f.parentJoint == robot.chain.joints[0].index
-    )
 
 
 @dataclass(frozen=True)
@@ -321,7 +294,7 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
     weights = np.empty(n_grid)
     for i in range(n_grid):
         d0, d1, d2 = points[i, 0] - goal[0], points[i, 1] - goal[1], points[i, 2] - goal[2]
-        ratio = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) / max(bounds[i], 1e-300)
+        ratio = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) / max(bounds[i], BOUND_FLOOR)
         weights[i] = math.exp(-0.5 * (ratio / kappa) ** 2) if ratio <= MARGIN else 0.0
     cum = np.cumsum(weights)
     total = cum[n_grid - 1]
@@ -338,7 +311,7 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
     w = weights[alive]
     centres = grid[alive]
     order = np.argsort(-w, kind="mergesort")
-    step = 2.0 * half * 1.0001
+    step = 2.0 * half * TOUCHING
     suppressed = np.zeros(len(alive), dtype=np.bool_)
     starts = np.empty((len(alive), 3))
     n_starts = 0
@@ -371,9 +344,9 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
                 explained = True
                 break
         if not explained:
-            for s0 in (-0.25, 0.25):
-                for s1 in (-0.25, 0.25):
-                    for s2 in (-0.25, 0.25):
+            for s0 in (-OCTANT, OCTANT):
+                for s1 in (-OCTANT, OCTANT):
+                    for s2 in (-OCTANT, OCTANT):
                         failed[n_failed, 0] = starts[i, 0] + s0 * cell[0]
                         failed[n_failed, 1] = starts[i, 1] + s1 * cell[1]
                         failed[n_failed, 2] = starts[i, 2] + s2 * cell[2]
@@ -383,7 +356,7 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
         more_res = _newton_all(arm, goal, more, lo, hi)
         X = np.concatenate((X, more))
         res = np.concatenate((res, more_res))
-    evaluations = n_grid + 10 * len(X)
+    evaluations = n_grid + NEWTON_EVALUATIONS * len(X)
     good = res < ARM_TOL
     X, res = X[good], res[good]
     keep = merge_flags(X, len(X), res, merge, 3)
@@ -392,12 +365,7 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
         return  # the unreachable result
     X, res = _partners(arm, goal, X, res, lo, hi)
     # one row per arm solution, compared modulo 2π on periodic joints
-    wrapped = X.copy()
-    for j in range(3):
-        if periodic[j]:
-            for r in range(len(X)):
-                wrapped[r, j] = (X[r, j] + math.pi) % (2.0 * math.pi) - math.pi
-    X = X[merge_flags(wrapped, len(X), res, merge, 3)]
+    X = X[merge_flags(canonical_rows(X, periodic), len(X), res, merge, 3)]
     # the wrist in closed form for each arm solution
     candidates, singular = _wrists(arm, wrist_axes, rest, perp, R_t, X)
     if singular or len(candidates) > max_candidates:
@@ -416,12 +384,7 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
         converged[i] = errors[i, 0] <= position_tol and errors[i, 1] <= rotation_tol
     C = candidates[converged]
     score = errors[converged, 0] + errors[converged, 1]
-    wrapped = C.copy()
-    for j in range(6):
-        if periodic[j]:
-            for r in range(len(C)):
-                wrapped[r, j] = (C[r, j] + math.pi) % (2.0 * math.pi) - math.pi
-    C = C[merge_flags(wrapped, len(C), score, duplicate_tol, 6)]
+    C = C[merge_flags(canonical_rows(C, periodic), len(C), score, duplicate_tol, 6)]
     copies, _ = periodic_rows(C, len(C), lower, upper)
     count = 0
     a4, a5, a6 = wrist_axes[0], wrist_axes[1], wrist_axes[2]
@@ -509,7 +472,7 @@ def _wrists(arm, wrist_axes, rest, perp, R_t, X):
             return np.empty((0, 6)), True
         gap = a4 - d
         numerator = sine_sq - (c - y) ** 2 - c * y * (gap @ gap)
-        reach[i] = numerator >= -1e-12
+        reach[i] = numerator >= -REACH_TOL
         gammas[i] = math.sqrt(max(numerator, 0.0)) / (1.0 - c * c)
         Ms[i], ds[i] = M, d
     rows = np.empty((2 * n_x, 6))
@@ -547,6 +510,6 @@ def _label(arm, first, q):
     side = (W[0] - S[0]) * R[0, 0] + (W[1] - S[1]) * R[1, 0] + (W[2] - S[2]) * R[2, 0]
     back = 0 if side >= 0 else 1
     down = 0 if _cross(E - S, W - S) @ y2 >= 0 else 1
-    t5 = (q[4] + math.pi) % (2.0 * math.pi) - math.pi
-    wrist = 2 if abs(t5) < 1e-9 else (0 if t5 > 0 else 1)
+    t5 = wrap(q[4])
+    wrist = 2 if abs(t5) < SINGULAR_WRIST else (0 if t5 > 0 else 1)
     return back * 6 + down * 3 + wrist

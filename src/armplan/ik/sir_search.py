@@ -27,7 +27,18 @@ from .solutions import canonical, merge_duplicates, search_bounds
 from .structure import SphericalWrist
 from .wrist import wrist_solutions
 
-__all__ = ["Candidates", "generic_search", "uniform_search", "wrist_search"]
+__all__ = [
+    "ARM_TOL",
+    "NEWTON_EVALUATIONS",
+    "OCTANT",
+    "Candidates",
+    "arm_window",
+    "axis_1",
+    "generic_search",
+    "level0_points",
+    "uniform_search",
+    "wrist_search",
+]
 
 
 @dataclass(frozen=True)
@@ -67,7 +78,7 @@ def _refine_point(
     (:func:`armplan.ik.lm.minimise` with ``gauss_newton=True``), to rounding
     (:data:`~armplan.ik.arm_kernel.ROUNDING`): by the compiled :mod:`armplan.ik.arm_kernel`
     or, without ``kernel``, in numpy."""
-    lo, hi = _arm_window(robot)
+    lo, hi = arm_window(robot)
     if kernel:
         return arm_newton(arm_chain(robot, wrist), target_point, Q3, lo, hi)
     result = minimise(
@@ -84,7 +95,7 @@ def _refine_point(
 LIMIT_SLACK = LM.max_step  # [rad] Newton may step this far beyond a limit (limits apply after)
 
 
-def _arm_window(robot: Robot) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+def arm_window(robot: Robot) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Where the arm's Newton steps may go: the limits of joints 1–3 widened by
     :data:`LIMIT_SLACK`. Clipped at the limits themselves, a row heading for a solution
     3e-4 rad inside a limit overshot, was pinned there and stalled (the solution was lost);
@@ -173,12 +184,16 @@ def _explained(
     return np.all(near, axis=2).any(axis=1)
 
 
+OCTANT = 0.25  # [cells] an octant's centre from its cell's centre, per joint
+NEWTON_EVALUATIONS = 10  # FK evaluations counted per Newton row (statistics only)
+
+
 def _octants(X: NDArray[np.float64], cell: NDArray[np.float64]) -> NDArray[np.float64]:
     """The centres (8c, 3) of the octants of the cells (size ``cell``) centred on the rows of
     ``X``: where Newton from a cell's estimate fails, or leaves the cell for a solution
     elsewhere, the cell may still hold a solution in a corner (by a joint limit, or next to
     another solution); a start within a quarter cell of it converges."""
-    signs = np.array(np.meshgrid(*[(-0.25, 0.25)] * 3, indexing="ij")).reshape(3, -1).T
+    signs = np.array(np.meshgrid(*[(-OCTANT, OCTANT)] * 3, indexing="ij")).reshape(3, -1).T
     return (X[:, None, :] + signs[None, :, :] * cell).reshape(-1, 3)
 
 
@@ -244,7 +259,7 @@ def wrist_search(
             seeds = _octants(failed, cell)
             more, more_residual = _refine_point(robot, wrist, goal, seeds, kernel)
             Q3, residual = np.concatenate([Q3, more]), np.concatenate([residual, more_residual])
-        evaluations += 10 * len(Q3)
+        evaluations += NEWTON_EVALUATIONS * len(Q3)
         if np.any(residual < np.inf):
             best[:3] = Q3[int(np.argmin(residual))]
         Q3, residual = Q3[residual < ARM_TOL], residual[residual < ARM_TOL]
@@ -297,7 +312,7 @@ def level0_points(
     return _cached(robot, ("arm", len(grid)), lambda: _arm_points(robot, wrist, grid))
 
 
-def _axis_1(robot: Robot, wrist: SphericalWrist) -> tuple[NDArray[np.float64], NDArray]:
+def axis_1(robot: Robot, wrist: SphericalWrist) -> tuple[NDArray[np.float64], NDArray]:
     """Axis 1's unit direction and a point on it (cached)."""
 
     def line() -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -310,7 +325,7 @@ def _axis_1(robot: Robot, wrist: SphericalWrist) -> tuple[NDArray[np.float64], N
 
 def _on_axis_1(robot: Robot, wrist: SphericalWrist, point: NDArray[np.float64]) -> bool:
     """Whether ``point`` (the wrist centre's target) lies within SHOULDER_TOL [m] of axis 1."""
-    axis, origin = _axis_1(robot, wrist)
+    axis, origin = axis_1(robot, wrist)
     return bool(np.linalg.norm(_cross_rows((point - origin)[None], axis[None])) <= SHOULDER_TOL)
 
 

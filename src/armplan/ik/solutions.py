@@ -69,8 +69,11 @@ def merge_duplicates(
     return np.array(sorted(kept), dtype=np.intp)
 
 
+COPY_TOL = 1e-12  # [rad] a copy this far outside a limit is clamped in, not dropped
+
+
 def expand_periodic(
-    robot: Robot, Q: NDArray[np.float64], tol: float = 1e-12
+    robot: Robot, Q: NDArray[np.float64], tol: float = COPY_TOL
 ) -> NDArray[np.float64]:
     """Every in-limit 2π copy (k', dof) of the solutions ``Q`` (k, dof).
 
@@ -83,7 +86,7 @@ def expand_periodic(
 
 
 def periodic_copies(
-    robot: Robot, Q: NDArray[np.float64], tol: float = 1e-12
+    robot: Robot, Q: NDArray[np.float64], tol: float = COPY_TOL
 ) -> tuple[NDArray[np.float64], NDArray[np.intp]]:
     """:func:`expand_periodic`'s copies and the row of ``Q`` each came from (k',), in the
     same order (per row, the copies of earlier joints vary slowest), one joint at a time

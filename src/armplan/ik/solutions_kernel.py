@@ -10,10 +10,28 @@ import math
 import numba
 import numpy as np
 
-__all__ = ["merge_flags", "periodic_rows", "pose_error"]
+from ..angles import TWO_PI
+from .solutions import COPY_TOL
 
-TWO_PI = 2.0 * math.pi
-COPY_TOL = 1e-12  # [rad] a copy this far outside a limit is clamped in, as expand_periodic does
+__all__ = ["canonical_rows", "merge_flags", "periodic_rows", "pose_error", "wrap"]
+
+
+@numba.njit(cache=True, nogil=True)
+def wrap(angle):
+    """:func:`armplan.angles.wrap_angle` of one angle: into [-π, π)."""
+    return (angle + math.pi) % TWO_PI - math.pi
+
+
+@numba.njit(cache=True, nogil=True)
+def canonical_rows(Q, periodic):
+    """:func:`armplan.ik.solutions.canonical`: a copy of the rows ``Q`` with the ``periodic``
+    columns wrapped into [-π, π) (the first ``Q.shape[1]`` entries of ``periodic``)."""
+    out = Q.copy()
+    for j in range(Q.shape[1]):
+        if periodic[j]:
+            for r in range(len(Q)):
+                out[r, j] = wrap(Q[r, j])
+    return out
 
 
 @numba.njit(cache=True, nogil=True)
@@ -57,7 +75,7 @@ def periodic_rows(Q, count, lower, upper):
             lo_f, hi_f = max(lo, -1e3), min(hi, 1e3)  # unbounded: one turn around 0
             if not np.isfinite(lower[j]):
                 lo_f, hi_f = -math.pi, math.pi - 1e-15
-            wrapped[j] = (Q[i, j] + math.pi) % TWO_PI - math.pi
+            wrapped[j] = wrap(Q[i, j])
             first[j] = math.ceil((lo_f - wrapped[j]) / TWO_PI)
             last[j] = math.floor((hi_f - wrapped[j]) / TWO_PI)
             if last[j] < first[j]:

@@ -35,6 +35,7 @@ from .structure import SphericalWrist
 __all__ = ["FAMILY_TOL", "singular_distance", "wrist_solutions"]
 
 FAMILY_TOL = 1e-10  # [rad] at or below this distance from the singular set, a family
+REACH_TOL = 1e-12  # subproblem 2's discriminant above -this: the cones meet (rounding)
 
 
 def wrist_solutions(
@@ -61,7 +62,7 @@ def wrist_solutions(
     sine_sq = np.einsum("ij,ij->i", cross, cross)
     gap_sq = np.einsum("ij,ij->i", a4 - d, a4 - d)
     numerator = sine_sq - (c - y) ** 2 - c * y * gap_sq
-    reach = (numerator >= -1e-12) | singular
+    reach = (numerator >= -REACH_TOL) | singular
     gamma = np.sqrt(np.clip(numerator, 0.0, None)) / (1.0 - c * c)
     gamma[singular] = 0.0
     rows, signs = [], []
@@ -76,7 +77,7 @@ def wrist_solutions(
     theta4 = np.where(singular[row], 0.0, _about(a4, z, d[row]))
     R45 = _rotation(a4, theta4) @ _rotation(a5, theta5)
     rest = np.transpose(R45, (0, 2, 1)) @ M[row]  # e^[a6]θ6
-    u = _perpendicular(a6)
+    u = perpendicular(a6)
     theta6 = _about(a6, np.broadcast_to(u, z.shape), rest @ u)
     return np.stack([theta4, theta5, theta6], axis=1), row.astype(np.intp)
 
@@ -118,7 +119,7 @@ def _rotation(axis: NDArray[np.float64], angles: NDArray[np.float64]) -> NDArray
     return np.eye(3) + s * K + (1.0 - c) * (K @ K)
 
 
-def _perpendicular(axis: NDArray[np.float64]) -> NDArray[np.float64]:
+def perpendicular(axis: NDArray[np.float64]) -> NDArray[np.float64]:
     """A unit vector perpendicular to the unit ``axis``."""
     other = np.eye(3)[int(np.argmin(np.abs(axis)))]
     u = _cross(axis, other)
