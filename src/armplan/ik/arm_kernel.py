@@ -15,14 +15,14 @@ can time beside it (``--option arm_kernel=0``); a test checks both reach the sam
 from __future__ import annotations
 
 import weakref
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numba
 import numpy as np
 from numpy.typing import NDArray
 
 from ..robot.model import Robot
-from .chain_kernel import _advance, frame_chain, walk, walk_arrays
+from .chain_kernel import FrameChain, _advance, frame_chain, walk
 from .lm import LM
 from .structure import SphericalWrist
 
@@ -45,22 +45,17 @@ _SLOW, _STALLS, _DAMPING, _FLOOR, _MAX_STEP = LM.slow, LM.stalls, LM.damping, LM
 
 @dataclass(frozen=True)
 class ArmChain:
-    """The joints from the base to joint 4's frame (at θ4 = 0), for the kernel: per joint its
-    placement (k, 3, 3), (k, 3), unit axis (k, 3) and which arm joint moves it (k,) (-1: held
-    at zero); then the frame's offset and the wrist centre in it."""
+    """The joints from the base to joint 4's frame (at θ4 = 0), for the kernel: the frame's
+    :class:`~armplan.ik.chain_kernel.FrameChain` with only joints 1–3 moving (the others'
+    columns -1: held at zero), and the wrist centre in that frame."""
 
-    rotations: NDArray[np.float64]
-    translations: NDArray[np.float64]
-    axes: NDArray[np.float64]
-    columns: NDArray[np.int64]
-    frame_rotation: NDArray[np.float64]
-    frame_translation: NDArray[np.float64]
+    chain: FrameChain
     point: NDArray[np.float64]
 
     @property
     def arrays(self) -> tuple[NDArray, ...]:
         """The arrays as the kernels take them (:func:`residual`'s ``chain``)."""
-        return (*walk_arrays(self), self.point)
+        return (*self.chain.arrays, self.point)
 
 
 _CHAINS: weakref.WeakKeyDictionary[Robot, ArmChain] = weakref.WeakKeyDictionary()
@@ -70,15 +65,8 @@ def arm_chain(robot: Robot, wrist: SphericalWrist) -> ArmChain:
     """The :class:`ArmChain` of ``robot``'s wrist partition (cached per robot)."""
     if robot not in _CHAINS:
         chain = frame_chain(robot, wrist.wrist_frame)
-        _CHAINS[robot] = ArmChain(
-            chain.rotations,
-            chain.translations,
-            chain.axes,
-            np.where(chain.columns < 3, chain.columns, -1),
-            chain.frame_rotation,
-            chain.frame_translation,
-            np.array(wrist.point_in_wrist_frame, dtype=np.float64),
-        )
+        arm = replace(chain, columns=np.where(chain.columns < 3, chain.columns, -1))
+        _CHAINS[robot] = ArmChain(arm, np.array(wrist.point_in_wrist_frame, dtype=np.float64))
     return _CHAINS[robot]
 
 

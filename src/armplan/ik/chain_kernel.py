@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import weakref
 from dataclasses import dataclass
-from typing import Any
 
 import numba
 import numpy as np
@@ -14,7 +13,7 @@ from numpy.typing import NDArray
 
 from ..robot.model import Robot
 
-__all__ = ["FrameChain", "frame_chain", "frame_pose", "walk", "walk_arrays"]
+__all__ = ["FrameChain", "frame_chain", "frame_pose", "walk"]
 
 
 @dataclass(frozen=True)
@@ -32,19 +31,14 @@ class FrameChain:
     @property
     def arrays(self) -> tuple[NDArray, ...]:
         """The arrays in :func:`walk`'s order (the kernels take them as a tuple)."""
-        return walk_arrays(self)
-
-
-def walk_arrays(chain: FrameChain | Any) -> tuple[NDArray, ...]:
-    """A chain's arrays in :func:`walk`'s order, of any object with those six fields."""
-    return (
-        chain.rotations,
-        chain.translations,
-        chain.axes,
-        chain.columns,
-        chain.frame_rotation,
-        chain.frame_translation,
-    )
+        return (
+            self.rotations,
+            self.translations,
+            self.axes,
+            self.columns,
+            self.frame_rotation,
+            self.frame_translation,
+        )
 
 
 _CHAINS: weakref.WeakKeyDictionary[Robot, dict[int, FrameChain]] = weakref.WeakKeyDictionary()
