@@ -287,3 +287,31 @@ def test_one_json_option_everywhere(capsys, tmp_path):
     code, out, _ = run(capsys, *bench, "--json", str(tmp_path / "b.json"))
     assert code == 0 and "ratio to baseline" in out
     assert json.loads((tmp_path / "b.json").read_text())["benchmark"] == "fk"
+
+
+def test_an_output_through_a_symlink_keeps_the_link(capsys, tmp_path):
+    """``--json link`` writes the link's target (as root, ``--json /dev/stdout`` with stdout
+    in a file replaced the link /dev/stdout by a regular file)."""
+    real = tmp_path / "real.json"
+    real.write_text("{}")
+    link = tmp_path / "link.json"
+    link.symlink_to(real.name)
+    code, _, _ = run(capsys, "fk", "--q", "0", "0", "0", "0", "0", "0", "--json", str(link))
+    assert code == 0 and link.is_symlink() and '"position"' in real.read_text()
+
+
+def test_sizes_and_limits_found_by_a_new_user(capsys, monkeypatch):
+    import armplan.cli as cli
+
+    plan = ["plan", "--scene", "five_obstacles", "--start", "10", "-20", "--goal", "120", "30"]
+    code, _, err = run(capsys, *plan, "--degrees", "--max-step-mm", "1e-300")
+    assert code == 2 and "max_step_m must be at least" in _one_error_line(err)
+    code, _, err = run(capsys, *plan, "--degrees", "--time", "1e10")  # OMPL: a past deadline
+    assert code == 2 and "time_limit must be in" in _one_error_line(err)
+
+    def huge(_args):
+        raise MemoryError("Unable to allocate 43.7 TiB")
+
+    monkeypatch.setattr(cli, "cmd_robots", huge)
+    code, _, err = run(capsys, "robots")
+    assert code == 2 and "not enough memory" in _one_error_line(err)

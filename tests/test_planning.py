@@ -164,7 +164,7 @@ def test_bad_queries(planar2r, irb120):
         armplan.InvalidArgumentError, match="no parameter 'rnage'; parameters:.*range"
     ):
         plan(world, free, np.array([0.3, 0.0]), params={"rnage": 0.3})
-    with pytest.raises(armplan.InvalidArgumentError, match="max_step_m must be > 0"):
+    with pytest.raises(armplan.InvalidArgumentError, match="max_step_m must be at least"):
         MotionChecker(world, JointSpace(planar2r), max_step_m=0.0)
 
 
@@ -325,7 +325,7 @@ def test_seeds_repeat_runs_within_one_process(five):
     assert runs[0].shape != runs[2].shape or not np.array_equal(runs[0], runs[2])
     with pytest.raises(armplan.InvalidArgumentError, match="seed must be an integer"):
         plan(five.world, query.start, query.goal, seed=-1)
-    with pytest.raises(armplan.InvalidArgumentError, match="time_limit must be > 0"):
+    with pytest.raises(armplan.InvalidArgumentError, match="time_limit must be in"):
         plan(five.world, query.start, query.goal, time_limit=0)
 
 

@@ -18,10 +18,13 @@ def atomic_write(
     """Call ``write(tmp_path)`` and move the result to ``path`` (parents created), with the
     permissions a plain ``open`` would give (mkstemp's file is private: 0600).
 
-    A ``path`` that exists and is not a regular file is never replaced: a device or a FIFO
-    (``/dev/stdout``, ``/dev/null``, a pipe) is written through, a folder is an error. The
-    rename used to put a regular file in place of ``/dev/null`` when run as root."""
+    A symbolic link is followed: its target is written (as root, the rename used to replace
+    the link ``/dev/stdout`` by a regular file). A ``path`` that exists and is not a regular
+    file is never replaced: a device or a FIFO (``/dev/null``, a pipe) is written through, a
+    folder is an error."""
     target = Path(path)
+    if target.is_symlink():  # write where the link points; never replace the link itself
+        target = target.resolve()
     if target.exists() and not target.is_file():
         if target.is_dir():
             raise IsADirectoryError(errno.EISDIR, "is a folder; give a file name", str(target))

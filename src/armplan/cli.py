@@ -811,6 +811,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:  # the reader went away (| head): stop quietly, as cat does
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
+    except MemoryError:  # an input too large for this machine that no check caught first
+        print(
+            "armplan: error: not enough memory for this input (smaller sizes: --n, "
+            "--resolution, the schedule)",
+            file=sys.stderr,
+        )
+        return 2
     except OSError as exc:  # the system refused a read or a write: a full disk, a folder, ...
         where = f"{exc.filename}: " if exc.filename else ""
         print(f"armplan: error: {where}{exc.strerror or exc}", file=sys.stderr)

@@ -60,6 +60,9 @@ def set_batch_threads(threads: int) -> None:
     _BATCH_THREADS[0] = int(threads)
 
 
+MIN_STEP_M = 1e-6  # [m] a finer sweep step is no check at all: 1e-300 overflowed the step count
+
+
 @dataclass
 class CheckCounts:
     """Collision work of one query: single states, motions, and configurations checked."""
@@ -135,10 +138,12 @@ class MotionChecker(Checker):
     threads: int = field(default_factory=lambda: _BATCH_THREADS[0])
 
     def __post_init__(self) -> None:
-        if not (math.isfinite(self.max_step_m) and self.max_step_m > 0):
+        if not (math.isfinite(self.max_step_m) and self.max_step_m >= MIN_STEP_M):
             from ..errors import InvalidArgumentError
 
-            raise InvalidArgumentError(f"max_step_m must be > 0 m, got {self.max_step_m}")
+            raise InvalidArgumentError(
+                f"max_step_m must be at least {MIN_STEP_M:g} m, got {self.max_step_m}"
+            )
         self.radii = sweep_radii(self.world.robot, self.world.geometry)
         self.swept = self.world.expanded(self.max_step_m / 2)
 

@@ -112,6 +112,9 @@ class PlanResult:
         return self.status == "solved"
 
 
+MAX_TIME_S = 1e6  # [s] OMPL turned 1e10 s into a deadline already past (a 1.6 ms timeout)
+
+
 def free_status(
     world: CollisionWorld, q: NDArray[np.float64], max_step_m: float = MAX_STEP_M
 ) -> tuple[str, tuple[str, str] | None, float]:
@@ -180,8 +183,8 @@ def plan(
     conservative C-space grid of ``resolution_deg`` (2- and 3-joint robots,
     :class:`~armplan.planning.grid_checks.GridChecker`). Either way the path is re-validated
     against the world."""
-    if not (np.isfinite(time_limit) and time_limit > 0):
-        raise InvalidArgumentError(f"time_limit must be > 0 s, got {time_limit}")
+    if not (np.isfinite(time_limit) and 0 < time_limit <= MAX_TIME_S):
+        raise InvalidArgumentError(f"time_limit must be in (0, {MAX_TIME_S:g}] s, got {time_limit}")
     q0 = require_free(world, start, "start", max_step_m)
     goals = _goal_rows(world, goal, max_step_m)
     seed_ompl(seed)
