@@ -315,3 +315,18 @@ def test_sizes_and_limits_found_by_a_new_user(capsys, monkeypatch):
     monkeypatch.setattr(cli, "cmd_robots", huge)
     code, _, err = run(capsys, "robots")
     assert code == 2 and "not enough memory" in _one_error_line(err)
+
+
+def test_yaml_numbers_without_a_dot_and_the_radius_field_named(tmp_path):
+    """PyYAML (YAML 1.1) read ``link_radius: 1e-12`` as the string '1e-12'; and a radius out
+    of range was reported under ``allowed_collisions``."""
+    scene = tmp_path / "s.yaml"
+    scene.write_text(
+        "robot: {name: planar2r, l1: 1.0, l2: 0.8, link_radius: 2e-3}\n"
+        "obstacles: [{type: point, position: [1.3, 5e-1], name: p}]\n"
+    )
+    loaded = load_scene(scene)
+    assert loaded.link_radius == 0.002 and loaded.obstacles[0].position[1] == 0.5
+    scene.write_text("robot: {name: planar2r, link_radius: 1e-12}\n")
+    with pytest.raises(SceneError, match=r"robot\.link_radius: link_radius must be 0 or in"):
+        load_scene(scene)

@@ -346,8 +346,11 @@ def parse_scene(data: Any, source: str = "<scene>", folder: Path | None = None) 
             f"{name!r} overlaps {link!r}, which is fixed to the world, so every configuration "
             f"would collide: move it, or add allowed_collisions: [[{link}, {name}]]",
         ) from None
-    except ArmplanError as exc:  # the allowed pairs are the only other input checked there
-        raise _fail(source, "allowed_collisions", str(exc)) from None
+    except ArmplanError as exc:  # the robot's radii, or the allowed pairs
+        message = str(exc)
+        field = next((f for f in ("link_radius", "inflation") if message.startswith(f)), None)
+        where = f"robot.{field}" if field else "allowed_collisions"
+        raise _fail(source, where, message) from None
     queries = parse_queries(
         data.get("queries"), robot, lambda where, message: _fail(source, where, message)
     )
@@ -396,6 +399,21 @@ def resolve_scene(path: str | Path) -> Path:
     return p
 
 
+def _loader() -> type:
+    """PyYAML's safe loader reading ``1e-12`` as a number: YAML 1.1, which PyYAML follows,
+    wants a dot (``1.0e-12``) and read ``link_radius: 1e-12`` as the string '1e-12'."""
+    import re
+
+    import yaml
+
+    class Loader(yaml.SafeLoader):
+        pass
+
+    number = re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$")
+    Loader.add_implicit_resolver("tag:yaml.org,2002:float", number, list("-+0123456789"))
+    return Loader
+
+
 def load_scene(path: str | Path) -> Scene:
     """Read a ``.yaml``/``.yml`` or ``.json`` scene file (or a shipped one by name, see
     :func:`resolve_scene`)."""
@@ -407,7 +425,7 @@ def load_scene(path: str | Path) -> Scene:
     import yaml
 
     try:
-        data = json.loads(text) if p.suffix.lower() == ".json" else yaml.safe_load(text)
+        data = json.loads(text) if p.suffix.lower() == ".json" else yaml.load(text, _loader())
     except (json.JSONDecodeError, yaml.YAMLError) as exc:
         raise SceneError(
             f"{p}: not valid {'JSON' if p.suffix == '.json' else 'YAML'}: "
