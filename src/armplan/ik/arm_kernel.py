@@ -79,8 +79,8 @@ def arm_newton(
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Newton from each row of ``X`` (c, 3) to joints placing the wrist centre at ``goal``,
     each step clipped into [lo, hi]: the rows and their residual norms [m]."""
-    return _newton_kernel(  # type: ignore[call-arg]  # the stub knows no *args
-        *chain.arrays,
+    return _newton_kernel(
+        chain.arrays,
         np.asarray(goal, dtype=np.float64),
         np.array(X, dtype=np.float64),
         np.asarray(lo, dtype=np.float64),
@@ -188,20 +188,8 @@ def scratch():
 
 
 @numba.njit(cache=True, nogil=True)
-def _newton_kernel(
-    rotations,
-    translations,
-    axes,
-    columns,
-    frame_R,
-    frame_t,
-    point_local,
-    goal,
-    X,
-    lo,
-    hi,
-):
-    chain = (rotations, translations, axes, columns, frame_R, frame_t, point_local)
+def _newton_kernel(chain, goal, X, lo, hi):
+    """Newton from every row of ``X`` (:func:`newton_row`); ``chain`` is ArmChain.arrays."""
     work, e, J, A, g, M, v, dx = scratch()
     m = X.shape[0]
     err = np.full(m, np.inf)

@@ -43,13 +43,13 @@ def opw_kernel(
     assert robot.opw is not None and bool(robot.revolute.all())
     o = robot.opw
     chain = frame_chain(robot, robot.frame_id("tool0"))
-    Q, pos, rot, n = _solve(  # type: ignore[call-arg]  # the stub knows no *args
+    Q, pos, rot, n = _solve(
         np.array([o.a1, o.a2, o.b, o.c1, o.c2, o.c3, o.c4]),
         np.array(o.offsets, dtype=np.float64),
         np.array(o.signs, dtype=np.float64),
         np.ascontiguousarray(target.rotation),
         np.ascontiguousarray(target.position),
-        *chain.arrays,
+        chain.arrays,
         robot.lower,
         robot.upper,
         float(singular_tol),
@@ -138,12 +138,7 @@ def _solve(
     signs,
     R_target,
     p_target,
-    rotations,
-    translations,
-    axes,
-    columns,
-    frame_R,
-    frame_t,
+    chain,
     lower,
     upper,
     singular_tol,
@@ -164,7 +159,7 @@ def _solve(
     good = 0
     for i in range(n):
         q = (raw[i] + offsets) * signs
-        frame_pose(rotations, translations, axes, columns, frame_R, frame_t, q, R, p, T)
+        frame_pose(*chain, q, R, p, T)
         dp, angle = pose_error(R_target, p_target, R, p)
         if dp + angle > 1e-12:
             return empty, none, none, -1  # to be polished: the numpy path
