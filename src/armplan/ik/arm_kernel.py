@@ -93,8 +93,8 @@ def residual(chain, goal, x, work, e, J):
     """The error goal − wrist centre into ``e`` (3,) and the Jacobian into ``J`` (3, 3) at arm
     joints ``x``; ``work`` holds the scratch arrays (see :func:`scratch`)."""
     rotations, translations, axes, columns, frame_R, frame_t, point_local = chain
-    R, T, p, axis_world, origin = work
-    walk(rotations, translations, axes, columns, frame_R, frame_t, x, R, p, T, axis_world, origin)
+    R, p, axis_world, origin = work
+    walk(rotations, translations, axes, columns, frame_R, frame_t, x, R, p, axis_world, origin)
     _advance(p, R, point_local)  # p is now the wrist centre
     for c in range(3):
         l0, l1, l2 = p[0] - origin[c, 0], p[1] - origin[c, 1], p[2] - origin[c, 2]
@@ -180,7 +180,7 @@ def newton_row(chain, goal, x, lo, hi, work, e, J, A, g, M, v, dx):
 def scratch():
     """The scratch arrays of :func:`newton_row` after ``lo, hi`` (and of :func:`residual`:
     the first three): (work, e, J, A, g, M, v, dx)."""
-    work = (np.empty((3, 3)), np.empty((3, 3)), np.empty(3), np.empty((3, 3)), np.empty((3, 3)))
+    work = (np.empty((3, 3)), np.empty(3), np.empty((3, 3)), np.empty((3, 3)))
     return (
         work, np.empty(3), np.empty((3, 3)), np.empty((3, 3)), np.empty(3), np.empty((3, 3)),
         np.empty(3), np.empty(3),

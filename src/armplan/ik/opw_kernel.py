@@ -152,14 +152,14 @@ def _solve(
     none = np.empty(0)
     if n < 0:
         return empty, none, none, -1
-    R, p, T = np.empty((3, 3)), np.empty(3), np.empty((3, 3))
+    R, p = np.empty((3, 3)), np.empty(3)
     # joints as the robot counts them, each branch checked by the robot's own FK
     kept = np.empty((n, 6))
     kept_pos, kept_rot = np.empty(n), np.empty(n)
     good = 0
     for i in range(n):
         q = (raw[i] + offsets) * signs
-        frame_pose(*chain, q, R, p, T)
+        frame_pose(*chain, q, R, p)
         dp, angle = pose_error(R_target, p_target, R, p)
         if dp + angle > 1e-12:
             return empty, none, none, -1  # to be polished: the numpy path

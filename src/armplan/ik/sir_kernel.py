@@ -373,13 +373,13 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
     stats[2] = evaluations
     stats[3] = len(candidates)
     # the FK check, merges, 2π copies and the check again, as solve_sir's
-    R, p, T = np.empty((3, 3)), np.empty(3), np.empty((3, 3))
+    R, p = np.empty((3, 3)), np.empty(3)
     t_rot, t_trans, t_axes, t_cols, t_fR, t_ft = tool
     m = len(candidates)
     errors = np.empty((m, 2))
     converged = np.zeros(m, dtype=np.bool_)
     for i in range(m):
-        frame_pose(t_rot, t_trans, t_axes, t_cols, t_fR, t_ft, candidates[i], R, p, T)
+        frame_pose(t_rot, t_trans, t_axes, t_cols, t_fR, t_ft, candidates[i], R, p)
         errors[i, 0], errors[i, 1] = pose_error(R_t, p_t, R, p)
         converged[i] = errors[i, 0] <= position_tol and errors[i, 1] <= rotation_tol
     C = candidates[converged]
@@ -390,7 +390,7 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
     a4, a5, a6 = wrist_axes[0], wrist_axes[1], wrist_axes[2]
     for i in range(len(copies)):
         q = copies[i]
-        frame_pose(t_rot, t_trans, t_axes, t_cols, t_fR, t_ft, q, R, p, T)
+        frame_pose(t_rot, t_trans, t_axes, t_cols, t_fR, t_ft, q, R, p)
         dp, angle = pose_error(R_t, p_t, R, p)
         if not (dp <= verify_tol and angle <= verify_tol):
             continue
@@ -454,7 +454,7 @@ def _wrists(arm, wrist_axes, rest, perp, R_t, X):
     first, and whether a wrist lies on its singular set (then no rows)."""
     a4, a5, a6 = wrist_axes[0], wrist_axes[1], wrist_axes[2]
     rotations, translations, axes, columns, frame_R, frame_t, _ = arm
-    R, p, T = np.empty((3, 3)), np.empty(3), np.empty((3, 3))
+    R, p = np.empty((3, 3)), np.empty(3)
     n_x = len(X)
     Ms = np.empty((n_x, 3, 3))
     ds = np.empty((n_x, 3))
@@ -463,7 +463,7 @@ def _wrists(arm, wrist_axes, rest, perp, R_t, X):
     c, y = a4 @ a5, a5 @ a6
     n_axis = _cross(a4, a5)
     for i in range(n_x):
-        frame_pose(rotations, translations, axes, columns, frame_R, frame_t, X[i], R, p, T)
+        frame_pose(rotations, translations, axes, columns, frame_R, frame_t, X[i], R, p)
         M = (R.T @ R_t) @ rest.T
         d = M @ a6
         cross = _cross(a4, d)
@@ -500,12 +500,12 @@ def _wrists(arm, wrist_axes, rest, perp, R_t, X):
 def _label(arm, first, q):
     """branches.branch_labels' code of ``q``: the shoulder's side, the elbow's, the wrist's."""
     rotations, translations, axes, columns, frame_R, frame_t, point_local = arm
-    R, p, T = np.empty((3, 3)), np.empty(3), np.empty((3, 3))
+    R, p = np.empty((3, 3)), np.empty(3)
     axis_world, origin = np.empty((3, 3)), np.empty((3, 3))
-    walk(rotations, translations, axes, columns, frame_R, frame_t, q, R, p, T, axis_world, origin)
+    walk(rotations, translations, axes, columns, frame_R, frame_t, q, R, p, axis_world, origin)
     W = p + R @ point_local
     f_rot, f_trans, f_axes, f_cols, f_R, f_t = first
-    frame_pose(f_rot, f_trans, f_axes, f_cols, f_R, f_t, q, R, p, T)
+    frame_pose(f_rot, f_trans, f_axes, f_cols, f_R, f_t, q, R, p)
     S, E, y2 = origin[1], origin[2], axis_world[1]
     side = (W[0] - S[0]) * R[0, 0] + (W[1] - S[1]) * R[1, 0] + (W[2] - S[2]) * R[2, 0]
     back = 0 if side >= 0 else 1
