@@ -11,6 +11,7 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
+from ..errors import UnsupportedRobotError
 from ..robot.model import Robot
 
 __all__ = ["FrameChain", "frame_chain", "frame_pose", "walk"]
@@ -45,11 +46,18 @@ _CHAINS: weakref.WeakKeyDictionary[Robot, dict[int, FrameChain]] = weakref.WeakK
 
 
 def frame_chain(robot: Robot, frame_id: int) -> FrameChain:
-    """The :class:`FrameChain` of ``robot``'s frame ``frame_id`` (cached per robot)."""
+    """The :class:`FrameChain` of ``robot``'s frame ``frame_id`` (cached per robot); a mimic
+    joint on the way is refused (the kernels move each joint by one column of ``q``, as is;
+    :func:`armplan.ik.structure.detect_spherical_wrist` keeps such robots off them)."""
     chains = _CHAINS.setdefault(robot, {})
     if frame_id not in chains:
         path = robot.chain._path(frame_id)
-        joints = [robot.chain.joints[jid - 1] for jid in path.chain]
+        joints = [robot.chain.joint(jid) for jid in path.chain]
+        mimic = [j.name for j in joints if j.mimics is not None]
+        if mimic:
+            raise UnsupportedRobotError(
+                f"the compiled kernels do not move mimic joints ({', '.join(mimic)})"
+            )
         chains[frame_id] = FrameChain(
             np.array([j.placement_rotation for j in joints]),
             np.array([j.placement_translation for j in joints]),

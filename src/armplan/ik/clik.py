@@ -103,10 +103,13 @@ def solve_clik(problem: IKProblem, opts: CLIKOptions) -> IKResult:
             seen.best, seen.best_q = (pos_err, rot_err), q.copy()
         if full:  # the pose: log6 in the frame's axes
             fMt = oMf.actInv(oMt)
-            J = pin.Jlog6(fMt) @ pin.getFrameJacobian(model, data, fid, pin.ReferenceFrame.LOCAL)
+            J_frame = pin.getFrameJacobian(model, data, fid, pin.ReferenceFrame.LOCAL)
+            J = pin.Jlog6(fMt) @ robot.chain.from_pinocchio_jacobian(J_frame)
             return pin.log6(fMt).vector[None], J[None]
         # a partial target: the constrained rows of [dp; log3] in base axes
-        J = pin.getFrameJacobian(model, data, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        J = robot.chain.from_pinocchio_jacobian(
+            pin.getFrameJacobian(model, data, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        )
         e = np.concatenate([dp, pin.log3(target.rotation @ oMf.rotation.T)])
         return e[rows][None], J[rows][None]
 

@@ -370,11 +370,10 @@ def _pose_error_fn(robot: Robot, frame_id: int, target: Pose, mask: NDArray[np.b
     axes_kept = mask[:3]
 
     def poses_and_bounds(centres: NDArray, h: NDArray) -> tuple[NDArray, NDArray, NDArray]:
-        b, axes = robot.chain.frame_batch_axes(centres, frame_id, robot.dof)
+        b, levers = robot.chain.frame_batch_levers(centres, frame_id)
         pos_bound = np.zeros(len(centres))
-        for k, (axis, origin) in enumerate(axes):
-            lever = _norm_cross(axis, b.position - origin) if revolute[k] else 1.0
-            pos_bound += lever * h[k]
+        for k in range(robot.dof):  # joint by joint, as the sum was always taken
+            pos_bound += levers[:, k] * h[k]
         return b.position, b.rotation, pos_bound
 
     def error(

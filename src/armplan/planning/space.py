@@ -48,15 +48,16 @@ def circle_joints(robot: Robot) -> NDArray[np.bool_]:
 
 def sweep_radii(robot: Robot, geometry: Any = None) -> NDArray[np.float64]:
     """R_j (dof,) [m per rad; 1 for prismatic joints]: see the module doc. ``geometry`` is the
-    Pinocchio GeometryModel whose shapes count (default: the robot's collision model)."""
+    Pinocchio GeometryModel whose shapes count (default: the robot's collision model). A
+    mimic joint adds its own R, times ``|multiplier|``, to its master's (both move)."""
     model = robot.model
     geom = robot.collision_model if geometry is None else geometry
-    joints = robot.chain.joints
+    joints = [*robot.chain.joints, *robot.chain.mimic_joints]
     prismatic = {j.index for j in joints if j.kind == "prismatic"}
     radii = np.zeros(robot.dof)
     for joint in joints:
         if joint.kind != "revolute":
-            radii[joint.idx_v] = 1.0
+            radii[joint.idx_v] += abs(joint.scaling)
             continue
         carried = {joint.index}
         for k in range(joint.index + 1, model.njoints):
@@ -75,7 +76,7 @@ def sweep_radii(robot: Robot, geometry: Any = None) -> NDArray[np.float64]:
         if ee.parentJoint in carried:
             lever = _lever(model, ee.parentJoint, joint, ee.placement.translation, prismatic)
             reach = max(reach, lever)
-        radii[joint.idx_v] = reach
+        radii[joint.idx_v] += abs(joint.scaling) * reach
     return radii
 
 

@@ -8,11 +8,20 @@ joint, agreeing with Pinocchio to ~1e-15.
 Joint coordinates: armplan uses one coordinate per degree of freedom (angle [rad] or
 displacement [m]). Pinocchio stores an unbounded revolute joint (URDF ``continuous``) as
 ``(cos θ, sin θ)``; :meth:`Chain.to_pinocchio` does that conversion.
+
+Mimic joints (URDF ``<mimic joint="j" multiplier="m" offset="o"/>``: a gripper's second
+finger): a mimic joint is not a degree of freedom; it moves as ``m · q[j] + o``. armplan
+reads the model with each mimic joint as an ordinary one (Pinocchio's own
+``buildModelFromXML(..., mimic=True)`` in 4.1 cannot be reduced — ``buildReducedModel``
+raises "Mimic joint index is lower than its directing joint" once the fingers are locked —
+and its JointModelMimic shows Python neither the follower's axis nor its type), so
+:class:`Chain` maps armplan's ``q`` (one coordinate per degree of freedom) onto Pinocchio's
+(one per joint) and sums a mimic joint's Jacobian column, times ``m``, into its master's.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -20,6 +29,7 @@ import pinocchio as pin
 from numpy.typing import NDArray
 
 from ..errors import UnsupportedRobotError
+from .mimic import Mimic
 
 __all__ = ["Chain", "FKBatch", "JointInfo"]
 
@@ -49,11 +59,15 @@ class JointInfo:
     axis_label: str | None  # "X", "Y", "Z" when aligned with a frame axis
     unbounded: bool  # Pinocchio stores (cos, sin)
     idx_q: int  # index in Pinocchio's q
-    idx_v: int  # index in armplan's q (= Pinocchio's v)
+    idx_v: int  # index in armplan's q (a mimic joint: its master's)
     placement_rotation: NDArray[np.float64]
     placement_translation: NDArray[np.float64]
     translation_nonzero: tuple[tuple[int, float], ...] = ()
     rotation_identity: bool = False
+    pin_v: int = -1  # index in Pinocchio's v (= idx_v without mimic joints)
+    mimics: str | None = None  # the master joint's name (a mimic joint: not a DOF)
+    scaling: float = 1.0  # a mimic joint's value: scaling · q[idx_v] + offset
+    offset: float = 0.0
 
 
 def _joint_info(model: pin.Model, jid: int) -> JointInfo:
@@ -87,6 +101,7 @@ def _joint_info(model: pin.Model, jid: int) -> JointInfo:
         unbounded=unbounded,
         idx_q=int(jm.idx_q),
         idx_v=int(jm.idx_v),
+        pin_v=int(jm.idx_v),
         placement_rotation=np.array(placement.rotation),
         placement_translation=np.array(placement.translation),
         translation_nonzero=_nonzero(np.array(placement.translation)),
@@ -131,6 +146,12 @@ def _rodrigues(
     """Rotations (3, 3, N) about the unit ``axis`` with cos/sin (N,)."""
     K = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
     return np.eye(3)[:, :, None] + K[:, :, None] * s + (K @ K)[:, :, None] * (1.0 - c)
+
+
+def _value(Q: NDArray[np.float64], j: JointInfo) -> NDArray[np.float64]:
+    """Joint ``j``'s value (N,) in the configurations ``Q`` (N, dof)."""
+    x = Q[:, j.idx_v]
+    return x if j.mimics is None else j.scaling * x + j.offset
 
 
 def _nonzero(t: NDArray[np.float64]) -> tuple[tuple[int, float], ...]:
@@ -180,14 +201,37 @@ class _FramePath:
 
 
 class Chain:
-    """Joint placements and axes of a Pinocchio model, with numpy batched FK."""
+    """Joint placements and axes of a Pinocchio model, with numpy batched FK.
 
-    def __init__(self, model: pin.Model) -> None:
+    ``joints`` are the degrees of freedom, in the order of armplan's ``q``; ``mimic_joints``
+    the joints that follow one of them (see the module doc), keyed by name in ``mimic``."""
+
+    def __init__(self, model: pin.Model, mimic: dict[str, Mimic] | None = None) -> None:
         self.model = model
-        self.joints = [_joint_info(model, jid) for jid in range(1, model.njoints)]
-        self.dof = int(model.nv)
-        self._unbounded = [j for j in self.joints if j.unbounded]
+        mimic = mimic or {}
+        raw = [_joint_info(model, jid) for jid in range(1, model.njoints)]
+        masters = [j for j in raw if j.name not in mimic]
+        column = {j.name: k for k, j in enumerate(masters)}
+        self.joints = [replace(j, idx_v=column[j.name]) for j in masters]
+        self.mimic_joints = [
+            replace(
+                j,
+                idx_v=column[mimic[j.name].master],
+                mimics=mimic[j.name].master,
+                scaling=mimic[j.name].multiplier,
+                offset=mimic[j.name].offset,
+            )
+            for j in raw
+            if j.name in mimic
+        ]
+        self._by_id = {j.index: j for j in (*self.joints, *self.mimic_joints)}
+        self.dof = len(self.joints)
+        self._plain = not self.mimic_joints and not any(j.unbounded for j in raw)
         self._paths: dict[int, _FramePath] = {}
+
+    def joint(self, jid: int) -> JointInfo:
+        """The joint with Pinocchio id ``jid`` (a degree of freedom or a mimic joint)."""
+        return self._by_id[jid]
 
     def _path(self, frame_id: int) -> _FramePath:
         path = self._paths.get(frame_id)
@@ -202,27 +246,31 @@ class Chain:
 
     def to_pinocchio(self, q: NDArray[np.float64]) -> NDArray[np.float64]:
         """Pinocchio's configuration vector (nq,) of armplan coordinates ``q`` (dof,)."""
-        if not self._unbounded:
+        if self._plain:
             return q
-        out = np.empty(self.model.nq)
-        for j in self.joints:
-            if j.unbounded:
-                out[j.idx_q] = np.cos(q[j.idx_v])
-                out[j.idx_q + 1] = np.sin(q[j.idx_v])
-            else:
-                out[j.idx_q] = q[j.idx_v]
-        return out
+        return self.to_pinocchio_batch(np.asarray(q, dtype=np.float64)[None])[:, 0].copy()
 
     def to_pinocchio_batch(self, Q: NDArray[np.float64]) -> NDArray[np.float64]:
         """Pinocchio configurations (nq, N), Fortran-ordered as Pinocchio's parallel batch
         calls want them, of armplan configurations ``Q`` (N, dof)."""
         out = np.empty((self.model.nq, len(Q)), order="F")
-        for j in self.joints:
+        for j in self._by_id.values():
+            x = _value(Q, j)
             if j.unbounded:
-                out[j.idx_q] = np.cos(Q[:, j.idx_v])
-                out[j.idx_q + 1] = np.sin(Q[:, j.idx_v])
+                out[j.idx_q] = np.cos(x)
+                out[j.idx_q + 1] = np.sin(x)
             else:
-                out[j.idx_q] = Q[:, j.idx_v]
+                out[j.idx_q] = x
+        return out
+
+    def from_pinocchio_jacobian(self, J: NDArray[np.float64]) -> NDArray[np.float64]:
+        """A Jacobian (r, dof) in armplan's coordinates of one (r, nv) in Pinocchio's: a mimic
+        joint's column, times its multiplier, added to its master's."""
+        if not self.mimic_joints:
+            return J
+        out = np.zeros((J.shape[0], self.dof))
+        for j in self._by_id.values():
+            out[:, j.idx_v] += j.scaling * J[:, j.pin_v]
         return out
 
     def frame_batch(self, Q: NDArray[np.float64], frame_id: int) -> FKBatch:
@@ -241,8 +289,26 @@ class Chain:
         """Like :meth:`frame_batch` (or :meth:`frame_batch_from` with ``start``), plus the
         axis (N, 3) and origin (N, 3) of each of the first ``n_axes`` joints walked."""
         p, R, axes = self._walk(Q, frame_id, want_axes=True, start=start)
-        out = [(axis.T, origin.T) for _, _, axis, origin in axes[:n_axes]]
+        out = [(axis.T, origin.T) for _, _, axis, origin, _ in axes[:n_axes]]
         return FKBatch(p.T, np.moveaxis(R, 2, 0)), out
+
+    def frame_batch_levers(
+        self, Q: NDArray[np.float64], frame_id: int
+    ) -> tuple[FKBatch, NDArray[np.float64]]:
+        """Like :meth:`frame_batch`, plus how fast the frame's origin can move per unit of each
+        degree of freedom (N, dof): a revolute joint's distance from the origin to its axis, 1
+        [m per m] for a prismatic joint, times ``|scaling|`` and summed over the joints a
+        degree of freedom drives (a mimic joint moves with its master); 0 for those the
+        frame does not depend on."""
+        p, R, axes = self._walk(Q, frame_id, want_axes=True)
+        levers = np.zeros((self.dof, Q.shape[0]))
+        for idx_v, kind, axis, origin, scaling in axes:
+            if kind == "prismatic":
+                levers[idx_v] += abs(scaling)
+            else:
+                c = _cross(axis, p - origin)
+                levers[idx_v] += abs(scaling) * np.sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2])
+        return FKBatch(p.T, np.moveaxis(R, 2, 0)), levers.T
 
     def jacobian_batch(
         self, Q: NDArray[np.float64], frame_id: int, start: int = 0
@@ -254,12 +320,12 @@ class Chain:
         p, R, axes = self._walk(Q, frame_id, want_axes=True, start=start)
         n = Q.shape[0]
         J = np.zeros((6, self.dof, n))
-        for idx_v, kind, axis, origin in axes:
+        for idx_v, kind, axis, origin, scaling in axes:
             if kind == "prismatic":
-                J[:3, idx_v] = axis
+                J[:3, idx_v] += scaling * axis
             else:
-                J[:3, idx_v] = _cross(axis, p - origin)
-                J[3:, idx_v] = axis
+                J[:3, idx_v] += scaling * _cross(axis, p - origin)
+                J[3:, idx_v] += scaling * axis
         return FKBatch(p.T, np.moveaxis(R, 2, 0)), np.ascontiguousarray(J.transpose(2, 0, 1))
 
     def frame_batch_from(self, Q: NDArray[np.float64], frame_id: int, start: int) -> FKBatch:
@@ -273,7 +339,7 @@ class Chain:
         self, Q: NDArray[np.float64], frame_id: int, want_axes: bool, start: int = 0
     ) -> tuple[NDArray[np.float64], NDArray[np.float64], list[tuple[Any, ...]]]:
         """Walk the support chain of the frame: position (3, N), rotation (3, 3, N) and, when
-        asked, each joint's (idx_v, kind, world axis (3, N), world origin (3, N)). With
+        asked, each joint's (idx_v, kind, world axis (3, N), world origin (3, N), scaling). With
         ``start`` the walk begins at that joint, after its placement."""
         path = self._path(frame_id)
         n = Q.shape[0]
@@ -283,11 +349,11 @@ class Chain:
         for jid in path.chain:
             if jid < start:
                 continue
-            j = self.joints[jid - 1]
+            j = self._by_id[jid]
             if jid > start:
                 p = _translate(p, R, j.placement_translation, j.translation_nonzero)
                 R = _rotate_const(R, j.placement_rotation, j.rotation_identity, n)
-            x = Q[:, j.idx_v]
+            x = _value(Q, j)
             if want_axes or j.kind == "prismatic":
                 if R is None:
                     world_axis = np.repeat(j.axis[:, None], n, axis=1)
@@ -296,7 +362,7 @@ class Chain:
                 else:
                     world_axis = np.einsum("ijn,j->in", R, j.axis)
                 if want_axes:
-                    axes.append((j.idx_v, j.kind, world_axis, p))
+                    axes.append((j.idx_v, j.kind, world_axis, p, j.scaling))
                 if j.kind == "prismatic":
                     p = p + world_axis * x
                     continue

@@ -22,10 +22,10 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
-import numpy as np
 import pinocchio as pin
 
 from ..errors import MissingMeshError, SRDFError, UnknownRobotError, URDFError
+from .mimic import locked_reference, read_mimic, with_followers
 from .model import Robot
 from .opw import IRB120_OPW, OPWParameters
 
@@ -283,7 +283,9 @@ def robot_from_xml(
     if root.tag != "robot":
         raise URDFError(f"{source}: the root element is <{root.tag}>, a URDF needs <robot>")
     base_dir = urdf_path.parent if urdf_path is not None else Path.cwd()
-    check_joints(root, source, locked_joints)
+    mimic = read_mimic(root, source)
+    locked = with_followers(mimic, locked_joints, source)
+    check_joints(root, source, locked, list(mimic))
     check_meshes(root, source, base_dir, package_dirs)
     with _captured_stderr() as captured:
         try:
@@ -298,7 +300,6 @@ def robot_from_xml(
     if srdf_path is not None:
         check_srdf(srdf_path, {link.get("name", "") for link in root.iter("link")})
     model = full
-    locked = list(locked_joints)
     if locked:
         missing = [j for j in locked if not full.existJointName(j)]
         if missing:
@@ -306,7 +307,7 @@ def robot_from_xml(
                 f"{source}: locked joints {missing} do not exist; joints: "
                 f"{', '.join(full.names[1:])}"
             )
-        q_ref = np.clip(pin.neutral(full), full.lowerPositionLimit, full.upperPositionLimit)
+        q_ref = locked_reference(full, mimic)
         model = pin.buildReducedModel(full, [full.getJointId(j) for j in locked], q_ref)
     return Robot(
         model,
@@ -318,13 +319,17 @@ def robot_from_xml(
         ee_frame=ee_frame,
         full_model=full,
         locked_joints=locked,
+        mimic={name: m for name, m in mimic.items() if name not in locked},
     )
 
 
-def check_joints(root: ET.Element, source: str, locked: Sequence[str] = ()) -> None:
+def check_joints(
+    root: ET.Element, source: str, locked: Sequence[str] = (), mimic: Sequence[str] = ()
+) -> None:
     """Raise URDFError for joints armplan would misread: an axis of zero length (FK returned a
     pose, the batch FK NaN), limits with lower > upper (random configurations fell outside
-    them), and a robot with no movable joint left (SIR then failed with a TypeError)."""
+    them), and a robot with no degree of freedom left (SIR then failed with a TypeError):
+    every joint fixed, ``locked`` or a ``mimic`` joint."""
     movable = 0
     for joint in root.iter("joint"):
         name, kind = joint.get("name", "?"), joint.get("type", "")
@@ -355,10 +360,12 @@ def check_joints(root: ET.Element, source: str, locked: Sequence[str] = ()) -> N
                 raise URDFError(
                     f"{source}: joint {name!r} has lower limit {lower:g} > upper limit {upper:g}"
                 )
-        if name not in locked:
+        if name not in locked and name not in mimic:
             movable += 1
     if movable == 0:
-        raise URDFError(f"{source}: the robot has no movable joint (all fixed or locked)")
+        raise URDFError(
+            f"{source}: the robot has no movable joint (all fixed, locked or mimic joints)"
+        )
 
 
 def check_meshes(
@@ -409,7 +416,8 @@ def build_geometry(robot: Robot, kind: pin.GeometryType) -> pin.GeometryModel:
                 f"{reason}"
             ) from None
     if robot.locked_joints:
-        q_ref = np.clip(pin.neutral(full), full.lowerPositionLimit, full.upperPositionLimit)
+        mimic = read_mimic(ET.fromstring(robot.urdf_xml), str(robot.urdf_path or "the URDF"))
+        q_ref = locked_reference(full, mimic)
         ids = [full.getJointId(j) for j in robot.locked_joints]
         _, geom = pin.buildReducedModel(full, geom, ids, q_ref)
     if kind == pin.GeometryType.COLLISION:

@@ -22,6 +22,7 @@ from .._checks import as_array, frozen
 from ..errors import InvalidArgumentError, JointLimitError, UnknownFrameError
 from ..pose import Pose
 from .chain import Chain, FKBatch
+from .mimic import Mimic
 from .opw import OPWParameters
 
 __all__ = ["JacobianReference", "Robot"]
@@ -51,6 +52,8 @@ class Robot:
         opw: OPW parameters of the chain base → ``tool0`` when known (analytic IK oracle).
         ee_frame: the end-effector frame; ee_frame_reason says how it was chosen ("given",
             "named like 'tcp'", "tip of the longest chain").
+        mimic: the URDF's mimic joints by name (:class:`~armplan.robot.mimic.Mimic`): they
+            follow their master and are not in ``q`` (:attr:`joint_names` lists the DOFs).
     """
 
     def __init__(
@@ -65,6 +68,7 @@ class Robot:
         ee_frame: str | None = None,
         full_model: pin.Model | None = None,
         locked_joints: Sequence[str] = (),
+        mimic: dict[str, Mimic] | None = None,
     ) -> None:
         self.name = name
         self.model = model
@@ -75,9 +79,10 @@ class Robot:
         self.locked_joints = tuple(locked_joints)
         self._full_model = full_model if full_model is not None else model
         self._local = threading.local()  # Pinocchio Data per thread: see _data
-        self.chain = Chain(model)
+        self.chain = Chain(model, mimic)
+        self.mimic = dict(mimic or {})
         self.frame_names = tuple(f.name for f in model.frames)
-        self.joint_names = tuple(model.names[1:])
+        self.joint_names = tuple(j.name for j in self.chain.joints)
         self.dof = self.chain.dof
         lower, upper = np.empty(self.dof), np.empty(self.dof)
         for j in self.chain.joints:
@@ -88,7 +93,8 @@ class Robot:
                 upper[j.idx_v] = model.upperPositionLimit[j.idx_q]
         self.lower = frozen(lower)
         self.upper = frozen(upper)
-        self.velocity_limits = frozen(np.asarray(model.velocityLimit, dtype=np.float64))
+        velocity = np.asarray(model.velocityLimit, dtype=np.float64)
+        self.velocity_limits = frozen(np.array([velocity[j.pin_v] for j in self.chain.joints]))
         revolute = np.array([j.kind == "revolute" for j in self.chain.joints], dtype=bool)
         revolute.setflags(write=False)
         self.revolute = revolute  # (dof,) True for revolute joints [rad], False prismatic [m]
@@ -329,7 +335,7 @@ class Robot:
         J = pin.computeFrameJacobian(
             self.model, self._data, self.to_pinocchio(q), fid, _REFERENCES[reference]
         )
-        return np.array(J)
+        return np.array(self.chain.from_pinocchio_jacobian(np.asarray(J)))
 
     # geometry -------------------------------------------------------------------------------
     @functools.cached_property
