@@ -8,8 +8,11 @@ import pinocchio as pin
 import pytest
 
 import armplan
-from armplan.errors import URDFError
-from armplan.planning.space import sweep_radii
+from armplan.collision import CollisionWorld
+from armplan.errors import UnsupportedRobotError, URDFError
+from armplan.ik.chain_kernel import frame_chain
+from armplan.ik.solutions import periodic_mask
+from armplan.planning.space import circle_joints, sweep_radii
 
 # a two-link arm whose second joint mimics the first (−2 θ1 + 0.1), and a gripper finger pair
 GRIPPER = """<robot name="mimicky">
@@ -37,16 +40,21 @@ GRIPPER = """<robot name="mimicky">
 </robot>"""
 
 
+@pytest.fixture(scope="module")
+def gripper() -> armplan.Robot:
+    return armplan.load_robot(GRIPPER, ee_frame="tip")
+
+
 def _pinocchio_mimic(xml: str) -> tuple[pin.Model, pin.Data]:
     model = pin.buildModelFromXML(xml, mimic=True)
     return model, model.createData()
 
 
-def test_mimic_joints_are_not_degrees_of_freedom_and_follow_their_master():
-    robot = armplan.load_robot(GRIPPER, ee_frame="tip")
+def test_mimic_joints_are_not_degrees_of_freedom_and_follow_their_master(gripper):
+    robot = gripper
     assert robot.dof == 2
     assert robot.joint_names == ("j1", "finger1")
-    assert robot.mimic["j2"] == (("j1", -2.0, 0.1))
+    assert robot.mimic["j2"] == ("j1", -2.0, 0.1)
     assert robot.mimic["finger2"].master == "finger1"
     model, data = _pinocchio_mimic(GRIPPER)
     assert model.nq == robot.dof  # Pinocchio's own mimic model agrees on the DOFs
@@ -63,8 +71,8 @@ def test_mimic_joints_are_not_degrees_of_freedom_and_follow_their_master():
 
 
 @pytest.mark.parametrize("frame", ["tip", "f2"])
-def test_jacobians_sum_a_mimic_joints_column_into_its_master(frame):
-    robot = armplan.load_robot(GRIPPER, ee_frame="tip")
+def test_jacobians_sum_a_mimic_joints_column_into_its_master(gripper, frame):
+    robot = gripper
     model, data = _pinocchio_mimic(GRIPPER)
     fid = model.getFrameId(frame)
     Q = robot.random_configurations(20, seed=4)
@@ -141,6 +149,12 @@ def test_a_mimic_of_a_mimic_follows_the_first_master():
         ('multiplier="-2"', 'multiplier="abc"', "mimic multiplier 'abc'"),
         ('offset="0.1"', 'offset="nan"', "mimic offset 'nan'"),
         ('<mimic joint="finger1"/>', '<mimic joint="finger2"/>', "form a cycle"),
+        ('<mimic joint="finger1"/>', "<mimic/>", "a <mimic> without a joint attribute"),
+        (
+            '<joint name="finger2" type="prismatic">',
+            '<joint name="finger2" type="floating">',
+            "only revolute, continuous, prismatic joints can mimic",
+        ),
     ],
 )
 def test_bad_mimic_joints_are_refused_by_name(old, new, message):
@@ -158,3 +172,86 @@ def test_a_robot_of_mimic_joints_only_has_no_degree_of_freedom():
     </robot>"""
     with pytest.raises(URDFError, match="no movable joint"):
         armplan.load_robot(xml, locked_joints=["j"])
+
+
+def _follower_limited(lower: float, upper: float, multiplier: str, offset: str = "0") -> str:
+    """GRIPPER with j2 = multiplier · j1 + offset limited to [lower, upper]."""
+    xml = GRIPPER.replace('<limit lower="-5" upper="5"', f'<limit lower="{lower}" upper="{upper}"')
+    return xml.replace(
+        'multiplier="-2" offset="0.1"', f'multiplier="{multiplier}" offset="{offset}"'
+    )
+
+
+def test_a_masters_range_keeps_its_mimic_joints_inside_their_limits():
+    robot = armplan.load_robot(_follower_limited(-0.1, 0.1, "3"), ee_frame="tip")
+    assert robot.lower[0] == pytest.approx(-0.1 / 3) and robot.upper[0] == pytest.approx(0.1 / 3)
+    assert robot.velocity_limits[0] == pytest.approx(1 / 3)  # the follower's 1 rad/s, / 3
+    Q = robot.random_configurations(200, seed=0)
+    assert np.all(np.abs(3 * Q[:, 0]) <= 0.1 + 1e-12)
+    assert not robot.within_limits([0.7, 0.0])  # would put j2 at 2.1
+    flipped = armplan.load_robot(_follower_limited(-0.1, 0.4, "-2", "0.2"), ee_frame="tip")
+    assert flipped.lower[0] == pytest.approx(-0.1) and flipped.upper[0] == pytest.approx(0.15)
+    with pytest.raises(URDFError, match="'j2' .* cannot stay inside its limits"):
+        armplan.load_robot(_follower_limited(3.0, 4.0, "0.5"))  # j1 in [-2, 2] never reaches
+    with pytest.raises(URDFError, match="'j2' .* cannot stay inside its limits"):
+        armplan.load_robot(_follower_limited(-0.1, 0.1, "0", "0.5"))  # held at 0.5 > 0.1
+    assert armplan.load_robot(_follower_limited(-0.1, 0.1, "0", "0.05")).lower[0] == -2.0
+
+
+def test_a_master_is_periodic_only_where_a_turn_turns_its_followers_whole():
+    continuous = GRIPPER.replace(
+        '<joint name="j1" type="revolute">', '<joint name="j1" type="continuous">'
+    ).replace('<joint name="j2" type="revolute">', '<joint name="j2" type="continuous">')
+    whole = armplan.load_robot(continuous.replace('multiplier="-2"', 'multiplier="2"'))
+    assert whole.cyclic[0] and periodic_mask(whole)[0] and circle_joints(whole)[0]
+    part = armplan.load_robot(continuous.replace('multiplier="-2"', 'multiplier="0.5"'))
+    assert not part.cyclic[0] and not periodic_mask(part)[0] and not circle_joints(part)[0]
+    q = np.array([0.1, 0.0])
+    turned = q + np.array([2 * np.pi, 0.0])
+    assert np.linalg.norm(part.fk(q, "tip").position - part.fk(turned, "tip").position) > 1e-3
+    assert np.allclose(whole.fk(q, "tip").position, whole.fk(turned, "tip").position, atol=1e-12)
+
+
+def test_stick_links_follow_the_tree_through_mimic_joints(gripper):
+    world = CollisionWorld(gripper, [], link_radius=0.01)
+    by_joint = {}
+    for obj in world.geometry.geometryObjects:
+        by_joint.setdefault(gripper.model.names[obj.parentJoint], []).append(
+            round(obj.geometry.halfLength * 2, 6)
+        )
+    # j1 → j2 (0.3 m), j2 → each finger (|(0.2, ±0.01, 0)|); the fingers carry nothing
+    finger = round(float(np.hypot(0.2, 0.01)), 6)
+    assert by_joint == {"j1": [0.3], "j2": [finger, finger]}
+
+
+def test_the_kernels_refuse_a_mimic_joint_on_their_chain(gripper):
+    with pytest.raises(UnsupportedRobotError, match="do not move mimic joints \\(j2\\)"):
+        frame_chain(gripper, gripper.frame_id("tip"))
+
+
+def test_pinocchio_still_cannot_reduce_its_own_mimic_model():
+    """Why armplan maps mimic joints itself (robot/chain.py): Pinocchio 4.1's mimic model
+    cannot lock the fingers. When this test fails, Pinocchio's own could be used."""
+    xml = armplan.load_robot("panda").urdf_xml
+    model = pin.buildModelFromXML(xml, mimic=True)
+    finger = model.getJointId("panda_finger_joint1")
+    with pytest.raises((ValueError, RuntimeError), match="Mimic joint index is lower"):
+        pin.buildReducedModel(model, [finger], pin.neutral(model))
+
+
+def test_a_continuous_joint_off_the_frame_axes_moves_as_pinocchio_moves_it():
+    xml = GRIPPER.replace(
+        '<joint name="j2" type="revolute">', '<joint name="j2" type="continuous">'
+    )
+    xml = xml.replace('    <mimic joint="j1" multiplier="-2" offset="0.1"/>\n', "")
+    robot = armplan.load_robot(xml, ee_frame="tip")
+    assert robot.dof == 3 and not np.isfinite(robot.lower[1])  # j2 (0, 1, 1): unaligned
+    model = pin.buildModelFromXML(xml)
+    data = model.createData()
+    Q = robot.random_configurations(20, seed=6)
+    batch = robot.fk_batch(Q, "tip")
+    for q, p in zip(Q, batch.position, strict=True):
+        pin.framesForwardKinematics(model, data, robot.to_pinocchio(q))
+        theirs = data.oMf[model.getFrameId("tip")].translation
+        np.testing.assert_allclose(robot.fk(q, "tip").position, theirs, atol=1e-15)
+        np.testing.assert_allclose(p, theirs, atol=1e-15)

@@ -362,30 +362,34 @@ class CollisionWorld:
         return fixed, tuple(colliding)
 
     def _stick_links(self, radius: float) -> pin.GeometryModel:
-        """One capsule per link, joint i → joint i+1 (→ the end-effector frame); a chain
-        without length (the point robot's prismatic joints) is a sphere at the end effector."""
+        """One capsule per link: from each joint to each joint it carries directly (mimic
+        joints too), or, on a joint that carries none, to the end-effector frame when it is
+        there; a chain without length (the point robot's prismatic joints) is a sphere at the
+        end effector."""
         model = self.robot.model
         geom = pin.GeometryModel()
-        joints = self.robot.chain.joints
+        joints = self.robot.chain.all_joints
         ee = model.frames[self.robot.ee_frame_id]
-        for n, j in enumerate(joints):
-            if n + 1 < len(joints):
-                tip = np.asarray(model.jointPlacements[joints[n + 1].index].translation)
-            else:
-                tip = self._ee_offset(ee, j.index)
-            length = float(np.linalg.norm(tip))
-            if length < 1e-12:
-                continue
-            z = tip / length
-            helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-            x = np.cross(helper, z)
-            x /= np.linalg.norm(x)
-            R = np.column_stack([x, np.cross(z, x), z])
-            geom.addGeometryObject(
-                pin.GeometryObject(
-                    f"link_{n + 1}", j.index, pin.SE3(R, tip / 2), coal.Capsule(radius, length)
+        for j in joints:
+            children = [k.index for k in joints if k.parent == j.index]
+            tips = [np.asarray(model.jointPlacements[k].translation) for k in children]
+            for tip in tips or [self._ee_offset(ee, j.index)]:
+                length = float(np.linalg.norm(tip))
+                if length < 1e-12:
+                    continue
+                z = tip / length
+                helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+                x = np.cross(helper, z)
+                x /= np.linalg.norm(x)
+                R = np.column_stack([x, np.cross(z, x), z])
+                geom.addGeometryObject(
+                    pin.GeometryObject(
+                        f"link_{geom.ngeoms + 1}",
+                        j.index,
+                        pin.SE3(R, tip / 2),
+                        coal.Capsule(radius, length),
+                    )
                 )
-            )
         if geom.ngeoms == 0 and joints:
             geom.addGeometryObject(
                 pin.GeometryObject("point", ee.parentJoint, ee.placement, coal.Sphere(radius))

@@ -52,11 +52,12 @@ def frame_chain(robot: Robot, frame_id: int) -> FrameChain:
     chains = _CHAINS.setdefault(robot, {})
     if frame_id not in chains:
         path = robot.chain._path(frame_id)
-        joints = [robot.chain.joint(jid) for jid in path.chain]
+        joints = robot.chain.path_joints(frame_id)
         mimic = [j.name for j in joints if j.mimics is not None]
         if mimic:
             raise UnsupportedRobotError(
-                f"the compiled kernels do not move mimic joints ({', '.join(mimic)})"
+                f"the compiled IK kernels do not move mimic joints ({', '.join(mimic)}); "
+                "solve this frame with SIR's generic search or CLIK"
             )
         chains[frame_id] = FrameChain(
             np.array([j.placement_rotation for j in joints]),

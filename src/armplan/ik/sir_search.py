@@ -366,32 +366,32 @@ def _pose_error_fn(robot: Robot, frame_id: int, target: Pose, mask: NDArray[np.b
     (``level == 0``: the same grid for every pose) the frame's poses and the position bounds
     are computed once per robot, frame and grid: on the UR5 that grid is 6⁶ = 46,656
     particles, most of a pose's FK work."""
-    revolute = np.array([j.kind == "revolute" for j in robot.chain.joints])
     axes_kept = mask[:3]
 
-    def poses_and_bounds(centres: NDArray, h: NDArray) -> tuple[NDArray, NDArray, NDArray]:
-        b, levers = robot.chain.frame_batch_levers(centres, frame_id)
+    def poses_and_bounds(centres: NDArray, h: NDArray) -> tuple[NDArray, NDArray, NDArray, float]:
+        b, levers, turns = robot.chain.frame_batch_levers(centres, frame_id)
         pos_bound = np.zeros(len(centres))
-        for k in range(robot.dof):  # joint by joint, as the sum was always taken
+        for k in range(robot.dof):  # in joint order (the same bits as an explicit sum)
             pos_bound += levers[:, k] * h[k]
-        return b.position, b.rotation, pos_bound
+        rot_bound = sum(turns[k] * h[k] for k in range(robot.dof)) or 1.0
+        return b.position, b.rotation, pos_bound, rot_bound
 
     def error(
         centres: NDArray, _problems: NDArray, h: NDArray, level: int = -1
     ) -> tuple[NDArray, NDArray]:
         if level == 0:
             key = ("grid", frame_id, len(centres), tuple(h.tolist()))
-            position, rotation, pos_bound = _cached(
+            position, rotation, pos_bound, rot_bound = _cached(
                 robot, key, lambda: poses_and_bounds(centres, h)
             )
         else:
-            position, rotation, pos_bound = poses_and_bounds(centres, h)
+            position, rotation, pos_bound, rot_bound = poses_and_bounds(centres, h)
         dp = np.linalg.norm((position - target.position)[:, axes_kept], axis=1)
         if mask[3]:
             rot = _angle_between(rotation, np.broadcast_to(target.rotation, rotation.shape))
         else:
             rot = np.zeros(len(centres))
-        rot_bound = np.full(len(centres), float(np.sum(h[revolute])) or 1.0)
+        rot_bound = np.full(len(centres), float(rot_bound))
         return np.stack([dp, rot], axis=1), np.stack([pos_bound, rot_bound], axis=1)
 
     return error

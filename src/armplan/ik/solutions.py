@@ -26,8 +26,7 @@ __all__ = [
 
 def periodic_mask(robot: Robot) -> NDArray[np.bool_]:
     """Revolute joints whose range spans at least 2π (searched modulo 2π)."""
-    revolute = np.array([j.kind == "revolute" for j in robot.chain.joints])
-    return revolute & ((robot.upper - robot.lower) >= TWO_PI)
+    return robot.cyclic & ((robot.upper - robot.lower) >= TWO_PI)
 
 
 def search_bounds(robot: Robot) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

@@ -74,7 +74,7 @@ def detect_spherical_wrist(robot: Robot, tool_frame: str) -> SphericalWrist | No
     tool = robot.frame_id(tool_frame)
     if robot.model.frames[tool].parentJoint != joints[5].index:
         return None
-    if any(robot.chain.joint(jid).mimics for jid in robot.chain._path(tool).chain):
+    if any(j.mimics for j in robot.chain.path_joints(tool)):
         return None  # a mimic joint on the arm: the kernels cannot move it (generic search)
     rng = np.random.default_rng(12345)
     for _ in range(2):

@@ -43,7 +43,7 @@ def _is_circle(lower: float, upper: float) -> bool:
 def circle_joints(robot: Robot) -> NDArray[np.bool_]:
     """(dof,) True for the joints that are circles (see the module doc)."""
     circles = [_is_circle(a, b) for a, b in zip(robot.lower, robot.upper, strict=True)]
-    return robot.revolute & np.array(circles, dtype=bool)
+    return robot.cyclic & np.array(circles, dtype=bool)
 
 
 def sweep_radii(robot: Robot, geometry: Any = None) -> NDArray[np.float64]:
@@ -57,7 +57,7 @@ def sweep_radii(robot: Robot, geometry: Any = None) -> NDArray[np.float64]:
     radii = np.zeros(robot.dof)
     for joint in joints:
         if joint.kind != "revolute":
-            radii[joint.idx_v] += abs(joint.scaling)
+            radii[joint.idx_v] += abs(joint.multiplier)
             continue
         carried = {joint.index}
         for k in range(joint.index + 1, model.njoints):
@@ -76,7 +76,7 @@ def sweep_radii(robot: Robot, geometry: Any = None) -> NDArray[np.float64]:
         if ee.parentJoint in carried:
             lever = _lever(model, ee.parentJoint, joint, ee.placement.translation, prismatic)
             reach = max(reach, lever)
-        radii[joint.idx_v] += abs(joint.scaling) * reach
+        radii[joint.idx_v] += abs(joint.multiplier) * reach
     return radii
 
 

@@ -28,16 +28,10 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
 
-from ..errors import UnsupportedRobotError
-from .mimic import Mimic
+from ..errors import InvalidArgumentError
+from .joints import JointInfo, Mimic, joint_info, joint_value, nonzero_entries
 
-__all__ = ["Chain", "FKBatch", "JointInfo"]
-
-_AXES = {
-    "X": np.array([1.0, 0.0, 0.0]),
-    "Y": np.array([0.0, 1.0, 0.0]),
-    "Z": np.array([0.0, 0.0, 1.0]),
-}
+__all__ = ["Chain", "FKBatch"]
 
 
 class FKBatch(NamedTuple):
@@ -45,68 +39,6 @@ class FKBatch(NamedTuple):
 
     position: NDArray[np.float64]
     rotation: NDArray[np.float64]
-
-
-@dataclass(frozen=True)
-class JointInfo:
-    """One joint of the chain, as armplan sees it."""
-
-    name: str
-    index: int  # Pinocchio joint id (1-based; 0 is the universe)
-    parent: int
-    kind: str  # "revolute" or "prismatic"
-    axis: NDArray[np.float64]  # unit axis in the joint frame
-    axis_label: str | None  # "X", "Y", "Z" when aligned with a frame axis
-    unbounded: bool  # Pinocchio stores (cos, sin)
-    idx_q: int  # index in Pinocchio's q
-    idx_v: int  # index in armplan's q (a mimic joint: its master's)
-    placement_rotation: NDArray[np.float64]
-    placement_translation: NDArray[np.float64]
-    translation_nonzero: tuple[tuple[int, float], ...] = ()
-    rotation_identity: bool = False
-    pin_v: int = -1  # index in Pinocchio's v (= idx_v without mimic joints)
-    mimics: str | None = None  # the master joint's name (a mimic joint: not a DOF)
-    scaling: float = 1.0  # a mimic joint's value: scaling · q[idx_v] + offset
-    offset: float = 0.0
-
-
-def _joint_info(model: pin.Model, jid: int) -> JointInfo:
-    jm = model.joints[jid]
-    short = jm.shortname()
-    unbounded = short.startswith("JointModelRUB")
-    if short in ("JointModelRX", "JointModelRY", "JointModelRZ") or unbounded:
-        kind, label = "revolute", short[-1]
-        axis = _AXES[label]
-    elif short in ("JointModelPX", "JointModelPY", "JointModelPZ"):
-        kind, label = "prismatic", short[-1]
-        axis = _AXES[label]
-    elif short in ("JointModelRevoluteUnaligned", "JointModelPrismaticUnaligned"):
-        kind = "revolute" if "Revolute" in short else "prismatic"
-        axis = np.asarray(jm.extract().axis, dtype=np.float64).copy()
-        axis /= np.linalg.norm(axis)
-        label = None
-    else:
-        raise UnsupportedRobotError(
-            f"joint {model.names[jid]!r} is of type {short}; armplan handles revolute "
-            "(aligned, unaligned, continuous) and prismatic joints only"
-        )
-    placement = model.jointPlacements[jid]
-    return JointInfo(
-        name=model.names[jid],
-        index=jid,
-        parent=int(model.parents[jid]),
-        kind=kind,
-        axis=axis,
-        axis_label=label,
-        unbounded=unbounded,
-        idx_q=int(jm.idx_q),
-        idx_v=int(jm.idx_v),
-        pin_v=int(jm.idx_v),
-        placement_rotation=np.array(placement.rotation),
-        placement_translation=np.array(placement.translation),
-        translation_nonzero=_nonzero(np.array(placement.translation)),
-        rotation_identity=bool(np.array_equal(placement.rotation, np.eye(3))),
-    )
 
 
 _COLUMN_PAIRS = {"X": (1, 2), "Y": (2, 0), "Z": (0, 1)}
@@ -146,16 +78,6 @@ def _rodrigues(
     """Rotations (3, 3, N) about the unit ``axis`` with cos/sin (N,)."""
     K = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
     return np.eye(3)[:, :, None] + K[:, :, None] * s + (K @ K)[:, :, None] * (1.0 - c)
-
-
-def _value(Q: NDArray[np.float64], j: JointInfo) -> NDArray[np.float64]:
-    """Joint ``j``'s value (N,) in the configurations ``Q`` (N, dof)."""
-    x = Q[:, j.idx_v]
-    return x if j.mimics is None else j.scaling * x + j.offset
-
-
-def _nonzero(t: NDArray[np.float64]) -> tuple[tuple[int, float], ...]:
-    return tuple((int(k), float(t[k])) for k in np.flatnonzero(t))
 
 
 def _translate(
@@ -209,22 +131,30 @@ class Chain:
     def __init__(self, model: pin.Model, mimic: dict[str, Mimic] | None = None) -> None:
         self.model = model
         mimic = mimic or {}
-        raw = [_joint_info(model, jid) for jid in range(1, model.njoints)]
+        raw = [joint_info(model, jid) for jid in range(1, model.njoints)]
         masters = [j for j in raw if j.name not in mimic]
         column = {j.name: k for k, j in enumerate(masters)}
+        for name, m in mimic.items():
+            if m.master not in column:
+                raise InvalidArgumentError(
+                    f"mimic joint {name!r} follows {m.master!r}, which is not a degree of "
+                    f"freedom of the model; its DOFs: {', '.join(column)}"
+                )
         self.joints = [replace(j, idx_v=column[j.name]) for j in masters]
         self.mimic_joints = [
             replace(
                 j,
                 idx_v=column[mimic[j.name].master],
                 mimics=mimic[j.name].master,
-                scaling=mimic[j.name].multiplier,
+                multiplier=mimic[j.name].multiplier,
                 offset=mimic[j.name].offset,
             )
             for j in raw
             if j.name in mimic
         ]
-        self._by_id = {j.index: j for j in (*self.joints, *self.mimic_joints)}
+        self._by_id = {
+            j.index: j for j in sorted((*self.joints, *self.mimic_joints), key=lambda j: j.index)
+        }
         self.dof = len(self.joints)
         self._plain = not self.mimic_joints and not any(j.unbounded for j in raw)
         self._paths: dict[int, _FramePath] = {}
@@ -233,6 +163,15 @@ class Chain:
         """The joint with Pinocchio id ``jid`` (a degree of freedom or a mimic joint)."""
         return self._by_id[jid]
 
+    @property
+    def all_joints(self) -> list[JointInfo]:
+        """Every joint, degrees of freedom and mimic joints, in Pinocchio's (tree) order."""
+        return list(self._by_id.values())
+
+    def path_joints(self, frame_id: int) -> list[JointInfo]:
+        """The joints from the base to frame ``frame_id``, in order."""
+        return [self._by_id[jid] for jid in self._path(frame_id).chain]
+
     def _path(self, frame_id: int) -> _FramePath:
         path = self._paths.get(frame_id)
         if path is None:
@@ -240,7 +179,7 @@ class Chain:
             t = np.array(frame.placement.translation)
             R = np.array(frame.placement.rotation)
             chain = tuple(j for j in self.model.supports[frame.parentJoint] if j > 0)
-            path = _FramePath(chain, t, _nonzero(t), R, bool(np.array_equal(R, np.eye(3))))
+            path = _FramePath(chain, t, nonzero_entries(t), R, bool(np.array_equal(R, np.eye(3))))
             self._paths[frame_id] = path
         return path
 
@@ -255,7 +194,7 @@ class Chain:
         calls want them, of armplan configurations ``Q`` (N, dof)."""
         out = np.empty((self.model.nq, len(Q)), order="F")
         for j in self._by_id.values():
-            x = _value(Q, j)
+            x = joint_value(Q, j)
             if j.unbounded:
                 out[j.idx_q] = np.cos(x)
                 out[j.idx_q + 1] = np.sin(x)
@@ -270,7 +209,7 @@ class Chain:
             return J
         out = np.zeros((J.shape[0], self.dof))
         for j in self._by_id.values():
-            out[:, j.idx_v] += j.scaling * J[:, j.pin_v]
+            out[:, j.idx_v] += j.multiplier * J[:, j.pin_v]
         return out
 
     def frame_batch(self, Q: NDArray[np.float64], frame_id: int) -> FKBatch:
@@ -294,21 +233,22 @@ class Chain:
 
     def frame_batch_levers(
         self, Q: NDArray[np.float64], frame_id: int
-    ) -> tuple[FKBatch, NDArray[np.float64]]:
-        """Like :meth:`frame_batch`, plus how fast the frame's origin can move per unit of each
-        degree of freedom (N, dof): a revolute joint's distance from the origin to its axis, 1
-        [m per m] for a prismatic joint, times ``|scaling|`` and summed over the joints a
-        degree of freedom drives (a mimic joint moves with its master); 0 for those the
-        frame does not depend on."""
+    ) -> tuple[FKBatch, NDArray[np.float64], NDArray[np.float64]]:
+        """Like :meth:`frame_batch`, plus how fast the frame can move per unit of each degree
+        of freedom: its origin (N, dof) — a revolute joint's distance from the origin to its
+        axis, 1 [m per m] for a prismatic joint — and its rotation (dof,) [rad per rad], each
+        times ``|multiplier|`` and summed over the joints a degree of freedom drives (a mimic
+        joint moves with its master); 0 for those the frame does not depend on."""
         p, R, axes = self._walk(Q, frame_id, want_axes=True)
-        levers = np.zeros((self.dof, Q.shape[0]))
-        for idx_v, kind, axis, origin, scaling in axes:
+        levers, turns = np.zeros((self.dof, Q.shape[0])), np.zeros(self.dof)
+        for idx_v, kind, axis, origin, multiplier in axes:
             if kind == "prismatic":
-                levers[idx_v] += abs(scaling)
+                levers[idx_v] += abs(multiplier)
             else:
                 c = _cross(axis, p - origin)
-                levers[idx_v] += abs(scaling) * np.sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2])
-        return FKBatch(p.T, np.moveaxis(R, 2, 0)), levers.T
+                levers[idx_v] += abs(multiplier) * np.sqrt(c[0] ** 2 + c[1] ** 2 + c[2] ** 2)
+                turns[idx_v] += abs(multiplier)
+        return FKBatch(p.T, np.moveaxis(R, 2, 0)), levers.T, turns
 
     def jacobian_batch(
         self, Q: NDArray[np.float64], frame_id: int, start: int = 0
@@ -320,12 +260,12 @@ class Chain:
         p, R, axes = self._walk(Q, frame_id, want_axes=True, start=start)
         n = Q.shape[0]
         J = np.zeros((6, self.dof, n))
-        for idx_v, kind, axis, origin, scaling in axes:
+        for idx_v, kind, axis, origin, multiplier in axes:
             if kind == "prismatic":
-                J[:3, idx_v] += scaling * axis
+                J[:3, idx_v] += multiplier * axis
             else:
-                J[:3, idx_v] += scaling * _cross(axis, p - origin)
-                J[3:, idx_v] += scaling * axis
+                J[:3, idx_v] += multiplier * _cross(axis, p - origin)
+                J[3:, idx_v] += multiplier * axis
         return FKBatch(p.T, np.moveaxis(R, 2, 0)), np.ascontiguousarray(J.transpose(2, 0, 1))
 
     def frame_batch_from(self, Q: NDArray[np.float64], frame_id: int, start: int) -> FKBatch:
@@ -339,7 +279,7 @@ class Chain:
         self, Q: NDArray[np.float64], frame_id: int, want_axes: bool, start: int = 0
     ) -> tuple[NDArray[np.float64], NDArray[np.float64], list[tuple[Any, ...]]]:
         """Walk the support chain of the frame: position (3, N), rotation (3, 3, N) and, when
-        asked, each joint's (idx_v, kind, world axis (3, N), world origin (3, N), scaling). With
+        asked, each joint's (idx_v, kind, world axis (3, N), world origin (3, N), multiplier). With
         ``start`` the walk begins at that joint, after its placement."""
         path = self._path(frame_id)
         n = Q.shape[0]
@@ -353,7 +293,7 @@ class Chain:
             if jid > start:
                 p = _translate(p, R, j.placement_translation, j.translation_nonzero)
                 R = _rotate_const(R, j.placement_rotation, j.rotation_identity, n)
-            x = _value(Q, j)
+            x = joint_value(Q, j)
             if want_axes or j.kind == "prismatic":
                 if R is None:
                     world_axis = np.repeat(j.axis[:, None], n, axis=1)
@@ -362,7 +302,7 @@ class Chain:
                 else:
                     world_axis = np.einsum("ijn,j->in", R, j.axis)
                 if want_axes:
-                    axes.append((j.idx_v, j.kind, world_axis, p, j.scaling))
+                    axes.append((j.idx_v, j.kind, world_axis, p, j.multiplier))
                 if j.kind == "prismatic":
                     p = p + world_axis * x
                     continue

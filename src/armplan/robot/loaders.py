@@ -320,6 +320,7 @@ def robot_from_xml(
         full_model=full,
         locked_joints=locked,
         mimic={name: m for name, m in mimic.items() if name not in locked},
+        full_mimic=mimic,
     )
 
 
@@ -416,8 +417,7 @@ def build_geometry(robot: Robot, kind: pin.GeometryType) -> pin.GeometryModel:
                 f"{reason}"
             ) from None
     if robot.locked_joints:
-        mimic = read_mimic(ET.fromstring(robot.urdf_xml), str(robot.urdf_path or "the URDF"))
-        q_ref = locked_reference(full, mimic)
+        q_ref = locked_reference(full, dict(robot._full_mimic))
         ids = [full.getJointId(j) for j in robot.locked_joints]
         _, geom = pin.buildReducedModel(full, geom, ids, q_ref)
     if kind == pin.GeometryType.COLLISION:

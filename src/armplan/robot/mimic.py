@@ -14,25 +14,18 @@ from __future__ import annotations
 import math
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
-from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
 
 from ..errors import URDFError
+from .chain import Chain
+from .joints import Mimic
 
 __all__ = ["Mimic", "locked_reference", "read_mimic", "with_followers"]
 
 _MOVABLE = ("revolute", "continuous", "prismatic")
-
-
-class Mimic(NamedTuple):
-    """A mimic joint's relation: it moves as ``multiplier · q[master] + offset``."""
-
-    master: str
-    multiplier: float = 1.0
-    offset: float = 0.0
 
 
 def read_mimic(root: ET.Element, source: str) -> dict[str, Mimic]:
@@ -48,6 +41,8 @@ def read_mimic(root: ET.Element, source: str) -> dict[str, Mimic]:
             continue
         name = joint.get("name", "?")
         master = tag.get("joint")
+        if master is None:
+            raise URDFError(f"{source}: joint {name!r} has a <mimic> without a joint attribute")
         if master not in kinds:
             raise URDFError(
                 f"{source}: joint {name!r} mimics {master!r}, which is not a joint of the robot"
@@ -109,17 +104,13 @@ def with_followers(mimic: dict[str, Mimic], locked: Sequence[str], source: str) 
 
 
 def locked_reference(model: pin.Model, mimic: dict[str, Mimic]) -> NDArray[np.float64]:
-    """Pinocchio's q (nq,) the locked joints are held at: each joint at 0 clipped into its
-    limits, a mimic joint where its relation puts it (unclipped: the relation decides)."""
-    q = np.clip(pin.neutral(model), model.lowerPositionLimit, model.upperPositionLimit)
-    for name, m in mimic.items():
-        leader = model.joints[model.getJointId(m.master)]
-        follower = model.joints[model.getJointId(name)]
-        i, k = leader.idx_q, follower.idx_q
-        angle = math.atan2(q[i + 1], q[i]) if leader.nq == 2 else q[i]
-        value = m.multiplier * angle + m.offset
-        if follower.nq == 2:
-            q[k], q[k + 1] = math.cos(value), math.sin(value)
-        else:
-            q[k] = value
-    return q
+    """Pinocchio's q (nq,) the locked joints are held at: each degree of freedom at 0 clipped
+    into its limits, a mimic joint where its relation puts it (unclipped: the relation
+    decides)."""
+    chain = Chain(model, mimic)
+    q = np.zeros(chain.dof)
+    for j in chain.joints:
+        if not j.unbounded:
+            lower, upper = model.lowerPositionLimit[j.idx_q], model.upperPositionLimit[j.idx_q]
+            q[j.idx_v] = min(max(0.0, lower), upper)
+    return np.array(chain.to_pinocchio(q), dtype=np.float64)

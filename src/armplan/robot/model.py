@@ -12,6 +12,7 @@ import re
 import threading
 from collections.abc import Sequence
 from pathlib import Path
+from types import MappingProxyType
 from typing import Literal
 
 import numpy as np
@@ -19,10 +20,10 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
 from .._checks import as_array, frozen
-from ..errors import InvalidArgumentError, JointLimitError, UnknownFrameError
+from ..errors import InvalidArgumentError, JointLimitError, UnknownFrameError, URDFError
 from ..pose import Pose
 from .chain import Chain, FKBatch
-from .mimic import Mimic
+from .joints import JointInfo, Mimic
 from .opw import OPWParameters
 
 __all__ = ["JacobianReference", "Robot"]
@@ -52,8 +53,13 @@ class Robot:
         opw: OPW parameters of the chain base → ``tool0`` when known (analytic IK oracle).
         ee_frame: the end-effector frame; ee_frame_reason says how it was chosen ("given",
             "named like 'tcp'", "tip of the longest chain").
-        mimic: the URDF's mimic joints by name (:class:`~armplan.robot.mimic.Mimic`): they
+        mimic: the URDF's mimic joints by name (:class:`~armplan.robot.chain.Mimic`): they
             follow their master and are not in ``q`` (:attr:`joint_names` lists the DOFs).
+            A master's limits (and velocity limit) are narrowed to keep each follower inside
+            its own.
+        revolute: (dof,) True for revolute joints [rad], False for prismatic ones [m].
+        cyclic: (dof,) True where ``q_j`` and ``q_j + 2π`` are the same robot: revolute, and
+            every mimic joint it drives revolute with a whole multiplier.
     """
 
     def __init__(
@@ -69,6 +75,7 @@ class Robot:
         full_model: pin.Model | None = None,
         locked_joints: Sequence[str] = (),
         mimic: dict[str, Mimic] | None = None,
+        full_mimic: dict[str, Mimic] | None = None,
     ) -> None:
         self.name = name
         self.model = model
@@ -80,7 +87,10 @@ class Robot:
         self._full_model = full_model if full_model is not None else model
         self._local = threading.local()  # Pinocchio Data per thread: see _data
         self.chain = Chain(model, mimic)
-        self.mimic = dict(mimic or {})
+        self.mimic = MappingProxyType(dict(mimic or {}))
+        self._full_mimic = MappingProxyType(
+            dict(full_mimic if full_mimic is not None else self.mimic)
+        )
         self.frame_names = tuple(f.name for f in model.frames)
         self.joint_names = tuple(j.name for j in self.chain.joints)
         self.dof = self.chain.dof
@@ -91,13 +101,22 @@ class Robot:
             else:
                 lower[j.idx_v] = model.lowerPositionLimit[j.idx_q]
                 upper[j.idx_v] = model.upperPositionLimit[j.idx_q]
+        velocity = np.asarray(model.velocityLimit, dtype=np.float64)
+        velocity = np.array([velocity[j.pin_v] for j in self.chain.joints])
+        for follower in self.chain.mimic_joints:
+            _narrow(model, follower, lower, upper, velocity)
         self.lower = frozen(lower)
         self.upper = frozen(upper)
-        velocity = np.asarray(model.velocityLimit, dtype=np.float64)
-        self.velocity_limits = frozen(np.array([velocity[j.pin_v] for j in self.chain.joints]))
+        self.velocity_limits = frozen(velocity)
         revolute = np.array([j.kind == "revolute" for j in self.chain.joints], dtype=bool)
         revolute.setflags(write=False)
         self.revolute = revolute  # (dof,) True for revolute joints [rad], False prismatic [m]
+        cyclic = revolute.copy()
+        for follower in self.chain.mimic_joints:  # a turn of 2π must turn them by whole turns
+            whole = follower.multiplier == round(follower.multiplier)
+            cyclic[follower.idx_v] &= follower.kind == "revolute" and whole
+        cyclic.setflags(write=False)
+        self.cyclic = cyclic  # (dof,) True where q_j and q_j + 2π are the same robot
         self.opw: OPWParameters | None = None  # set by the loader for robots that have them
         if ee_frame is None:
             self.ee_frame, self.ee_frame_reason = self._default_ee_frame()
@@ -357,4 +376,36 @@ class Robot:
         return (
             f"Robot({self.name!r}, dof={self.dof}, ee_frame={self.ee_frame!r} "
             f"[{self.ee_frame_reason}])"
+        )
+
+
+def _narrow(
+    model: pin.Model,
+    follower: JointInfo,
+    lower: NDArray[np.float64],
+    upper: NDArray[np.float64],
+    velocity: NDArray[np.float64],
+) -> None:
+    """Narrow the master's ``lower``/``upper`` (and ``velocity``) limits in place so that the
+    mimic joint ``follower`` stays inside its own; URDFError where no value of the master
+    does."""
+    c, m, o = follower.idx_v, follower.multiplier, follower.offset
+    if follower.unbounded:
+        lo, hi = -np.inf, np.inf
+    else:
+        lo = float(model.lowerPositionLimit[follower.idx_q])
+        hi = float(model.upperPositionLimit[follower.idx_q])
+    if m == 0.0:
+        inside = lo <= o <= hi
+    else:
+        a, b = sorted(((lo - o) / m, (hi - o) / m))
+        lower[c], upper[c] = max(lower[c], a), min(upper[c], b)
+        inside = lower[c] <= upper[c]
+        v = float(model.velocityLimit[follower.pin_v])
+        if np.isfinite(v) and v > 0:
+            velocity[c] = min(velocity[c], v / abs(m))
+    if not inside:
+        raise URDFError(
+            f"mimic joint {follower.name!r} (= {m:g} · {follower.mimics} + {o:g}) cannot stay "
+            f"inside its limits [{lo:g}, {hi:g}] for any value of {follower.mimics!r} in its own"
         )
