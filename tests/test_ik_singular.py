@@ -193,7 +193,7 @@ def test_a_cell_whose_newton_row_walks_off_is_searched_again(irb120):
     """A filter cell by θ1's lower limit held the solution θ = (-2.854, 0.318, -1.919) of
     the arm; Newton from the cell's estimate walked 3.1 rad to another solution, and only a
     stalled row's restarts had found the first. Cells no arm solution explains are now
-    searched from their octants (``sir_search._explained``)."""
+    searched from their quadrants (``sir_search._explained``)."""
     q = np.array(
         [
             0.287786481134,

@@ -3,8 +3,10 @@
 IK as a filtering problem over joint space (see :mod:`armplan.ik.grid_filter`): a grid of
 particles is weighted by the pose error and resampled level after level, so the cells that
 hold solutions survive and shrink. Arms with a spherical wrist (detected from the model)
-split in two: the filter searches joints 1–3 for the wrist centre (refined by Newton,
-:mod:`armplan.ik.sir_search`), then joints 4–6 are solved in closed form for each arm
+split in two: joints 1–3 place the wrist centre — the filter searches joints 2–3 on the
+wrist centre's height along axis 1 and distance from it (which θ1 does not change), θ1
+follows in closed form and Newton refines the three (:mod:`armplan.ik.sir_search`) — then
+joints 4–6 are solved in closed form for each arm
 solution (:mod:`armplan.ik.wrist`: exact at every distance from the wrist's singular set,
 where a filter cannot tell the two branches apart within a cell and Newton stalls in the
 flat valley); any other chain is searched over all joints at once and refined by batched
@@ -59,12 +61,13 @@ class SIROptions:
     """Options of the ``"sir"`` solver.
 
     Attributes:
-        schedule: divisions per side at each level of the wrist-partitioned arm's 3-D filter.
-            Default (12,): the level-0 grid is cached per robot, so one fine level costs
-            less than several coarse ones (measured on 300–1,000 IRB 120 poses: (12,) 100 %
-            recall at ~4.5–5 ms; (8, 3) 100 % at ~6 ms; (6, 4, 2) 100 % at ~8 ms; (10,) 99.7 %).
+        schedule: divisions per side at each level of the wrist-partitioned arm's filter over
+            (θ2, θ3). Default (12,): one level, whose grid is cached per robot (and which the
+            compiled kernel takes). Measured on 14,000 IRB 120 poses (6,000 within 1e-3 of a
+            limit, the 2,000 regression poses, 5,000 random; 112,039 OPW solutions): (12,),
+            (10,) and (16,) 100 % recall, (8,) missed 5 on one pose; median 0.21–0.24 ms.
         draws: resampling draws at each level of that filter (how many cells may survive);
-            (64,) with (12,); 24 at level 0 of (8, 3) lost 0.3 % of the solutions.
+            (64,) with (12,); 32 and 128 also found every solution on those poses.
         generic_schedule, generic_draws: the same for the all-joint filter (UR5, Panda, ...);
             default (6, 2, 2) / (256, 8, 4) up to 6 joints, (4, 2) / (1024, 4) beyond (a
             redundant arm has a continuum of solutions: many cells are kept so that the
@@ -321,7 +324,7 @@ def _kernel_result(problem: IKProblem, model: WristModel, answer: WristSolve) ->
     """The IKResult of the kernel's answer, with the numpy path's level statistics."""
     n = model.divisions
     level = LevelStats(
-        0, n, n**3, answer.alive, answer.alive * model.cell_volume / model.total_volume
+        0, n, n**2, answer.alive, answer.alive * model.cell_volume / model.total_volume
     )
     return IKResult(
         IKStatus.SOLVED,

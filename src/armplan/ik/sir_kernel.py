@@ -2,12 +2,13 @@
 
 The same steps as the numpy path (:func:`armplan.ik.sir_search.wrist_search`, then
 :func:`armplan.ik.sir.solve_sir`'s checks), in the same order and with the same rules: the
-level-0 grid of joints 1–3 weighted on the wrist centre's error (the grid's wrist centres
-and error bounds cached per robot, as there), systematic resampling from the one uniform the
-numpy path would draw, non-maximum suppression with weighted estimates, Newton
-(:func:`~armplan.ik.arm_kernel.newton_row`), octant restarts for unexplained cells, fold
-partners, the closed-form wrist (:mod:`armplan.ik.wrist`), the FK check against the robot's
-own chain, the merges, every in-limit 2π copy and the branch labels.
+level-0 grid of joints 2–3 weighted on the wrist centre's height along axis 1 and distance
+from it (cached per robot, as there), systematic resampling from the one uniform the numpy
+path would draw, non-maximum suppression with weighted estimates, θ1 in closed form, Newton
+(:func:`~armplan.ik.arm_kernel.newton_row`), quadrant restarts for unexplained cells, the
+solutions across axis 1, fold partners, the closed-form wrist (:mod:`armplan.ik.wrist`), the
+FK check against the robot's own chain, the merges, every in-limit 2π copy and the branch
+labels.
 
 Why a kernel: the numpy path spends ~3 ms a pose in a few thousand small array calls; the
 arithmetic is tens of microseconds. The kernel declines — and the numpy path runs, from the
@@ -34,10 +35,11 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
+from ..angles import TWO_PI
 from ..robot.model import Robot
 from .arm_kernel import arm_chain, newton_row, residual, scratch
 from .branches import SINGULAR_WRIST, joint_1_frame
-from .chain_kernel import frame_chain, frame_pose, walk
+from .chain_kernel import _advance, frame_chain, frame_pose, walk
 from .families import SHOULDER_TOL
 from .grid_filter import BOUND_FLOOR, MARGIN, TOUCHING, level_grid
 from .sir_search import (
@@ -45,11 +47,11 @@ from .sir_search import (
     FOLD_PROBE,
     NEAR_SINGULAR,
     NEWTON_EVALUATIONS,
-    OCTANT,
     PARTNER_STEPS,
+    QUADRANT,
     arm_window,
-    axis_1,
-    level0_points,
+    cylinder,
+    level0_cylinders,
 )
 from .solutions import periodic_mask, search_bounds
 from .solutions_kernel import canonical_rows, merge_flags, periodic_rows, pose_error, wrap
@@ -68,11 +70,13 @@ _STEPS = np.array(PARTNER_STEPS + tuple(-s for s in PARTNER_STEPS))  # both ways
 class WristModel:
     """What the kernel needs of a robot, its tool frame and a one-level schedule (cached).
 
-    ``arrays`` is the tuple the kernel takes: the level-0 grid (N, 3), its wrist centres
-    (N, 3) and error bounds (N,), the arm's chain, the tool frame's chain, the joint-1
-    frame's chain (for the shoulder label), the wrist's axes, rest rotation, a unit vector
-    perpendicular to axis 6 and the wrist centre in the tool frame, the limits, which joints
-    are periodic, Newton's window, the cell size, axis 1's line, the half-widths."""
+    ``arrays`` is the tuple the kernel takes: the level-0 grid of (θ2, θ3) (N, 2), its wrist
+    centres' heights and distances about axis 1 (N,) and error bounds (N,), the arm's chain,
+    the tool frame's chain, the joint-1 frame's chain (for the shoulder label), the wrist's
+    axes, rest rotation, a unit vector perpendicular to axis 6 and the wrist centre in the
+    tool frame, the limits, which joints are periodic, Newton's window, the cell size (2,),
+    axis 1's frame (:class:`~armplan.ik.sir_search.Cylinder`: axis, origin, e1, e2), the
+    half-widths (2,)."""
 
     arrays: tuple
     cell_volume: float
@@ -89,16 +93,17 @@ def wrist_model(robot: Robot, wrist: SphericalWrist, frame: str, divisions: int)
     key = (frame, divisions)
     if key not in models:
         lo, hi = search_bounds(robot)
-        grid, half = level_grid(lo[:3], hi[:3], divisions)
-        points, levers = level0_points(robot, wrist, grid)
+        grid, half = level_grid(lo[1:3], hi[1:3], divisions)
+        height, distance, bounds = level0_cylinders(robot, wrist, grid, half)
         window_lo, window_hi = arm_window(robot)
-        axis, origin = axis_1(robot, wrist)
+        cyl = cylinder(robot, wrist)
         tool = frame_chain(robot, robot.frame_id(frame))
         first = frame_chain(robot, joint_1_frame(robot))
         arrays = (
             grid,
-            points,
-            levers @ half,
+            height,
+            distance,
+            bounds,
             arm_chain(robot, wrist).arrays,
             tool.arrays,
             first.arrays,
@@ -111,13 +116,15 @@ def wrist_model(robot: Robot, wrist: SphericalWrist, frame: str, divisions: int)
             periodic_mask(robot),
             window_lo,
             window_hi,
-            (hi[:3] - lo[:3]) / divisions,
-            np.asarray(axis, dtype=np.float64),
-            np.asarray(origin, dtype=np.float64),
+            (hi[1:3] - lo[1:3]) / divisions,
+            np.asarray(cyl.axis, dtype=np.float64),
+            np.asarray(cyl.origin, dtype=np.float64),
+            np.asarray(cyl.e1, dtype=np.float64),
+            np.asarray(cyl.e2, dtype=np.float64),
             half,
         )
         models[key] = WristModel(
-            arrays, float(np.prod(2.0 * half)), float(np.prod(hi[:3] - lo[:3])), divisions
+            arrays, float(np.prod(2.0 * half)), float(np.prod(hi[1:3] - lo[1:3])), divisions
         )
     return models[key]
 
@@ -282,19 +289,23 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
           out_labels, stats):  # fmt: skip
     """One pose: writes the solutions into the ``out_*`` rows and (count, alive, evaluations,
     candidates) into ``stats``; count :data:`DECLINED` where the numpy path must run."""
-    (grid, points, bounds, arm, tool, first, wrist_axes, rest, perp, point_tool, lower, upper,
-     periodic, lo, hi, cell, axis1, origin1, half) = model  # fmt: skip
+    (grid, height, distance, bounds, arm, tool, first, wrist_axes, rest, perp, point_tool, lower,
+     upper, periodic, lo, hi, cell, axis1, origin1, e1, e2, half) = model  # fmt: skip
     merge, position_tol, rotation_tol, verify_tol, duplicate_tol = tols
     stats[0] = DECLINED
     goal = p_t + R_t @ point_tool
-    if math.sqrt(np.sum(_cross(goal - origin1, axis1) ** 2)) <= SHOULDER_TOL:
+    d = goal - origin1
+    if math.sqrt(np.sum(_cross(d, axis1) ** 2)) <= SHOULDER_TOL:
         return  # the shoulder's family
-    # level 0: weights from the wrist centre's error in cells, systematic resampling
+    goal_h = d[0] * axis1[0] + d[1] * axis1[1] + d[2] * axis1[2]
+    x, y = d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2], d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2]
+    goal_rho, goal_azimuth = math.sqrt(x * x + y * y), math.atan2(y, x)
+    # level 0: weights from the height and distance errors in cells, systematic resampling
     n_grid = len(grid)
     weights = np.empty(n_grid)
     for i in range(n_grid):
-        d0, d1, d2 = points[i, 0] - goal[0], points[i, 1] - goal[1], points[i, 2] - goal[2]
-        ratio = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) / max(bounds[i], BOUND_FLOOR)
+        dh, dr = height[i] - goal_h, distance[i] - goal_rho
+        ratio = math.sqrt(dh * dh + dr * dr) / max(bounds[i], BOUND_FLOOR)
         weights[i] = math.exp(-0.5 * (ratio / kappa) ** 2) if ratio <= MARGIN else 0.0
     cum = np.cumsum(weights)
     total = cum[n_grid - 1]
@@ -313,46 +324,44 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
     order = np.argsort(-w, kind="mergesort")
     step = 2.0 * half * TOUCHING
     suppressed = np.zeros(len(alive), dtype=np.bool_)
-    starts = np.empty((len(alive), 3))
-    n_starts = 0
+    estimates = np.empty((len(alive), 2))
+    n_est = 0
     for i in order:
         if suppressed[i]:
             continue
-        mean = np.zeros(3)
+        mean = np.zeros(2)
         w_sum = 0.0
         for k in range(len(alive)):
             if (abs(centres[k, 0] - centres[i, 0]) <= step[0]
-                    and abs(centres[k, 1] - centres[i, 1]) <= step[1]
-                    and abs(centres[k, 2] - centres[i, 2]) <= step[2]):  # fmt: skip
+                    and abs(centres[k, 1] - centres[i, 1]) <= step[1]):  # fmt: skip
                 suppressed[k] = True
                 mean += w[k] * centres[k]
                 w_sum += w[k]
-        starts[n_starts] = mean / w_sum if w_sum > 0 else centres[i]
-        n_starts += 1
-    starts = starts[:n_starts]
-    # Newton from each estimate; from the octants of the cells it did not explain
-    X = starts.copy()
+        estimates[n_est] = mean / w_sum if w_sum > 0 else centres[i]
+        n_est += 1
+    estimates = estimates[:n_est]
+    # θ1 in closed form, Newton from each start; from the quadrants of the cells it did not
+    # explain
+    cyl = (origin1, e1, e2)  # the azimuth's frame
+    X = _aligned(arm, cyl, estimates, goal_azimuth, lo[0], hi[0])
     res = _newton_all(arm, goal, X, lo, hi)
+    failed = np.empty((n_est * 4, 2))
     n_failed = 0
-    failed = np.empty((n_starts * 8, 3))
-    for i in range(n_starts):
+    for i in range(n_est):
         explained = False
-        for k in range(n_starts):
-            if (res[k] < ARM_TOL and abs(starts[i, 0] - X[k, 0]) <= cell[0]
-                    and abs(starts[i, 1] - X[k, 1]) <= cell[1]
-                    and abs(starts[i, 2] - X[k, 2]) <= cell[2]):  # fmt: skip
+        for k in range(len(X)):
+            if (res[k] < ARM_TOL and abs(estimates[i, 0] - X[k, 1]) <= cell[0]
+                    and abs(estimates[i, 1] - X[k, 2]) <= cell[1]):  # fmt: skip
                 explained = True
                 break
         if not explained:
-            for s0 in (-OCTANT, OCTANT):
-                for s1 in (-OCTANT, OCTANT):
-                    for s2 in (-OCTANT, OCTANT):
-                        failed[n_failed, 0] = starts[i, 0] + s0 * cell[0]
-                        failed[n_failed, 1] = starts[i, 1] + s1 * cell[1]
-                        failed[n_failed, 2] = starts[i, 2] + s2 * cell[2]
-                        n_failed += 1
+            for s0 in (-QUADRANT, QUADRANT):
+                for s1 in (-QUADRANT, QUADRANT):
+                    failed[n_failed, 0] = estimates[i, 0] + s0 * cell[0]
+                    failed[n_failed, 1] = estimates[i, 1] + s1 * cell[1]
+                    n_failed += 1
     if n_failed:
-        more = failed[:n_failed].copy()
+        more = _aligned(arm, cyl, failed[:n_failed], goal_azimuth, lo[0], hi[0])
         more_res = _newton_all(arm, goal, more, lo, hi)
         X = np.concatenate((X, more))
         res = np.concatenate((res, more_res))
@@ -363,6 +372,7 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
     X, res = X[keep], res[keep]
     if len(X) == 0:
         return  # the unreachable result
+    X, res = _across_axis(arm, goal, goal_rho, X, res, cell, lo, hi, merge)
     X, res = _partners(arm, goal, X, res, lo, hi)
     # one row per arm solution, compared modulo 2π on periodic joints
     X = X[merge_flags(canonical_rows(X, periodic), len(X), res, merge, 3)]
@@ -405,6 +415,62 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
         count += 1
     if count:
         stats[0] = count
+
+
+@numba.njit(cache=True, nogil=True)
+def _aligned(arm, cyl, X2, goal_azimuth, window_lo, window_hi):
+    """sir_search.aligned_starts: rows (k, 3) of (θ2, θ3) rows ``X2`` with θ1 turning the
+    wrist centre's azimuth onto the target's, every copy inside [window_lo, window_hi]."""
+    origin1, e1, e2 = cyl
+    rows = np.empty((3 * len(X2), 3))
+    m = 0
+    x3, W = np.zeros(3), np.empty(3)
+    for i in range(len(X2)):
+        x3[1], x3[2] = X2[i, 0], X2[i, 1]
+        _wrist_centre(arm, x3, W)
+        d = W - origin1
+        x = d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2]
+        y = d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2]
+        base = wrap(goal_azimuth - math.atan2(y, x))
+        for k in (-1.0, 0.0, 1.0):
+            t = base + k * TWO_PI
+            if window_lo <= t <= window_hi:
+                rows[m, 0], rows[m, 1], rows[m, 2] = t, X2[i, 0], X2[i, 1]
+                m += 1
+    return rows[:m].copy()
+
+
+@numba.njit(cache=True, nogil=True)
+def _wrist_centre(arm, x, out):
+    """The wrist centre (3,) at arm joints ``x`` into ``out``."""
+    rotations, translations, axes, columns, frame_R, frame_t, point_local = arm
+    R, axis_world, origin = np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3))
+    walk(rotations, translations, axes, columns, frame_R, frame_t, x, R, out, axis_world, origin)
+    _advance(out, R, point_local)
+
+
+@numba.njit(cache=True, nogil=True)
+def _across_axis(arm, goal, goal_rho, X, res, cell, lo, hi, merge):
+    """sir_search._across_axis: the solutions across axis 1 (θ1 + π, or − π to stay in the
+    window) of those whose (θ2, θ3) cell can reach the axis, merged."""
+    seeds = np.empty((len(X), 3))
+    n = 0
+    for i in range(len(X)):
+        J = _jacobian(arm, goal, X[i])
+        lever_2 = math.sqrt(J[0, 1] ** 2 + J[1, 1] ** 2 + J[2, 1] ** 2)
+        lever_3 = math.sqrt(J[0, 2] ** 2 + J[1, 2] ** 2 + J[2, 2] ** 2)
+        if goal_rho <= lever_2 * cell[0] + lever_3 * cell[1]:
+            seeds[n] = X[i]
+            seeds[n, 0] = X[i, 0] + math.pi if X[i, 0] + math.pi <= hi[0] else X[i, 0] - math.pi
+            n += 1
+    if n == 0:
+        return X, res
+    seeds = seeds[:n].copy()
+    err = _newton_all(arm, goal, seeds, lo, hi)
+    ok = err < ARM_TOL
+    X, res = np.concatenate((X, seeds[ok])), np.concatenate((res, err[ok]))
+    keep = merge_flags(X, len(X), res, merge, 3)
+    return X[keep], res[keep]
 
 
 @numba.njit(cache=True, nogil=True)

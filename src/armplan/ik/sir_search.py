@@ -1,4 +1,4 @@
-"""The searches of the SIR solver: wrist-partitioned (a 3-D filter for the arm, then the wrist
+"""The searches of the SIR solver: wrist-partitioned (a 2-D filter for the arm, then the wrist
 in closed form) and generic (one filter over all joints).
 
 Each returns candidate configurations (c, dof) with the filter statistics and the number of
@@ -17,25 +17,29 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from ..angles import wrap_angle
 from ..pose import Pose
 from ..robot.model import Robot
 from .arm_kernel import ITERATIONS, ROUNDING, arm_chain, arm_newton
 from .families import SHOULDER_TOL
 from .grid_filter import LevelStats, cluster_estimates, grid_filter
 from .lm import LM, Residual, minimise
-from .solutions import canonical, merge_duplicates, search_bounds
+from .solutions import TWO_PI, canonical, merge_duplicates, search_bounds
 from .structure import SphericalWrist
-from .wrist import wrist_solutions
+from .wrist import perpendicular, wrist_solutions
 
 __all__ = [
     "ARM_TOL",
     "NEWTON_EVALUATIONS",
-    "OCTANT",
+    "QUADRANT",
     "Candidates",
+    "Cylinder",
+    "aligned_starts",
     "arm_window",
     "axis_1",
+    "cylinder",
     "generic_search",
-    "level0_points",
+    "level0_cylinders",
     "uniform_search",
     "wrist_search",
 ]
@@ -184,17 +188,17 @@ def _explained(
     return np.all(near, axis=2).any(axis=1)
 
 
-OCTANT = 0.25  # [cells] an octant's centre from its cell's centre, per joint
+QUADRANT = 0.25  # [cells] a quadrant's centre from its cell's centre, per joint
 NEWTON_EVALUATIONS = 10  # FK evaluations counted per Newton row (statistics only)
 
 
-def _octants(X: NDArray[np.float64], cell: NDArray[np.float64]) -> NDArray[np.float64]:
-    """The centres (8c, 3) of the octants of the cells (size ``cell``) centred on the rows of
-    ``X``: where Newton from a cell's estimate fails, or leaves the cell for a solution
-    elsewhere, the cell may still hold a solution in a corner (by a joint limit, or next to
-    another solution); a start within a quarter cell of it converges."""
-    signs = np.array(np.meshgrid(*[(-OCTANT, OCTANT)] * 3, indexing="ij")).reshape(3, -1).T
-    return (X[:, None, :] + signs[None, :, :] * cell).reshape(-1, 3)
+def _quadrants(X: NDArray[np.float64], cell: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The centres (4c, 2) of the quadrants of the (θ2, θ3) cells (size ``cell``) centred on
+    the rows of ``X``: where Newton from a cell's estimate fails, or leaves the cell for a
+    solution elsewhere, the cell may still hold a solution in a corner (by a joint limit, or
+    next to another solution); a start within a quarter cell of it converges."""
+    signs = np.array(np.meshgrid(*[(-QUADRANT, QUADRANT)] * 2, indexing="ij")).reshape(2, -1).T
+    return (X[:, None, :] + signs[None, :, :] * cell).reshape(-1, 2)
 
 
 def _blobs(out, kappa: float) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
@@ -217,9 +221,18 @@ def wrist_search(
     merge: float = 1e-5,
     kernel: bool = True,
 ) -> Candidates:
-    """Joints 1–3 place the wrist centre (the filter, then damped Newton with ``refine``;
-    without it the filter's estimates are used as they are), then joints 4–6 give the
-    orientation in closed form for each arm solution (:mod:`armplan.ik.wrist`).
+    """Joints 1–3 place the wrist centre, then joints 4–6 give the orientation in closed form
+    for each arm solution (:mod:`armplan.ik.wrist`).
+
+    The arm: joint 1 turns everything after it about axis 1, so the wrist centre's height
+    along axis 1 and its distance from it depend on θ2 and θ3 alone, and θ1 is the angle
+    between the azimuths of the wrist centre at θ1 = 0 and of its target. The filter
+    searches (θ2, θ3) on that height and distance (:func:`level0_cylinders`); each estimate
+    gets θ1 in closed form (:func:`aligned_starts`, every copy inside Newton's window), and
+    damped Newton on the three joints refines it (with ``refine``; without, the estimates are
+    used as they are). A 3-D filter over θ1 as well could not tell θ1 apart where the wrist
+    centre is near axis 1 (its cells' bounds are dominated by θ2 and θ3): the slowest 5 % of
+    poses ran ~130 Newton rows, the median 50; here 32 and 15 (1,000 random poses).
 
     The shoulder's singular set, decided as the wrist's: with the wrist centre at most
     :data:`SHOULDER_TOL` [m] from axis 1, θ1 is free; each distinct (θ2, θ3)
@@ -231,32 +244,35 @@ def wrist_search(
     Newton rows ended 1.3e-6 rad apart in θ1 (rounding), and their wrists 1.02e-5 apart."""
     lo, hi = search_bounds(robot)
     goal = target.position + target.rotation @ wrist.point_in_tool
+    (heights, distances), azimuths = _cylindrical(cylinder(robot, wrist), goal[None])
+    goal_h, goal_rho, goal_azimuth = float(heights[0]), float(distances[0]), float(azimuths[0])
     evaluations = 0
 
     def arm_error(
         centres: NDArray, _problems: NDArray, h: NDArray, level: int
     ) -> tuple[NDArray, NDArray]:
         if level == 0:  # the level-0 grid is the same for every pose: cached per robot
-            point, levers = level0_points(robot, wrist, centres)
+            height, distance, bounds = level0_cylinders(robot, wrist, centres, h)
         else:
-            point, levers = _arm_points(robot, wrist, centres)
-        err = np.linalg.norm(point - goal, axis=1)
-        return err[:, None], (levers @ h)[:, None]
+            height, distance, _, levers = _arm_cylinders(robot, wrist, centres)
+            bounds = levers @ h
+        dh, dr = height - goal_h, distance - goal_rho
+        return np.sqrt(dh * dh + dr * dr)[:, None], bounds[:, None]
 
-    arm = grid_filter(lo[:3], hi[:3], 1, arm_error, schedule, kappa, rng, resampling, draws)
+    arm = grid_filter(lo[1:3], hi[1:3], 1, arm_error, schedule, kappa, rng, resampling, draws)
     evaluations += sum(s.particles for s in arm.levels)
     best = np.zeros(robot.dof)
-    best[:3] = arm.best
+    best[:3] = _best_start(robot, wrist, arm.best, goal_azimuth)
     if len(arm.centres) == 0:
         return Candidates(np.empty((0, robot.dof)), arm.levels, evaluations, best_q=best)
-    Q3 = _blobs(arm, kappa)[1]
+    estimates = _blobs(arm, kappa)[1]
+    starts = aligned_starts(robot, wrist, estimates, goal_azimuth)
     if refine:
-        start = Q3
-        Q3, residual = _refine_point(robot, wrist, goal, start, kernel)
-        cell = (hi[:3] - lo[:3]) / np.prod(schedule)
-        failed = start[~_explained(start, Q3[residual < ARM_TOL], cell)]
-        if len(failed):  # from the octants of their cells (see _octants)
-            seeds = _octants(failed, cell)
+        Q3, residual = _refine_point(robot, wrist, goal, starts, kernel)
+        cell = (hi[1:3] - lo[1:3]) / np.prod(schedule)
+        failed = estimates[~_explained(estimates, Q3[residual < ARM_TOL, 1:], cell)]
+        if len(failed):  # from the quadrants of their cells (see _quadrants)
+            seeds = aligned_starts(robot, wrist, _quadrants(failed, cell), goal_azimuth)
             more, more_residual = _refine_point(robot, wrist, goal, seeds, kernel)
             Q3, residual = np.concatenate([Q3, more]), np.concatenate([residual, more_residual])
         evaluations += NEWTON_EVALUATIONS * len(Q3)
@@ -266,9 +282,11 @@ def wrist_search(
         keep = merge_duplicates(Q3, merge, residual)  # rows reaching one solution: one row
         Q3, residual = Q3[keep], residual[keep]
         if len(Q3):
+            Q3, residual = _across_axis(robot, wrist, goal, goal_rho, Q3, residual, cell, merge,
+                                        kernel)  # fmt: skip
             Q3, residual = _partners(robot, wrist, goal, Q3, residual, kernel)
     else:
-        residual = np.zeros(len(Q3))
+        Q3, residual = starts, np.zeros(len(starts))
     if len(Q3) == 0:
         return Candidates(np.empty((0, robot.dof)), arm.levels, evaluations, best_q=best)
     padded = np.zeros((len(Q3), robot.dof))
@@ -291,6 +309,136 @@ def wrist_search(
     return Candidates(Q, arm.levels, evaluations, refined=refine, best_q=best, shoulder=shoulder)
 
 
+def _across_axis(
+    robot: Robot,
+    wrist: SphericalWrist,
+    goal: NDArray[np.float64],
+    goal_rho: float,
+    Q3: NDArray[np.float64],
+    residual: NDArray[np.float64],
+    cell: NDArray[np.float64],
+    merge: float,
+    kernel: bool = True,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """``Q3`` (c, 3) and its ``residual`` with the solutions across axis 1 from those whose
+    cell can reach it, merged.
+
+    The filter's distance from axis 1 folds where the arm passes through the axis: the
+    solutions reaching the wrist centre's target from its side and from the other (θ1 + π,
+    the arm leaning back over the axis) come within a cell of each other in (θ2, θ3) when
+    the target is within a cell's reach of the axis, and one estimate stands for both
+    (1,000 poses lost 21 of 2,161 arm solutions, all within 0.03 m of the axis). Where the
+    target's distance from the axis is at most what one cell of (θ2, θ3) moves the wrist
+    centre (the levers of joints 2 and 3 at the solution times the cell), Newton starts from
+    the solution turned by π about axis 1."""
+    _, levers = _arm_points(robot, wrist, Q3)
+    near = goal_rho <= levers[:, 1] * cell[0] + levers[:, 2] * cell[1]
+    if not np.any(near):
+        return Q3, residual
+    seeds = _other_side(robot, Q3[near])
+    found, err = _refine_point(robot, wrist, goal, seeds, kernel)
+    ok = err < ARM_TOL
+    Q3, residual = np.concatenate([Q3, found[ok]]), np.concatenate([residual, err[ok]])
+    keep = merge_duplicates(Q3, merge, residual)
+    return Q3[keep], residual[keep]
+
+
+def _other_side(robot: Robot, Q3: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``Q3`` with θ1 turned by π, kept inside Newton's window (−π where +π leaves it)."""
+    _, hi = arm_window(robot)
+    out = Q3.copy()
+    out[:, 0] = np.where(Q3[:, 0] + np.pi <= hi[0], Q3[:, 0] + np.pi, Q3[:, 0] - np.pi)
+    return out
+
+
+@dataclass(frozen=True)
+class Cylinder:
+    """Axis 1 (unit ``axis`` through ``origin``) with two unit vectors completing a
+    right-handed frame (``e1``, ``e2``, ``axis``): a point's height along the axis, distance
+    from it and azimuth (from ``e1`` towards ``e2``), which θ1 increases one for one."""
+
+    axis: NDArray[np.float64]
+    origin: NDArray[np.float64]
+    e1: NDArray[np.float64]
+    e2: NDArray[np.float64]
+
+
+def cylinder(robot: Robot, wrist: SphericalWrist) -> Cylinder:
+    """The :class:`Cylinder` of ``robot``'s axis 1 (cached)."""
+
+    def make() -> Cylinder:
+        axis, origin = axis_1(robot, wrist)
+        e1 = perpendicular(axis)
+        return Cylinder(axis, origin, e1, _cross_rows(axis[None], e1[None])[0])
+
+    return _cached(robot, ("cylinder",), make)
+
+
+def _cylindrical(
+    cyl: Cylinder, W: NDArray[np.float64]
+) -> tuple[tuple[NDArray[np.float64], NDArray[np.float64]], NDArray[np.float64]]:
+    """((height, distance), azimuth), each (M,), of the points ``W`` (M, 3) about axis 1."""
+    d = W - cyl.origin
+    height = d @ cyl.axis
+    x, y = d @ cyl.e1, d @ cyl.e2
+    return (height, np.sqrt(x * x + y * y)), np.arctan2(y, x)
+
+
+def _arm_cylinders(
+    robot: Robot, wrist: SphericalWrist, X2: NDArray[np.float64]
+) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+    """Height (M,), distance (M,) and azimuth (M,) about axis 1 of the wrist centre at
+    θ1 = 0 and (θ2, θ3) = ``X2`` (M, 2), with the levers (M, 2) of joints 2 and 3 about it."""
+    X3 = np.zeros((len(X2), 3))
+    X3[:, 1:] = X2
+    point, levers = _arm_points(robot, wrist, X3)
+    (height, distance), azimuth = _cylindrical(cylinder(robot, wrist), point)
+    return height, distance, azimuth, levers[:, 1:]
+
+
+def level0_cylinders(
+    robot: Robot, wrist: SphericalWrist, grid: NDArray[np.float64], half: NDArray[np.float64]
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Height, distance (:func:`_arm_cylinders`) and error bounds (the levers times the cells'
+    half-widths ``half``) of the level-0 ``grid`` (N, 2), the same for every pose: cached
+    per robot and grid (the numpy path and :mod:`armplan.ik.sir_kernel` share them)."""
+
+    def make() -> tuple[NDArray, NDArray, NDArray]:
+        height, distance, _, levers = _arm_cylinders(robot, wrist, grid)
+        return height, distance, levers @ half
+
+    return _cached(robot, ("arm", len(grid), tuple(half.tolist())), make)
+
+
+def aligned_starts(
+    robot: Robot, wrist: SphericalWrist, X2: NDArray[np.float64], goal_azimuth: float
+) -> NDArray[np.float64]:
+    """Starts (k, 3) of (θ2, θ3) rows ``X2`` (m, 2): θ1 turning the wrist centre's azimuth
+    onto the target's, in every copy (2π apart) inside Newton's window (:func:`arm_window`);
+    rows in order, the copies of a row from the lowest. A row whose wrist centre lies on
+    axis 1 (azimuth 0 by convention) gets the target's azimuth."""
+    if len(X2) == 0:
+        return np.empty((0, 3))
+    window_lo, window_hi = arm_window(robot)
+    _, _, azimuth, _ = _arm_cylinders(robot, wrist, X2)
+    base = wrap_angle(goal_azimuth - azimuth)
+    rows = []
+    for theta, x in zip(base, X2, strict=True):
+        for k in (-1, 0, 1):
+            t = theta + k * TWO_PI
+            if window_lo[0] <= t <= window_hi[0]:
+                rows.append((t, x[0], x[1]))
+    return np.array(rows, dtype=np.float64).reshape(-1, 3)
+
+
+def _best_start(
+    robot: Robot, wrist: SphericalWrist, x2: NDArray[np.float64], goal_azimuth: float
+) -> NDArray[np.float64]:
+    """The filter's best (θ2, θ3) with its θ1 (the first copy; θ1 = 0 where none fits)."""
+    rows = aligned_starts(robot, wrist, np.asarray(x2, dtype=np.float64)[None], goal_azimuth)
+    return rows[0] if len(rows) else np.array([0.0, *x2])
+
+
 def _arm_points(
     robot: Robot, wrist: SphericalWrist, centres: NDArray[np.float64]
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -302,14 +450,6 @@ def _arm_points(
     point = b.position + b.rotation @ wrist.point_in_wrist_frame
     levers = np.stack([_norm_cross(a, point - o) for a, o in axes], axis=1)
     return point, levers
-
-
-def level0_points(
-    robot: Robot, wrist: SphericalWrist, grid: NDArray[np.float64]
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """:func:`_arm_points` of the level-0 ``grid``, the same for every pose: cached per robot
-    and grid size (the numpy path and :mod:`armplan.ik.sir_kernel` share it)."""
-    return _cached(robot, ("arm", len(grid)), lambda: _arm_points(robot, wrist, grid))
 
 
 def axis_1(robot: Robot, wrist: SphericalWrist) -> tuple[NDArray[np.float64], NDArray]:
