@@ -138,8 +138,7 @@ def test_branch_labels_name_the_eight_branches(irb120):
 
 def test_filter_statistics_shrink(irb120):
     res = ik.solve(irb120, irb120.fk(irb120.random_configuration(46)), solver="sir", seed=0)
-    arm, wrist = res.levels[0], res.levels[-1]
-    assert res.levels == (arm,) and wrist == arm  # one level: the arm's (the wrist is solved)
+    (arm,) = res.levels  # one level, the arm's (the wrist is solved in closed form)
     assert arm.level == 0 and arm.particles == 12**2  # (θ2, θ3), the default schedule (12,)
     assert 0 < arm.volume_fraction < 0.2 and arm.cells_alive > 0
     deeper = ik.solve(

@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..robot.model import Robot
-from .chain_kernel import FrameChain, _advance, frame_chain, walk
+from .chain_kernel import FrameChain, advance, frame_chain, walk
 from .lm import LM
 from .structure import SphericalWrist
 
@@ -95,7 +95,7 @@ def residual(chain, goal, x, work, e, J):
     rotations, translations, axes, columns, frame_R, frame_t, point_local = chain
     R, p, axis_world, origin = work
     walk(rotations, translations, axes, columns, frame_R, frame_t, x, R, p, axis_world, origin)
-    _advance(p, R, point_local)  # p is now the wrist centre
+    advance(p, R, point_local)  # p is now the wrist centre
     for c in range(3):
         l0, l1, l2 = p[0] - origin[c, 0], p[1] - origin[c, 1], p[2] - origin[c, 2]
         a0, a1, a2 = axis_world[c, 0], axis_world[c, 1], axis_world[c, 2]

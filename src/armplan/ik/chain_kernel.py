@@ -14,7 +14,7 @@ from numpy.typing import NDArray
 from ..errors import UnsupportedRobotError
 from ..robot.model import Robot
 
-__all__ = ["FrameChain", "frame_chain", "frame_pose", "walk"]
+__all__ = ["FrameChain", "advance", "frame_chain", "frame_pose", "walk"]
 
 
 @dataclass(frozen=True)
@@ -71,7 +71,7 @@ def frame_chain(robot: Robot, frame_id: int) -> FrameChain:
 
 
 @numba.njit(cache=True, nogil=True)
-def _advance(p, R, v):
+def advance(p, R, v):
     """p += R · v, in place."""
     p0 = R[0, 0] * v[0] + R[0, 1] * v[1] + R[0, 2] * v[2]
     p1 = R[1, 0] * v[0] + R[1, 1] * v[1] + R[1, 2] * v[2]

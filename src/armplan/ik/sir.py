@@ -63,23 +63,24 @@ class SIROptions:
     Attributes:
         schedule: divisions per side at each level of the wrist-partitioned arm's filter over
             (θ2, θ3). Default (12,): one level, whose grid is cached per robot (and which the
-            compiled kernel takes). Measured on 14,000 IRB 120 poses (6,000 within 1e-3 of a
-            limit, the 2,000 regression poses, 5,000 random; 112,039 OPW solutions): (12,),
-            (10,) and (16,) 100 % recall, (8,) missed 5 on one pose; median 0.21–0.24 ms.
+            compiled kernel takes); (10,) also finds every solution, (8,) does not (the
+            measurements are in the CHANGELOG).
         draws: resampling draws at each level of that filter (how many cells may survive);
-            (64,) with (12,); 32 and 128 also found every solution on those poses.
+            (64,) with (12,), twice what was needed.
         generic_schedule, generic_draws: the same for the all-joint filter (UR5, Panda, ...);
             default (6, 2, 2) / (256, 8, 4) up to 6 joints, (4, 2) / (1024, 4) beyond (a
             redundant arm has a continuum of solutions: many cells are kept so that the
             refined solutions spread along it).
-        kappa: spread of the weights in normalised error (error / its in-cell bound); 0.4
-            measured best (0.3 and 0.5 also reach 100 % recall, 0.7 loses 1 %).
+        kappa: spread of the weights in normalised error (error / its in-cell bound); 0.4:
+            on the wrist path 0.3 loses solutions and 0.5–1.0 find them all, slower (see the
+            CHANGELOG).
         resampling: "systematic" or "multinomial".
         mode: "grid" (the method) or "uniform" (attempt 1: random particles).
         particles, rounds: budget of the uniform mode.
         structure: "auto" (detect a spherical wrist), "wrist" or "generic".
         refine: refine candidates to the tolerances; off returns the filter's own estimates
-            (cell centres, merged within 0.15 rad) with status "approximate".
+            (weighted cell centres, θ1 in closed form on a wrist-partitioned arm; merged
+            within 0.15 rad) with status "approximate".
         position_tol [m], rotation_tol [rad]: refinement tolerances.
         verify_tol: admissibility bound on the FK residual [m and rad].
         duplicate_tol: two solutions closer than this in every joint [rad] are one (the
@@ -375,7 +376,10 @@ def _solve_numpy(problem: IKProblem, opts: SIROptions) -> IKResult:
     stats = IKStats(iterations=len(found.levels), fk_evaluations=found.evaluations)
     if len(Q) == 0:
         return _unreachable(robot, target, frame, stats, found.levels, found.best_q, mask)
-    if not opts.refine:
+    if not opts.refine:  # the estimates as they are, those inside the limits
+        Q = Q[robot.within_limits(Q)]
+        if len(Q) == 0:
+            return _unreachable(robot, target, frame, stats, found.levels, found.best_q, mask)
         batch = robot.fk_batch(Q, frame)
         pos, rot = pose_errors_batch(batch.position, batch.rotation, target, mask)
         keep = merge_duplicates(canonical(robot, Q), APPROXIMATE_MERGE_RAD, pos + rot)

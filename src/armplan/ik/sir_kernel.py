@@ -10,13 +10,14 @@ solutions across axis 1, fold partners, the closed-form wrist (:mod:`armplan.ik.
 FK check against the robot's own chain, the merges, every in-limit 2π copy and the branch
 labels.
 
-Why a kernel: the numpy path spends ~3 ms a pose in a few thousand small array calls; the
-arithmetic is tens of microseconds. The kernel declines — and the numpy path runs, from the
-same random state — wherever the rare rules apply: the wrist centre on axis 1 (the
-shoulder's family), a wrist within :data:`~armplan.ik.wrist.FAMILY_TOL` of its singular set
-(a family), no solution at all (the unreachable result with its best residual), or more
-candidates than the caller allows. A test holds the kernel to the numpy path's solutions on
-poses of every kind (random, near every singular set, near the limits, unreachable).
+Why a kernel: the numpy path spends ~20× the kernel's time a pose in a few thousand small
+array calls (``bench ik``'s ``batch`` line measures both); the arithmetic is microseconds. The
+kernel declines — and the numpy path runs, from the same random state — wherever the rare
+rules apply: the wrist centre on axis 1 (the shoulder's family), a wrist within
+:data:`~armplan.ik.wrist.FAMILY_TOL` of its singular set (a family), no solution at all (the
+unreachable result with its best residual), or more candidates than the caller allows. A
+test holds the kernel to the numpy path's solutions on poses of every kind (random, near
+every singular set, near the limits, unreachable).
 
 :func:`solve_wrist_many` runs many poses in one call, in one chunk per core on threads (the
 kernel releases the GIL; ``numba.prange`` refuses the kernel's tuple of arrays), which is
@@ -37,9 +38,10 @@ from numpy.typing import NDArray
 
 from ..angles import TWO_PI
 from ..robot.model import Robot
+from .arm_geometry import arm_window, cylinder, level0_cylinders
 from .arm_kernel import arm_chain, newton_row, residual, scratch
 from .branches import SINGULAR_WRIST, joint_1_frame
-from .chain_kernel import _advance, frame_chain, frame_pose, walk
+from .chain_kernel import advance, frame_chain, frame_pose, walk
 from .families import SHOULDER_TOL
 from .grid_filter import BOUND_FLOOR, MARGIN, TOUCHING, level_grid
 from .sir_search import (
@@ -49,9 +51,6 @@ from .sir_search import (
     NEWTON_EVALUATIONS,
     PARTNER_STEPS,
     QUADRANT,
-    arm_window,
-    cylinder,
-    level0_cylinders,
 )
 from .solutions import periodic_mask, search_bounds
 from .solutions_kernel import canonical_rows, merge_flags, periodic_rows, pose_error, wrap
@@ -117,10 +116,10 @@ def wrist_model(robot: Robot, wrist: SphericalWrist, frame: str, divisions: int)
             window_lo,
             window_hi,
             (hi[1:3] - lo[1:3]) / divisions,
-            np.asarray(cyl.axis, dtype=np.float64),
-            np.asarray(cyl.origin, dtype=np.float64),
-            np.asarray(cyl.e1, dtype=np.float64),
-            np.asarray(cyl.e2, dtype=np.float64),
+            np.array(cyl.axis),  # writable copies: a read-only array is another numba type
+            np.array(cyl.origin),
+            np.array(cyl.e1),
+            np.array(cyl.e2),
             half,
         )
         models[key] = WristModel(
@@ -297,8 +296,7 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
     d = goal - origin1
     if math.sqrt(np.sum(_cross(d, axis1) ** 2)) <= SHOULDER_TOL:
         return  # the shoulder's family
-    goal_h = d[0] * axis1[0] + d[1] * axis1[1] + d[2] * axis1[2]
-    x, y = d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2], d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2]
+    goal_h, x, y = _dot3(d, axis1), _dot3(d, e1), _dot3(d, e2)
     goal_rho, goal_azimuth = math.sqrt(x * x + y * y), math.atan2(y, x)
     # level 0: weights from the height and distance errors in cells, systematic resampling
     n_grid = len(grid)
@@ -343,7 +341,7 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
     # θ1 in closed form, Newton from each start; from the quadrants of the cells it did not
     # explain
     cyl = (origin1, e1, e2)  # the azimuth's frame
-    X = _aligned(arm, cyl, estimates, goal_azimuth, lo[0], hi[0])
+    X = _aligned(arm, cyl, estimates, goal_azimuth, lo[0], hi[0], periodic[0])
     res = _newton_all(arm, goal, X, lo, hi)
     failed = np.empty((n_est * 4, 2))
     n_failed = 0
@@ -361,7 +359,7 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
                     failed[n_failed, 1] = estimates[i, 1] + s1 * cell[1]
                     n_failed += 1
     if n_failed:
-        more = _aligned(arm, cyl, failed[:n_failed], goal_azimuth, lo[0], hi[0])
+        more = _aligned(arm, cyl, failed[:n_failed], goal_azimuth, lo[0], hi[0], periodic[0])
         more_res = _newton_all(arm, goal, more, lo, hi)
         X = np.concatenate((X, more))
         res = np.concatenate((res, more_res))
@@ -418,50 +416,68 @@ def _pose(model, R_t, p_t, u, kappa, draws, tols, max_candidates, out_Q, out_pos
 
 
 @numba.njit(cache=True, nogil=True)
-def _aligned(arm, cyl, X2, goal_azimuth, window_lo, window_hi):
-    """sir_search.aligned_starts: rows (k, 3) of (θ2, θ3) rows ``X2`` with θ1 turning the
-    wrist centre's azimuth onto the target's, every copy inside [window_lo, window_hi]."""
+def _aligned(arm, cyl, X2, goal_azimuth, window_lo, window_hi, periodic):
+    """arm_geometry.aligned_starts: rows (k, 3) of (θ2, θ3) rows ``X2`` with θ1 turning the
+    wrist centre's azimuth onto the target's, in the copies arm_geometry.theta_copies
+    gives."""
     origin1, e1, e2 = cyl
     rows = np.empty((3 * len(X2), 3))
     m = 0
     x3, W = np.zeros(3), np.empty(3)
+    R, axis_world, origin = np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3))
     for i in range(len(X2)):
         x3[1], x3[2] = X2[i, 0], X2[i, 1]
-        _wrist_centre(arm, x3, W)
+        _wrist_centre(arm, x3, W, R, axis_world, origin)
         d = W - origin1
-        x = d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2]
-        y = d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2]
-        base = wrap(goal_azimuth - math.atan2(y, x))
+        theta = wrap(goal_azimuth - math.atan2(_dot3(d, e2), _dot3(d, e1)))
+        if periodic:
+            rows[m, 0], rows[m, 1], rows[m, 2] = theta, X2[i, 0], X2[i, 1]
+            m += 1
+            continue
+        first = m
+        nearest, gap = theta, np.inf
         for k in (-1.0, 0.0, 1.0):
-            t = base + k * TWO_PI
+            t = theta + k * TWO_PI
             if window_lo <= t <= window_hi:
                 rows[m, 0], rows[m, 1], rows[m, 2] = t, X2[i, 0], X2[i, 1]
                 m += 1
+            elif max(window_lo - t, t - window_hi) < gap:
+                nearest, gap = t, max(window_lo - t, t - window_hi)
+        if m == first:  # no copy inside: the nearest, clipped into the window
+            rows[m, 0] = min(max(nearest, window_lo), window_hi)
+            rows[m, 1], rows[m, 2] = X2[i, 0], X2[i, 1]
+            m += 1
     return rows[:m].copy()
 
 
+@numba.njit(cache=True, nogil=True, inline="always")
+def _dot3(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
 @numba.njit(cache=True, nogil=True)
-def _wrist_centre(arm, x, out):
-    """The wrist centre (3,) at arm joints ``x`` into ``out``."""
+def _wrist_centre(arm, x, out, R, axis_world, origin):
+    """The wrist centre (3,) at arm joints ``x`` into ``out``; on the way the arm's rotation,
+    joint axes and origins into the scratch ``R``, ``axis_world``, ``origin`` (3, 3)."""
     rotations, translations, axes, columns, frame_R, frame_t, point_local = arm
-    R, axis_world, origin = np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3))
     walk(rotations, translations, axes, columns, frame_R, frame_t, x, R, out, axis_world, origin)
-    _advance(out, R, point_local)
+    advance(out, R, point_local)
 
 
 @numba.njit(cache=True, nogil=True)
 def _across_axis(arm, goal, goal_rho, X, res, cell, lo, hi, merge):
-    """sir_search._across_axis: the solutions across axis 1 (θ1 + π, or − π to stay in the
-    window) of those whose (θ2, θ3) cell can reach the axis, merged."""
+    """sir_search._across_axis: the solutions across axis 1 (arm_geometry.other_side) of
+    those whose (θ2, θ3) cell can reach the axis, merged."""
     seeds = np.empty((len(X), 3))
     n = 0
     for i in range(len(X)):
         J = _jacobian(arm, goal, X[i])
         lever_2 = math.sqrt(J[0, 1] ** 2 + J[1, 1] ** 2 + J[2, 1] ** 2)
         lever_3 = math.sqrt(J[0, 2] ** 2 + J[1, 2] ** 2 + J[2, 2] ** 2)
-        if goal_rho <= lever_2 * cell[0] + lever_3 * cell[1]:
+        up, down = X[i, 0] + math.pi, X[i, 0] - math.pi
+        if goal_rho <= lever_2 * cell[0] + lever_3 * cell[1] and (up <= hi[0] or down >= lo[0]):
             seeds[n] = X[i]
-            seeds[n, 0] = X[i, 0] + math.pi if X[i, 0] + math.pi <= hi[0] else X[i, 0] - math.pi
+            seeds[n, 0] = up if up <= hi[0] else down
             n += 1
     if n == 0:
         return X, res
@@ -565,11 +581,9 @@ def _wrists(arm, wrist_axes, rest, perp, R_t, X):
 @numba.njit(cache=True, nogil=True)
 def _label(arm, first, q):
     """branches.branch_labels' code of ``q``: the shoulder's side, the elbow's, the wrist's."""
-    rotations, translations, axes, columns, frame_R, frame_t, point_local = arm
-    R, p = np.empty((3, 3)), np.empty(3)
+    R, p, W = np.empty((3, 3)), np.empty(3), np.empty(3)
     axis_world, origin = np.empty((3, 3)), np.empty((3, 3))
-    walk(rotations, translations, axes, columns, frame_R, frame_t, q, R, p, axis_world, origin)
-    W = p + R @ point_local
+    _wrist_centre(arm, q, W, R, axis_world, origin)
     f_rot, f_trans, f_axes, f_cols, f_R, f_t = first
     frame_pose(f_rot, f_trans, f_axes, f_cols, f_R, f_t, q, R, p)
     S, E, y2 = origin[1], origin[2], axis_world[1]

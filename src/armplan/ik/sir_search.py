@@ -9,37 +9,41 @@ cell of the last level, which :mod:`armplan.ik.sir` refines. Merging and checks 
 
 from __future__ import annotations
 
-import weakref
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ..angles import wrap_angle
 from ..pose import Pose
 from ..robot.model import Robot
+from .arm_geometry import (
+    aligned_starts,
+    arm_cylinders,
+    arm_points,
+    arm_window,
+    axis_1,
+    cached,
+    cross_rows,
+    cylinder,
+    cylinder_coordinates,
+    level0_cylinders,
+    other_side,
+)
 from .arm_kernel import ITERATIONS, ROUNDING, arm_chain, arm_newton
 from .families import SHOULDER_TOL
 from .grid_filter import LevelStats, cluster_estimates, grid_filter
-from .lm import LM, Residual, minimise
-from .solutions import TWO_PI, canonical, merge_duplicates, search_bounds
+from .lm import Residual, minimise
+from .solutions import canonical, merge_duplicates, search_bounds
 from .structure import SphericalWrist
-from .wrist import perpendicular, wrist_solutions
+from .wrist import wrist_solutions
 
 __all__ = [
     "ARM_TOL",
     "NEWTON_EVALUATIONS",
     "QUADRANT",
     "Candidates",
-    "Cylinder",
-    "aligned_starts",
-    "arm_window",
-    "axis_1",
-    "cylinder",
     "generic_search",
-    "level0_cylinders",
     "uniform_search",
     "wrist_search",
 ]
@@ -96,17 +100,6 @@ def _refine_point(
     return result.X, result.norms
 
 
-LIMIT_SLACK = LM.max_step  # [rad] Newton may step this far beyond a limit (limits apply after)
-
-
-def arm_window(robot: Robot) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Where the arm's Newton steps may go: the limits of joints 1–3 widened by
-    :data:`LIMIT_SLACK`. Clipped at the limits themselves, a row heading for a solution
-    3e-4 rad inside a limit overshot, was pinned there and stalled (the solution was lost);
-    solutions beyond the limits are dropped afterwards with the others."""
-    return robot.lower[:3] - LIMIT_SLACK, robot.upper[:3] + LIMIT_SLACK
-
-
 def _arm_residual(
     robot: Robot, wrist: SphericalWrist, target_point: NDArray[np.float64]
 ) -> Residual:
@@ -115,7 +108,7 @@ def _arm_residual(
         Q[:, :3] = X
         batch, axes = robot.chain.frame_batch_axes(Q, wrist.wrist_frame, 3)
         point = batch.position + batch.rotation @ wrist.point_in_wrist_frame
-        J = np.stack([_cross_rows(a, point - o) for a, o in axes], axis=2)
+        J = np.stack([cross_rows(a, point - o) for a, o in axes], axis=2)
         return target_point - point, J
 
     return residual
@@ -179,12 +172,12 @@ def _partners(
 
 
 def _explained(
-    starts: NDArray[np.float64], solutions: NDArray[np.float64], cell: NDArray[np.float64]
+    estimates: NDArray[np.float64], solutions: NDArray[np.float64], cell: NDArray[np.float64]
 ) -> NDArray[np.bool_]:
-    """Which ``starts`` (c, 3) have one of the arm ``solutions`` (s, 3) within a cell of
-    them in every joint: a start whose Newton row stalled, or walked off to a solution
-    elsewhere, is still explained when another row found a solution by it."""
-    near = np.abs(starts[:, None, :] - solutions[None, :, :]) <= cell
+    """Which (θ2, θ3) ``estimates`` (c, 2) have one of the arm ``solutions``' (θ2, θ3) (s, 2)
+    within a cell of them in both joints: an estimate whose Newton row stalled, or walked off
+    to a solution elsewhere, is still explained when another row found a solution by it."""
+    near = np.abs(estimates[:, None, :] - solutions[None, :, :]) <= cell
     return np.all(near, axis=2).any(axis=1)
 
 
@@ -231,8 +224,8 @@ def wrist_search(
     gets θ1 in closed form (:func:`aligned_starts`, every copy inside Newton's window), and
     damped Newton on the three joints refines it (with ``refine``; without, the estimates are
     used as they are). A 3-D filter over θ1 as well could not tell θ1 apart where the wrist
-    centre is near axis 1 (its cells' bounds are dominated by θ2 and θ3): the slowest 5 % of
-    poses ran ~130 Newton rows, the median 50; here 32 and 15 (1,000 random poses).
+    centre is near axis 1 (its cells' bounds are dominated by θ2 and θ3), and the slowest
+    poses ran Newton from every cell along θ1 (see the CHANGELOG).
 
     The shoulder's singular set, decided as the wrist's: with the wrist centre at most
     :data:`SHOULDER_TOL` [m] from axis 1, θ1 is free; each distinct (θ2, θ3)
@@ -244,7 +237,7 @@ def wrist_search(
     Newton rows ended 1.3e-6 rad apart in θ1 (rounding), and their wrists 1.02e-5 apart."""
     lo, hi = search_bounds(robot)
     goal = target.position + target.rotation @ wrist.point_in_tool
-    (heights, distances), azimuths = _cylindrical(cylinder(robot, wrist), goal[None])
+    (heights, distances), azimuths = cylinder_coordinates(cylinder(robot, wrist), goal[None])
     goal_h, goal_rho, goal_azimuth = float(heights[0]), float(distances[0]), float(azimuths[0])
     evaluations = 0
 
@@ -254,7 +247,7 @@ def wrist_search(
         if level == 0:  # the level-0 grid is the same for every pose: cached per robot
             height, distance, bounds = level0_cylinders(robot, wrist, centres, h)
         else:
-            height, distance, _, levers = _arm_cylinders(robot, wrist, centres)
+            height, distance, _, levers = arm_cylinders(robot, wrist, centres)
             bounds = levers @ h
         dh, dr = height - goal_h, distance - goal_rho
         return np.sqrt(dh * dh + dr * dr)[:, None], bounds[:, None]
@@ -266,7 +259,9 @@ def wrist_search(
     if len(arm.centres) == 0:
         return Candidates(np.empty((0, robot.dof)), arm.levels, evaluations, best_q=best)
     estimates = _blobs(arm, kappa)[1]
-    starts = aligned_starts(robot, wrist, estimates, goal_azimuth)
+    # unrefined, the estimates are the answer: θ1 inside the limits, not Newton's window
+    limits = None if refine else (robot.lower[:3], robot.upper[:3])
+    starts = aligned_starts(robot, wrist, estimates, goal_azimuth, limits)
     if refine:
         Q3, residual = _refine_point(robot, wrist, goal, starts, kernel)
         cell = (hi[1:3] - lo[1:3]) / np.prod(schedule)
@@ -326,109 +321,21 @@ def _across_axis(
     The filter's distance from axis 1 folds where the arm passes through the axis: the
     solutions reaching the wrist centre's target from its side and from the other (θ1 + π,
     the arm leaning back over the axis) come within a cell of each other in (θ2, θ3) when
-    the target is within a cell's reach of the axis, and one estimate stands for both
-    (1,000 poses lost 21 of 2,161 arm solutions, all within 0.03 m of the axis). Where the
+    the target is within a cell's reach of the axis, and one estimate stands for both (without
+    this step, solutions within ~0.03 m of the axis were lost). Where the
     target's distance from the axis is at most what one cell of (θ2, θ3) moves the wrist
     centre (the levers of joints 2 and 3 at the solution times the cell), Newton starts from
     the solution turned by π about axis 1."""
-    _, levers = _arm_points(robot, wrist, Q3)
+    _, levers = arm_points(robot, wrist, Q3)
     near = goal_rho <= levers[:, 1] * cell[0] + levers[:, 2] * cell[1]
-    if not np.any(near):
+    seeds = other_side(robot, Q3[near])
+    if len(seeds) == 0:
         return Q3, residual
-    seeds = _other_side(robot, Q3[near])
     found, err = _refine_point(robot, wrist, goal, seeds, kernel)
     ok = err < ARM_TOL
     Q3, residual = np.concatenate([Q3, found[ok]]), np.concatenate([residual, err[ok]])
     keep = merge_duplicates(Q3, merge, residual)
     return Q3[keep], residual[keep]
-
-
-def _other_side(robot: Robot, Q3: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``Q3`` with θ1 turned by π, kept inside Newton's window (−π where +π leaves it)."""
-    _, hi = arm_window(robot)
-    out = Q3.copy()
-    out[:, 0] = np.where(Q3[:, 0] + np.pi <= hi[0], Q3[:, 0] + np.pi, Q3[:, 0] - np.pi)
-    return out
-
-
-@dataclass(frozen=True)
-class Cylinder:
-    """Axis 1 (unit ``axis`` through ``origin``) with two unit vectors completing a
-    right-handed frame (``e1``, ``e2``, ``axis``): a point's height along the axis, distance
-    from it and azimuth (from ``e1`` towards ``e2``), which θ1 increases one for one."""
-
-    axis: NDArray[np.float64]
-    origin: NDArray[np.float64]
-    e1: NDArray[np.float64]
-    e2: NDArray[np.float64]
-
-
-def cylinder(robot: Robot, wrist: SphericalWrist) -> Cylinder:
-    """The :class:`Cylinder` of ``robot``'s axis 1 (cached)."""
-
-    def make() -> Cylinder:
-        axis, origin = axis_1(robot, wrist)
-        e1 = perpendicular(axis)
-        return Cylinder(axis, origin, e1, _cross_rows(axis[None], e1[None])[0])
-
-    return _cached(robot, ("cylinder",), make)
-
-
-def _cylindrical(
-    cyl: Cylinder, W: NDArray[np.float64]
-) -> tuple[tuple[NDArray[np.float64], NDArray[np.float64]], NDArray[np.float64]]:
-    """((height, distance), azimuth), each (M,), of the points ``W`` (M, 3) about axis 1."""
-    d = W - cyl.origin
-    height = d @ cyl.axis
-    x, y = d @ cyl.e1, d @ cyl.e2
-    return (height, np.sqrt(x * x + y * y)), np.arctan2(y, x)
-
-
-def _arm_cylinders(
-    robot: Robot, wrist: SphericalWrist, X2: NDArray[np.float64]
-) -> tuple[NDArray, NDArray, NDArray, NDArray]:
-    """Height (M,), distance (M,) and azimuth (M,) about axis 1 of the wrist centre at
-    θ1 = 0 and (θ2, θ3) = ``X2`` (M, 2), with the levers (M, 2) of joints 2 and 3 about it."""
-    X3 = np.zeros((len(X2), 3))
-    X3[:, 1:] = X2
-    point, levers = _arm_points(robot, wrist, X3)
-    (height, distance), azimuth = _cylindrical(cylinder(robot, wrist), point)
-    return height, distance, azimuth, levers[:, 1:]
-
-
-def level0_cylinders(
-    robot: Robot, wrist: SphericalWrist, grid: NDArray[np.float64], half: NDArray[np.float64]
-) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """Height, distance (:func:`_arm_cylinders`) and error bounds (the levers times the cells'
-    half-widths ``half``) of the level-0 ``grid`` (N, 2), the same for every pose: cached
-    per robot and grid (the numpy path and :mod:`armplan.ik.sir_kernel` share them)."""
-
-    def make() -> tuple[NDArray, NDArray, NDArray]:
-        height, distance, _, levers = _arm_cylinders(robot, wrist, grid)
-        return height, distance, levers @ half
-
-    return _cached(robot, ("arm", len(grid), tuple(half.tolist())), make)
-
-
-def aligned_starts(
-    robot: Robot, wrist: SphericalWrist, X2: NDArray[np.float64], goal_azimuth: float
-) -> NDArray[np.float64]:
-    """Starts (k, 3) of (θ2, θ3) rows ``X2`` (m, 2): θ1 turning the wrist centre's azimuth
-    onto the target's, in every copy (2π apart) inside Newton's window (:func:`arm_window`);
-    rows in order, the copies of a row from the lowest. A row whose wrist centre lies on
-    axis 1 (azimuth 0 by convention) gets the target's azimuth."""
-    if len(X2) == 0:
-        return np.empty((0, 3))
-    window_lo, window_hi = arm_window(robot)
-    _, _, azimuth, _ = _arm_cylinders(robot, wrist, X2)
-    base = wrap_angle(goal_azimuth - azimuth)
-    rows = []
-    for theta, x in zip(base, X2, strict=True):
-        for k in (-1, 0, 1):
-            t = theta + k * TWO_PI
-            if window_lo[0] <= t <= window_hi[0]:
-                rows.append((t, x[0], x[1]))
-    return np.array(rows, dtype=np.float64).reshape(-1, 3)
 
 
 def _best_start(
@@ -439,65 +346,10 @@ def _best_start(
     return rows[0] if len(rows) else np.array([0.0, *x2])
 
 
-def _arm_points(
-    robot: Robot, wrist: SphericalWrist, centres: NDArray[np.float64]
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Wrist centres (M, 3) at arm joints ``centres`` (M, 3), and the lever arms (M, 3) of
-    joints 1–3 about them."""
-    Q = np.zeros((len(centres), robot.dof))
-    Q[:, :3] = centres
-    b, axes = robot.chain.frame_batch_axes(Q, wrist.wrist_frame, 3)
-    point = b.position + b.rotation @ wrist.point_in_wrist_frame
-    levers = np.stack([_norm_cross(a, point - o) for a, o in axes], axis=1)
-    return point, levers
-
-
-def axis_1(robot: Robot, wrist: SphericalWrist) -> tuple[NDArray[np.float64], NDArray]:
-    """Axis 1's unit direction and a point on it (cached)."""
-
-    def line() -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        zero = np.zeros((1, robot.dof))
-        _, axes = robot.chain.frame_batch_axes(zero, wrist.wrist_frame, 1)
-        return axes[0][0][0], axes[0][1][0]
-
-    return _cached(robot, ("axis 1",), line)
-
-
 def _on_axis_1(robot: Robot, wrist: SphericalWrist, point: NDArray[np.float64]) -> bool:
     """Whether ``point`` (the wrist centre's target) lies within SHOULDER_TOL [m] of axis 1."""
     axis, origin = axis_1(robot, wrist)
-    return bool(np.linalg.norm(_cross_rows((point - origin)[None], axis[None])) <= SHOULDER_TOL)
-
-
-_CACHE: weakref.WeakKeyDictionary[Robot, dict[tuple, Any]] = weakref.WeakKeyDictionary()
-
-
-def _cached(robot: Robot, key: tuple, make: Callable[[], Any]) -> Any:
-    """Pose-independent arrays of a robot (the level-0 grids), computed once."""
-    store = _CACHE.setdefault(robot, {})
-    if key not in store:
-        store[key] = make()
-    return store[key]
-
-
-def _cross_rows(a: NDArray, b: NDArray) -> NDArray:
-    """a × b row by row for stacks (M, 3)."""
-    return np.stack(
-        [
-            a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
-            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
-            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0],
-        ],
-        axis=1,
-    )
-
-
-def _norm_cross(a: NDArray, b: NDArray) -> NDArray:
-    """|a × b| row by row for stacks (M, 3), without numpy.cross's overhead."""
-    cx = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
-    cy = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
-    cz = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
-    return np.sqrt(cx * cx + cy * cy + cz * cz)
+    return bool(np.linalg.norm(cross_rows((point - origin)[None], axis[None])) <= SHOULDER_TOL)
 
 
 def _pose_error_fn(robot: Robot, frame_id: int, target: Pose, mask: NDArray[np.bool_]):
@@ -521,7 +373,7 @@ def _pose_error_fn(robot: Robot, frame_id: int, target: Pose, mask: NDArray[np.b
     ) -> tuple[NDArray, NDArray]:
         if level == 0:
             key = ("grid", frame_id, len(centres), tuple(h.tolist()))
-            position, rotation, pos_bound, rot_bound = _cached(
+            position, rotation, pos_bound, rot_bound = cached(
                 robot, key, lambda: poses_and_bounds(centres, h)
             )
         else:
