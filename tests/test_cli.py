@@ -204,6 +204,25 @@ def test_bench_interrupt_keeps_finished_results(monkeypatch, irb120):
     assert record["figures"]["success_rate"] == 1.0
 
 
+def test_an_interrupted_benchmark_says_so_on_stderr(monkeypatch, capsys, irb120):
+    from armplan.bench import ik as bench_ik
+
+    calls = {"n": 0}
+    real = bench_ik.ik.solve
+
+    def flaky(*args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] == 4:
+            raise KeyboardInterrupt
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(bench_ik.ik, "solve", flaky)
+    code = main(["bench", "ik", "--n", "20", "--quiet"])
+    out, err = capsys.readouterr()
+    assert code == 130 and "clik" in out
+    assert err.strip() == "armplan: interrupted; what had finished is reported above"
+
+
 def test_demo_and_console_script(tmp_path):
     """The demo plans both scenes, and every file its summary names exists; the goal pose it
     prints, typed back (quaternion rounded to four decimals), plans too."""

@@ -21,6 +21,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
+from xml.sax.saxutils import quoteattr
 
 import numpy as np
 import pytest
@@ -184,6 +185,30 @@ def test_mutated_scenes_load_or_fail_in_one_line(name):
     check()
 
 
+# a URDF with a mimic joint, its master, multiplier and offset hostile
+MIMIC_URDF = """<robot name="m"><link name="a"/><link name="b"/><link name="c"/>
+  <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="b"/><child link="c"/><axis xyz="0 1 0"/>
+    <origin xyz="0.3 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
+    <mimic joint={master} multiplier={multiplier} offset={offset}/></joint>
+</robot>"""
+
+
+def _mimic_robot(a: Any, b: Any) -> None:
+    """Load MIMIC_URDF with ``a`` as the master (a string) or the offset (else), ``b`` as
+    the multiplier, and use it."""
+    master, offset = (a, 0) if isinstance(a, str) else ("j1", a)
+    xml = MIMIC_URDF.format(
+        master=quoteattr(str(master)), multiplier=quoteattr(str(b)), offset=quoteattr(str(offset))
+    )
+    robot = armplan.load_robot(xml)
+    q = robot.random_configuration(0)
+    robot.fk(q)
+    robot.jacobian(q)
+    robot.fk_batch(q[None])
+
+
 # the public API's constructors and entry points, each given hostile arguments
 def _api_calls() -> dict[str, Any]:
     from armplan.collision import obstacles as ob
@@ -202,6 +227,7 @@ def _api_calls() -> dict[str, Any]:
         "ConvexMesh": lambda a, b: ob.ConvexMesh(vertices=a, name=b).parts(),
         "CGrid": lambda a, b: CGrid(resolution_deg=1.0, lower=a, upper=b),
         "load_robot": lambda a, b: armplan.load_robot(a),
+        "mimic joint": _mimic_robot,
         "Pose.from_quaternion": lambda a, b: Pose.from_quaternion(a, b),
         "Pose.from_matrix": lambda a, b: Pose.from_matrix(a),
         "Pose.from_rpy": lambda a, b: Pose.from_rpy(a, b),

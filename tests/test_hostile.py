@@ -3,6 +3,7 @@ traceback, no hang, nothing half-written (the generated ones are in ``test_fuzz.
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import threading
@@ -330,3 +331,65 @@ def test_yaml_numbers_without_a_dot_and_the_radius_field_named(tmp_path):
     scene.write_text("robot: {name: planar2r, link_radius: 1e-12}\n")
     with pytest.raises(SceneError, match=r"robot\.link_radius: link_radius must be 0 or in"):
         load_scene(scene)
+
+
+def test_a_fifo_nobody_reads_is_an_error_not_a_hang(capsys, tmp_path):
+    """Opening a FIFO to write waits for a reader: with none, ``--json FIFO`` hung."""
+    fifo = tmp_path / "out.json"
+    os.mkfifo(fifo)
+    code, _, err = run(capsys, "fk", "--q", "0", "0", "0", "0", "0", "0", "--json", str(fifo))
+    assert code == 2 and "a FIFO that no process reads" in _one_error_line(err)
+    assert fifo.is_fifo()
+
+
+def test_json_dash_is_stdout(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    code, out, _ = run(capsys, "fk", "--q", "0", "0", "0", "0", "0", "0", "--json", "-")
+    assert code == 0 and out.startswith('{"position"') and not (tmp_path / "-").exists()
+
+
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        (["schedule=1000000,"], "makes up to 1e+12 particles at level 0 of a filter over 2"),
+        (["generic_schedule=40,", "structure='generic'"], "over 6 joints"),
+        (["schedule=12,1000", "draws=64,8"], "6.4e+07 particles at level 1"),
+        (["mode='uniform'", "particles=1000000000"], "is more than 10,000,000"),
+    ],
+)
+def test_ik_filters_too_large_are_refused_before_allocation(capsys, options, message):
+    """``schedule=(1000000,)`` asked numpy for 14 GB before failing."""
+    args = ["ik", "--solver", "sir", "--position", "0.4", "0", "0.5", "--rpy", "0", "3", "0"]
+    code, _, err = run(capsys, *args, *[a for o in options for a in ("--option", o)])
+    assert code == 2 and message in _one_error_line(err)
+
+
+def test_ik_takes_solver_options_and_reports_the_best_residual(capsys):
+    args = ["ik", "--solver", "sir", "--position", "0.4", "0", "0.5", "--rpy", "0", "3", "0"]
+    code, out, _ = run(capsys, *args, "--option", "kappa=0.5")
+    assert code == 0 and "1 iteration," not in out and "1 iteration" in out
+    code, _, err = run(capsys, *args, "--option", "kapa=0.5")
+    assert code == 2 and "has no option(s) kapa; valid: schedule" in _one_error_line(err)
+    code, out, _ = run(capsys, "ik", "--solver", "sir", "--position", "4", "0", "0.5",
+                       "--mask", "position", "--json")  # fmt: skip
+    record = json.loads(out)
+    assert code == 1 and record["status"] == "unreachable"
+    assert record["best_position_error"] == pytest.approx(3.44, abs=0.01)
+
+
+def test_an_output_check_leaves_no_folder_behind(capsys, tmp_path):
+    """The up-front check used to make the output's missing folders, left there when the
+    command then refused its input."""
+    out = tmp_path / "new" / "deep" / "x.json"
+    code, _, err = run(capsys, "fk", "--q", "0", "0", "--json", str(out))
+    assert code == 2 and "must have shape (6,)" in _one_error_line(err)
+    assert not (tmp_path / "new").exists()
+    code, _, err = run(capsys, "fk", "--q", *["0"] * 6, "--json", str(out))
+    assert code == 0 and out.is_file()
+
+
+def test_bench_plan_checks_its_output_folder_first(capsys, tmp_path):
+    blocker = tmp_path / "plan"
+    blocker.write_text("not a folder")
+    code, _, err = run(capsys, "bench", "plan", "--out", str(blocker))
+    assert code == 2 and "is a file; give a folder" in _one_error_line(err)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -176,6 +177,27 @@ def test_parameters_reach_the_planner(planar2r):
     si = ob.SpaceInformation(JointSpace(planar2r).space)
     planner = make_ompl_planner("RRTConnect", si, {"range": "0.25"})
     assert planner.getRange() == 0.25
+
+
+@pytest.mark.parametrize(
+    ("params", "message"),
+    [
+        ({"range": "nan"}, "range='nan': expected a finite number >= 0"),
+        ({"range": -1}, "range=-1: expected a finite number >= 0"),
+        ({"goal_bias": 2}, "goal_bias=2: a probability must be in"),
+        ({"max_nearest_neighbors": -3}, "expected a finite number >= 0"),
+    ],
+)
+def test_parameters_out_of_their_range_are_refused(planar2r, params, message):
+    """OMPL's setters took range=nan and range=-1 and planned with them."""
+    from ompl import base as ob
+
+    from armplan.planning import make_ompl_planner
+
+    si = ob.SpaceInformation(JointSpace(planar2r).space)
+    name = "PRM" if "max_nearest_neighbors" in params else "RRT"
+    with pytest.raises(armplan.InvalidArgumentError, match=re.escape(message)):
+        make_ompl_planner(name, si, params)
 
 
 def test_no_nanobind_leak_messages_at_exit():

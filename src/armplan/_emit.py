@@ -12,12 +12,19 @@ from typing import Any
 
 __all__ = ["JSON_ARG", "JSON_OPTS", "emit", "json_text"]
 
+
+def _target(text: str) -> str | bool:
+    """``--json``'s FILE; ``-`` is stdout, as alone."""
+    return True if text == "-" else text
+
+
 JSON_ARG = ("--json",)
 JSON_OPTS: dict[str, Any] = {
     "nargs": "?",
     "const": True,
+    "type": _target,
     "metavar": "FILE",
-    "help": "JSON in SI units: on stdout, or written to FILE",
+    "help": "JSON in SI units: on stdout (alone or FILE -), or written to FILE",
 }
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import errno
 import os
+import stat
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
@@ -28,10 +29,14 @@ def atomic_write(
     if target.exists() and not target.is_file():
         if target.is_dir():
             raise IsADirectoryError(errno.EISDIR, "is a folder; give a file name", str(target))
+        reader = _fifo_reader(target)  # a FIFO nobody reads: an error, not a hang
         try:
             write(str(target))
         except OSError as exc:  # named by the file (a full device says only ENOSPC)
             raise OSError(exc.errno, exc.strerror or str(exc), str(target)) from None
+        finally:
+            if reader is not None:
+                os.close(reader)
         return target
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=suffix, dir=target.parent)
@@ -47,6 +52,20 @@ def atomic_write(
         Path(tmp).unlink(missing_ok=True)
         raise
     return target
+
+
+def _fifo_reader(target: Path) -> int | None:
+    """For a FIFO, a write end opened without blocking (kept open while the caller writes, so
+    the reader does not see the end of the data early); OSError (ENXIO) when no process reads
+    it: opening it to write would wait for one forever. None for anything else."""
+    if not stat.S_ISFIFO(target.stat().st_mode):
+        return None
+    try:
+        return os.open(target, os.O_WRONLY | os.O_NONBLOCK)
+    except OSError as exc:
+        if exc.errno == errno.ENXIO:
+            raise OSError(errno.ENXIO, "a FIFO that no process reads", str(target)) from None
+        raise
 
 
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> Path:
@@ -65,8 +84,10 @@ def _umask() -> int:
 
 
 def require_writable(path: str | os.PathLike[str], what: str) -> Path:
-    """``path`` checked before any work: its folder can be made and written to, and it is
-    not a folder itself (InvalidArgumentError naming ``what`` and the reason)."""
+    """``path`` checked before any work: its folder exists or can be made, and can be
+    written to, and it is not a folder itself (InvalidArgumentError naming ``what`` and the
+    reason). Nothing is left behind: the probe file is made in the nearest folder that
+    exists (missing folders are made by the write itself, once there is something to write)."""
     from .errors import InvalidArgumentError
 
     target = Path(path)
@@ -74,9 +95,13 @@ def require_writable(path: str | os.PathLike[str], what: str) -> Path:
         raise InvalidArgumentError(f"{what} {str(path)!r} is a folder; give a file name")
     if target.exists() and not target.is_file():
         return target  # a device or a FIFO: written through (see atomic_write)
+    existing = target.parent
+    while not existing.exists() and existing != existing.parent:
+        existing = existing.parent
     try:
-        target.parent.mkdir(parents=True, exist_ok=True)
-        fd, probe = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
+        if not existing.is_dir():
+            raise NotADirectoryError(errno.ENOTDIR, f"{existing} is not a folder")
+        fd, probe = tempfile.mkstemp(prefix=f".{target.name}.", dir=existing)
         os.close(fd)
         os.unlink(probe)
     except OSError as exc:

@@ -150,6 +150,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
         seed=args.seed,
         frame=args.frame,
         mask=args.mask,
+        **dict(args.option or []),
     )
     if args.png:
         from .plots import save_ik_figure
@@ -165,6 +166,8 @@ def cmd_ik(args: argparse.Namespace) -> int:
         "rotation_errors": result.rotation_errors.tolist(),
         "time_s": result.stats.time_s,
         "iterations": result.stats.iterations,
+        "best_position_error": None if result.success else result.best_position_error,
+        "best_rotation_error": None if result.success else result.best_rotation_error,
         "labels": list(result.labels),
         "families": [
             {
@@ -180,7 +183,8 @@ def cmd_ik(args: argparse.Namespace) -> int:
     def text() -> None:
         print(
             f"{robot.name}: IK ({args.solver}) {result.status}, {len(result)} solution(s), "
-            f"{1e3 * result.stats.time_s:.2f} ms, {result.stats.iterations} iterations"
+            f"{1e3 * result.stats.time_s:.2f} ms, {result.stats.iterations} "
+            f"iteration{'' if result.stats.iterations == 1 else 's'}"
         )
         labels = result.labels or ("",) * len(result)
         for s, pe, re, label in zip(
@@ -208,7 +212,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
     from .bench.report import interrupt_once
 
     with interrupt_once():  # a second Ctrl-C must not cost the finished rows' JSON
-        return _bench(args)
+        code = _bench(args)
+    if code == 130:
+        print("armplan: interrupted; what had finished is reported above", file=sys.stderr)
+    return code
 
 
 def _bench(args: argparse.Namespace) -> int:
@@ -248,8 +255,8 @@ def _bench(args: argparse.Namespace) -> int:
             ),
             progress=not args.quiet,
         )
-        print(format_plan_report(record))
-        print(f"wrote {report.write_json_atomic(Path(args.out) / 'summary.json', record)}")
+        summary = report.write_json_atomic(Path(args.out) / "summary.json", record)
+        emit(args, record, lambda: print(f"{format_plan_report(record)}\nwrote {summary}"))
         return 130 if record["interrupted"] else 0
     if args.bench == "pipeline":
         from .bench.pipeline import (
@@ -578,6 +585,14 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--q-current", type=float, nargs="+", help="current configuration")
     s.add_argument("--frame", help="frame the target is for (default: the end effector)")
     s.add_argument("--seed", type=_seed, default=0)
+    s.add_argument(
+        "--option",
+        type=_solver_option,
+        action="append",
+        metavar="NAME=VALUE",
+        help="solver option, e.g. kappa=0.5 or schedule=10, for SIR (repeat); the options "
+        "are those of the solver's Options class",
+    )
     s.add_argument("--degrees", action="store_true")
     s.add_argument(*JSON_ARG, **JSON_OPTS)
     s.add_argument("--png", metavar="FILE", help="save a figure: ghost arms (+ SIR uncertainty)")
@@ -696,6 +711,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--dask", metavar="ADDRESS", help="send problems to a dask.distributed scheduler"
     )
     b.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    b.add_argument(*JSON_ARG, **JSON_OPTS)
     b.set_defaults(func=cmd_bench)
 
     s = sub.add_parser("cspace", help="the C-space of a planar 2R scene (analytic or sampled)")
@@ -779,6 +795,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 INTERNAL_ERROR = 3  # exit status of an unexpected exception (a bug: please report it)
 OUTPUT_FILES = ("json", "png", "npy", "html")  # options naming a file a command writes
+OUTPUT_FOLDERS = ("out",)  # options naming a folder a command writes into
 
 
 def _outputs_writable(args: argparse.Namespace) -> None:
@@ -790,6 +807,12 @@ def _outputs_writable(args: argparse.Namespace) -> None:
         value = getattr(args, dest, None)
         if isinstance(value, str):  # --json alone is True (print), not a file
             require_writable(value, f"--{dest}")
+    for dest in OUTPUT_FOLDERS:
+        value = getattr(args, dest, None)
+        if isinstance(value, str):
+            if Path(value).exists() and not Path(value).is_dir():
+                raise InvalidArgumentError(f"--{dest} {value!r} is a file; give a folder")
+            require_writable(Path(value) / "summary.json", f"--{dest} {value!r}: a file in it")
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -37,6 +37,7 @@ __all__ = [
     "RESAMPLING_SCHEMES",
     "FilterOutput",
     "LevelStats",
+    "check_size",
     "cluster_cells",
     "grid_filter",
     "level_grid",
@@ -47,6 +48,7 @@ RESAMPLING_SCHEMES = ("systematic", "multinomial")
 MARGIN = 1.5  # normalised error above which a cell is taken to be empty (see the module doc)
 TOUCHING = 1.0001  # cells whose centres are this many widths apart, or closer, touch
 BOUND_FLOOR = 1e-300  # an error bound of 0 (a particle on a singular set) divides as this
+MAX_PARTICLES = 10_000_000  # per level at most (~100 B each on 6 joints: ~1 GB)
 
 ErrorFn = Callable[
     [NDArray[np.float64], NDArray[np.intp], NDArray[np.float64], int],
@@ -93,7 +95,8 @@ def level_grid(
     lo: NDArray[np.float64], hi: NDArray[np.float64], n: int
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Level 0: the centres (n^d, d) of the n parts per side of the box and their half-widths
-    (d,)."""
+    (d,); more than :data:`MAX_PARTICLES` centres are refused (:func:`check_size`)."""
+    check_size((n,), None, lo.shape[0])
     grid = (lo + hi) / 2.0 + _cell_offsets(n, lo.shape[0]) * ((hi - lo) / 2.0)
     return grid, (hi - lo) / (2.0 * n)
 
@@ -159,6 +162,7 @@ def grid_filter(
             draws keep fewer, better cells.
     """
     d = lo.shape[0]
+    check_size(schedule, draws, d, n_problems)
     grid, h = level_grid(lo, hi, schedule[0])
     centres = np.tile(grid, (n_problems, 1))
     problems = np.repeat(np.arange(n_problems), len(grid))
@@ -199,6 +203,27 @@ def grid_filter(
         if len(centres) == 0:
             break
     return FilterOutput(centres, problems, errors, h, tuple(stats), best)
+
+
+def check_size(
+    schedule: Sequence[int], draws: Sequence[int] | None, d: int, n_problems: int = 1
+) -> None:
+    """Refuse, before anything is allocated, a schedule whose levels could hold more than
+    :data:`MAX_PARTICLES` particles over ``d`` joints: level 0 has ``n_0^d`` per problem,
+    level ``l`` ``n_l^d`` for each cell the previous level keeps (at most its draws per
+    group). InvalidArgumentError gives the count and the memory it would take."""
+    groups, particles = n_problems, n_problems * int(schedule[0]) ** d
+    for level, n in enumerate(schedule):
+        if level > 0:
+            particles = groups * int(n) ** d
+        if particles > MAX_PARTICLES:
+            raise InvalidArgumentError(
+                f"schedule {tuple(schedule)} makes up to {particles:.3g} particles at level "
+                f"{level} of a filter over {d} joints (~{particles * 8 * (d + 6) / 2**30:.3g} "
+                f"GiB); at most {MAX_PARTICLES:,}: fewer divisions or draws"
+            )
+        kept = particles if draws is None else groups * int(draws[min(level, len(draws) - 1)])
+        groups = min(particles, kept)
 
 
 def cluster_cells(

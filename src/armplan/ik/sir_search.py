@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..errors import InvalidArgumentError
 from ..pose import Pose
 from ..robot.model import Robot
 from .arm_geometry import (
@@ -32,7 +33,7 @@ from .arm_geometry import (
 )
 from .arm_kernel import ITERATIONS, ROUNDING, arm_chain, arm_newton
 from .families import SHOULDER_TOL
-from .grid_filter import LevelStats, cluster_estimates, grid_filter
+from .grid_filter import MAX_PARTICLES, LevelStats, cluster_estimates, grid_filter
 from .lm import Residual, minimise
 from .solutions import canonical, merge_duplicates, search_bounds
 from .structure import SphericalWrist
@@ -422,6 +423,11 @@ def uniform_search(
 ) -> Candidates:
     """Attempt 1 (the baseline): uniform random particles over the whole search window,
     weighted and resampled, then jittered by a Gaussian that shrinks each round."""
+    if particles > MAX_PARTICLES:
+        raise InvalidArgumentError(
+            f"particles = {particles:,} is more than {MAX_PARTICLES:,} (each round holds "
+            f"them all, ~{particles * 8 * (robot.dof + 6) / 2**30:.3g} GiB)"
+        )
     lo, hi = search_bounds(robot)
     fid = robot.frame_id(frame)
     error = _pose_error_fn(robot, fid, target, np.ones(6, bool) if mask is None else mask)

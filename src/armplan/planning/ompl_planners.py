@@ -4,10 +4,13 @@
 so a parameter ``name=value`` is applied through the planner's own setter: ``range`` →
 ``setRange``, ``goal_bias`` → ``setGoalBias``, ``max_nearest_neighbors`` →
 ``setMaxNearestNeighbors``; values are converted to the type the setter's getter returns.
+OMPL's setters take any number (``range=nan`` or ``-1`` was accepted and planned with): a
+numeric parameter must be finite and at least 0, and a bias (a probability) at most 1.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from typing import Any
 
@@ -58,7 +61,10 @@ def make_ompl_planner(
         getter = _getter(planner, _setter(key))
         current = getter() if getter is not None else None
         try:
-            setter(_typed(current, value))
+            typed = _typed(current, value)
+            if key.endswith("bias") and not typed <= 1:
+                raise ValueError("a probability must be in [0, 1]")
+            setter(typed)
         except (TypeError, ValueError) as exc:
             raise InvalidArgumentError(f"{name} parameter {key}={value!r}: {exc}") from None
     return planner
@@ -71,13 +77,15 @@ def _typed(current: Any, value: Any) -> Any:
         if text not in ("1", "0", "true", "false", "yes", "no", "on", "off"):
             raise ValueError("expected true or false")
         return text in ("1", "true", "yes", "on")
-    if isinstance(current, int):
+    if isinstance(current, int | float):
         number = float(value)
+        if not (math.isfinite(number) and number >= 0):
+            raise ValueError("expected a finite number >= 0")
+        if isinstance(current, float):
+            return number
         if not number.is_integer():
             raise ValueError("expected a whole number")
         return int(number)
-    if isinstance(current, float):
-        return float(value)
     return value
 
 
