@@ -393,3 +393,10 @@ def test_bench_plan_checks_its_output_folder_first(capsys, tmp_path):
     blocker.write_text("not a folder")
     code, _, err = run(capsys, "bench", "plan", "--out", str(blocker))
     assert code == 2 and "is a file; give a folder" in _one_error_line(err)
+
+
+def test_a_urdf_path_on_a_fifo_is_refused_as_such(tmp_path):
+    fifo = tmp_path / "robot.urdf"
+    os.mkfifo(fifo)
+    with pytest.raises(armplan.URDFError, match="is not a regular file"):
+        armplan.load_robot(str(fifo))

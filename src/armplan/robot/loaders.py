@@ -202,6 +202,8 @@ def load_robot(
         )
     if path.is_dir():
         raise URDFError(f"robot {text!r} is a folder; give a URDF file in it or a robot name")
+    if path.exists():  # a FIFO, a device, a socket: not read (it may never end)
+        raise URDFError(f"robot {text!r} is not a regular file; give a URDF file or a robot name")
     if path.suffix.lower() in (".urdf", ".xml") or os.sep in text:
         raise URDFError(f"URDF file {text!r} does not exist")
     names = ", ".join(available_robots())
