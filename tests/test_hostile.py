@@ -400,3 +400,48 @@ def test_a_urdf_path_on_a_fifo_is_refused_as_such(tmp_path):
     os.mkfifo(fifo)
     with pytest.raises(armplan.URDFError, match="is not a regular file"):
         armplan.load_robot(str(fifo))
+
+
+def test_a_fifo_nobody_reads_is_refused_before_the_work(capsys, tmp_path, monkeypatch):
+    import armplan.bench.ik as bench_ik
+
+    def never(*_a, **_k):
+        raise AssertionError("the benchmark ran")
+
+    monkeypatch.setattr(bench_ik, "run_ik_benchmark", never)
+    fifo = tmp_path / "out.json"
+    os.mkfifo(fifo)
+    code, _, err = run(capsys, "bench", "ik", "--n", "20", "--json", str(fifo))
+    assert code == 2 and "a FIFO that no process reads" in _one_error_line(err)
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--png", "a.png", "--json", "a.png"], "--png and --json are the same file 'a.png'"),
+        (["--json", ""], "--json is empty; give a file name"),
+    ],
+)
+def test_outputs_that_clash_or_are_empty_are_refused(capsys, tmp_path, monkeypatch, args, message):
+    monkeypatch.chdir(tmp_path)
+    pose = ["--position", "0.3", "0.1", "0.4", "--rpy", "180", "0", "90", "--degrees"]
+    code, _, err = run(capsys, "ik", "--solver", "sir", *pose, *args)
+    assert code == 2 and message in _one_error_line(err)
+    assert not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--out", "bp", "--json", "bp/plan.db"], "is inside --out 'bp', which the command fills"),
+        (["--out", "bp", "--json", "bp/logs/a.log"], "is inside --out 'bp'"),
+        (["--out", ""], "--out is empty; give a folder"),
+    ],
+)
+def test_bench_plan_outputs_inside_its_folder_are_refused(capsys, tmp_path, monkeypatch, args,
+                                                          message):  # fmt: skip
+    """``--json bp/plan.db`` used to overwrite the Planner Arena database with the JSON."""
+    monkeypatch.chdir(tmp_path)
+    code, _, err = run(capsys, "bench", "plan", "--runs", "1", *args)
+    assert code == 2 and message in _one_error_line(err)
+    assert not list(tmp_path.iterdir())

@@ -8,6 +8,7 @@ import pinocchio as pin
 import pytest
 
 import armplan
+from armplan import ik
 from armplan.collision import CollisionWorld
 from armplan.errors import UnsupportedRobotError, URDFError
 from armplan.ik.chain_kernel import frame_chain
@@ -255,3 +256,52 @@ def test_a_continuous_joint_off_the_frame_axes_moves_as_pinocchio_moves_it():
         theirs = data.oMf[model.getFrameId("tip")].translation
         np.testing.assert_allclose(robot.fk(q, "tip").position, theirs, atol=1e-15)
         np.testing.assert_allclose(p, theirs, atol=1e-15)
+
+
+def test_a_locked_master_is_held_inside_the_range_its_followers_leave_it():
+    """j2 = j1 + 3 limited to [1, 2.5] leaves j1 [-2, -0.5]: locked, j1 is held at -0.5 (0
+    would put j2 at 3, outside its limits)."""
+    xml = _follower_limited(1.0, 2.5, "1", "3")
+    robot = armplan.load_robot(xml, ee_frame="tip", locked_joints=["j1"])
+    model, data = _pinocchio_mimic(xml)
+    pin.framesForwardKinematics(model, data, np.array([-0.5, 0.01]))
+    expected = data.oMf[model.getFrameId("tip")]
+    np.testing.assert_allclose(robot.fk([0.01], "tip").position, expected.translation, atol=1e-15)
+
+
+def test_sir_refuses_an_endless_joint_it_cannot_grid():
+    """Both joints continuous, j2 = 0.5 j1: j1 has no period of 2π and no limits. SIR used to
+    fill its grid with NaN and fail on its own check; CLIK solves it."""
+    xml = GRIPPER.replace('type="revolute"', 'type="continuous"').replace(
+        'multiplier="-2"', 'multiplier="0.5"'
+    )
+    robot = armplan.load_robot(xml, ee_frame="tip")
+    assert not robot.cyclic[0] and not np.isfinite(robot.lower[0])
+    target = robot.fk([0.3, 0.01])
+    with pytest.raises(armplan.InvalidArgumentError, match="j1 is unbounded and not periodic"):
+        ik.solve(robot, target, "sir", mask="position")
+    assert ik.solve(robot, target, "clik", mask="position").success
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (('multiplier="-2"', 'multiplier="1e300"'), "at most 1e\\+06 in size"),
+        (
+            ('<mimic joint="finger1"/>', '<mimic joint="finger1"/><mimic joint="j1"/>'),
+            "more than one <mimic>",
+        ),
+    ],
+)
+def test_mimic_relations_too_large_or_doubled_are_refused(change, message):
+    with pytest.raises(URDFError, match=message):
+        armplan.load_robot(GRIPPER.replace(*change))
+
+
+def test_mimic_limit_errors_name_the_file_and_locks_given_twice(tmp_path):
+    path = tmp_path / "bad.urdf"
+    path.write_text(_follower_limited(3.0, 4.0, "0.5"))
+    with pytest.raises(URDFError, match=r"bad\.urdf: mimic joint 'j2'"):
+        armplan.load_robot(str(path))
+    with pytest.raises(URDFError, match=r"\['finger1'\] are given more than once"):
+        armplan.load_robot(GRIPPER, locked_joints=["finger1", "finger1"])

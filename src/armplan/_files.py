@@ -54,12 +54,18 @@ def atomic_write(
     return target
 
 
+_HELD: dict[Path, int] = {}  # FIFOs checked up front: their write end, until the write
+
+
 def _fifo_reader(target: Path) -> int | None:
     """For a FIFO, a write end opened without blocking (kept open while the caller writes, so
-    the reader does not see the end of the data early); OSError (ENXIO) when no process reads
-    it: opening it to write would wait for one forever. None for anything else."""
+    the reader does not see the end of the data early; the one :func:`require_writable`
+    opened, where it did); OSError (ENXIO) when no process reads it: opening it to write
+    would wait for one forever. None for anything else."""
     if not stat.S_ISFIFO(target.stat().st_mode):
         return None
+    if target.resolve() in _HELD:
+        return _HELD.pop(target.resolve())
     try:
         return os.open(target, os.O_WRONLY | os.O_NONBLOCK)
     except OSError as exc:
@@ -93,8 +99,16 @@ def require_writable(path: str | os.PathLike[str], what: str) -> Path:
     target = Path(path)
     if target.is_dir():
         raise InvalidArgumentError(f"{what} {str(path)!r} is a folder; give a file name")
-    if target.exists() and not target.is_file():
-        return target  # a device or a FIFO: written through (see atomic_write)
+    if target.exists() and not target.is_file():  # a device or a FIFO: written through
+        try:  # a FIFO must have a reader now; its write end is held until the write
+            reader = _fifo_reader(target)
+        except OSError as exc:
+            raise InvalidArgumentError(
+                f"{what} {str(path)!r} cannot be written: {exc.strerror or exc}"
+            ) from None
+        if reader is not None:
+            _HELD[target.resolve()] = reader
+        return target
     existing = target.parent
     while not existing.exists() and existing != existing.parent:
         existing = existing.parent

@@ -193,11 +193,13 @@ def cmd_ik(args: argparse.Namespace) -> int:
             print(f"  {_fmt_q(s, args.degrees)}  |dp| {pe:.2e} m  |dR| {re:.2e} rad  {label}")
         for family in result.families:
             print(f"  singular family: {family.description}, {len(family.members)} members shown")
-        if not result.success:
+        if not result.success and math.isfinite(result.best_position_error):
             print(
                 f"  best residual: {result.best_position_error:.3e} m, "
                 f"{result.best_rotation_error:.3e} rad"
             )
+        elif not result.success:
+            print(f"  best residual: none ({args.solver} has no nearest configuration)")
 
     emit(args, record, text)
     return 0 if result.success else 1
@@ -799,20 +801,39 @@ OUTPUT_FOLDERS = ("out",)  # options naming a folder a command writes into
 
 
 def _outputs_writable(args: argparse.Namespace) -> None:
-    """Every output file of the command checked before any work (a read-only folder, a
-    folder given as the file): a benchmark no longer runs for minutes to fail at the end."""
+    """Every output file and folder of the command checked before any work (a read-only
+    folder, a folder given as the file, a FIFO nobody reads, two outputs on one path, a file
+    inside the folder a benchmark fills): a benchmark no longer runs for minutes to fail, or
+    to overwrite its own database, at the end."""
     from ._files import require_writable
 
+    files: dict[Path, str] = {}
     for dest in OUTPUT_FILES:
         value = getattr(args, dest, None)
         if isinstance(value, str):  # --json alone is True (print), not a file
-            require_writable(value, f"--{dest}")
+            if not value:
+                raise InvalidArgumentError(f"--{dest} is empty; give a file name")
+            path = require_writable(value, f"--{dest}").resolve()
+            if path in files:
+                raise InvalidArgumentError(
+                    f"--{dest} and --{files[path]} are the same file {value!r}; give two"
+                )
+            files[path] = dest
     for dest in OUTPUT_FOLDERS:
         value = getattr(args, dest, None)
-        if isinstance(value, str):
-            if Path(value).exists() and not Path(value).is_dir():
-                raise InvalidArgumentError(f"--{dest} {value!r} is a file; give a folder")
-            require_writable(Path(value) / "summary.json", f"--{dest} {value!r}: a file in it")
+        if not isinstance(value, str):
+            continue
+        if not value:
+            raise InvalidArgumentError(f"--{dest} is empty; give a folder")
+        if Path(value).exists() and not Path(value).is_dir():
+            raise InvalidArgumentError(f"--{dest} {value!r} is a file; give a folder")
+        folder = require_writable(Path(value) / "summary.json", f"--{dest} {value!r}: a file in it")
+        for path, name in files.items():
+            if path.is_relative_to(folder.parent.resolve()):
+                raise InvalidArgumentError(
+                    f"--{name} {str(path)!r} is inside --{dest} {value!r}, which the command "
+                    "fills (its database, logs and summary); give a path outside it"
+                )
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -209,21 +209,24 @@ def check_size(
     schedule: Sequence[int], draws: Sequence[int] | None, d: int, n_problems: int = 1
 ) -> None:
     """Refuse, before anything is allocated, a schedule whose levels could hold more than
-    :data:`MAX_PARTICLES` particles over ``d`` joints: level 0 has ``n_0^d`` per problem,
-    level ``l`` ``n_l^d`` for each cell the previous level keeps (at most its draws per
-    group). InvalidArgumentError gives the count and the memory it would take."""
+    :data:`MAX_PARTICLES` particles over ``d`` joints, or draws that many: level 0 has
+    ``n_0^d`` particles per problem, level ``l`` ``n_l^d`` for each cell the previous level
+    keeps (at most its draws per group), and each group draws its ``draws``.
+    InvalidArgumentError gives the count and the memory it would take."""
     groups, particles = n_problems, n_problems * int(schedule[0]) ** d
+    given = f"schedule {tuple(schedule)}" + ("" if draws is None else f" with draws {tuple(draws)}")
     for level, n in enumerate(schedule):
         if level > 0:
             particles = groups * int(n) ** d
-        if particles > MAX_PARTICLES:
-            raise InvalidArgumentError(
-                f"schedule {tuple(schedule)} makes up to {particles:.3g} particles at level "
-                f"{level} of a filter over {d} joints (~{particles * 8 * (d + 6) / 2**30:.3g} "
-                f"GiB); at most {MAX_PARTICLES:,}: fewer divisions or draws"
-            )
-        kept = particles if draws is None else groups * int(draws[min(level, len(draws) - 1)])
-        groups = min(particles, kept)
+        drawn = particles if draws is None else groups * int(draws[min(level, len(draws) - 1)])
+        for count, what in ((particles, "particles"), (drawn, "draws")):
+            if count > MAX_PARTICLES:
+                raise InvalidArgumentError(
+                    f"{given} makes up to {count:.3g} {what} at level {level} of a filter "
+                    f"over {d} joints (~{count * 8 * (d + 6) / 2**30:.3g} GiB); at most "
+                    f"{MAX_PARTICLES:,}: fewer divisions or draws"
+                )
+        groups = min(particles, drawn)
 
 
 def cluster_cells(

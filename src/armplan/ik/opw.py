@@ -205,7 +205,9 @@ def solve_opw(problem: IKProblem, opts: OPWOptions) -> IKResult:
     own = np.array([np.abs(arms - q[:3]).max(axis=1).min() <= 1e-9 for q in kept], dtype=bool)
     kept, pos, rot = kept[own], pos[own], rot[own]
     unique = merge_duplicates(kept, opts.duplicate_tol, pos + rot)
-    Q, pos, rot = kept[unique], pos[unique], rot[unique]
+    Q = kept[unique]
+    batch = robot.fk_batch(Q)  # the errors of the rows returned (a copy clamped in moved)
+    pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
     theta5 = Q[:, 4] * robot.opw.signs[4] - robot.opw.offsets[4]
     singular = np.abs(np.sin(theta5)) <= opts.singular_tol
     families: tuple = ()

@@ -184,7 +184,12 @@ def _solve(
                 if far <= 1e-9:
                     own[r] = True
                     break
-    Q2, pos2, rot2, score2 = Q[own], pos[own], rot[own], score[own]
+    Q2, score2 = Q[own], score[own]
     unique = merge_flags(Q2, len(Q2), score2, duplicate_tol, 6)
     out = Q2[unique]
-    return out, pos2[unique], rot2[unique], len(out)
+    # the errors of the rows returned: a copy clamped into a limit (COPY_TOL) moved a little
+    out_pos, out_rot = np.empty(len(out)), np.empty(len(out))
+    for i in range(len(out)):
+        frame_pose(*chain, out[i], R, p)
+        out_pos[i], out_rot[i] = pose_error(R_target, p_target, R, p)
+    return out, out_pos, out_rot, len(out)

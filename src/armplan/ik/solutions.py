@@ -12,6 +12,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..angles import TWO_PI
+from ..errors import InvalidArgumentError
 from ..robot.model import Robot
 
 __all__ = [
@@ -30,10 +31,19 @@ def periodic_mask(robot: Robot) -> NDArray[np.bool_]:
 
 
 def search_bounds(robot: Robot) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Per-joint search window: [-π, π) on periodic joints, the limits elsewhere."""
+    """Per-joint search window: [-π, π) on periodic joints, the limits elsewhere.
+    InvalidArgumentError for an unbounded joint that is not periodic (a continuous joint
+    driving a mimic joint by a fractional multiplier): a grid cannot cover it."""
     lo, hi = robot.lower.copy(), robot.upper.copy()
     mask = periodic_mask(robot)
     lo[mask], hi[mask] = -np.pi, np.pi
+    endless = [robot.joint_names[j] for j in np.flatnonzero(~(np.isfinite(lo) & np.isfinite(hi)))]
+    if endless:
+        raise InvalidArgumentError(
+            f"SIR searches bounded or periodic joints; {', '.join(endless)} is unbounded and "
+            "not periodic (a mimic joint turns by a fraction of it): give it limits, or use "
+            "solver 'clik'"
+        )
     return lo, hi
 
 

@@ -303,6 +303,9 @@ def robot_from_xml(
         check_srdf(srdf_path, {link.get("name", "") for link in root.iter("link")})
     model = full
     if locked:
+        twice = sorted({j for j in locked if locked.count(j) > 1})
+        if twice:
+            raise URDFError(f"{source}: locked joints {twice} are given more than once")
         missing = [j for j in locked if not full.existJointName(j)]
         if missing:
             raise URDFError(
@@ -311,19 +314,23 @@ def robot_from_xml(
             )
         q_ref = locked_reference(full, mimic)
         model = pin.buildReducedModel(full, [full.getJointId(j) for j in locked], q_ref)
-    return Robot(
-        model,
-        name=name or root.get("name") or "robot",
-        urdf_xml=xml,
-        urdf_path=urdf_path,
-        srdf_path=srdf_path,
-        package_dirs=package_dirs,
-        ee_frame=ee_frame,
-        full_model=full,
-        locked_joints=locked,
-        mimic={name: m for name, m in mimic.items() if name not in locked},
-        full_mimic=mimic,
-    )
+    try:  # the limits a mimic joint leaves its master: the error names the file
+        robot = Robot(
+            model,
+            name=name or root.get("name") or "robot",
+            urdf_xml=xml,
+            urdf_path=urdf_path,
+            srdf_path=srdf_path,
+            package_dirs=package_dirs,
+            ee_frame=ee_frame,
+            full_model=full,
+            locked_joints=locked,
+            mimic={name: m for name, m in mimic.items() if name not in locked},
+            full_mimic=mimic,
+        )
+    except URDFError as exc:
+        raise URDFError(f"{source}: {exc}") from None
+    return robot
 
 
 def check_joints(

@@ -22,10 +22,12 @@ from numpy.typing import NDArray
 from ..errors import URDFError
 from .chain import Chain
 from .joints import Mimic
+from .limits import joint_limits
 
 __all__ = ["Mimic", "locked_reference", "read_mimic", "with_followers"]
 
 _MOVABLE = ("revolute", "continuous", "prismatic")
+MAX_RELATION = 1e6  # a mimic multiplier or offset at most this large (1e300 overflowed FK)
 
 
 def read_mimic(root: ET.Element, source: str) -> dict[str, Mimic]:
@@ -40,6 +42,8 @@ def read_mimic(root: ET.Element, source: str) -> dict[str, Mimic]:
         if tag is None or joint.get("type", "") == "fixed":
             continue
         name = joint.get("name", "?")
+        if len(joint.findall("mimic")) > 1:
+            raise URDFError(f"{source}: joint {name!r} has more than one <mimic>")
         master = tag.get("joint")
         if master is None:
             raise URDFError(f"{source}: joint {name!r} has a <mimic> without a joint attribute")
@@ -64,9 +68,10 @@ def read_mimic(root: ET.Element, source: str) -> dict[str, Mimic]:
                 value = float(text)
             except ValueError:
                 value = math.nan
-            if not math.isfinite(value):
+            if not (math.isfinite(value) and abs(value) <= MAX_RELATION):
                 raise URDFError(
-                    f"{source}: joint {name!r} has mimic {field} {text!r}; it needs a finite number"
+                    f"{source}: joint {name!r} has mimic {field} {text!r}; it needs a finite "
+                    f"number of at most {MAX_RELATION:g} in size"
                 )
             values.append(value)
         direct[name] = Mimic(master, values[0], values[1])
@@ -105,12 +110,8 @@ def with_followers(mimic: dict[str, Mimic], locked: Sequence[str], source: str) 
 
 def locked_reference(model: pin.Model, mimic: dict[str, Mimic]) -> NDArray[np.float64]:
     """Pinocchio's q (nq,) the locked joints are held at: each degree of freedom at 0 clipped
-    into its limits, a mimic joint where its relation puts it (unclipped: the relation
-    decides)."""
+    into its limits (narrowed for its mimic joints, so they stay inside theirs), a mimic
+    joint where its relation then puts it."""
     chain = Chain(model, mimic)
-    q = np.zeros(chain.dof)
-    for j in chain.joints:
-        if not j.unbounded:
-            lower, upper = model.lowerPositionLimit[j.idx_q], model.upperPositionLimit[j.idx_q]
-            q[j.idx_v] = min(max(0.0, lower), upper)
-    return np.array(chain.to_pinocchio(q), dtype=np.float64)
+    lower, upper, _ = joint_limits(model, chain)
+    return np.array(chain.to_pinocchio(np.clip(np.zeros(chain.dof), lower, upper)))

@@ -20,10 +20,11 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
 from .._checks import as_array, frozen
-from ..errors import InvalidArgumentError, JointLimitError, UnknownFrameError, URDFError
+from ..errors import InvalidArgumentError, JointLimitError, UnknownFrameError
 from ..pose import Pose
 from .chain import Chain, FKBatch
-from .joints import JointInfo, Mimic
+from .joints import Mimic
+from .limits import joint_limits
 from .opw import OPWParameters
 
 __all__ = ["JacobianReference", "Robot"]
@@ -94,17 +95,7 @@ class Robot:
         self.frame_names = tuple(f.name for f in model.frames)
         self.joint_names = tuple(j.name for j in self.chain.joints)
         self.dof = self.chain.dof
-        lower, upper = np.empty(self.dof), np.empty(self.dof)
-        for j in self.chain.joints:
-            if j.unbounded:
-                lower[j.idx_v], upper[j.idx_v] = -np.inf, np.inf
-            else:
-                lower[j.idx_v] = model.lowerPositionLimit[j.idx_q]
-                upper[j.idx_v] = model.upperPositionLimit[j.idx_q]
-        velocity = np.asarray(model.velocityLimit, dtype=np.float64)
-        velocity = np.array([velocity[j.pin_v] for j in self.chain.joints])
-        for follower in self.chain.mimic_joints:
-            _narrow(model, follower, lower, upper, velocity)
+        lower, upper, velocity = joint_limits(model, self.chain)
         self.lower = frozen(lower)
         self.upper = frozen(upper)
         self.velocity_limits = frozen(velocity)
@@ -376,36 +367,4 @@ class Robot:
         return (
             f"Robot({self.name!r}, dof={self.dof}, ee_frame={self.ee_frame!r} "
             f"[{self.ee_frame_reason}])"
-        )
-
-
-def _narrow(
-    model: pin.Model,
-    follower: JointInfo,
-    lower: NDArray[np.float64],
-    upper: NDArray[np.float64],
-    velocity: NDArray[np.float64],
-) -> None:
-    """Narrow the master's ``lower``/``upper`` (and ``velocity``) limits in place so that the
-    mimic joint ``follower`` stays inside its own; URDFError where no value of the master
-    does."""
-    c, m, o = follower.idx_v, follower.multiplier, follower.offset
-    if follower.unbounded:
-        lo, hi = -np.inf, np.inf
-    else:
-        lo = float(model.lowerPositionLimit[follower.idx_q])
-        hi = float(model.upperPositionLimit[follower.idx_q])
-    if m == 0.0:
-        inside = lo <= o <= hi
-    else:
-        a, b = sorted(((lo - o) / m, (hi - o) / m))
-        lower[c], upper[c] = max(lower[c], a), min(upper[c], b)
-        inside = lower[c] <= upper[c]
-        v = float(model.velocityLimit[follower.pin_v])
-        if np.isfinite(v) and v > 0:
-            velocity[c] = min(velocity[c], v / abs(m))
-    if not inside:
-        raise URDFError(
-            f"mimic joint {follower.name!r} (= {m:g} · {follower.mimics} + {o:g}) cannot stay "
-            f"inside its limits [{lo:g}, {hi:g}] for any value of {follower.mimics!r} in its own"
         )
