@@ -186,7 +186,8 @@ def test_bench_fk_small(capsys, tmp_path):
     assert record["figures"]["fk_batch_per_config_s"] > 0
 
 
-def test_bench_interrupt_keeps_finished_results(monkeypatch, irb120):
+def _ctrl_c_at_solve(monkeypatch, n: int) -> None:
+    """The benchmarks' IK solve raises KeyboardInterrupt at its ``n``-th call."""
     from armplan.bench import ik as bench_ik
 
     calls = {"n": 0}
@@ -194,29 +195,24 @@ def test_bench_interrupt_keeps_finished_results(monkeypatch, irb120):
 
     def flaky(*args, **kwargs):
         calls["n"] += 1
-        if calls["n"] == 6:
+        if calls["n"] == n:
             raise KeyboardInterrupt
         return real(*args, **kwargs)
 
     monkeypatch.setattr(bench_ik.ik, "solve", flaky)
+
+
+def test_bench_interrupt_keeps_finished_results(monkeypatch, irb120):
+    from armplan.bench import ik as bench_ik
+
+    _ctrl_c_at_solve(monkeypatch, 6)
     record = bench_ik.run_ik_benchmark(irb120, bench_ik.IKBenchConfig("irb120", n=50))
     assert record["interrupted"] and record["poses_done"] == 4  # after one untimed warm-up
     assert record["figures"]["success_rate"] == 1.0
 
 
 def test_an_interrupted_benchmark_says_so_on_stderr(monkeypatch, capsys, irb120):
-    from armplan.bench import ik as bench_ik
-
-    calls = {"n": 0}
-    real = bench_ik.ik.solve
-
-    def flaky(*args, **kwargs):
-        calls["n"] += 1
-        if calls["n"] == 4:
-            raise KeyboardInterrupt
-        return real(*args, **kwargs)
-
-    monkeypatch.setattr(bench_ik.ik, "solve", flaky)
+    _ctrl_c_at_solve(monkeypatch, 4)
     code = main(["bench", "ik", "--n", "20", "--quiet"])
     out, err = capsys.readouterr()
     assert code == 130 and "clik" in out

@@ -325,7 +325,7 @@ def robot_from_xml(
             ee_frame=ee_frame,
             full_model=full,
             locked_joints=locked,
-            mimic={name: m for name, m in mimic.items() if name not in locked},
+            mimic={joint: m for joint, m in mimic.items() if joint not in locked},
             full_mimic=mimic,
         )
     except URDFError as exc:
