@@ -355,6 +355,7 @@ def test_json_dash_is_stdout(capsys, tmp_path, monkeypatch):
         (["generic_schedule=40,", "structure='generic'"], "over 6 joints"),
         (["schedule=12,1000", "draws=64,8"], "6.4e+07 particles at level 1"),
         (["mode='uniform'", "particles=1000000000"], "is more than 10,000,000"),
+        (["draws=100000000,"], "makes up to 1e+08 draws at level 0"),
     ],
 )
 def test_ik_filters_too_large_are_refused_before_allocation(capsys, options, message):
@@ -445,3 +446,27 @@ def test_bench_plan_outputs_inside_its_folder_are_refused(capsys, tmp_path, monk
     code, _, err = run(capsys, "bench", "plan", "--runs", "1", *args)
     assert code == 2 and message in _one_error_line(err)
     assert not list(tmp_path.iterdir())
+
+
+def test_a_fifo_checked_is_let_go_when_the_command_fails(capsys, tmp_path):
+    """The write end held for a FIFO checked up front is closed when the command then fails:
+    its reader sees the end of the data instead of waiting."""
+    fifo = tmp_path / "out.json"
+    os.mkfifo(fifo)
+    got: list[bytes] = []
+    reader = threading.Thread(target=lambda: got.append(fifo.read_bytes()), daemon=True)
+    reader.start()
+    time.sleep(0.2)  # the reader is in open()
+    code, _, err = run(capsys, "fk", "--q", "0", "0", "--json", str(fifo))
+    reader.join(10)
+    assert code == 2 and "must have shape (6,)" in _one_error_line(err)
+    assert not reader.is_alive() and got == [b""]
+
+
+@pytest.mark.skipif(not Path("/dev/null").is_char_device(), reason="no /dev/null here")
+def test_two_outputs_on_a_device_are_not_a_clash(capsys):
+    pose = ["--position", "0.3", "0.1", "0.4", "--rpy", "180", "0", "90", "--degrees"]
+    code, _, err = run(capsys, "ik", "--solver", "sir", *pose, "--png", "/dev/null",
+                       "--json", "/dev/null")  # fmt: skip
+    assert code == 0, err
+    assert Path("/dev/null").is_char_device()

@@ -92,18 +92,17 @@ def test_the_compiled_path_gives_the_numpy_paths_solutions(irb120):
 
 
 @pytest.mark.parametrize("kernel", [True, False])
-def test_errors_reported_are_those_of_the_rows_returned_at_a_limit(irb120, kernel):
-    """A solution 5e-13 rad past a limit is clamped onto it (COPY_TOL): its reported error is
-    that of the clamped row, by Pinocchio's FK (it was its unclamped branch's, 5.5e-17 m
-    against 7.2e-14 m)."""
-    for j in (1, 2, 4):
-        q = irb120.random_configuration(40 + j)
-        q[j] = irb120.upper[j] + 5e-13
-        target = irb120.fk(q)
-        res = ik.solve(irb120, target, solver="opw", kernel=kernel)
-        assert res.success, j
-        for s, pe, re in zip(res.solutions, res.position_errors, res.rotation_errors, strict=True):
-            err = irb120.fk(s).error(target)
-            assert pe == pytest.approx(err.position_m, abs=2e-15), j  # the FK rounding
-            assert re == pytest.approx(err.rotation_rad, abs=2e-15), j
-        assert np.any(np.abs(res.solutions[:, j] - irb120.upper[j]) == 0.0)  # one clamped on it
+@pytest.mark.parametrize("j", [1, 2, 4])
+def test_errors_reported_are_those_of_the_rows_returned_at_a_limit(irb120, kernel, j):
+    """A solution 5e-13 rad past a limit is clamped onto it (COPY_TOL): its reported errors
+    are those of the clamped row, by Pinocchio's FK, to rounding."""
+    q = irb120.random_configuration(40 + j)
+    q[j] = irb120.upper[j] + 5e-13
+    target = irb120.fk(q)
+    res = ik.solve(irb120, target, solver="opw", kernel=kernel)
+    assert res.success
+    for s, pe, re in zip(res.solutions, res.position_errors, res.rotation_errors, strict=True):
+        err = irb120.fk(s).error(target)
+        assert pe == pytest.approx(err.position_m, abs=2e-15)  # the FK rounding
+        assert re == pytest.approx(err.rotation_rad, abs=2e-15)
+    assert np.any(res.solutions[:, j] == irb120.upper[j])  # one clamped onto the limit

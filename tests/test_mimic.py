@@ -298,10 +298,24 @@ def test_mimic_relations_too_large_or_doubled_are_refused(change, message):
         armplan.load_robot(GRIPPER.replace(*change))
 
 
-def test_mimic_limit_errors_name_the_file_and_locks_given_twice(tmp_path):
+@pytest.mark.parametrize("locked", [(), ("finger1",)])
+def test_mimic_limit_errors_name_the_file(tmp_path, locked):
     path = tmp_path / "bad.urdf"
     path.write_text(_follower_limited(3.0, 4.0, "0.5"))
     with pytest.raises(URDFError, match=r"bad\.urdf: mimic joint 'j2'"):
-        armplan.load_robot(str(path))
-    with pytest.raises(URDFError, match=r"\['finger1'\] are given more than once"):
+        armplan.load_robot(str(path), locked_joints=list(locked))
+
+
+def test_a_joint_locked_twice_is_refused():
+    with pytest.raises(URDFError, match=r"\['finger1'\] are given more than once; give each"):
         armplan.load_robot(GRIPPER, locked_joints=["finger1", "finger1"])
+
+
+def test_a_mimic_chain_whose_relation_grows_too_large_is_refused():
+    """1e6 per hop is allowed; composed along a chain it overflows: the resolved relation is
+    checked too."""
+    xml = GRIPPER.replace('multiplier="-2" offset="0.1"', 'multiplier="1e6"').replace(
+        '<mimic joint="finger1"/>', '<mimic joint="j2" multiplier="1e6"/>'
+    )
+    with pytest.raises(URDFError, match="must stay within 1e\\+06"):
+        armplan.load_robot(xml)

@@ -57,6 +57,13 @@ def atomic_write(
 _HELD: dict[Path, int] = {}  # FIFOs checked up front: their write end, until the write
 
 
+def release_held() -> None:
+    """Close the write ends :func:`require_writable` holds for FIFOs not written (the
+    command failed first): their readers then see the end of the data."""
+    while _HELD:
+        os.close(_HELD.popitem()[1])
+
+
 def _fifo_reader(target: Path) -> int | None:
     """For a FIFO, a write end opened without blocking (kept open while the caller writes, so
     the reader does not see the end of the data early; the one :func:`require_writable`
@@ -64,8 +71,9 @@ def _fifo_reader(target: Path) -> int | None:
     would wait for one forever. None for anything else."""
     if not stat.S_ISFIFO(target.stat().st_mode):
         return None
-    if target.resolve() in _HELD:
-        return _HELD.pop(target.resolve())
+    held = _HELD.pop(target.resolve(), None)
+    if held is not None:
+        return held
     try:
         return os.open(target, os.O_WRONLY | os.O_NONBLOCK)
     except OSError as exc:

@@ -814,6 +814,8 @@ def _outputs_writable(args: argparse.Namespace) -> None:
             if not value:
                 raise InvalidArgumentError(f"--{dest} is empty; give a file name")
             path = require_writable(value, f"--{dest}").resolve()
+            if path.exists() and not path.is_file():
+                continue  # a device or a FIFO: written through, by as many as like
             if path in files:
                 raise InvalidArgumentError(
                     f"--{dest} and --{files[path]} are the same file {value!r}; give two"
@@ -876,6 +878,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             file=sys.stderr,
         )
         return INTERNAL_ERROR
+    finally:
+        from ._files import release_held
+
+        release_held()  # the FIFOs checked but not written (the command failed first)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -219,11 +219,12 @@ def check_size(
         if level > 0:
             particles = groups * int(n) ** d
         drawn = particles if draws is None else groups * int(draws[min(level, len(draws) - 1)])
-        for count, what in ((particles, "particles"), (drawn, "draws")):
+        # bytes each: a particle's centre, errors, bounds and weight; a draw's position, index
+        for count, what, size in ((particles, "particles", 8 * (d + 6)), (drawn, "draws", 16)):
             if count > MAX_PARTICLES:
                 raise InvalidArgumentError(
                     f"{given} makes up to {count:.3g} {what} at level {level} of a filter "
-                    f"over {d} joints (~{count * 8 * (d + 6) / 2**30:.3g} GiB); at most "
+                    f"over {d} joints (~{count * size / 2**30:.3g} GiB); at most "
                     f"{MAX_PARTICLES:,}: fewer divisions or draws"
                 )
         groups = min(particles, drawn)

@@ -184,7 +184,8 @@ def solve_opw(problem: IKProblem, opts: OPWOptions) -> IKResult:
         robot, target, opts.singular_tol, opts.family_members, opts.shoulder_tol
     )
     good = (pos <= opts.verify_tol) & (rot <= opts.verify_tol)
-    # 2π copies reproduce their branch's pose: they share its errors
+    # 2π copies reproduce their branch's pose: they share its errors for the merges (the
+    # errors reported are those of the rows returned: a copy clamped onto a limit moved)
     kept, source = periodic_copies(robot, branches[good])
     pos, rot = pos[good][source], rot[good][source]
     stats = IKStats(iterations=1, fk_evaluations=len(branches))
@@ -206,8 +207,6 @@ def solve_opw(problem: IKProblem, opts: OPWOptions) -> IKResult:
     kept, pos, rot = kept[own], pos[own], rot[own]
     unique = merge_duplicates(kept, opts.duplicate_tol, pos + rot)
     Q = kept[unique]
-    batch = robot.fk_batch(Q)  # the errors of the rows returned (a copy clamped in moved)
-    pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
     theta5 = Q[:, 4] * robot.opw.signs[4] - robot.opw.offsets[4]
     singular = np.abs(np.sin(theta5)) <= opts.singular_tol
     families: tuple = ()
@@ -217,8 +216,9 @@ def solve_opw(problem: IKProblem, opts: OPWOptions) -> IKResult:
         families, Q = find_families(
             robot, "tool0", target, Q, opts.family_members, opts.verify_tol, singular
         )
-        batch = robot.fk_batch(Q)
-        pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
+    batch = robot.fk_batch(Q)
+    pos, rot = pose_errors_batch(batch.position, batch.rotation, target)
+    stats = IKStats(iterations=1, fk_evaluations=len(branches) + len(Q))
     return IKResult(
         IKStatus.SOLVED,
         Q,

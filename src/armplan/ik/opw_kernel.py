@@ -167,7 +167,8 @@ def _solve(
             kept[good] = q
             kept_pos[good], kept_rot[good] = dp, angle
             good += 1
-    # every in-limit 2π copy, per branch the earlier joints' copies varying slowest
+    # every in-limit 2π copy, per branch the earlier joints' copies varying slowest; they
+    # share its errors for the merges (those reported are recomputed below)
     Q, sources = periodic_rows(kept, good, lower, upper)
     m = len(Q)
     pos, rot = kept_pos[sources], kept_rot[sources]

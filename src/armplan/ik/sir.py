@@ -36,7 +36,7 @@ from .arm_kernel import ROUNDING
 from .base import IKProblem, IKResult, IKStats, IKStatus, register_solver
 from .branches import LABELS, branch_labels
 from .families import find_families, shoulder_families
-from .grid_filter import RESAMPLING_SCHEMES, LevelStats
+from .grid_filter import RESAMPLING_SCHEMES, LevelStats, check_size
 from .mask import mask_name
 from .refine import RefineResult, pose_errors_batch, refine_batch
 from .sir_kernel import DECLINED, WristModel, WristSolve, solve_wrist_many, wrist_model
@@ -291,6 +291,7 @@ def _kernel_results(
     """The kernel's results of ``problems`` (one robot and frame), None where it declined;
     each problem's generator is left as the numpy path needs it (see :func:`solve_sir`)."""
     first = problems[0]
+    check_size(opts.schedule, opts.draws, 2)  # as the numpy path's filter over (θ2, θ3) would
     model = wrist_model(first.robot, wrist, first.frame, opts.schedule[0])
     states = [p.rng.bit_generator.state for p in problems]
     u = np.array([p.rng.random() for p in problems])

@@ -18,9 +18,10 @@ __all__ = ["joint_limits"]
 def joint_limits(
     model: pin.Model, chain: Chain
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """(lower, upper, velocity) (dof,) of ``chain``'s degrees of freedom: the model's, ±inf
-    for an unbounded joint, each master's narrowed for its mimic joints. URDFError where a
-    mimic joint cannot stay inside its limits for any value of its master."""
+    """(lower, upper, velocity) (dof,) of ``chain``'s degrees of freedom, in armplan's
+    coordinates ([rad] or [m]; [rad/s] or [m/s]): the model's, ±inf for an unbounded joint,
+    each master's narrowed for its mimic joints. URDFError where a mimic joint cannot stay
+    inside its limits for any value of its master."""
     lower, upper = np.empty(chain.dof), np.empty(chain.dof)
     for j in chain.joints:
         if j.unbounded:

@@ -285,6 +285,9 @@ def robot_from_xml(
     if root.tag != "robot":
         raise URDFError(f"{source}: the root element is <{root.tag}>, a URDF needs <robot>")
     base_dir = urdf_path.parent if urdf_path is not None else Path.cwd()
+    twice = sorted({j for j in locked_joints if list(locked_joints).count(j) > 1})
+    if twice:
+        raise URDFError(f"{source}: locked joints {twice} are given more than once; give each once")
     mimic = read_mimic(root, source)
     locked = with_followers(mimic, locked_joints, source)
     check_joints(root, source, locked, list(mimic))
@@ -302,19 +305,15 @@ def robot_from_xml(
     if srdf_path is not None:
         check_srdf(srdf_path, {link.get("name", "") for link in root.iter("link")})
     model = full
-    if locked:
-        twice = sorted({j for j in locked if locked.count(j) > 1})
-        if twice:
-            raise URDFError(f"{source}: locked joints {twice} are given more than once")
-        missing = [j for j in locked if not full.existJointName(j)]
-        if missing:
-            raise URDFError(
-                f"{source}: locked joints {missing} do not exist; joints: "
-                f"{', '.join(full.names[1:])}"
-            )
-        q_ref = locked_reference(full, mimic)
-        model = pin.buildReducedModel(full, [full.getJointId(j) for j in locked], q_ref)
+    missing = [j for j in locked if not full.existJointName(j)]
+    if missing:
+        raise URDFError(
+            f"{source}: locked joints {missing} do not exist; joints: {', '.join(full.names[1:])}"
+        )
     try:  # the limits a mimic joint leaves its master: the error names the file
+        if locked:
+            q_ref = locked_reference(full, mimic)
+            model = pin.buildReducedModel(full, [full.getJointId(j) for j in locked], q_ref)
         robot = Robot(
             model,
             name=name or root.get("name") or "robot",

@@ -43,7 +43,7 @@ def read_mimic(root: ET.Element, source: str) -> dict[str, Mimic]:
             continue
         name = joint.get("name", "?")
         if len(joint.findall("mimic")) > 1:
-            raise URDFError(f"{source}: joint {name!r} has more than one <mimic>")
+            raise URDFError(f"{source}: joint {name!r} has more than one <mimic>; keep one")
         master = tag.get("joint")
         if master is None:
             raise URDFError(f"{source}: joint {name!r} has a <mimic> without a joint attribute")
@@ -89,6 +89,12 @@ def _resolved(name: str, direct: dict[str, Mimic], source: str) -> Mimic:
         if joint in seen:
             raise URDFError(f"{source}: mimic joints form a cycle: {' -> '.join([*seen, joint])}")
         seen.append(joint)
+    if not (abs(multiplier) <= MAX_RELATION and abs(offset) <= MAX_RELATION):
+        raise URDFError(
+            f"{source}: mimic joint {name!r} moves as {multiplier:g} · {joint} + {offset:g} "
+            f"through {' -> '.join(seen)}; multiplier and offset must stay within "
+            f"{MAX_RELATION:g}"
+        )
     return Mimic(joint, multiplier, offset)
 
 
