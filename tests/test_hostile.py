@@ -470,3 +470,12 @@ def test_two_outputs_on_a_device_are_not_a_clash(capsys):
                        "--json", "/dev/null")  # fmt: skip
     assert code == 0, err
     assert Path("/dev/null").is_char_device()
+
+
+def test_a_note_never_comes_with_an_error(capsys):
+    """Found by the fuzz suite: ``fk --q 45 ... --frame 0`` printed the out-of-limits note,
+    then the unknown-frame error: two lines for an error."""
+    code, _, err = run(capsys, "fk", "--q", "45", "0.1", "0", "0", "0", "0", "--frame", "0")
+    assert code == 2 and "has no frame '0'" in _one_error_line(err)
+    code, _, err = run(capsys, "fk", "--q", "45", "0.1", "0", "0", "0", "0")
+    assert code == 0 and err.startswith("armplan: note: --q[0] (joint_1) = 45 rad is outside")

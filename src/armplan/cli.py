@@ -113,11 +113,11 @@ def _robot(args: argparse.Namespace) -> Robot:
 def cmd_fk(args: argparse.Namespace) -> int:
     robot = _robot(args)
     q = _joints(args.q, args.degrees, robot, "--q")
+    pose = robot.fk(q, frame=args.frame)  # first: a bad frame is the one line of an error
     try:  # FK takes any configuration; one outside the limits is worth a note
         robot.require_within_limits(q, "--q", degrees=args.degrees)
     except JointLimitError as exc:
         print(f"armplan: note: {exc}", file=sys.stderr)
-    pose = robot.fk(q, frame=args.frame)
 
     def text() -> None:
         frame = args.frame or robot.ee_frame
