@@ -11,7 +11,6 @@ from typing import Any
 import numpy as np
 
 from ._emit import JSON_ARG, JSON_OPTS, emit
-from ._files import require_writable
 from .errors import InvalidArgumentError, JointLimitError
 from .pose import Pose
 
@@ -57,17 +56,10 @@ def _goal(args: argparse.Namespace, scene: Any) -> tuple[Any, Any]:
     return Pose.from_rpy(position, rpy), start
 
 
-def _writable(args: argparse.Namespace) -> None:
-    for flag in ("html", "png"):
-        if getattr(args, flag, None):
-            require_writable(getattr(args, flag), f"--{flag}")
-
-
 def cmd_plan_pose(args: argparse.Namespace) -> int:
     from .collision import load_scene
     from .pipeline import plan_to_pose
 
-    _writable(args)
     scene = load_scene(args.scene)
     goal, start = _goal(args, scene)
     if goal is None:
@@ -101,7 +93,6 @@ def cmd_view(args: argparse.Namespace) -> int:
     from .collision import load_scene
     from .viz import SceneView, view_result
 
-    _writable(args)
     scene = load_scene(args.scene)
     goal, start = _goal(args, scene)
     signal.signal(signal.SIGTERM, _stop)  # the meshcat server goes with us (the with below)
