@@ -305,8 +305,6 @@ def test_sizes_and_limits_found_by_a_new_user(capsys, monkeypatch):
     import armplan.cli as cli
 
     plan = ["plan", "--scene", "five_obstacles", "--start", "10", "-20", "--goal", "120", "30"]
-    code, _, err = run(capsys, *plan, "--degrees", "--max-step-mm", "1e-300")
-    assert code == 2 and "max_step_m must be at least" in _one_error_line(err)
     code, _, err = run(capsys, *plan, "--degrees", "--time", "1e10")  # OMPL: a past deadline
     assert code == 2 and "time_limit must be in" in _one_error_line(err)
 

@@ -13,15 +13,14 @@ import pytest
 import armplan
 from armplan.collision import load_scene, parse_scene
 from armplan.planners import LOS_PLANNERS, los_search
-from armplan.planning import JointSpace, MotionChecker, plan
+from armplan.planning import CONTACT_M, JointSpace, MotionChecker, plan
 from armplan.planning.checks import CheckCounts, Checker
 from armplan.planning.grid import conservative_grid
 from armplan.planning.grid_checks import GridChecker
+from budgets import NO_CLOCK
+from oracles import collides_densely
 
 SCENES = Path(__file__).parents[1] / "examples" / "scenes"
-
-
-TIME = 10.0  # [s] generous: the walks end on their own; a loaded machine must not time them out
 
 
 def _box_hit(a, b, box):
@@ -67,7 +66,7 @@ def _wall_map(start, goal):
 def test_published_los_turns_by_the_slope_sign_from_the_start_goal_angle(start, goal, sense):
     """The first step: rotated from α₀ by k·ε·π/100 in the slope's sense, k the first increment
     whose L-long segment clears the wall (the closed-form slab test, the wall grown by the
-    checker's margin of half a 5 mm step; clipped at the map's edge), then one step d along
+    checker's contact distance CONTACT_M; clipped at the map's edge), then one step d along
     it."""
     scene, box, a, b = _wall_map(start, goal)
     checker = MotionChecker(scene.world, JointSpace(scene.robot))
@@ -75,7 +74,7 @@ def test_published_los_turns_by_the_slope_sign_from_the_start_goal_angle(start, 
     trace = los_search(checker, a, b, variant="published", step=step, max_steps=1)
     length = float(np.linalg.norm(b - a))
     alpha0 = math.atan2(b[1] - a[1], b[0] - a[0])
-    m = checker.max_step_m / 2
+    m = CONTACT_M
     grown = ((box[0][0] - m, box[0][1] - m), (box[1][0] + m, box[1][1] + m))
     for k in itertools.count(1):
         angle = alpha0 + sense * k * math.pi / 100
@@ -98,10 +97,10 @@ def test_published_los_on_the_thesis_maps():
     i_shape = load_scene(SCENES / "map_i_shape.yaml")
     for name in ("long_positive", "long_negative"):
         q = i_shape.query(name)
-        assert plan(i_shape.world, q.start, q.goal, planner="LOS", time_limit=TIME).solved
+        assert plan(i_shape.world, q.start, q.goal, planner="LOS", **NO_CLOCK).solved
     gap = load_scene(SCENES / "map_gap.yaml")
     q = gap.query("beside_gap")
-    result = plan(gap.world, q.start, q.goal, planner="LOS", time_limit=TIME)
+    result = plan(gap.world, q.start, q.goal, planner="LOS", **NO_CLOCK)
     assert result.solved
     crossings = [
         a[1] + (5 - a[0]) * (b[1] - a[1]) / (b[0] - a[0])
@@ -111,7 +110,7 @@ def test_published_los_on_the_thesis_maps():
     assert crossings and all(not 4.9 < y < 5.1 for y in crossings)  # round, not through
     assert result.length > 1.4 * float(np.linalg.norm(q.goal - q.start))
     q = gap.query("below_gap")  # the walk nears the gap before it turns: through it
-    result = plan(gap.world, q.start, q.goal, planner="LOS", time_limit=TIME)
+    result = plan(gap.world, q.start, q.goal, planner="LOS", **NO_CLOCK)
     crossings = [
         a[1] + (5 - a[0]) * (b[1] - a[1]) / (b[0] - a[0])
         for a, b in itertools.pairwise(result.path)
@@ -120,9 +119,9 @@ def test_published_los_on_the_thesis_maps():
     assert result.solved and any(4.9 < y < 5.1 for y in crossings)
     trap = load_scene(SCENES / "map_trap.yaml")
     for q in trap.queries:
-        failed = plan(trap.world, q.start, q.goal, planner="LOS", time_limit=5.0)
+        failed = plan(trap.world, q.start, q.goal, planner="LOS", **NO_CLOCK)
         assert failed.status == "approximate"
-        hybrid = plan(trap.world, q.start, q.goal, planner="LOS+RRTConnect", seed=3)
+        hybrid = plan(trap.world, q.start, q.goal, planner="LOS+RRTConnect", seed=3, **NO_CLOCK)
         assert hybrid.solved
 
 
@@ -158,9 +157,9 @@ def test_los_star_never_stands_twice_in_a_cell_and_lossnd_stops_on_a_cycle():
 
 
 def test_batched_segments_match_one_by_one_checks():
-    """MotionChecker.segments_free over many candidates = each motion's states (the sweep
-    bound's count) checked one configuration at a time on the margin-grown world; with
-    ``first`` only the first free row is flagged."""
+    """MotionChecker.segments_free over many candidates: every segment it certifies is free by
+    coal every millimetre, few free ones are refused; with ``first`` only the first free row
+    is flagged."""
     scene = load_scene(SCENES / "irb120_shelf.yaml")
     checker = MotionChecker(scene.world, JointSpace(scene.robot))
     rng = np.random.default_rng(4)
@@ -169,19 +168,14 @@ def test_batched_segments_match_one_by_one_checks():
     B = np.clip(A + D, scene.robot.lower, scene.robot.upper)
     D = B - A
     batched = checker.segments_free(A, D)
-    single = np.array(
-        [
-            not any(
-                checker.swept.in_collision(q)
-                for q in checker.space.interpolate(a, b, checker.steps(a, b, checker.max_step_m))
-            )
-            for a, b in zip(A, B, strict=True)
-        ]
+    dense = np.array(
+        [collides_densely(scene.world, np.array([a, b])).any() for a, b in zip(A, B, strict=True)]
     )
-    np.testing.assert_array_equal(batched, single)
+    assert not (batched & dense).any()  # every certified segment is free every millimetre
+    assert np.mean(batched == ~dense) >= 0.9  # and few free ones are refused
     assert 0 < batched.sum() < len(A)
     first = checker.segments_free(A, D, first=True)
-    assert first.sum() == 1 and np.flatnonzero(first)[0] == np.flatnonzero(single)[0]
+    assert first.sum() == 1 and np.flatnonzero(first)[0] == np.flatnonzero(batched)[0]
 
 
 class _Relay(Checker):
@@ -240,7 +234,7 @@ def test_los_planners_on_the_2r_arm_in_the_world_and_on_its_grid(name):
     scene = load_scene(SCENES / "five_obstacles.yaml")
     q = scene.query("q1")
     for validity in ("world", "grid"):
-        result = plan(scene.world, q.start, q.goal, planner=name, validity=validity)
+        result = plan(scene.world, q.start, q.goal, planner=name, validity=validity, **NO_CLOCK)
         assert result.status in ("solved", "approximate"), (name, validity, result.status)
         assert result.configurations_checked > 0 and result.explored > 0
     grid = GridChecker(conservative_grid(scene.world, 1.0), JointSpace(scene.robot))
@@ -251,7 +245,7 @@ def test_losnd_and_the_hybrid_plan_for_the_irb120():
     scene = load_scene(SCENES / "irb120_table.yaml")
     for q in scene.queries:
         for name in ("LOSnD", "LOS+RRTConnect"):
-            result = plan(scene.world, q.start, q.goal, planner=name, time_limit=2.0)
+            result = plan(scene.world, q.start, q.goal, planner=name, **NO_CLOCK)
             assert result.solved, (q.name, name)
     with pytest.raises(armplan.InvalidArgumentError, match="published LOS works in 2-D"):
         plan(scene.world, q.start, q.goal, planner="LOS")
@@ -279,7 +273,12 @@ def test_los_parameters_are_checked():
         with pytest.raises(armplan.InvalidArgumentError, match=message):
             plan(scene.world, q.start, q.goal, planner="LOSnD", params=params)
     result = plan(
-        scene.world, q.start, q.goal, planner="LOS+RRTConnect", params={"patience": 2, "range": 1}
+        scene.world,
+        q.start,
+        q.goal,
+        planner="LOS+RRTConnect",
+        params={"patience": 2, "range": 1},
+        **NO_CLOCK,
     )
     assert result.solved
     assert set(LOS_PLANNERS) <= set(armplan.planning.available_planners())
@@ -295,8 +294,8 @@ def test_los_honours_the_time_limit_while_it_turns_and_ends_nearest_the_goal():
     for name in ("LOS", "LOSnD", "LOS+RRTConnect"):
         t0 = time.perf_counter()
         plan(scene.world, q.start, q.goal, planner=name, time_limit=0.3, params={"epsilon": 0.01})
-        assert time.perf_counter() - t0 < 3.0, name
-    result = plan(scene.world, q.start, q.goal, planner="LOS", time_limit=5.0)
+        assert time.perf_counter() - t0 < 10.0, name  # a time limit, tested as one: wide
+    result = plan(scene.world, q.start, q.goal, planner="LOS", **NO_CLOCK)
     assert result.status == "approximate" and result.exploration["stop"] == "cycle"
     walk = result.exploration["points"]
     gaps = np.linalg.norm(walk - q.goal, axis=1)

@@ -105,8 +105,10 @@ def test_the_panda_unlocked_has_one_finger_degree_of_freedom():
         np.testing.assert_allclose(robot.fk(q, frame).position, theirs, atol=1e-15)
     gap = robot.fk(q, "panda_leftfinger").position - robot.fk(q, "panda_rightfinger").position
     assert np.linalg.norm(gap) == pytest.approx(2 * q[-1], abs=1e-12)
-    # both fingers move with the one DOF: its sweep bound counts both (1 m per m each)
-    assert sweep_radii(robot)[-1] == pytest.approx(2.0)
+    # both fingers move with the one DOF, each point of either one metre per metre: the
+    # bound is per point (a finger's geometry and its mimic's are summed only where one
+    # geometry rides on both joints)
+    assert sweep_radii(robot)[-1] == pytest.approx(1.0)
     # collision checks and the viewer place geometry from Pinocchio's q: both fingers at q[-1]
     qp = robot.to_pinocchio(q)
     assert qp.shape == (9,) and qp[-1] == qp[-2] == q[-1]

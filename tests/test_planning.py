@@ -17,6 +17,8 @@ import armplan
 from armplan.collision import CollisionWorld, Polygon, load_scene
 from armplan.cspace.planar_check import PlanarScene
 from armplan.planning import JointSpace, MotionChecker, plan, revalidate, sweep_radii
+from budgets import NO_CLOCK
+from oracles import collides_densely
 
 SCENES = Path(__file__).parents[1] / "examples" / "scenes"
 BOARD = np.array([[0.9, -0.01], [1.7, -0.01], [1.7, 0.01], [0.9, 0.01]])  # 2 cm thick
@@ -127,7 +129,7 @@ def test_paths_are_free_by_the_closed_form_check(tmp_path):
     scene, truth = _planar_truth(scene_file)
     start, goal = np.array([-0.3, 0.0]), np.array([0.3, 0.0])
     for planner in ("RRTConnect", "RRT", "PRM"):
-        result = plan(scene.world, start, goal, planner=planner, time_limit=2.0)
+        result = plan(scene.world, start, goal, planner=planner, **NO_CLOCK)
         assert result.solved, planner
         np.testing.assert_allclose(result.path[[0, -1]], [start, goal], atol=1e-12)
         space = JointSpace(scene.robot)
@@ -144,10 +146,9 @@ def test_irb120_query_is_solved_and_revalidated():
     free = [
         q for q in scene.robot.random_configurations(40, seed=1) if not scene.world.in_collision(q)
     ]
-    result = plan(scene.world, free[0], free[1], simplify=True)
+    result = plan(scene.world, free[0], free[1], simplify=True, **NO_CLOCK)
     assert result.solved and result.simplified
-    checker = MotionChecker(scene.world, JointSpace(scene.robot), max_step_m=0.001)
-    assert revalidate(checker, result.path).valid  # five times finer than the planner's
+    assert not collides_densely(scene.world, result.path).any()  # coal, every millimetre
 
 
 def test_bad_queries(planar2r, irb120):
@@ -165,8 +166,6 @@ def test_bad_queries(planar2r, irb120):
         armplan.InvalidArgumentError, match="no parameter 'rnage'; parameters:.*range"
     ):
         plan(world, free, np.array([0.3, 0.0]), params={"rnage": 0.3})
-    with pytest.raises(armplan.InvalidArgumentError, match="max_step_m must be at least"):
-        MotionChecker(world, JointSpace(planar2r), max_step_m=0.0)
 
 
 def test_parameters_reach_the_planner(planar2r):
@@ -239,7 +238,9 @@ def test_conservative_grid_contains_every_colliding_cell(five):
 def test_grid_planners_give_free_paths(five, method):
     _, truth = _planar_truth_of(five)
     start, goal = np.radians([10, -20]), np.radians([120, 30])
-    result = plan(five.world, start, goal, planner=method, params={"resolution_deg": 2.0})
+    result = plan(
+        five.world, start, goal, planner=method, params={"resolution_deg": 2.0}, **NO_CLOCK
+    )
     assert result.solved and result.explored > 0
     np.testing.assert_allclose(result.path[[0, -1]], [start, goal], atol=1e-12)
     space = JointSpace(five.robot)
@@ -276,7 +277,7 @@ def test_point_robot_plans_around_a_wall():
     world = CollisionWorld(robot, [wall], link_radius=0.0)
     assert world.in_collision([4.5, 2.0]) and not world.in_collision([5.01, 2.0])
     for planner in ("astar", "RRTConnect"):
-        result = plan(world, [1.0, 1.0], [9.0, 1.0], planner=planner, time_limit=2.0)
+        result = plan(world, [1.0, 1.0], [9.0, 1.0], planner=planner, **NO_CLOCK)
         assert result.solved, planner
         dense = np.vstack(
             [JointSpace(robot).interpolate(a, b, 100) for a, b in itertools.pairwise(result.path)]
@@ -329,19 +330,20 @@ def test_the_shipped_suite_has_queries_everywhere_planning_is_meant():
 @pytest.mark.parametrize("name", QUERY_SCENES)
 def test_every_shipped_query_is_free_and_solved(name):
     """Starts and goals free; RRTConnect solves each query and its path re-validates (the
-    planner's own re-validation, then at 1 mm)."""
+    planner's own re-validation, then by coal alone every millimetre)."""
     scene = load_scene(SCENES / name)
     assert scene.queries
-    fine = MotionChecker(scene.world, JointSpace(scene.robot), max_step_m=0.001)
     for query in scene.queries:
-        result = plan(scene.world, query.start, query.goal, time_limit=5.0)
+        result = plan(scene.world, query.start, query.goal, **NO_CLOCK)
         assert result.solved, (name, query.name, result.status)
-        assert revalidate(fine, result.path).valid
+        assert not collides_densely(scene.world, result.path).any()
 
 
 def test_seeds_repeat_runs_within_one_process(five):
     query = five.query("q3")
-    runs = [plan(five.world, query.start, query.goal, seed=s).path for s in (7, 7, 8, 7)]
+    runs = [
+        plan(five.world, query.start, query.goal, seed=s, **NO_CLOCK).path for s in (7, 7, 8, 7)
+    ]
     np.testing.assert_array_equal(runs[0], runs[1])
     np.testing.assert_array_equal(runs[0], runs[3])
     assert runs[0].shape != runs[2].shape or not np.array_equal(runs[0], runs[2])
@@ -351,16 +353,32 @@ def test_seeds_repeat_runs_within_one_process(five):
         plan(five.world, query.start, query.goal, time_limit=0)
 
 
-def test_a_goal_nearer_than_half_a_step_is_refused_with_the_distance(planar2r):
-    """The motion checks keep half a step of clearance: a goal 1 mm from the board could be
-    reached by no checked motion, so the query says why instead of timing out."""
+def _above_corner(gap_m: float) -> float:
+    """θ1 at which link 1 (a segment from the base) passes ``gap_m`` above the board's corner
+    (0.9, 0.01): 0.9 sin θ − 0.01 cos θ = gap."""
+    return math.asin(gap_m / math.hypot(0.9, 0.01)) + math.atan2(0.01, 0.9)
+
+
+@pytest.mark.parametrize("gap_m", [1e-3, 1e-4])
+def test_a_goal_near_contact_is_reached(planar2r, gap_m):
+    """Certified motions keep no margin: a goal 1 mm or 0.1 mm from the board is reached,
+    and the path is free by coal every 0.05 mm."""
     world = CollisionWorld(planar2r, [Polygon(vertices=BOARD)], link_radius=0.0)
-    near = np.array([math.asin(0.011 / 0.9), 0.0])  # link 1 passes 1 mm above the corner
+    near = np.array([_above_corner(gap_m), 0.0])
     assert not world.in_collision(near)
-    with pytest.raises(armplan.PlanningError, match=r"goal is .* mm from a collision.*2\.5 mm"):
-        plan(world, np.array([1.0, 0.0]), near)
-    result = plan(world, np.array([1.0, 0.0]), near, max_step_m=0.001)
+    assert world.distance(near).distance == pytest.approx(gap_m, rel=1e-6, abs=1e-12)
+    result = plan(world, np.array([1.0, 0.0]), near, seed=1, **NO_CLOCK)
     assert result.solved
+    assert not collides_densely(world, result.path, step_m=5e-5).any()
+
+
+def test_a_goal_in_contact_is_refused_with_the_distance(planar2r):
+    """Within CONTACT_M of the board no certified motion reaches a goal: the query says so."""
+    world = CollisionWorld(planar2r, [Polygon(vertices=BOARD)], link_radius=0.0)
+    touching = np.array([_above_corner(5e-7), 0.0])
+    assert not world.in_collision(touching)
+    with pytest.raises(armplan.PlanningError, match=r"goal is .* mm from a collision.*in contact"):
+        plan(world, np.array([1.0, 0.0]), touching)
 
 
 def test_self_pairs_get_twice_the_margin(irb120):
@@ -486,7 +504,9 @@ def test_grid_clearance_is_the_brute_force_chessboard_distance():
 def test_planning_on_the_grid_lookup_gives_free_paths(five):
     _, truth = _planar_truth_of(five)
     query = five.query("q3")
-    result = plan(five.world, query.start, query.goal, validity="grid", resolution_deg=2.0)
+    result = plan(
+        five.world, query.start, query.goal, validity="grid", resolution_deg=2.0, **NO_CLOCK
+    )
     assert result.solved
     space = JointSpace(five.robot)
     dense = np.vstack([space.interpolate(a, b, 200) for a, b in itertools.pairwise(result.path)])
@@ -508,7 +528,7 @@ def test_a_goal_set_is_reached_at_one_of_its_goals(five, planner):
     rng = np.random.default_rng(4)
     free = [x for x in five.robot.random_configurations(60, rng) if not five.world.in_collision(x)]
     goals = np.array([q.goal, *free[:3]])
-    result = plan(five.world, q.start, goals, planner=planner, time_limit=2.0, seed=1)
+    result = plan(five.world, q.start, goals, planner=planner, **NO_CLOCK, seed=1)
     assert result.solved and 0 <= result.goal_index < len(goals)
     np.testing.assert_allclose(result.path[-1], goals[result.goal_index], atol=1e-12)
     checker = MotionChecker(five.world, JointSpace(five.robot))
@@ -517,7 +537,7 @@ def test_a_goal_set_is_reached_at_one_of_its_goals(five, planner):
         steps = [0.05 * np.array([math.cos(a), math.sin(a)]) for a in np.linspace(0, 6, 12)]
         beside = next(q.start + d for d in steps if checker.motion_free(q.start, q.start + d))
         near = np.array([beside, *goals])
-        first = plan(five.world, q.start, near, planner=planner, time_limit=2.0)
+        first = plan(five.world, q.start, near, planner=planner, **NO_CLOCK)
         assert first.goal_index == 0 and first.goals_tried == 1
 
 

@@ -106,6 +106,51 @@ def cmd_robots(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_spheres(args: argparse.Namespace) -> int:
+    """The sphere model of a robot: balls and witnesses per collision geometry, the volume of
+    each cover over its solid's, the totals."""
+    from .collision.spheres import cover, cover_volume_ratio
+
+    robot = _robot(args)
+    rows = []
+    for obj in robot.collision_model.geometryObjects:
+        balls = cover(obj.geometry)
+        rows.append(
+            {
+                "geometry": obj.name,
+                "shape": type(obj.geometry).__name__,
+                "balls": len(balls),
+                "witnesses": len(balls.inner_radii),
+                "largest_radius_m": float(balls.radii.max()),
+                "volume_ratio": cover_volume_ratio(obj.geometry, balls, seed=args.seed),
+            }
+        )
+    ratios = [r["volume_ratio"] for r in rows]
+    record = {
+        "robot": robot.name,
+        "geometries": rows,
+        "balls": sum(r["balls"] for r in rows),
+        "median_volume_ratio": float(np.median(ratios)) if ratios else None,
+    }
+
+    def text() -> None:
+        print(f"{robot.name}: {record['balls']} balls over {len(rows)} collision geometries")
+        width = max((len(r["geometry"]) for r in rows), default=8)
+        head = f"{'shape':16s} balls  witnesses  largest r [m]  cover/solid"
+        print(f"  {'geometry'.ljust(width)}  {head}")
+        for r in rows:
+            print(
+                f"  {r['geometry'].ljust(width)}  {r['shape']:16s} {r['balls']:5d}  "
+                f"{r['witnesses']:9d}  {r['largest_radius_m']:13.4f}  {r['volume_ratio']:11.2f}"
+            )
+        if ratios:
+            median = record["median_volume_ratio"]
+            print(f"  median cover/solid volume {median:.2f} (a mesh's solid: its hull)")
+
+    emit(args, record, text)
+    return 0
+
+
 def _robot(args: argparse.Namespace) -> Robot:
     return load_robot(args.robot, srdf=args.srdf)
 
@@ -428,7 +473,6 @@ def cmd_plan(args: argparse.Namespace) -> int:
         seed=args.seed,
         simplify=args.simplify,
         params=dict(args.param or []),
-        max_step_m=args.max_step_mm / 1000,
         validity=args.validity,
         resolution_deg=args.resolution,
     )
@@ -555,6 +599,13 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("robots", help="list the robots load_robot knows by name")
     s.add_argument(*JSON_ARG, **JSON_OPTS)
     s.set_defaults(func=cmd_robots)
+
+    s = sub.add_parser("spheres", help="a robot's sphere model: balls per geometry, volume")
+    s.add_argument("--robot", default="irb120", help="name, URDF path (default irb120)")
+    s.add_argument("--srdf", help="SRDF with the robot's disabled collision pairs")
+    s.add_argument("--seed", type=_seed, default=0, help="seed of the volume estimate")
+    s.add_argument(*JSON_ARG, **JSON_OPTS)
+    s.set_defaults(func=cmd_spheres)
 
     s = sub.add_parser("fk", help="forward kinematics of one configuration")
     s.add_argument("--robot", default="irb120", help="name, URDF path (default irb120)")
@@ -751,12 +802,6 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--time", type=_positive_float, default=1.0, help="time limit [s]")
     s.add_argument("--seed", type=_seed, default=0)
     s.add_argument("--simplify", action="store_true", help="simplify the path (OMPL)")
-    s.add_argument(
-        "--max-step-mm",
-        type=_positive_float,
-        default=5.0,
-        help="most any robot point moves between checked states [mm] (default 5)",
-    )
     s.add_argument(
         "--param",
         type=_solver_option,

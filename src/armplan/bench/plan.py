@@ -42,7 +42,6 @@ from ..collision.queries import Query
 from ..collision.scene import resolve_scene
 from ..errors import InvalidArgumentError, PlanningError
 from ..planning import (
-    MAX_STEP_M,
     JointSpace,
     MotionChecker,
     available_planners,
@@ -276,11 +275,14 @@ def _benchmark(
         return add_columns(path.read_text(encoding="utf-8"), extra, los)
 
 
+PLAIN_STEP_M = 0.005  # [m] the baseline's state spacing: armplan's before certified motions
+
+
 def _run_plain(name: str, scene: Scene, query: Query, config: PlanBenchConfig) -> str:
     """The baseline: plain OMPL RRTConnect, its Python validity callback running Pinocchio's
     ``computeCollisions`` (default requests, the pairs that can change), OMPL's own discrete
     motion checks at the joint-space resolution that moves no robot point more than
-    :data:`~armplan.planning.checks.MAX_STEP_M` (step ``MAX_STEP_M / ‖R‖₂``, R the sweep
+    :data:`PLAIN_STEP_M` (step ``PLAIN_STEP_M / ‖R‖₂``, R the sweep
     radii: Σ R_j |Δq_j| ≤ ‖R‖₂ ‖Δq‖₂). Shown as ``RRTConnect_plain`` in the same experiment.
 
     What differs besides the callback: one uniform joint-space step, so on a motion of the
@@ -305,7 +307,7 @@ def _run_plain(name: str, scene: Scene, query: Query, config: PlanBenchConfig) -
         return not pin.computeCollisions(model, data, geom, gdata, q, True)
 
     setup.setStateValidityChecker(valid)
-    step = MAX_STEP_M / float(np.linalg.norm(sweep_radii(robot, geom)))
+    step = PLAIN_STEP_M / float(np.linalg.norm(sweep_radii(robot, geom)))
     si.setStateValidityCheckingResolution(step / space.space.getMaximumExtent())
     setup.setStartAndGoalStates(space.new_state(query.start), space.new_state(query.goal))
     bench = ot.Benchmark(setup, name)

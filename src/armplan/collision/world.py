@@ -61,6 +61,8 @@ from numpy.typing import ArrayLike, NDArray
 from ..errors import CollisionSetupError, InvalidArgumentError, UnknownFrameError
 from ..pose import Pose
 from ..robot.model import Robot
+from .clearance import Clearance
+from .clearance_kernel import COLLIDING, UNDECIDED
 from .obstacles import BASE, Obstacle
 
 __all__ = ["CollisionWorld", "DistanceResult", "FixedCollisionWarning", "reliable_requests"]
@@ -116,6 +118,18 @@ def _has_volume(shape: coal.CollisionGeometry) -> bool:
     return bool(np.all(np.asarray(box.max_) - np.asarray(box.min_) > 0))
 
 
+def _with_hulls(geometry: pin.GeometryModel) -> pin.GeometryModel:
+    """A copy of ``geometry`` (same objects, placements and pairs) with each mesh replaced by
+    the convex hull of its vertices."""
+    hulls = geometry.copy()
+    for obj in hulls.geometryObjects:
+        if isinstance(obj.geometry, coal.BVHModelBase):
+            shape = obj.geometry.clone()
+            shape.buildConvexRepresentation(False)
+            obj.geometry = shape.convex
+    return hulls
+
+
 def _se3(pose: Pose) -> pin.SE3:
     return pin.SE3(pose.rotation, pose.position)
 
@@ -123,6 +137,7 @@ def _se3(pose: Pose) -> pin.SE3:
 # [m] a radius (link or inflation) this small is rounding, not a thickness (1e-300 divided by
 # zero in the C-space's curves), this large a unit mistake (1e300 overflowed its sections)
 MIN_RADIUS, MAX_RADIUS = 1e-9, 1e3
+_BUILD_LOCK = threading.Lock()  # one sphere model per world, whichever thread asks first
 
 
 class CollisionWorld:
@@ -194,6 +209,7 @@ class CollisionWorld:
         self.obstacles = tuple(obstacles)
         self.link_radius = link_radius
         self.checks = 0  # configurations checked
+        self.exact_checks = 0  # of those, decided by coal (the sphere kernel could not)
         self.distance_queries = 0
         if link_radius is not None:
             numeric_radius = isinstance(link_radius, numbers.Real) and not isinstance(
@@ -465,9 +481,44 @@ class CollisionWorld:
     def _pin_q(self, q: ArrayLike) -> NDArray[np.float64]:
         return self.robot.to_pinocchio(q)
 
+    @property
+    def clearance(self) -> Clearance:
+        """The world's sphere model for the compiled kernel (built on first use; see
+        :mod:`armplan.collision.clearance`)."""
+        found = self.__dict__.get("_clearance")
+        if found is None:
+            with _BUILD_LOCK:
+                found = self.__dict__.get("_clearance")
+                if found is None:
+                    found = self.__dict__["_clearance"] = Clearance(self)
+        return found
+
+    def clearance_bound(self, Q: ArrayLike, threads: int = 2) -> NDArray[np.float64]:
+        """A lower bound [m] (N,) of each configuration's smallest distance over the checked
+        pairs, minus their margins, where it is positive (a configuration whose bound is > 0
+        is free: no robot point comes nearer to an obstacle, or to another link, than that);
+        a value <= 0 says only that it may collide. Rows of ``Q`` (N, dof) or one (dof,).
+        Computed by the compiled sphere kernel, about a microsecond a configuration."""
+        arr = np.asarray(Q, dtype=np.float64)
+        single = arr.ndim == 1
+        rows = self.robot.check_batch(arr[None] if single else arr)
+        low, _ = self.clearance.bounds(rows, threads)
+        return low[0] if single else low
+
     def in_collision(self, q: ArrayLike) -> bool:
-        """Whether configuration ``q`` (dof,) collides (self or with an obstacle)."""
+        """Whether configuration ``q`` (dof,) collides (self or with an obstacle): the sphere
+        kernel where it decides, coal where it does not (the same verdict as coal's, see
+        :mod:`armplan.collision.clearance`)."""
         self.checks += 1
+        row = self.robot.check_q(q)[None]
+        verdict = int(self.clearance.verdicts(row, 1)[0])
+        if verdict != UNDECIDED:
+            return verdict == COLLIDING
+        return self.exact_in_collision(q)
+
+    def exact_in_collision(self, q: ArrayLike) -> bool:
+        """Whether ``q`` (dof,) collides, decided by coal alone (no sphere kernel)."""
+        self.exact_checks += 1
         if self._manager is None:
             return bool(
                 pin.computeCollisions(
@@ -479,9 +530,23 @@ class CollisionWorld:
         )
 
     def in_collision_batch(self, Q: ArrayLike, threads: int = 2) -> NDArray[np.bool_]:
-        """Collision of every row of ``Q`` (N, dof), evaluated in parallel by Pinocchio."""
+        """Collision of every row of ``Q`` (N, dof): the sphere kernel on ``threads`` cores,
+        coal (Pinocchio's parallel pool) for the rows it leaves undecided."""
         Q = self.robot.check_batch(Q)
         self.checks += len(Q)
+        if len(Q) == 0:
+            return np.zeros(0, dtype=bool)
+        verdicts = self.clearance.verdicts(Q, threads)
+        out = verdicts == COLLIDING
+        undecided = np.flatnonzero(verdicts == UNDECIDED)
+        if len(undecided):
+            out[undecided] = self.exact_in_collision_batch(Q[undecided], threads)
+        return out
+
+    def exact_in_collision_batch(self, Q: ArrayLike, threads: int = 2) -> NDArray[np.bool_]:
+        """Collision of every row of ``Q`` (N, dof) decided by coal alone, in parallel."""
+        Q = self.robot.check_batch(Q)
+        self.exact_checks += len(Q)
         if len(Q) == 0:
             return np.zeros(0, dtype=bool)
         if self._pool is None or self._pool.size() < threads:
@@ -505,6 +570,31 @@ class CollisionWorld:
             self.robot.model, self._data, self.geometry, self._gdata, self._pin_q(q)
         )
         return np.array([r.min_distance for r in self._gdata.distanceResults])
+
+    def pair_distance_bounds(self, q: ArrayLike, pairs: Iterable[int]) -> NDArray[np.float64]:
+        """Distance [m] by coal of the checked pairs ``pairs`` (indices into
+        ``geometry.collisionPairs``) at ``q`` (dof,) with every mesh replaced by the convex
+        hull of its vertices: exact for convex shapes, a lower bound for a mesh (its hull
+        contains it), and 20× faster than coal's mesh distance (4 against 80–100 µs for a
+        Panda link against a sphere or a box; the Panda's meshes are their hulls, so the
+        same distance). What certified motions ask where the sphere kernel's bound is too
+        small."""
+        self.distance_queries += 1
+        hulls, data, gdata = self._hull_state()
+        pin.updateGeometryPlacements(self.robot.model, data, hulls, gdata, self._pin_q(q))
+        return np.array([pin.computeDistance(hulls, gdata, int(k)).min_distance for k in pairs])
+
+    def _hull_state(self) -> tuple[pin.GeometryModel, pin.Data, pin.GeometryData]:
+        state = getattr(self._local, "hulls", None)
+        if state is None:
+            with _BUILD_LOCK:
+                hulls = self.__dict__.get("_hulls")
+                if hulls is None:
+                    hulls = self.__dict__["_hulls"] = _with_hulls(self.geometry)
+            state = (hulls, self.robot.model.createData(), hulls.createData())
+            reliable_requests(state[2])
+            self._local.hulls = state
+        return state
 
     def distance(self, q: ArrayLike) -> DistanceResult:
         """The closest checked pair at ``q`` (signed distance, names, nearest points)."""

@@ -13,7 +13,6 @@ from ..angles import wrap_angle
 from ..collision import CollisionWorld
 from ..ik.opw import polished_branches
 from ..ik.solutions import periodic_copies
-from ..planning.checks import MAX_STEP_M
 from ..planning.plan import free_status
 from ..pose import Pose
 
@@ -43,21 +42,24 @@ class GoalSolution:
         where = f"{self.pair[0]} against {self.pair[1]}"
         if self.status == "collision":
             return f"in collision: {where}"
-        return f"{1e3 * self.clearance:.3g} mm from a collision ({where}): no motion reaches it"
+        return (
+            f"{1e3 * self.clearance:.3g} mm from a collision ({where}): in contact, no motion "
+            "reaches it"
+        )
 
 
 def classify(
     world: CollisionWorld,
     Q: NDArray[np.float64],
     labels: tuple[str, ...] = (),
-    max_step_m: float = MAX_STEP_M,
 ) -> tuple[GoalSolution, ...]:
     """Each row of ``Q`` (k, dof) classified against ``world`` by the planner's own rule
-    (:func:`armplan.planning.plan.free_status`): in collision, too close for a motion, free."""
+    (:func:`armplan.planning.plan.free_status`): in collision, in contact (no motion leaves
+    it), free."""
     names = labels or ("",) * len(Q)
     out = []
     for q, label in zip(Q, names, strict=True):
-        status, pair, clearance = free_status(world, q, max_step_m)
+        status, pair, clearance = free_status(world, q)
         out.append(GoalSolution(frozen(np.array(q)), status, pair, clearance, label))
     return tuple(out)
 

@@ -36,7 +36,6 @@ from ..collision.scene import Scene, load_scene
 from ..errors import InvalidArgumentError, PlanningError
 from ..ik import IKResult, solve
 from ..planning import JointSpace, MotionChecker, PlanResult, plan
-from ..planning.checks import MAX_STEP_M
 from ..planning.plan import check_seed
 from ..pose import Pose
 from .goals import GoalSolution, classify, outside_limits
@@ -190,7 +189,6 @@ def plan_to_pose(
     weights: ArrayLike | None = None,
     velocity_limits: ArrayLike | None = None,
     acceleration_limits: ArrayLike | None = None,
-    max_step_m: float = MAX_STEP_M,
     dt: float = 0.01,
     params: Mapping[str, Any] | None = None,
 ) -> PipelineResult:
@@ -251,7 +249,7 @@ def plan_to_pose(
         )
 
     t = time.perf_counter()
-    q0, blocked_start = _start(world, start, ik, seed, max_step_m)
+    q0, blocked_start = _start(world, start, ik, seed)
     if blocked_start is not None:
         status, message = blocked_start
         return result(status, message)
@@ -265,7 +263,7 @@ def plan_to_pose(
             ik=answer,
         )
     t = time.perf_counter()
-    solutions = classify(world, answer.solutions, answer.labels, max_step_m)
+    solutions = classify(world, answer.solutions, answer.labels)
     if mask == "pose":
         solutions += outside_limits(world, target)
     timings["classify"] = time.perf_counter() - t
@@ -280,7 +278,7 @@ def plan_to_pose(
         )
     goals = np.array([solutions[i].q for i in free])
     t = time.perf_counter()
-    run = _planned(world, q0, goals, choose, planner, time_limit, seed, w, max_step_m, params)
+    run = _planned(world, q0, goals, choose, planner, time_limit, seed, w, params)
     timings["plan"] = time.perf_counter() - t
     found = {"ik": answer, "solutions": solutions, "plan": run}
     if not run.solved:
@@ -294,7 +292,7 @@ def plan_to_pose(
         )
     chosen = free[run.goal_index]
     t = time.perf_counter()
-    checker = MotionChecker(world, JointSpace(robot), max_step_m)
+    checker = MotionChecker(world, JointSpace(robot))
     trajectory = time_parameterise(checker, run.path, vmax, amax, dt)
     tool = robot.fk_batch(trajectory.positions).position
     timings["trajectory"] = time.perf_counter() - t
@@ -349,7 +347,7 @@ def _target(goal: Pose | ArrayLike) -> tuple[Pose, str]:
 
 
 def _start(
-    world, start: Pose | ArrayLike | None, ik: str, seed: int, max_step_m: float
+    world, start: Pose | ArrayLike | None, ik: str, seed: int
 ) -> tuple[NDArray[np.float64], tuple[str, str] | None]:
     """The start configuration, and None or the (status, message) saying why it cannot be
     planned from (the configuration then is the one given, or the neutral one for a pose)."""
@@ -359,7 +357,7 @@ def _start(
         if not answer.success:
             reason = f"the start pose has no IK solution ({answer.status})"
             return robot.neutral(), ("start_unreachable", reason)
-        classes = classify(world, answer.solutions, answer.labels, max_step_m)
+        classes = classify(world, answer.solutions, answer.labels)
         free = [s.q for s in classes if s.status == "free"]
         if not free:
             blocked = f"every IK solution of the start pose is blocked: {_blocked_summary(classes)}"
@@ -369,7 +367,7 @@ def _start(
         q = robot.neutral()
     else:
         q = robot.require_within_limits(start, "start")
-    (verdict,) = classify(world, np.array([q]), (), max_step_m)
+    (verdict,) = classify(world, np.array([q]), ())
     if verdict.status != "free":
         return np.array(q, dtype=np.float64), (
             "start_in_collision",
@@ -402,7 +400,6 @@ def _planned(
     time_limit: float,
     seed: int,
     weights: NDArray[np.float64],
-    max_step_m: float,
     params: Mapping[str, Any] | None,
 ) -> PlanResult:
     """The plan to the free goals as ``choose`` says; ``goal_index`` indexes ``goals``."""
@@ -418,7 +415,6 @@ def _planned(
                 seed=seed,
                 simplify=True,
                 params=params,
-                max_step_m=max_step_m,
             )
         except PlanningError as exc:  # never expected: every row was classified free
             raise PlanningError(f"planning to the free goal solutions failed: {exc}") from None

@@ -1,7 +1,7 @@
 """Planning on armplan scenes through OMPL: joint spaces, motion validation, queries."""
 
 from .checks import (
-    MAX_STEP_M,
+    CONTACT_M,
     Checker,
     MotionChecker,
     PathCheck,
@@ -23,7 +23,7 @@ from .registry import (
 from .space import JointSpace, sweep_radii
 
 __all__ = [
-    "MAX_STEP_M",
+    "CONTACT_M",
     "OMPL_PLANNERS",
     "Checker",
     "JointSpace",

@@ -1,23 +1,31 @@
 """Validity of states and motions for OMPL, from a :class:`~armplan.collision.CollisionWorld`.
 
-A motion between two configurations is checked at states close enough that no point of the robot
-moves more than ``max_step_m`` between two of them (the sweep bound of
-:mod:`armplan.planning.space`), each with a security margin of ``max_step_m / 2``: every
-configuration of the motion lies within half a step of a checked state, so it moves no robot
-point more than that margin from where the check saw it free — the whole motion is free, not
-only its samples (no board of any thickness is crossed, no corner clipped). Self pairs get twice
-the margin (both links move; :class:`~armplan.collision.CollisionWorld`'s ``margin``). The
-price: a start or goal nearer than half a step to a collision cannot be left or reached, and
-:func:`~armplan.planning.plan.require_free` says so. The states are checked coarse to fine in
-batched collision calls: one Python callback per motion instead of one per state. Every path a
-planner returns is checked again (:func:`revalidate`) state by state and motion by motion at
-half the step, without the margin, one configuration at a time.
+A state is free when the world says so (its sphere kernel, coal where that cannot decide). A
+motion, the straight joint-space segment ``a + s·d`` for s in [0, 1], is free when every
+configuration on it is, and that is *certified by clearance*, not sampled:
+
+* at a configuration where pair p's distance minus its margin is at least ``b_p``, and the
+  pair's geometries move at most ``r_p`` [m] per unit of s along the motion (the sweep bound of
+  :mod:`armplan.robot.sweep`, ``Σ_j R_jg |d_j]`` per moving geometry g, the two of a self pair
+  summed), the pair stays apart for ``Δs < b_p / r_p``;
+* the compiled march (:func:`armplan.collision.clearance_kernel.march`) steps by the smallest
+  of these with ``b_p`` the sphere kernel's bound, so steps grow with the clearance;
+* where a step would fall under :data:`FLOOR_M` of motion, coal measures the distance of the
+  pairs that close (a mesh by its convex hull: a lower bound), and certifies them as far as
+  that distance goes;
+* a pair within :data:`CONTACT_M` of contact blocks the motion, as does a witness of a
+  collision, or a motion that needs more than :data:`MAX_STEPS` steps.
+
+No spacing and no margin: a start 0.1 mm from contact can be left, and the whole motion is
+free, not only its samples (no board of any thickness is crossed, no corner clipped). A motion
+costs one kernel call where the robot stays clear, a few coal distances where it comes near.
+Every path a planner returns is certified again (:func:`revalidate`), state by state and motion
+by motion, with fresh counts.
 """
 
 from __future__ import annotations
 
 import abc
-import functools
 import itertools
 import math
 import os
@@ -29,10 +37,13 @@ from numpy.typing import NDArray
 from ompl import base as ob
 
 from ..collision import CollisionWorld
-from .space import JointSpace, sweep_radii
+from ..collision.clearance_kernel import COLLIDING, FREE, TOLERANCE, UNDECIDED, march
+from .space import JointSpace
 
 __all__ = [
-    "MAX_STEP_M",
+    "CONTACT_M",
+    "FLOOR_M",
+    "MAX_STEPS",
     "CheckCounts",
     "Checker",
     "MotionChecker",
@@ -44,7 +55,15 @@ __all__ = [
     "set_batch_threads",
 ]
 
-MAX_STEP_M = 0.005  # [m] the most any robot point moves between two checked states
+CONTACT_M = 1e-6  # [m] a pair this near contact blocks a motion: it cannot be certified past
+FLOOR_M = 1e-3  # [m] of motion: a certified step shorter than this asks coal for distances
+MAX_STEPS = 10_000  # certified steps of one motion at most (then it counts as blocked)
+# coal distance calls of one motion at most (likewise): a motion that slides along an obstacle
+# a fraction of a millimetre away advances by that fraction per call
+MAX_EXACT = 20
+# where a motion is probed before the march: its end, then halves and quarters and eighths
+PROBES = np.array([1.0, 0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875])
+QUICK_STEPS = 4  # certified steps tried before the probes: a short free motion needs no probe
 _BATCH_THREADS = [min(2, os.cpu_count() or 1)]
 
 
@@ -60,16 +79,14 @@ def set_batch_threads(threads: int) -> None:
     _BATCH_THREADS[0] = int(threads)
 
 
-MIN_STEP_M = 1e-6  # [m] a finer sweep step is no check at all: 1e-300 overflowed the step count
-
-
 @dataclass
 class CheckCounts:
     """Collision work of one query: single states, motions, and configurations checked."""
 
     states: int = 0
     motions: int = 0
-    configurations: int = 0
+    configurations: int = 0  # configurations the kernel evaluated, coal calls included
+    exact: int = 0  # of those, coal distance calls (the kernel's bound was too small)
 
 
 class Checker(abc.ABC):
@@ -129,28 +146,19 @@ class Checker(abc.ABC):
 
 @dataclass
 class MotionChecker(Checker):
-    """States and motions of ``world``'s robot; ``max_step_m`` as in the module doc."""
+    """States and motions of ``world``'s robot, motions certified by clearance (see the
+    module doc)."""
 
     world: CollisionWorld
     space: JointSpace
-    max_step_m: float = MAX_STEP_M
     counts: CheckCounts = field(default_factory=CheckCounts)
     threads: int = field(default_factory=lambda: _BATCH_THREADS[0])
 
     def __post_init__(self) -> None:
-        if not (math.isfinite(self.max_step_m) and self.max_step_m >= MIN_STEP_M):
-            from ..errors import InvalidArgumentError
-
-            raise InvalidArgumentError(
-                f"max_step_m must be at least {MIN_STEP_M:g} m, got {self.max_step_m}"
-            )
-        self.radii = sweep_radii(self.world.robot, self.world.geometry)
-        self.swept = self.world.expanded(self.max_step_m / 2)
-
-    def steps(self, a: NDArray[np.float64], b: NDArray[np.float64], max_step_m: float) -> int:
-        """Intervals a → b needs so that no robot point moves more than ``max_step_m``."""
-        sweep = float(np.abs(self.space.difference(a, b)) @ self.radii)
-        return max(1, math.ceil(sweep / max_step_m))
+        clearance = self.world.clearance
+        self._pair_radii = clearance.pair_radii
+        self._clearance = clearance
+        self._margins = np.asarray(self.world.pair_margins, dtype=float)
 
     def state_free(self, q: NDArray[np.float64]) -> bool:
         self.counts.states += 1
@@ -159,93 +167,112 @@ class MotionChecker(Checker):
         return within and not self.world.in_collision(q)
 
     def motion_free(self, a: NDArray[np.float64], b: NDArray[np.float64]) -> bool:
-        """Whether the whole motion a → b is free: its states, ends included, are free with
-        the margin of half a step (see the module doc)."""
-        # coarse to fine (bisection order), in growing batches: a blocked motion, the common
-        # case while a tree grows, is usually rejected by its first few states
-        return bool(self.motions_free(a[None], b[None])[0])
+        """Whether the whole motion a → b (the short way round on circle joints) is free."""
+        self.counts.motions += 1
+        return self.certify(a, self.space.difference(a, b), self.counts)
 
     def segments_free(
         self, A: NDArray[np.float64], D: NDArray[np.float64], first: bool = False
     ) -> NDArray[np.bool_]:
-        """Many segments (a planner's candidates) at once: each coarse-to-fine batch of
-        :meth:`motion_free` gathers the next states of every segment still free into one
-        collision call, so m segments cost three calls, not 3·m; only the states of a batch
-        are interpolated. With ``first``, the segments that survive the two coarse batches
-        are finished one at a time in row order, up to the first free one."""
+        """Whether each straight segment ``A[i]`` → ``A[i] + D[i]`` is free, taken as given (a
+        circle joint may turn by more than π); with ``first``, up to the first free one in
+        row order (the rows after it read False)."""
         A, D = np.atleast_2d(A), np.atleast_2d(D)
-        sweep = np.abs(D) @ self.radii
-        steps = np.maximum(1, np.ceil(sweep / self.max_step_m)).astype(int).tolist()
-        orders = [_bisection_order(n + 1) for n in steps]
-        free = np.ones(len(A), dtype=bool)
-        coarse = (0, 8), (8, 64)
-        for lo, hi in coarse:
-            self._check_rows(A, D, steps, orders, free, np.flatnonzero(free), lo, hi)
-        if not first:
-            self._check_rows(A, D, steps, orders, free, np.flatnonzero(free), 64, None)
-            self.counts.motions += len(A)
-            return free
-        survivors = np.flatnonzero(free)
-        for k in range(len(survivors)):
-            if self._check_rows(A, D, steps, orders, free, survivors[k : k + 1], 64, None):
-                free[survivors[k + 1 :]] = False
+        free = np.zeros(len(A), dtype=bool)
+        for i, (a, d) in enumerate(zip(A, D, strict=True)):
+            self.counts.motions += 1
+            free[i] = self.certify(a, d, self.counts)
+            if free[i] and first:
                 break
-        self.counts.motions += decided(free)
         return free
 
-    def _check_rows(
-        self,
-        A: NDArray[np.float64],
-        D: NDArray[np.float64],
-        steps: list[int],
-        orders: list[NDArray[np.intp]],
-        free: NDArray[np.bool_],
-        rows: NDArray[np.intp],
-        lo: int,
-        hi: int | None,
-    ) -> bool:
-        """Check states ``lo:hi`` (bisection order) of segments ``rows`` in one batch; clear
-        ``free`` of those that hit; whether any of ``rows`` is still free."""
-        parts = [(i, orders[i][lo:hi] / steps[i]) for i in rows]
-        parts = [(i, t) for i, t in parts if len(t)]
-        if parts:
-            row = np.concatenate([np.full(len(t), i) for i, t in parts])
-            t = np.concatenate([t for _, t in parts])
-            chunk = self.space.wrap(A[row] + t[:, None] * D[row])
-            self.counts.configurations += len(chunk)
-            free[np.unique(row[self.swept.in_collision_batch(chunk, self.threads)])] = False
-        return bool(free[rows].any())
+    def certify(self, a: NDArray[np.float64], d: NDArray[np.float64], counts: CheckCounts) -> bool:
+        """Whether every configuration ``a + s·d``, s in [0, 1], is free (the module doc's
+        march); the work is added to ``counts``."""
+        a = np.ascontiguousarray(a, dtype=np.float64)
+        d = np.ascontiguousarray(d, dtype=np.float64)
+        c = self._clearance
+        npairs = len(c.world_pairs)
+        if npairs == 0:
+            return True
+        rates = np.abs(d) @ self._pair_radii
+        top = float(rates.max())
+        floor = FLOOR_M / top if top > 0 else 1.0
+        horizon = np.zeros(npairs)
+        step_out = np.empty(npairs)
+        last_gap = np.full(npairs, np.inf)
+        t, total, exact = 0.0, 0, 0
+        free = False
+        probed = looked_ahead = False
+        while True:
+            budget = MAX_STEPS - total if probed else min(QUICK_STEPS, MAX_STEPS - total)
+            verdict, t, steps = march(
+                a, d, t, rates, horizon, floor, budget,
+                c.tree, c.geom, c.anchors, c.pairs, step_out,
+            )  # fmt: skip
+            total += steps
+            if verdict == UNDECIDED and not probed:
+                # not certified in a few steps: a blocked motion, the common case while a
+                # tree grows, usually shows it at one of a few probes, cheaper than marching
+                # up to the obstacle
+                probed = True
+                counts.configurations += len(PROBES)
+                if self._any_collides(a + PROBES[:, None] * d):
+                    break
+                if step_out.min() > floor:
+                    continue  # only the quick budget stopped the march
+            if verdict == FREE:
+                free = True
+                break
+            if verdict == COLLIDING or total >= MAX_STEPS or exact >= MAX_EXACT:
+                break
+            near = np.flatnonzero(step_out <= floor)
+            exact += 1
+            gaps = (
+                self.world.pair_distance_bounds(a + t * d, near) - self._margins[near] - TOLERANCE
+            )
+            if np.any(gaps <= CONTACT_M):
+                break
+            speed = rates[near]
+            ahead = np.divide(gaps, speed, out=np.full(len(near), np.inf), where=speed > 0)
+            horizon[near] = t + ahead
+            closing = gaps < last_gap[near]
+            last_gap[near] = gaps
+            if closing.any() and not looked_ahead:
+                looked_ahead = True  # once a motion: the probes cost coal calls of their own
+                if self._blocked_ahead(a, d, t, float(ahead[closing].min()), counts):
+                    break
+        counts.configurations += total + exact
+        counts.exact += exact
+        return free
+
+    def _blocked_ahead(
+        self, a: NDArray[np.float64], d: NDArray[np.float64], t: float, ahead: float,
+        counts: CheckCounts,
+    ) -> bool:  # fmt: skip
+        """Whether a configuration ahead of s = t collides, at ``t + k · ahead`` for
+        k = 2, 4, 8, 16 (a pair closing in: the march would creep up to it)."""
+        s = t + ahead * np.array([2.0, 4.0, 8.0, 16.0])
+        s = s[s < 1.0]
+        if not len(s):
+            return False
+        counts.configurations += len(s)
+        return self._any_collides(a + s[:, None] * d)
+
+    def _any_collides(self, Q: NDArray[np.float64]) -> bool:
+        """Whether a row of ``Q`` collides: the kernel's verdicts, then coal one row at a
+        time in row order for the undecided (a few rows: cheaper than coal's parallel pool,
+        and it stops at the first collision)."""
+        verdicts = self._clearance.verdicts(Q, self.threads)
+        if (verdicts == COLLIDING).any():
+            return True
+        return any(self.world.exact_in_collision(q) for q in Q[verdicts == UNDECIDED])
 
 
 def decided(free: NDArray[np.bool_]) -> int:
     """Segments a ``first`` check decided: those up to the first free one, or all."""
     hits = np.flatnonzero(free)
     return int(hits[0]) + 1 if len(hits) else len(free)
-
-
-@functools.lru_cache(maxsize=1024)
-def _bisection_order(n: int) -> NDArray[np.intp]:
-    """Indices 0..n-1 with the last (the motion's end) first, then by halving intervals
-    (read-only: cached, motions of one length share it)."""
-    if n <= 2:
-        small = np.arange(n)[::-1].copy()
-        small.setflags(write=False)
-        return small
-    # key: the trailing zeros of (i + 1) in binary, largest first: midpoints before quarters
-    i = np.arange(1, n + 1)
-    level = np.zeros(n, dtype=np.int64)
-    rest = i.copy()
-    while True:
-        even = (rest % 2 == 0) & (rest > 0)
-        if not even.any():
-            break
-        level[even] += 1
-        rest[even] //= 2
-    order = np.lexsort((i, -level))
-    last = n - 1
-    out = np.concatenate([[last], order[order != last]]).astype(np.intp)
-    out.setflags(write=False)
-    return out
 
 
 class _MotionValidator(ob.MotionValidator):
@@ -304,19 +331,17 @@ class PathCheck:
 
 
 def revalidate(checker: MotionChecker, path: NDArray[np.float64]) -> PathCheck:
-    """Check every state of ``path`` (k, dof) and every motion between consecutive states at
-    half the planning step, one configuration at a time (not the batch the planner used)."""
+    """Check every state of ``path`` (k, dof) (limits, then the world) and certify every
+    motion between consecutive states again, with fresh counts."""
     world, space = checker.world, checker.space
-    n = 0
+    counts = CheckCounts()
     for i, q in enumerate(path):
-        n += 1
-        if world.in_collision(q) or not np.all(
-            (q >= space.lower - 1e-9) & (q <= space.upper + 1e-9)
+        counts.configurations += 1
+        if not np.all((q >= space.lower - 1e-9) & (q <= space.upper + 1e-9)) or world.in_collision(
+            q
         ):
-            return PathCheck(False, n, bad_state=i)
+            return PathCheck(False, counts.configurations, bad_state=i)
     for i, (a, b) in enumerate(itertools.pairwise(path)):
-        for q in space.interpolate(a, b, checker.steps(a, b, checker.max_step_m / 2))[1:-1]:
-            n += 1
-            if world.in_collision(q):
-                return PathCheck(False, n, bad_motion=i)
-    return PathCheck(True, n)
+        if not checker.certify(a, space.difference(a, b), counts):
+            return PathCheck(False, counts.configurations, bad_motion=i)
+    return PathCheck(True, counts.configurations)

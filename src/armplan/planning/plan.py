@@ -29,7 +29,7 @@ from ompl import util as ou
 from .._checks import frozen
 from ..collision import CollisionWorld
 from ..errors import InvalidArgumentError, PlanningError
-from .checks import MAX_STEP_M, CheckCounts, Checker, MotionChecker, revalidate
+from .checks import CONTACT_M, CheckCounts, Checker, MotionChecker, revalidate
 from .grid import conservative_grid
 from .grid_checks import GridChecker
 from .ompl_planners import OMPL_PLANNERS
@@ -74,7 +74,10 @@ class PlanResult:
         length: ``path``'s length in OMPL's metric of the joint space (Euclidean without
             circle joints; with them the sum of the joints' distances), as the benchmark
             reports it.
-        time_s: planning time (simplification included) [s].
+        time_s: the whole call [s]: the checks of the start and goal, the setup, the solve,
+            the simplification and the re-validation.
+        solve_time_s / simplify_time_s / revalidate_time_s: the planner's own time, OMPL's
+            simplification's and the re-validation's [s] (parts of ``time_s``).
         states_checked / motions_checked / configurations_checked: collision work of this
             query (a grid planner's cached C-space grid is built once, not counted here).
         revalidation_checks: configurations the re-validation checked.
@@ -101,11 +104,8 @@ class PlanResult:
     goal_index: int = -1
     goals_tried: int = 1
     simplify_time_s: float = 0.0
-
-    @property
-    def solve_time_s(self) -> float:
-        """The planner's own time [s]: :attr:`time_s` without the simplification."""
-        return self.time_s - self.simplify_time_s
+    solve_time_s: float = 0.0
+    revalidate_time_s: float = 0.0
 
     @property
     def solved(self) -> bool:
@@ -116,39 +116,41 @@ MAX_TIME_S = 1e6  # [s] OMPL turned 1e10 s into a deadline already past (a 1.6 m
 
 
 def free_status(
-    world: CollisionWorld, q: NDArray[np.float64], max_step_m: float = MAX_STEP_M
+    world: CollisionWorld, q: NDArray[np.float64]
 ) -> tuple[str, tuple[str, str] | None, float]:
     """Whether ``q`` can be planned from or to: ``"free"``, ``"collision"``, or
-    ``"too_close"`` (nearer to a collision than the motion checks' margin, ``max_step_m / 2``:
-    no checked motion could leave or reach it); the closest pair and its signed distance [m]
-    (None and NaN when the world has no pairs)."""
-    nearest = world.distance(q) if world.geometry.collisionPairs else None
-    pair = nearest.pair if nearest is not None else None
-    distance = nearest.distance if nearest is not None else float("nan")
+    ``"too_close"`` (within :data:`~armplan.planning.checks.CONTACT_M` of contact: no
+    certified motion leaves or reaches it); the closest pair and its signed distance [m] where
+    the sphere kernel cannot tell the state clear (else None and the kernel's lower bound of
+    that distance; None and NaN when the world has no pairs)."""
+    if not world.geometry.collisionPairs:
+        return "free", None, float("nan")
+    bound = float(world.clearance_bound(q, threads=1))
+    if bound > CONTACT_M:  # free and clear: no coal distance (milliseconds with meshes)
+        return "free", None, bound
+    nearest = world.distance(q)
+    pair, distance = nearest.pair, nearest.distance
     if world.in_collision(q):
         return "collision", pair, distance
-    if world.expanded(max_step_m / 2).in_collision(q):
+    if nearest is not None and distance - world.margin <= CONTACT_M:
         return "too_close", pair, distance
     return "free", pair, distance
 
 
-def require_free(
-    world: CollisionWorld, q: ArrayLike, name: str, max_step_m: float = MAX_STEP_M
-) -> NDArray[np.float64]:
+def require_free(world: CollisionWorld, q: ArrayLike, name: str) -> NDArray[np.float64]:
     """``q`` checked for shape, finiteness and limits; PlanningError naming the pair if it
-    collides, or if it is nearer to a collision than the motion checks' margin (half of
-    ``max_step_m``: no motion could leave or reach it)."""
+    collides, or if it is within :data:`~armplan.planning.checks.CONTACT_M` of contact (no
+    certified motion could leave or reach it)."""
     arr = world.robot.require_within_limits(q, name)
-    status, pair, distance = free_status(world, arr, max_step_m)
+    status, pair, distance = free_status(world, arr)
     if status == "collision" and pair is not None:
         # no depth: coal measures it through a planar prism's thickness, not in the plane
         raise PlanningError(f"{name} is in collision: {pair[0]} against {pair[1]}")
     if status == "too_close" and pair is not None:
         raise PlanningError(
-            f"{name} is {1e3 * distance:.3g} mm from a collision ({pair[0]} "
-            f"against {pair[1]}); motions keep max_step_m / 2 = "
-            f"{1e3 * max_step_m / 2:.3g} mm clear, so none could leave or reach it: move it, "
-            "or plan with a smaller step (max_step_m=..., armplan plan --max-step-mm)"
+            f"{name} is {1e3 * distance:.3g} mm from a collision ({pair[0]} against "
+            f"{pair[1]}): in contact, so no certified motion can leave or reach it (at least "
+            f"{1e3 * CONTACT_M:.3g} mm is needed); move it"
         )
     return arr
 
@@ -163,9 +165,9 @@ def plan(
     seed: int = 0,
     simplify: bool = False,
     params: Mapping[str, Any] | None = None,
-    max_step_m: float = MAX_STEP_M,
     validity: str = "world",
     resolution_deg: float = 1.0,
+    max_checks: int | None = None,
 ) -> PlanResult:
     """Plan from ``start`` to ``goal`` (dof,) [rad] among ``world``'s obstacles with the planner
     ``planner`` (a name of :func:`~armplan.planning.registry.available_planners`) for at most
@@ -182,61 +184,78 @@ def plan(
     (:class:`~armplan.planning.checks.MotionChecker`); ``"grid"`` looks them up on the
     conservative C-space grid of ``resolution_deg`` (2- and 3-joint robots,
     :class:`~armplan.planning.grid_checks.GridChecker`). Either way the path is re-validated
-    against the world."""
+    against the world.
+
+    ``max_checks``: a budget of configurations the collision checks may evaluate (coal's
+    calls included); planning stops on it as on the time limit, whichever comes first. A
+    budget ends a run at the same point on a busy machine as on a quiet one (same seed, same
+    result), which a time limit cannot: tests plan on budgets. A goal set's attempts share it
+    as they share the time."""
+    t_call = time.perf_counter()
     if not (np.isfinite(time_limit) and 0 < time_limit <= MAX_TIME_S):
         raise InvalidArgumentError(f"time_limit must be in (0, {MAX_TIME_S:g}] s, got {time_limit}")
-    q0 = require_free(world, start, "start", max_step_m)
-    goals = _goal_rows(world, goal, max_step_m)
+    if max_checks is not None and (
+        isinstance(max_checks, bool)
+        or not isinstance(max_checks, int | np.integer)
+        or max_checks < 1
+    ):
+        raise InvalidArgumentError(f"max_checks must be a whole number >= 1, got {max_checks!r}")
+    q0 = require_free(world, start, "start")
+    goals = _goal_rows(world, goal)
     seed_ompl(seed)
 
-    def once(rows: NDArray[np.float64], seconds: float) -> PlanResult:
+    def once(rows: NDArray[np.float64], seconds: float, checks: int | None) -> PlanResult:
         return _plan_once(
             world,
             q0,
             rows,
             seconds,
+            checks,
             planner=planner,
             params=params,
-            max_step_m=max_step_m,
             validity=validity,
             resolution_deg=resolution_deg,
             simplify=simplify,
         )
 
+    def whole(result: PlanResult) -> PlanResult:  # time_s: the call, its checks included
+        return dataclasses.replace(result, time_s=time.perf_counter() - t_call)
+
     if len(goals) == 1 or (planner in OMPL_PLANNERS and planner not in NO_GOAL_SET):
-        return once(goals, float(time_limit))
+        return whole(once(goals, float(time_limit), max_checks))
     space = JointSpace(world.robot)
     order = np.argsort([space.length(np.stack([q0, g])) for g in goals], kind="stable")
     deadline = time.perf_counter() + float(time_limit)
     tried: list[PlanResult] = []
+    spent = 0
     for n, i in enumerate(order):
         share = (deadline - time.perf_counter()) / (len(order) - n)
-        if share <= 0:
+        checks = None if max_checks is None else (max_checks - spent) // (len(order) - n)
+        if share <= 0 or (checks is not None and checks < 1):
             break
-        result = once(goals[i : i + 1], share)
+        result = once(goals[i : i + 1], share, checks)
+        spent += result.configurations_checked
         tried.append(dataclasses.replace(result, goal_index=int(i) if result.solved else -1))
         if result.solved:
             break
     if not tried:  # no time left for any attempt: the nearest goal, for its status
-        last = once(goals[order[:1]], 1e-3)
-        return dataclasses.replace(last, goal_index=int(order[0]) if last.solved else -1)
-    return _combined(tried)
+        last = once(goals[order[:1]], 1e-3, 1)
+        return whole(dataclasses.replace(last, goal_index=int(order[0]) if last.solved else -1))
+    return whole(_combined(tried))
 
 
-def _goal_rows(world: CollisionWorld, goal: ArrayLike, max_step_m: float) -> NDArray[np.float64]:
+def _goal_rows(world: CollisionWorld, goal: ArrayLike) -> NDArray[np.float64]:
     """The goal (dof,) or goal set (k, dof) as rows, each checked as :func:`require_free`."""
     dof = world.robot.dof
     arr = np.asarray(goal, dtype=np.float64)
     if arr.ndim == 2 and arr.shape[1] == dof and len(arr) >= 1:
         names = [f"goal {i}" for i in range(len(arr))] if len(arr) > 1 else ["goal"]
-        return np.stack(
-            [require_free(world, g, n, max_step_m) for g, n in zip(arr, names, strict=True)]
-        )
+        return np.stack([require_free(world, g, n) for g, n in zip(arr, names, strict=True)])
     if arr.ndim == 2:
         raise InvalidArgumentError(
             f"a goal set must be (k, {dof}) with k >= 1, got shape {arr.shape}"
         )
-    return require_free(world, arr, "goal", max_step_m)[None]
+    return require_free(world, arr, "goal")[None]
 
 
 def _combined(tried: list[PlanResult]) -> PlanResult:
@@ -247,6 +266,8 @@ def _combined(tried: list[PlanResult]) -> PlanResult:
         last,
         time_s=sum(r.time_s for r in tried),
         simplify_time_s=sum(r.simplify_time_s for r in tried),
+        solve_time_s=sum(r.solve_time_s for r in tried),
+        revalidate_time_s=sum(r.revalidate_time_s for r in tried),
         states_checked=sum(r.states_checked for r in tried),
         motions_checked=sum(r.motions_checked for r in tried),
         configurations_checked=sum(r.configurations_checked for r in tried),
@@ -260,24 +281,29 @@ def _plan_once(
     q0: NDArray[np.float64],
     goals: NDArray[np.float64],
     time_limit: float,
+    max_checks: int | None,
     *,
     planner: str,
     params: Mapping[str, Any] | None,
-    max_step_m: float,
     validity: str,
     resolution_deg: float,
     simplify: bool,
 ) -> PlanResult:
     """One OMPL solve from ``q0`` to the goal set ``goals`` (k, dof), checked as in :func:`plan`."""
-    setup, space, checker = make_setup(world, q0, goals, max_step_m, validity, resolution_deg)
-    exact = (
-        checker if isinstance(checker, MotionChecker) else MotionChecker(world, space, max_step_m)
-    )
+    t_call = time.perf_counter()
+    setup, space, checker = make_setup(world, q0, goals, validity, resolution_deg)
+    exact = checker if isinstance(checker, MotionChecker) else MotionChecker(world, space)
     si = setup.getSpaceInformation()
     chosen = make_planner(planner, si, world, params)
     setup.setPlanner(chosen)
     t0 = time.perf_counter()
-    outcome = setup.solve(float(time_limit))
+    stop = ob.timedPlannerTerminationCondition(float(time_limit))
+    if max_checks is not None:
+        counts = checker.counts
+        budget = ob.PlannerTerminationCondition(lambda: counts.configurations >= max_checks)
+        stop = ob.plannerOrTerminationCondition(stop, budget)
+    outcome = setup.solve(stop)
+    solving = time.perf_counter() - t0
     status = _status(outcome, setup)
     explored = explored_states(chosen, si)
     report = getattr(chosen, "exploration", None)
@@ -290,10 +316,10 @@ def _plan_once(
             setup.simplifySolution()
             simplifying = time.perf_counter() - t_simplify
         path = solution_array(setup, space)
-    elapsed = time.perf_counter() - t0
-    del setup, si, chosen
+    del setup, si, chosen, stop
     gc.collect(1)  # this query's OMPL objects are young: free them now (nanobind's exit check)
     checked = 0
+    t_check = time.perf_counter()
     if len(path):
         verdict = revalidate(exact, path)
         checked = verdict.configurations
@@ -308,7 +334,7 @@ def _plan_once(
         status=status,
         path=frozen(path if status != "invalid_path" else np.zeros((0, world.robot.dof))),
         length=space.length(path) if len(path) and status != "invalid_path" else float("nan"),
-        time_s=elapsed,
+        time_s=time.perf_counter() - t_call,
         states_checked=checker.counts.states,
         motions_checked=checker.counts.motions,
         configurations_checked=checker.counts.configurations,
@@ -318,6 +344,8 @@ def _plan_once(
         exploration=exploration,
         goal_index=goal_index,
         simplify_time_s=simplifying,
+        solve_time_s=solving,
+        revalidate_time_s=time.perf_counter() - t_check,
     )
 
 
@@ -325,7 +353,6 @@ def make_setup(
     world: CollisionWorld,
     start: NDArray[np.float64],
     goal: NDArray[np.float64],
-    max_step_m: float = MAX_STEP_M,
     validity: str = "world",
     resolution_deg: float = 1.0,
 ) -> tuple[og.SimpleSetup, JointSpace, Checker]:
@@ -338,7 +365,7 @@ def make_setup(
     space = JointSpace(world.robot)
     checker: Checker
     if validity == "world":
-        checker = MotionChecker(world, space, max_step_m)
+        checker = MotionChecker(world, space)
     elif validity == "grid":
         grid = conservative_grid(world, resolution_deg)
         checker = GridChecker(grid, space)

@@ -30,7 +30,7 @@ from numpy.typing import NDArray
 from .._files import atomic_write_text
 from ..collision.scene import PLANAR
 from ..errors import MissingDependencyError
-from ..planning.space import sweep_radii
+from ..robot.sweep import sweep_radii
 from .screenshot import chromium, screenshot
 
 if TYPE_CHECKING:

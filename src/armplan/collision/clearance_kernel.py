@@ -1,0 +1,428 @@
+"""The compiled clearance kernel: forward kinematics → ball centres → a lower bound on the
+signed distance of every checked pair, for a batch of configurations or along a motion.
+
+The arrays it reads are built once per world by :class:`armplan.collision.clearance.Clearance`
+(see there for what each holds). Per configuration:
+
+1. the joints' poses in the base frame (the kinematic tree, mimic joints through their
+   relation);
+2. per pair, a coarse bound from the geometry's bounding ball (moving geometry against an
+   anchor, the anchor's own distance function; two moving geometries, ball against ball),
+   and only where that coarse bound could matter, the fine bound over the geometry's outer
+   balls (:mod:`armplan.collision.spheres`);
+3. per pair whose fine bound is not clear, its witnesses: one inside the obstacle proves a
+   collision coal also reports.
+
+Anchors are the geometries fixed to the world (obstacles, a base link): spheres, capsules,
+boxes and cylinders by their exact signed distance; convex polytopes by the largest of their
+face planes (a lower bound outside, exact inside); anything else by its own outer balls (a
+lower bound, never a proof).
+
+Verdicts of :func:`verdicts`: FREE only where every pair's bound exceeds its margin by
+:data:`TOLERANCE` (coal then reports no collision either), COLLIDING only on a witness, else
+UNDECIDED (coal decides). :func:`march` walks a motion in steps certified by the bound and
+the sweep rates (how fast each geometry can move along the motion).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+from numba import prange
+
+__all__ = [
+    "BALLS",
+    "BOX",
+    "CAPSULE",
+    "COLLIDING",
+    "CYLINDER",
+    "FREE",
+    "POLYTOPE",
+    "SPHERE",
+    "TOLERANCE",
+    "UNDECIDED",
+    "bounds",
+    "march",
+    "verdicts",
+]
+
+SPHERE, CAPSULE, BOX, CYLINDER, POLYTOPE, BALLS = 0, 1, 2, 3, 4, 5
+FREE, COLLIDING, UNDECIDED = 0, 1, 2
+# [m] a pair is proven free only this much beyond its margin: coal's GJK decides to 1e-9 m
+# (armplan's GJK_TOLERANCE) and the kernel's forward kinematics differs from Pinocchio's by
+# ~1e-15 m, so a bound this far clear is clear for coal too
+TOLERANCE = 1e-7
+
+
+@numba.njit(cache=True, nogil=True)
+def _forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op):
+    """Every joint's pose in the base frame into ``oR`` (J, 3, 3), ``op`` (J, 3) (indexed, no
+    views: see the note on reference counts below)."""
+    for r in range(3):
+        for c in range(3):
+            oR[0, r, c] = 1.0 if r == c else 0.0
+        op[0, r] = 0.0
+    for j in range(1, len(parent)):
+        a = parent[j]
+        t0, t1, t2 = jt[j, 0], jt[j, 1], jt[j, 2]
+        p0 = op[a, 0] + oR[a, 0, 0] * t0 + oR[a, 0, 1] * t1 + oR[a, 0, 2] * t2
+        p1 = op[a, 1] + oR[a, 1, 0] * t0 + oR[a, 1, 1] * t1 + oR[a, 1, 2] * t2
+        p2 = op[a, 2] + oR[a, 2, 0] * t0 + oR[a, 2, 1] * t1 + oR[a, 2, 2] * t2
+        for r in range(3):
+            for c in range(3):
+                oR[j, r, c] = (
+                    oR[a, r, 0] * jR[j, 0, c]
+                    + oR[a, r, 1] * jR[j, 1, c]
+                    + oR[a, r, 2] * jR[j, 2, c]
+                )
+        v = mult[j] * q[column[j]] + offset[j]
+        x, y, z = axis[j, 0], axis[j, 1], axis[j, 2]
+        if kind[j] == 0:  # revolute: R ← R · Rot(axis, v), Rodrigues
+            cs, sn = math.cos(v), math.sin(v)
+            u = 1.0 - cs
+            m00, m01, m02 = cs + x * x * u, x * y * u - z * sn, x * z * u + y * sn
+            m10, m11, m12 = y * x * u + z * sn, cs + y * y * u, y * z * u - x * sn
+            m20, m21, m22 = z * x * u - y * sn, z * y * u + x * sn, cs + z * z * u
+            for r in range(3):
+                r0, r1, r2 = oR[j, r, 0], oR[j, r, 1], oR[j, r, 2]
+                oR[j, r, 0] = r0 * m00 + r1 * m10 + r2 * m20
+                oR[j, r, 1] = r0 * m01 + r1 * m11 + r2 * m21
+                oR[j, r, 2] = r0 * m02 + r1 * m12 + r2 * m22
+        else:  # prismatic: p ← p + R · axis · v
+            p0 += (oR[j, 0, 0] * x + oR[j, 0, 1] * y + oR[j, 0, 2] * z) * v
+            p1 += (oR[j, 1, 0] * x + oR[j, 1, 1] * y + oR[j, 1, 2] * z) * v
+            p2 += (oR[j, 2, 0] * x + oR[j, 2, 1] * y + oR[j, 2, 2] * z) * v
+        op[j, 0], op[j, 1], op[j, 2] = p0, p1, p2
+
+
+@numba.njit(cache=True, nogil=True)
+def _anchor_distance(kind, P, s, x, y, z):
+    """Lower bound of the signed distance from point (x, y, z) to anchor with parameters
+    ``P[s:]``, and whether it is exact."""
+    if kind == SPHERE:
+        dx, dy, dz = x - P[s], y - P[s + 1], z - P[s + 2]
+        return math.sqrt(dx * dx + dy * dy + dz * dz) - P[s + 3], True
+    if kind == CAPSULE:  # a, b - a, |b - a|², radius
+        ax, ay, az = x - P[s], y - P[s + 1], z - P[s + 2]
+        dx, dy, dz, dd = P[s + 3], P[s + 4], P[s + 5], P[s + 6]
+        t = 0.0
+        if dd > 0.0:
+            t = min(1.0, max(0.0, (ax * dx + ay * dy + az * dz) / dd))
+        ex, ey, ez = ax - t * dx, ay - t * dy, az - t * dz
+        return math.sqrt(ex * ex + ey * ey + ez * ez) - P[s + 7], True
+    if kind in (BOX, CYLINDER):  # centre, rotation (row-major), dims, swept radius
+        vx, vy, vz = x - P[s], y - P[s + 1], z - P[s + 2]
+        lx = P[s + 3] * vx + P[s + 6] * vy + P[s + 9] * vz  # Rᵀ v
+        ly = P[s + 4] * vx + P[s + 7] * vy + P[s + 10] * vz
+        lz = P[s + 5] * vx + P[s + 8] * vy + P[s + 11] * vz
+        if kind == BOX:
+            qx, qy, qz = abs(lx) - P[s + 12], abs(ly) - P[s + 13], abs(lz) - P[s + 14]
+            swept = P[s + 15]
+            if qx <= 0.0 and qy <= 0.0 and qz <= 0.0:
+                return max(qx, max(qy, qz)) - swept, True
+            ox, oy, oz = max(qx, 0.0), max(qy, 0.0), max(qz, 0.0)
+            return math.sqrt(ox * ox + oy * oy + oz * oz) - swept, True
+        dr = math.sqrt(lx * lx + ly * ly) - P[s + 12]
+        dz = abs(lz) - P[s + 13]
+        swept = P[s + 14]
+        if dr <= 0.0 and dz <= 0.0:
+            return max(dr, dz) - swept, True
+        ox, oz = max(dr, 0.0), max(dz, 0.0)
+        return math.sqrt(ox * ox + oz * oz) - swept, True
+    if kind == POLYTOPE:  # swept radius, count, planes (unit normal, offset)
+        n = int(P[s + 1])
+        best = -1e300
+        for k in range(n):
+            b = s + 2 + 4 * k
+            best = max(best, P[b] * x + P[b + 1] * y + P[b + 2] * z + P[b + 3])
+        return best - P[s], best <= 0.0
+    # BALLS: count, balls (centre, radius)
+    n = int(P[s])
+    best = 1e300
+    for k in range(n):
+        b = s + 1 + 4 * k
+        d = math.sqrt((x - P[b]) ** 2 + (y - P[b + 1]) ** 2 + (z - P[b + 2]) ** 2) - P[b + 3]
+        best = min(best, d)
+    return best, False
+
+
+# Reference counts cost: numba increments and decrements the count of every array a call
+# receives or a tuple unpacking binds. Done per pair, that made the kernel 13× slower (68 against
+# 5 µs a Panda configuration). So only the entry points unpack the tuples, once; the per-pair
+# bound is inlined (a regular call with its 17 arrays was 3× slower again); the distance to
+# an anchor (one array) and the witnesses (rare) stay calls, which keeps the compile short.
+# Measured on the Panda scene: 13 µs a configuration on one core.
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _place(g, gjoint, ball_start, ball_local, oR, op, W, done):
+    """World centres of geometry ``g``'s outer balls into ``W`` (once per configuration)."""
+    if done[g]:
+        return
+    j = gjoint[g]
+    for b in range(ball_start[g], ball_start[g + 1]):
+        x, y, z = ball_local[b, 0], ball_local[b, 1], ball_local[b, 2]
+        W[b, 0] = op[j, 0] + oR[j, 0, 0] * x + oR[j, 0, 1] * y + oR[j, 0, 2] * z
+        W[b, 1] = op[j, 1] + oR[j, 1, 0] * x + oR[j, 1, 1] * y + oR[j, 1, 2] * z
+        W[b, 2] = op[j, 2] + oR[j, 2, 0] * x + oR[j, 2, 1] * y + oR[j, 2, 2] * z
+    done[g] = True
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _pair_bound(
+    p, first, second, self_pair, margin, akind, astart, params,
+    gjoint, gradius, ball_start, ball_local, ball_radius, oR, op, G, W, done, cap, stop,
+):  # fmt: skip
+    """Lower bound of pair ``p``'s distance minus its margin (where positive; a value <= 0
+    says only that the pair may collide), or a value >= ``cap`` when its coarse bound
+    already is (the fine bound is then skipped); the fine bound stops early once it is
+    <= ``stop``."""
+    g = first[p]
+    m = margin[p]
+    if not self_pair[p]:
+        a = second[p]
+        kind, s = akind[a], astart[a]
+        d, _ = _anchor_distance(kind, params, s, G[g, 0], G[g, 1], G[g, 2])
+        coarse = d - gradius[g] - m
+        if coarse >= cap:
+            return coarse
+        _place(g, gjoint, ball_start, ball_local, oR, op, W, done)
+        best = 1e300
+        for b in range(ball_start[g], ball_start[g + 1]):
+            d, _ = _anchor_distance(kind, params, s, W[b, 0], W[b, 1], W[b, 2])
+            best = min(best, d - ball_radius[b] - m)
+            if best <= stop:
+                break
+        return max(best, coarse)
+    h = second[p]
+    dx, dy, dz = G[g, 0] - G[h, 0], G[g, 1] - G[h, 1], G[g, 2] - G[h, 2]
+    coarse = math.sqrt(dx * dx + dy * dy + dz * dz) - gradius[g] - gradius[h] - m
+    if coarse >= cap:
+        return coarse
+    _place(g, gjoint, ball_start, ball_local, oR, op, W, done)
+    _place(h, gjoint, ball_start, ball_local, oR, op, W, done)
+    best = 1e300
+    for b in range(ball_start[g], ball_start[g + 1]):
+        # the ball against h's bounding ball first: most are far from it
+        dx, dy, dz = W[b, 0] - G[h, 0], W[b, 1] - G[h, 1], W[b, 2] - G[h, 2]
+        near = math.sqrt(dx * dx + dy * dy + dz * dz) - ball_radius[b] - gradius[h] - m
+        if near >= min(best, cap):
+            best = min(best, near)
+            continue
+        for c in range(ball_start[h], ball_start[h + 1]):
+            dx, dy, dz = W[b, 0] - W[c, 0], W[b, 1] - W[c, 1], W[b, 2] - W[c, 2]
+            d = math.sqrt(dx * dx + dy * dy + dz * dz) - ball_radius[b] - ball_radius[c] - m
+            best = min(best, d)
+        if best <= stop:
+            break
+    return max(best, coarse)
+
+
+@numba.njit(cache=True, nogil=True)
+def _proven(
+    p, first, second, self_pair, margin, akind, astart, params,
+    gjoint, wit_start, wit_local, wit_radius, oR, op,
+):  # fmt: skip
+    """Whether a witness proves pair ``p`` collides (closer than its margin)."""
+    g = first[p]
+    j = gjoint[g]
+    limit = margin[p] - TOLERANCE
+    if not self_pair[p]:
+        a = second[p]
+        for w in range(wit_start[g], wit_start[g + 1]):
+            x, y, z = _placed(j, wit_local, w, oR, op)
+            d, exact = _anchor_distance(akind[a], params, astart[a], x, y, z)
+            if exact and d < wit_radius[w] + limit:
+                return True
+        return False
+    h = second[p]
+    k = gjoint[h]
+    for w in range(wit_start[g], wit_start[g + 1]):
+        x, y, z = _placed(j, wit_local, w, oR, op)
+        for v in range(wit_start[h], wit_start[h + 1]):
+            reach = wit_radius[w] + wit_radius[v]
+            if reach <= 0.0:
+                continue  # two points: no proof
+            e0, e1, e2 = _placed(k, wit_local, v, oR, op)
+            dx, dy, dz = x - e0, y - e1, z - e2
+            if math.sqrt(dx * dx + dy * dy + dz * dz) < reach + limit:
+                return True
+    return False
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _placed(j, local, i, oR, op):
+    """Row ``i`` of ``local`` (a point in joint ``j``'s frame) in the base frame."""
+    x, y, z = local[i, 0], local[i, 1], local[i, 2]
+    return (
+        op[j, 0] + oR[j, 0, 0] * x + oR[j, 0, 1] * y + oR[j, 0, 2] * z,
+        op[j, 1] + oR[j, 1, 0] * x + oR[j, 1, 1] * y + oR[j, 1, 2] * z,
+        op[j, 2] + oR[j, 2, 0] * x + oR[j, 2, 1] * y + oR[j, 2, 2] * z,
+    )
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _centres(gjoint, gbound, oR, op, G, done):
+    """World centres of every geometry's bounding ball into ``G``; no ball placed yet."""
+    for g in range(len(gjoint)):
+        G[g, 0], G[g, 1], G[g, 2] = _placed(gjoint[g], gbound, g, oR, op)
+        done[g] = False
+
+
+@numba.njit(cache=True, nogil=True)
+def _scratch(njoints, ngeom, nballs):
+    return (
+        np.empty((njoints, 3, 3)),
+        np.empty((njoints, 3)),
+        np.empty((ngeom, 3)),
+        np.empty((nballs, 3)),
+        np.zeros(ngeom, dtype=np.bool_),
+    )
+
+
+@numba.njit(cache=True, parallel=True)
+def verdicts(Q, tree, geom, anchors, pairs, chunks):
+    """FREE, COLLIDING or UNDECIDED (N,) int8 for each row of ``Q`` (N, dof), in ``chunks``
+    parallel pieces (see the module doc)."""
+    parent, jR, jt, kind, axis, column, mult, offset = tree
+    gjoint, gbound, gradius, ball_start, ball_local, ball_radius = geom[:6]
+    wit_start, wit_local, wit_radius = geom[6:]
+    akind, astart, params = anchors
+    first, second, self_pair, margin = pairs
+    n = len(Q)
+    out = np.empty(n, dtype=np.int8)
+    size = (n + chunks - 1) // chunks
+    for c in prange(chunks):
+        oR, op, G, W, done = _scratch(len(parent), len(gjoint), len(ball_radius))
+        for i in range(c * size, min(n, (c + 1) * size)):
+            _forward(Q[i], parent, jR, jt, kind, axis, column, mult, offset, oR, op)
+            _centres(gjoint, gbound, oR, op, G, done)
+            verdict = FREE
+            for p in range(len(first)):
+                b = _pair_bound(
+                    p, first, second, self_pair, margin, akind, astart, params,
+                    gjoint, gradius, ball_start, ball_local, ball_radius, oR, op, G, W, done,
+                    TOLERANCE, TOLERANCE,
+                )  # fmt: skip
+                if b > TOLERANCE:
+                    continue
+                if _proven(
+                    p, first, second, self_pair, margin, akind, astart, params,
+                    gjoint, wit_start, wit_local, wit_radius, oR, op,
+                ):  # fmt: skip
+                    verdict = COLLIDING
+                    break
+                verdict = UNDECIDED
+            out[i] = verdict
+    return out
+
+
+@numba.njit(cache=True, parallel=True)
+def bounds(Q, tree, geom, anchors, pairs, chunks):
+    """For each row of ``Q`` (N, dof): the lower bound [m] of the smallest distance minus
+    margin over the pairs (where positive), and whether a witness proves a collision."""
+    parent, jR, jt, kind, axis, column, mult, offset = tree
+    gjoint, gbound, gradius, ball_start, ball_local, ball_radius = geom[:6]
+    wit_start, wit_local, wit_radius = geom[6:]
+    akind, astart, params = anchors
+    first, second, self_pair, margin = pairs
+    n = len(Q)
+    low = np.empty(n)
+    proof = np.zeros(n, dtype=np.bool_)
+    size = (n + chunks - 1) // chunks
+    for c in prange(chunks):
+        oR, op, G, W, done = _scratch(len(parent), len(gjoint), len(ball_radius))
+        for i in range(c * size, min(n, (c + 1) * size)):
+            _forward(Q[i], parent, jR, jt, kind, axis, column, mult, offset, oR, op)
+            _centres(gjoint, gbound, oR, op, G, done)
+            best = 1e300
+            for p in range(len(first)):
+                b = _pair_bound(
+                    p, first, second, self_pair, margin, akind, astart, params,
+                    gjoint, gradius, ball_start, ball_local, ball_radius, oR, op, G, W, done,
+                    best, -1e300,
+                )  # fmt: skip
+                best = min(best, b)
+                if b <= TOLERANCE and not proof[i]:
+                    proof[i] = _proven(
+                        p, first, second, self_pair, margin, akind, astart, params,
+                        gjoint, wit_start, wit_local, wit_radius, oR, op,
+                    )  # fmt: skip
+            low[i] = best
+    return low, proof
+
+
+@numba.njit(cache=True, nogil=True)
+def march(a, d, t, rates, horizon, floor, budget, tree, geom, anchors, pairs, step_out):
+    """Walk the motion ``a + s·d`` from ``s = t`` to 1 in steps the bound certifies: at s,
+    pair p is free for ``Δs <= bound_p / rates[p]`` (its geometries move at most
+    ``rates[p]`` [m] per unit s), or up to ``horizon[p]`` (certified by an exact distance
+    before). Stops at 1 (FREE), on a witness (COLLIDING), or after a step of at most ``floor``
+    or ``budget`` steps (UNDECIDED, at the s that step reached); returns (verdict, s, steps)
+    and each pair's certified step before the last into ``step_out`` (npairs,): the pairs at
+    ``floor`` or under need coal at s.
+
+    Pairs are refined in the order of their coarse steps, so a pair whose coarse bound
+    already certifies more than the step found so far (at most the rest of the motion) is
+    never refined."""
+    parent, jR, jt, kind, axis, column, mult, offset = tree
+    gjoint, gbound, gradius, ball_start, ball_local, ball_radius = geom[:6]
+    wit_start, wit_local, wit_radius = geom[6:]
+    akind, astart, params = anchors
+    first, second, self_pair, margin = pairs
+    oR, op, G, W, done = _scratch(len(parent), len(gjoint), len(ball_radius))
+    q = np.empty(len(a))
+    npairs = len(first)
+    coarse = np.empty(npairs)
+    steps = 0
+    while True:
+        for k in range(len(a)):
+            q[k] = a[k] + t * d[k]
+        _forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op)
+        _centres(gjoint, gbound, oR, op, G, done)
+        for p in range(npairs):  # coarse steps: the bounding balls alone
+            b = _pair_bound(
+                p, first, second, self_pair, margin, akind, astart, params,
+                gjoint, gradius, ball_start, ball_local, ball_radius, oR, op, G, W, done,
+                -1e300, TOLERANCE,
+            )  # fmt: skip
+            coarse[p] = max(_step(b, rates[p]), horizon[p] - t)
+        order = np.argsort(coarse)
+        need = 1.0 - t  # a pair certified this far needs no finer bound
+        step = need
+        for p in order:
+            if coarse[p] >= step:
+                step_out[p] = coarse[p]
+                continue
+            ahead = horizon[p] - t
+            cap = step * rates[p] if rates[p] > 0.0 else 1e300
+            # below floor · rate the step is at the floor anyway: stop refining there
+            stop = max(TOLERANCE, floor * rates[p])
+            b = _pair_bound(
+                p, first, second, self_pair, margin, akind, astart, params,
+                gjoint, gradius, ball_start, ball_local, ball_radius, oR, op, G, W, done,
+                cap, stop,
+            )  # fmt: skip
+            if b <= TOLERANCE and ahead <= 0.0 and _proven(
+                p, first, second, self_pair, margin, akind, astart, params,
+                gjoint, wit_start, wit_local, wit_radius, oR, op,
+            ):  # fmt: skip
+                return COLLIDING, t, steps
+            step_out[p] = max(_step(b, rates[p]), ahead)
+            step = min(step, step_out[p])
+        steps += 1
+        if step >= need:
+            return FREE, 1.0, steps
+        t += step  # certified, by the bound or by an exact distance
+        if step <= floor or steps >= budget:
+            return UNDECIDED, t, steps
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _step(bound, rate):
+    """How far in s a pair whose bound is ``bound`` and rate ``rate`` stays free."""
+    if bound <= TOLERANCE:
+        return 0.0
+    return bound / rate if rate > 0.0 else 1e300

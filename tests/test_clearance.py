@@ -1,0 +1,133 @@
+"""The sphere kernel against coal: its verdicts are coal's on every shipped scene, its bound
+is below coal's distance, and motions it certifies are free by coal every millimetre."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from armplan.collision import CollisionWorld, load_scene
+from armplan.collision import clearance_kernel as kernel
+from armplan.collision.obstacles import Box, Sphere
+from armplan.planning import JointSpace, MotionChecker
+from armplan.planning.checks import CheckCounts
+from armplan.pose import Pose
+from oracles import collides_densely
+
+SCENES = Path(__file__).resolve().parents[1] / "examples" / "scenes"
+SCENE_FILES = sorted(p.name for p in SCENES.glob("*.yaml"))
+N = 100_000  # random configurations per scene, as the issue asks
+
+
+@pytest.mark.parametrize("name", SCENE_FILES)
+def test_verdicts_are_coals_on_every_shipped_scene(name):
+    """FREE only where coal says free, COLLIDING only where it says collision, and the world's
+    combined answer equal to coal's on every one of N configurations."""
+    world = load_scene(SCENES / name).world
+    Q = world.robot.random_configurations(N, np.random.default_rng(7))
+    exact = world.exact_in_collision_batch(Q)
+    verdicts = world.clearance.verdicts(Q, 2)
+    assert not (exact & (verdicts == kernel.FREE)).any()
+    assert not (~exact & (verdicts == kernel.COLLIDING)).any()
+    np.testing.assert_array_equal(world.in_collision_batch(Q), exact)
+    if len(world.geometry.collisionPairs):
+        # the kernel decides most: coal is asked for the rest only
+        assert np.mean(verdicts != kernel.UNDECIDED) > 0.5, name
+
+
+@pytest.mark.parametrize(
+    "name", ["panda_pyroboplan.yaml", "irb120_pick.yaml", "five_obstacles.yaml"]
+)
+def test_the_bound_is_below_coals_distance(name):
+    world = load_scene(SCENES / name).world
+    Q = world.robot.random_configurations(300, np.random.default_rng(3))
+    low = world.clearance_bound(Q)
+    for q, b in zip(Q, low, strict=True):
+        if b > 0:
+            assert b <= world.distance(q).distance + 1e-9
+    assert (low > 0).mean() > 0.2  # not vacuous
+
+
+def test_a_margin_is_kept_by_the_verdicts():
+    """With a margin, a configuration that clears an obstacle by less than it collides, by
+    the kernel as by coal."""
+    from armplan.robot.loaders import load_robot
+
+    robot = load_robot("irb120")
+    box = Box(pose=Pose.from_rotation([0.45, 0.0, 0.3], np.eye(3)), size=(0.1, 0.6, 0.6))
+    world = CollisionWorld(
+        robot, [box, Sphere(pose=Pose.from_rotation([0.0, 0.4, 0.5], np.eye(3)), radius=0.1)]
+    )
+    wide = world.expanded(0.03)
+    Q = robot.random_configurations(20_000, np.random.default_rng(5))
+    exact = wide.exact_in_collision_batch(Q)
+    np.testing.assert_array_equal(wide.in_collision_batch(Q), exact)
+    assert exact.sum() > world.exact_in_collision_batch(Q).sum()  # the margin mattered
+
+
+@pytest.mark.parametrize("name", ["panda_pyroboplan.yaml", "irb120_pick.yaml", "irb120_shelf.yaml"])
+def test_certified_motions_are_free_by_coal_every_millimetre(name):
+    """Random short and long motions between free states: every one the checker certifies
+    is free when coal checks it every millimetre of robot motion; at least half the blocked
+    ones are truly blocked (the checker is not vacuous). The rest are free motions refused
+    where the covers overlap although the solids are millimetres apart and the coal calls a
+    motion may make ran out (MAX_EXACT): conservative, never unsafe."""
+    scene = load_scene(SCENES / name)
+    world = scene.world
+    checker = MotionChecker(world, JointSpace(scene.robot))
+    rng = np.random.default_rng(11)
+    Q = scene.robot.random_configurations(400, rng)
+    free = Q[~world.exact_in_collision_batch(Q)]
+    certified = blocked = truly_blocked = 0
+    for k in range(0, 60, 2):
+        a = free[k]
+        for b in (free[k + 1], scene.robot.clamp(a + rng.normal(0, 0.1, scene.robot.dof))):
+            if world.exact_in_collision(b):
+                continue
+            path = np.array([a, b])
+            if checker.motion_free(a, b):
+                certified += 1
+                assert not collides_densely(world, path).any(), (name, k)
+            else:
+                blocked += 1
+                truly_blocked += bool(collides_densely(world, path).any())
+    assert certified >= 10 and blocked >= 5
+    assert truly_blocked >= 0.5 * blocked
+
+
+def test_a_start_a_tenth_of_a_millimetre_from_contact_can_be_left():
+    """A motion leaving contact is certified from the first step: a fixed spacing with a
+    margin could not leave a state nearer than the margin."""
+    from armplan.robot.loaders import load_robot
+
+    robot = load_robot("irb120")
+    q = np.zeros(6)
+    world0 = CollisionWorld(robot)
+    tool = robot.fk(q).position
+    size = (0.1, 0.1, 0.1)
+
+    def box_at(x: float) -> Box:
+        return Box(pose=Pose.from_rotation(tool + np.array([x, 0.0, 0.0]), np.eye(3)), size=size)
+
+    # a box slid along x until the arm's nearest point is 0.1 mm from it (bisection)
+    near, far = 0.0, 0.3
+    for _ in range(60):
+        mid = 0.5 * (near + far)
+        if CollisionWorld(robot, [box_at(mid)]).distance(q).distance < 1e-4:
+            near = mid
+        else:
+            far = mid
+    world = CollisionWorld(robot, [box_at(far)])
+    assert world.distance(q).distance == pytest.approx(1e-4, abs=1e-7)
+    assert not world0.in_collision(q)
+    checker = MotionChecker(world, JointSpace(robot))
+    away = q.copy()
+    away[1] = -0.3  # the arm tilts back, away from the box
+    counts = CheckCounts()
+    assert checker.certify(q, away - q, counts)
+    assert not collides_densely(world, np.array([q, away]), step_m=1e-5).any()
+    toward = q.copy()
+    toward[1] = 0.3
+    assert not checker.motion_free(q, toward)
