@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import armplan
 from armplan.collision import SceneError, load_scene, parse_scene
 
 SCENES = Path(__file__).parent.parent / "examples" / "scenes"
@@ -237,3 +238,40 @@ def test_degrees_must_be_a_boolean_in_poses():
     }
     with pytest.raises(SceneError, match=r"obstacles\[0\].pose.degrees: must be true or false"):
         parse_scene(spec)
+
+
+def test_a_urdf_robot_with_package_dirs_and_locked_joints_needs_no_python(tmp_path):
+    """The Panda from its URDF file in example-robot-data, meshes through package_dirs,
+    fingers locked, in a scene file alone: the same robot as load_robot('panda')."""
+    from armplan.robot.loaders import erd_share_dir
+
+    share = erd_share_dir()
+    assert share is not None
+    urdf = share / "example-robot-data" / "robots" / "panda_description" / "urdf" / "panda.urdf"
+    scene_file = tmp_path / "panda.yaml"
+    scene_file.write_text(
+        "robot:\n"
+        f"  urdf: {urdf}\n"
+        f"  package_dirs: [{share}]\n"
+        "  locked_joints: [panda_finger_joint1, panda_finger_joint2]\n"
+        "  ee_frame: panda_hand_tcp\n"
+        "obstacles:\n"
+        "  - {type: box, name: ground, size: [2, 2, 0.3], pose: {position: [0, 0, -0.151]}}\n"
+    )
+    scene = load_scene(scene_file)
+    named = armplan.load_robot("panda")
+    assert scene.robot.dof == named.dof == 7
+    assert scene.robot.ee_frame == "panda_hand_tcp"
+    q = named.random_configuration(3)
+    np.testing.assert_allclose(
+        scene.robot.fk(q, "panda_hand").position, named.fk(q, "panda_hand").position, atol=1e-14
+    )
+    assert scene.robot.collision_model.ngeoms == named.collision_model.ngeoms
+    for bad, message in (
+        ("  locked_joints: panda_finger_joint1\n", "robot.locked_joints: must be a list"),
+        ("  package_dirs: [1]\n", "robot.package_dirs: must be a list"),
+        ("  ee_frame: [a]\n", "robot.ee_frame: must be a frame name"),
+    ):
+        scene_file.write_text(f"robot:\n  urdf: {urdf}\n{bad}obstacles: []\n")
+        with pytest.raises(armplan.ArmplanError, match=message):
+            load_scene(scene_file)

@@ -112,13 +112,16 @@ def test_a_capsule_and_a_sphere_are_covered_exactly_where_they_can_be():
 
 def test_covers_are_cached_on_disk(tmp_path, monkeypatch):
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    sph._MEMORY.clear()
     shape = coal.Cylinder(0.05, 0.3)
     first = sph.cover(shape)
     files = list((tmp_path / "armplan" / "spheres").glob("*.npz"))
     assert len(files) == 1
+    sph._MEMORY.clear()  # a new process: from the disk
     again = sph.cover(coal.Cylinder(0.05, 0.3))
     np.testing.assert_array_equal(first.centres, again.centres)
     files[0].write_bytes(b"not an npz")  # a broken file is computed again, not trusted
+    sph._MEMORY.clear()
     np.testing.assert_array_equal(sph.cover(coal.Cylinder(0.05, 0.3)).radii, first.radii)
     assert not list(tmp_path.rglob("*.tmp"))  # nothing half-written left
 

@@ -24,23 +24,9 @@ from numpy.typing import NDArray
 
 from ..robot.sweep import geometry_sweep_radii
 from . import clearance_kernel as kernel
-from .spheres import CELL_M, SphereSet, cover, swept_radius
+from .spheres import CELL_M, cover, swept_radius
 
 __all__ = ["Clearance"]
-
-_COVERS: dict[tuple[int, float], SphereSet] = {}  # per coal shape object (id) in this process
-
-
-def _cover(shape: coal.CollisionGeometry, cell: float) -> SphereSet:
-    key = (id(shape), cell)
-    found = _COVERS.get(key)
-    if found is None:
-        found = _COVERS[key] = cover(shape, cell)
-        _KEEP.append(shape)  # the id stays this shape's while the cache holds it
-    return found
-
-
-_KEEP: list[Any] = []
 
 
 def _row(R: NDArray[np.float64]) -> list[float]:
@@ -66,7 +52,7 @@ def _anchor(shape: coal.CollisionGeometry, M: Any, cell: float) -> tuple[int, li
         offsets = np.asarray(shape.offsets(), dtype=float) - normals @ t
         planes = np.column_stack([normals, offsets]).reshape(-1)
         return kernel.POLYTOPE, [swept, float(len(normals)), *planes]
-    balls = _cover(shape, cell)
+    balls = cover(shape, cell)
     centres = balls.centres @ R.T + t
     flat = np.column_stack([centres, balls.radii]).reshape(-1)
     return kernel.BALLS, [float(len(balls)), *flat]
@@ -105,7 +91,7 @@ class Clearance:
         wit_start, wit_local, wit_radius = [0], [], []
         for gid in moving:
             obj = objects[gid]
-            balls = _cover(obj.geometry, cell)
+            balls = cover(obj.geometry, cell)
             R, t = np.asarray(obj.placement.rotation), np.asarray(obj.placement.translation)
             centre, radius = balls.bounding
             gjoint.append(obj.parentJoint)

@@ -21,7 +21,10 @@ Planar arms take their link lengths as ``l1, l2[, l3]`` or ``lengths: [...]``, a
 [m] (0 = segments) and optional joint ``limits: [[lower, upper], ...]`` [rad, or degrees with
 ``degrees: true``; ±π by default]; other robots may take ``inflation`` [m]. The point robot of
 the thesis's maps is ``robot: {name: point2d, bounds: [[xmin, xmax], [ymin, ymax]], radius:
-0}``. Relative ``urdf``/``srdf`` paths are read from the scene file's folder. An obstacle
+0}``. A URDF robot also takes ``package_dirs: [folders]`` (for ``package://`` meshes),
+``locked_joints: [names]`` (held fixed; ``[]`` unlocks a named robot's default locks) and
+``ee_frame``. Relative ``urdf``/``srdf``/``package_dirs`` paths are read from the scene file's
+folder. An obstacle
 overlapping a geometry fixed to the world (the base on a table it sinks into) is an error unless
 the pair is in ``allowed_collisions``. Errors name the file, the entry and the field.
 """
@@ -61,7 +64,16 @@ __all__ = ["OBSTACLE_TYPES", "Scene", "SceneError", "load_scene", "parse_scene"]
 PLANAR = {"planar2r": 2, "planar3r": 3}
 POINT2D_KEYS = ("name", "bounds", "radius")
 PLANAR_KEYS = ("name", "lengths", "link_radius", "limits", "degrees")  # and l1, l2[, l3]
-URDF_ROBOT_KEYS = ("name", "urdf", "srdf", "link_radius", "inflation")
+URDF_ROBOT_KEYS = (
+    "name",
+    "urdf",
+    "srdf",
+    "package_dirs",
+    "locked_joints",
+    "ee_frame",
+    "link_radius",
+    "inflation",
+)
 TOP_LEVEL_KEYS = ("robot", "frames", "obstacles", "allowed_collisions", "queries")
 
 
@@ -227,6 +239,14 @@ def _relative(value: Any, folder: Path | None, source: str, where: str) -> str:
     return value
 
 
+def _names(spec: Mapping[str, Any], key: str, source: str) -> list[str]:
+    """``spec[key]`` as a list of strings (absent: empty); SceneError naming the field else."""
+    value = spec.get(key, [])
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+        raise _fail(source, f"robot.{key}", f"must be a list of names, got {value!r}")
+    return list(value)
+
+
 def _robot(spec: Any, source: str, folder: Path | None) -> tuple[Robot, float | None, float]:
     if not isinstance(spec, Mapping) or not ({"name", "urdf"} & set(spec)):
         raise _fail(source, "robot", "needs a mapping with 'name' (or 'urdf')")
@@ -284,8 +304,18 @@ def _robot(spec: Any, source: str, folder: Path | None) -> tuple[Robot, float | 
         _relative(spec["urdf"], folder, source, "robot.urdf") if "urdf" in spec else spec["name"]
     )
     srdf = _relative(spec["srdf"], folder, source, "robot.srdf") if "srdf" in spec else None
+    package_dirs = [
+        _relative(d, folder, source, f"robot.package_dirs[{i}]")
+        for i, d in enumerate(_names(spec, "package_dirs", source))
+    ]
+    locked = _names(spec, "locked_joints", source) if "locked_joints" in spec else None
+    ee_frame = spec.get("ee_frame")
+    if ee_frame is not None and not isinstance(ee_frame, str):
+        raise _fail(source, "robot.ee_frame", f"must be a frame name, got {ee_frame!r}")
     try:
-        robot = load_robot(target, srdf=srdf)
+        robot = load_robot(
+            target, srdf=srdf, package_dirs=package_dirs, locked_joints=locked, ee_frame=ee_frame
+        )
     except ArmplanError as exc:
         raise _fail(source, "robot", str(exc)) from None
     extra_radius: float | None = None

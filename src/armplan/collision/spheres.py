@@ -45,6 +45,7 @@ import hashlib
 import math
 import os
 import tempfile
+from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -266,8 +267,23 @@ def _cache_dir() -> Path:
     return Path(base) / "armplan" / "spheres"
 
 
+_MEMORY: OrderedDict[str, SphereSet] = OrderedDict()  # this process's covers, newest last
+_MEMORY_SIZE = 512
+
+
 def _cached(key: tuple[object, ...], compute: Callable[[], SphereSet]) -> SphereSet:
+    """The cover of ``key`` from this process's memory, the disk cache, or ``compute``."""
     digest = hashlib.sha256(repr((_VERSION, MAX_BALLS, _SAMPLES, *key)).encode()).hexdigest()
+    found = _MEMORY.get(digest)
+    if found is None:
+        found = _from_disk(digest, compute)
+        _MEMORY[digest] = found
+        if len(_MEMORY) > _MEMORY_SIZE:
+            _MEMORY.popitem(last=False)
+    return found
+
+
+def _from_disk(digest: str, compute: Callable[[], SphereSet]) -> SphereSet:
     path = _cache_dir() / f"{digest[:32]}.npz"
     try:
         with np.load(path) as f:
