@@ -14,7 +14,8 @@ A cover (:class:`SphereSet`) of a coal shape has two parts:
 How each shape is covered, and why the cover contains it:
 
 * sphere: itself; capsule of radius r and length L: ``n + 1`` balls on its axis, ``s = L / n``
-  apart, of radius ``sqrt(r² + (s/2)²)`` (a point within r of the axis is within s/2 of a
+  apart (at most a cell, and 4 r or :data:`THIN_PITCH_M` on thin ones), of radius
+  ``sqrt(r² + (s/2)²)`` (a point within r of the axis is within s/2 of a
   centre along it; beyond the ends within r of the end centre).
 * box: a grid of ``n_x × n_y × n_z`` equal sub-boxes, each inside the ball around its centre
   through its corners (a box is the convex hull of its corners).
@@ -68,10 +69,12 @@ __all__ = [
 
 CELL_M = 0.05  # [m] the size of a cover's pieces: a ball spans about this much of a shape
 MAX_BALLS = 24  # balls per shape at most (the kernel's cost grows with them)
+THIN_PITCH_M = 0.01  # [m] the closest ball spacing on a thin capsule
+MAX_CAPSULE_BALLS = 128
 ROUND_UP = 1e-9  # relative: radii are rounded up by this (and 1e-12 m)
 PRISM_SIDES = 16  # a cylinder is covered through the 16-gon prism around it
 _SAMPLES = 4000  # points k-means sees per polytope
-_VERSION = 1  # of the cover's algorithm: part of the cache key
+_VERSION = 2  # of the cover's algorithm: part of the cache key
 
 
 @dataclass(frozen=True)
@@ -144,7 +147,11 @@ def _inflated(s: SphereSet, swept: float) -> SphereSet:
 
 
 def _capsule(radius: float, half: float, cell: float) -> SphereSet:
-    n = max(1, math.ceil(2 * half / cell))
+    # a thin capsule (a stick link: radius 0) gets balls closer together, so that they stand
+    # out of it by a few millimetres, not by half a cell: a pitch of four radii, at least
+    # THIN_PITCH_M, up to MAX_CAPSULE_BALLS balls
+    pitch = min(cell, max(4 * radius, THIN_PITCH_M))
+    n = int(np.clip(math.ceil(2 * half / pitch), 1, MAX_CAPSULE_BALLS - 1))
     z = np.linspace(-half, half, n + 1)
     centres = np.column_stack([np.zeros_like(z), np.zeros_like(z), z])
     outer = _up(np.full(n + 1, math.hypot(radius, half / n)))

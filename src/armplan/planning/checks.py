@@ -59,8 +59,9 @@ CONTACT_M = 1e-6  # [m] a pair this near contact blocks a motion: it cannot be c
 FLOOR_M = 1e-3  # [m] of motion: a certified step shorter than this asks coal for distances
 MAX_STEPS = 10_000  # certified steps of one motion at most (then it counts as blocked)
 # coal distance calls of one motion at most (likewise): a motion that slides along an obstacle
-# a fraction of a millimetre away advances by that fraction per call
-MAX_EXACT = 20
+# a fraction of a millimetre away advances by that fraction per call. Through the IRB 120's
+# window 20 refused so many free motions that a query took 2 s against 0.28 s at 60 to 400
+MAX_EXACT = 200
 # where a motion is probed before the march: its end, then halves and quarters and eighths
 PROBES = np.array([1.0, 0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875])
 QUICK_STEPS = 4  # certified steps tried before the probes: a short free motion needs no probe
@@ -153,6 +154,7 @@ class MotionChecker(Checker):
     space: JointSpace
     counts: CheckCounts = field(default_factory=CheckCounts)
     threads: int = field(default_factory=lambda: _BATCH_THREADS[0])
+    max_exact: int = MAX_EXACT  # coal distance calls one motion may make
 
     def __post_init__(self) -> None:
         clearance = self.world.clearance
@@ -224,7 +226,7 @@ class MotionChecker(Checker):
             if verdict == FREE:
                 free = True
                 break
-            if verdict == COLLIDING or total >= MAX_STEPS or exact >= MAX_EXACT:
+            if verdict == COLLIDING or total >= MAX_STEPS or exact >= self.max_exact:
                 break
             near = np.flatnonzero(step_out <= floor)
             exact += 1

@@ -112,6 +112,10 @@ class PlanResult:
         return self.status == "solved"
 
 
+# coal calls a motion may make during simplification (planning's: checks.MAX_EXACT): a
+# shortcut that grazes an obstacle is refused sooner, and the simplification of the IRB 120
+# pick path took 1.2 s at 20 against 3.5 s at 200
+SIMPLIFY_EXACT = 20
 MAX_TIME_S = 1e6  # [s] OMPL turned 1e10 s into a deadline already past (a 1.6 ms timeout)
 
 
@@ -313,7 +317,11 @@ def _plan_once(
     if status in ("solved", "approximate"):
         if simplify and status == "solved":
             t_simplify = time.perf_counter()
-            setup.simplifySolution()
+            if isinstance(checker, MotionChecker):  # a refused shortcut costs length only
+                checker.max_exact = SIMPLIFY_EXACT
+            # within the time left, and at least a tenth of the limit (OMPL reads 0 as "no
+            # limit at all")
+            setup.simplifySolution(max(float(time_limit) - solving, 0.1 * float(time_limit)))
             simplifying = time.perf_counter() - t_simplify
         path = solution_array(setup, space)
     del setup, si, chosen, stop
