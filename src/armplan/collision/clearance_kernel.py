@@ -319,6 +319,9 @@ def verdicts(Q, tree, geom, anchors, pairs, chunks):
     return out
 
 
+# bounds() repeats verdicts()'s loop on purpose: the verdict stops at the first proof and
+# refines each pair only down to the tolerance; one loop for both would test the mode in the
+# hottest loop of the kernel
 @numba.njit(cache=True, parallel=True)
 def bounds(Q, tree, geom, anchors, pairs, chunks):
     """For each row of ``Q`` (N, dof): the lower bound [m] of the smallest distance minus
