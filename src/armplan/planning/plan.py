@@ -319,9 +319,9 @@ def _plan_once(
             t_simplify = time.perf_counter()
             if isinstance(checker, MotionChecker):  # a refused shortcut costs length only
                 checker.max_exact = SIMPLIFY_EXACT
-            # within the time left, and at least a tenth of the limit (OMPL reads 0 as "no
-            # limit at all")
-            setup.simplifySolution(max(float(time_limit) - solving, 0.1 * float(time_limit)))
+            # to completion: a time bound would make the path depend on the machine's load
+            # (issue 22's D18 asks for a bound; a budget of motions is the way to give one)
+            setup.simplifySolution()
             simplifying = time.perf_counter() - t_simplify
         path = solution_array(setup, space)
     del setup, si, chosen, stop
