@@ -567,3 +567,19 @@ def test_prm_plans_to_a_goal_set_without_hanging():
     assert done.returncode == 0, done.stderr
     status, index = done.stdout.split()
     assert status == "solved" and index in ("0", "1")
+
+
+def test_a_budget_ends_planning_the_same_way_at_any_load(five):
+    """max_checks stops a query on the work done: a budget too small to solve stops near it,
+    twice with the same result; a bad budget is refused."""
+    q = five.query("q1")
+    runs = [
+        plan(five.world, q.start, q.goal, planner="RRT", seed=2, time_limit=1e4, max_checks=40)
+        for _ in range(2)
+    ]
+    assert runs[0].status == runs[1].status != "solved"
+    assert runs[0].configurations_checked == runs[1].configurations_checked
+    assert 40 <= runs[0].configurations_checked < 400
+    for bad in (0, 2.5, True, "10"):
+        with pytest.raises(armplan.InvalidArgumentError, match="max_checks must be a whole"):
+            plan(five.world, q.start, q.goal, max_checks=bad)
