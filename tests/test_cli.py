@@ -33,6 +33,25 @@ def test_robots(capsys):
     assert code == 0 and {"irb120", "ur5", "panda"} <= set(json.loads(out))
 
 
+def test_spheres_lists_the_cover_of_every_geometry(capsys):
+    """armplan spheres: one row per collision geometry, the balls the cover has, and a
+    cover/solid volume of at least 1 (the union contains the solid); a bad robot is one line."""
+    from armplan.collision.spheres import cover
+
+    robot = armplan.load_robot("irb120")
+    code, out, _ = run(capsys, "spheres", "--robot", "irb120", "--json")
+    assert code == 0
+    record = json.loads(out)
+    shapes = {o.name: o.geometry for o in robot.collision_model.geometryObjects}
+    assert [r["geometry"] for r in record["geometries"]] == list(shapes)
+    for row in record["geometries"]:
+        assert row["balls"] == len(cover(shapes[row["geometry"]]))
+        assert row["volume_ratio"] >= 0.98  # Monte Carlo: the union holds the whole solid
+    assert record["balls"] == sum(r["balls"] for r in record["geometries"])
+    code, _, err = run(capsys, "spheres", "--robot", "no_such_robot")
+    assert code == 2 and err.count("\n") == 1 and "no_such_robot" in err
+
+
 def test_fk_json_in_si_units(capsys, irb120):
     code, out, _ = run(
         capsys, "fk", "--robot", "irb120", "--q", "0", "0", "0", "0", "0", "0", "--json"
