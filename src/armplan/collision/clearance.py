@@ -28,6 +28,10 @@ from .spheres import CELL_M, cover, swept_radius
 
 __all__ = ["Clearance"]
 
+# fewer rows than this are checked on the calling thread: a parallel region costs ~80 µs to
+# start, about 8 Panda configurations
+SERIAL_ROWS = 32
+
 
 def _row(R: NDArray[np.float64]) -> list[float]:
     return [float(v) for v in np.asarray(R, dtype=float).reshape(9)]
@@ -186,6 +190,8 @@ class Clearance:
         Q = np.ascontiguousarray(Q, dtype=np.float64)
         if len(self.pairs[0]) == 0:
             return np.full(len(Q), kernel.FREE, dtype=np.int8)
+        if threads <= 1 or len(Q) < SERIAL_ROWS:
+            return kernel.verdicts_serial(Q, self.tree, self.geom, self.anchors, self.pairs)
         return kernel.verdicts(Q, self.tree, self.geom, self.anchors, self.pairs, threads)
 
     def bounds(

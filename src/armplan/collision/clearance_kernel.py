@@ -46,6 +46,7 @@ __all__ = [
     "bounds",
     "march",
     "verdicts",
+    "verdicts_serial",
 ]
 
 SPHERE, CAPSULE, BOX, CYLINDER, POLYTOPE, BALLS = 0, 1, 2, 3, 4, 5
@@ -143,17 +144,19 @@ def _anchor_distance(kind, P, s, x, y, z):
     best = 1e300
     for k in range(n):
         b = s + 1 + 4 * k
-        d = math.sqrt((x - P[b]) ** 2 + (y - P[b + 1]) ** 2 + (z - P[b + 2]) ** 2) - P[b + 3]
+        dx, dy, dz = x - P[b], y - P[b + 1], z - P[b + 2]
+        d = math.sqrt(dx * dx + dy * dy + dz * dz) - P[b + 3]
         best = min(best, d)
     return best, False
 
 
 # Reference counts cost: numba increments and decrements the count of every array a call
-# receives or a tuple unpacking binds. Done per pair, that made the kernel 13× slower (68 against
-# 5 µs a Panda configuration). So only the entry points unpack the tuples, once; the per-pair
-# bound is inlined (a regular call with its 17 arrays was 3× slower again); the distance to
-# an anchor (one array) and the witnesses (rare) stay calls, which keeps the compile short.
-# Measured on the Panda scene: 13 µs a configuration on one core.
+# receives or an inlined helper binds (inlining does not remove them), ~7 ns each. A per-pair
+# helper taking 17 arrays cost 220-320 ns a pair against 4 ns for the distance itself: the
+# Panda scene's 124 pairs took 30 µs a configuration. So the hot loops are whole functions:
+# :func:`_coarse` bounds every pair of a configuration in one call, :func:`_fine` refines one
+# pair (called only for the few the coarse bounds leave open), and the entry points unpack
+# the tuples once. The distance to an anchor (one array) and the witnesses (rare) stay calls.
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
@@ -170,26 +173,41 @@ def _place(g, gjoint, ball_start, ball_local, oR, op, W, done):
     done[g] = True
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
-def _pair_bound(
-    p, first, second, self_pair, margin, akind, astart, params,
-    gjoint, gradius, ball_start, ball_local, ball_radius, oR, op, G, W, done, cap, stop,
+@numba.njit(cache=True, nogil=True)
+def _coarse(first, second, self_pair, margin, akind, astart, params, gradius, G, out):
+    """Every pair's coarse bound into ``out`` (npairs,): the distance of its geometries'
+    bounding balls minus its margin (an anchor by its own distance function)."""
+    for p in range(len(first)):
+        g = first[p]
+        if not self_pair[p]:
+            a = second[p]
+            d, _ = _anchor_distance(akind[a], params, astart[a], G[g, 0], G[g, 1], G[g, 2])
+            out[p] = d - gradius[g] - margin[p]
+        else:
+            h = second[p]
+            dx, dy, dz = G[g, 0] - G[h, 0], G[g, 1] - G[h, 1], G[g, 2] - G[h, 2]
+            d = math.sqrt(dx * dx + dy * dy + dz * dz)
+            out[p] = d - gradius[g] - gradius[h] - margin[p]
+
+
+@numba.njit(cache=True, nogil=True)
+def _fine(
+    p, coarse, cap, stop, first, second, self_pair, margin, akind, astart, params,
+    gjoint, gradius, ball_start, ball_local, ball_radius, oR, op, G, W, done,
 ):  # fmt: skip
-    """Lower bound of pair ``p``'s distance minus its margin (where positive; a value <= 0
-    says only that the pair may collide), or a value >= ``cap`` when its coarse bound
-    already is (the fine bound is then skipped); the fine bound stops early once it is
-    <= ``stop``."""
+    """Lower bound of pair ``p``'s distance minus its margin over the geometry's outer balls
+    (where positive; a value <= 0 says only that the pair may collide), never below its
+    ``coarse`` bound; ``coarse`` itself when that is >= ``cap`` (no refinement needed). The
+    loop stops early once the bound is <= ``stop``."""
+    if coarse >= cap:
+        return coarse
     g = first[p]
     m = margin[p]
+    _place(g, gjoint, ball_start, ball_local, oR, op, W, done)
+    best = 1e300
     if not self_pair[p]:
         a = second[p]
         kind, s = akind[a], astart[a]
-        d, _ = _anchor_distance(kind, params, s, G[g, 0], G[g, 1], G[g, 2])
-        coarse = d - gradius[g] - m
-        if coarse >= cap:
-            return coarse
-        _place(g, gjoint, ball_start, ball_local, oR, op, W, done)
-        best = 1e300
         for b in range(ball_start[g], ball_start[g + 1]):
             d, _ = _anchor_distance(kind, params, s, W[b, 0], W[b, 1], W[b, 2])
             best = min(best, d - ball_radius[b] - m)
@@ -197,13 +215,7 @@ def _pair_bound(
                 break
         return max(best, coarse)
     h = second[p]
-    dx, dy, dz = G[g, 0] - G[h, 0], G[g, 1] - G[h, 1], G[g, 2] - G[h, 2]
-    coarse = math.sqrt(dx * dx + dy * dy + dz * dz) - gradius[g] - gradius[h] - m
-    if coarse >= cap:
-        return coarse
-    _place(g, gjoint, ball_start, ball_local, oR, op, W, done)
     _place(h, gjoint, ball_start, ball_local, oR, op, W, done)
-    best = 1e300
     for b in range(ball_start[g], ball_start[g + 1]):
         # the ball against h's bounding ball first: most are far from it
         dx, dy, dz = W[b, 0] - G[h, 0], W[b, 1] - G[h, 1], W[b, 2] - G[h, 2]
@@ -282,40 +294,59 @@ def _scratch(njoints, ngeom, nballs):
     )
 
 
-@numba.njit(cache=True, parallel=True)
-def verdicts(Q, tree, geom, anchors, pairs, chunks):
-    """FREE, COLLIDING or UNDECIDED (N,) int8 for each row of ``Q`` (N, dof), in ``chunks``
-    parallel pieces (see the module doc)."""
+@numba.njit(cache=True, nogil=True)
+def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs):
+    """:func:`verdicts` of rows ``lo:hi`` of ``Q`` into ``out``, on this thread."""
     parent, jR, jt, kind, axis, column, mult, offset = tree
     gjoint, gbound, gradius, ball_start, ball_local, ball_radius = geom[:6]
     wit_start, wit_local, wit_radius = geom[6:]
     akind, astart, params = anchors
     first, second, self_pair, margin = pairs
+    oR, op, G, W, done = _scratch(len(parent), len(gjoint), len(ball_radius))
+    coarse = np.empty(len(first))
+    for i in range(lo, hi):
+        _forward(Q[i], parent, jR, jt, kind, axis, column, mult, offset, oR, op)
+        _centres(gjoint, gbound, oR, op, G, done)
+        _coarse(first, second, self_pair, margin, akind, astart, params, gradius, G, coarse)
+        verdict = FREE
+        for p in range(len(first)):
+            if coarse[p] > TOLERANCE:
+                continue
+            b = _fine(
+                p, coarse[p], TOLERANCE, TOLERANCE, first, second, self_pair, margin,
+                akind, astart, params, gjoint, gradius, ball_start, ball_local,
+                ball_radius, oR, op, G, W, done,
+            )  # fmt: skip
+            if b > TOLERANCE:
+                continue
+            if _proven(
+                p, first, second, self_pair, margin, akind, astart, params,
+                gjoint, wit_start, wit_local, wit_radius, oR, op,
+            ):  # fmt: skip
+                verdict = COLLIDING
+                break
+            verdict = UNDECIDED
+        out[i] = verdict
+
+
+@numba.njit(cache=True, nogil=True)
+def verdicts_serial(Q, tree, geom, anchors, pairs):
+    """:func:`verdicts` on the calling thread: a few rows cost less than a parallel
+    region's start (~80 µs)."""
+    out = np.empty(len(Q), dtype=np.int8)
+    _verdict_rows(Q, 0, len(Q), out, tree, geom, anchors, pairs)
+    return out
+
+
+@numba.njit(cache=True, parallel=True)
+def verdicts(Q, tree, geom, anchors, pairs, chunks):
+    """FREE, COLLIDING or UNDECIDED (N,) int8 for each row of ``Q`` (N, dof), in ``chunks``
+    parallel pieces (see the module doc)."""
     n = len(Q)
     out = np.empty(n, dtype=np.int8)
     size = (n + chunks - 1) // chunks
     for c in prange(chunks):
-        oR, op, G, W, done = _scratch(len(parent), len(gjoint), len(ball_radius))
-        for i in range(c * size, min(n, (c + 1) * size)):
-            _forward(Q[i], parent, jR, jt, kind, axis, column, mult, offset, oR, op)
-            _centres(gjoint, gbound, oR, op, G, done)
-            verdict = FREE
-            for p in range(len(first)):
-                b = _pair_bound(
-                    p, first, second, self_pair, margin, akind, astart, params,
-                    gjoint, gradius, ball_start, ball_local, ball_radius, oR, op, G, W, done,
-                    TOLERANCE, TOLERANCE,
-                )  # fmt: skip
-                if b > TOLERANCE:
-                    continue
-                if _proven(
-                    p, first, second, self_pair, margin, akind, astart, params,
-                    gjoint, wit_start, wit_local, wit_radius, oR, op,
-                ):  # fmt: skip
-                    verdict = COLLIDING
-                    break
-                verdict = UNDECIDED
-            out[i] = verdict
+        _verdict_rows(Q, c * size, min(n, (c + 1) * size), out, tree, geom, anchors, pairs)
     return out
 
 
@@ -325,7 +356,9 @@ def verdicts(Q, tree, geom, anchors, pairs, chunks):
 @numba.njit(cache=True, parallel=True)
 def bounds(Q, tree, geom, anchors, pairs, chunks):
     """For each row of ``Q`` (N, dof): the lower bound [m] of the smallest distance minus
-    margin over the pairs (where positive), and whether a witness proves a collision."""
+    margin over the pairs (where positive), and whether a witness proves a collision. Pairs
+    are refined in the order of their coarse bounds, so one whose coarse bound exceeds the
+    smallest bound found so far is never refined."""
     parent, jR, jt, kind, axis, column, mult, offset = tree
     gjoint, gbound, gradius, ball_start, ball_local, ball_radius = geom[:6]
     wit_start, wit_local, wit_radius = geom[6:]
@@ -337,15 +370,19 @@ def bounds(Q, tree, geom, anchors, pairs, chunks):
     size = (n + chunks - 1) // chunks
     for c in prange(chunks):
         oR, op, G, W, done = _scratch(len(parent), len(gjoint), len(ball_radius))
+        coarse = np.empty(len(first))
         for i in range(c * size, min(n, (c + 1) * size)):
             _forward(Q[i], parent, jR, jt, kind, axis, column, mult, offset, oR, op)
             _centres(gjoint, gbound, oR, op, G, done)
+            _coarse(first, second, self_pair, margin, akind, astart, params, gradius, G, coarse)
             best = 1e300
-            for p in range(len(first)):
-                b = _pair_bound(
-                    p, first, second, self_pair, margin, akind, astart, params,
-                    gjoint, gradius, ball_start, ball_local, ball_radius, oR, op, G, W, done,
-                    best, -1e300,
+            for p in np.argsort(coarse):
+                if coarse[p] >= best and (proof[i] or coarse[p] > TOLERANCE):
+                    break  # the rest can neither lower the bound nor prove a collision
+                b = _fine(
+                    p, coarse[p], best, -1e300, first, second, self_pair, margin,
+                    akind, astart, params, gjoint, gradius, ball_start, ball_local,
+                    ball_radius, oR, op, G, W, done,
                 )  # fmt: skip
                 best = min(best, b)
                 if b <= TOLERANCE and not proof[i]:
@@ -358,69 +395,101 @@ def bounds(Q, tree, geom, anchors, pairs, chunks):
 
 
 @numba.njit(cache=True, nogil=True)
-def march(a, d, t, rates, horizon, floor, budget, tree, geom, anchors, pairs, step_out):
-    """Walk the motion ``a + s·d`` from ``s = t`` to 1 in steps the bound certifies: at s,
-    pair p is free for ``Δs <= bound_p / rates[p]`` (its geometries move at most
-    ``rates[p]`` [m] per unit s), or up to ``horizon[p]`` (certified by an exact distance
-    before). Stops at 1 (FREE), on a witness (COLLIDING), or after a step of at most ``floor``
-    or ``budget`` steps (UNDECIDED, at the s that step reached); returns (verdict, s, steps)
-    and each pair's certified step before the last into ``step_out`` (npairs,): the pairs at
-    ``floor`` or under need coal at s.
+def _pair_coarse(p, first, second, self_pair, margin, akind, astart, params, gradius, G):
+    """Pair ``p``'s coarse bound (one pair of :func:`_coarse`)."""
+    g = first[p]
+    if not self_pair[p]:
+        a = second[p]
+        d, _ = _anchor_distance(akind[a], params, astart[a], G[g, 0], G[g, 1], G[g, 2])
+        return d - gradius[g] - margin[p]
+    h = second[p]
+    dx, dy, dz = G[g, 0] - G[h, 0], G[g, 1] - G[h, 1], G[g, 2] - G[h, 2]
+    return math.sqrt(dx * dx + dy * dy + dz * dz) - gradius[g] - gradius[h] - margin[p]
 
-    Pairs are refined in the order of their coarse steps, so a pair whose coarse bound
-    already certifies more than the step found so far (at most the rest of the motion) is
-    never refined."""
+
+@numba.njit(cache=True, nogil=True)
+def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, step_out):
+    """Walk the motion ``a + s·d`` from ``s = t`` to 1 in steps the bound certifies. At s,
+    pair p's bound b certifies it free for ``Δs <= b / rates[p]`` (its geometries move at
+    most ``rates[p]`` [m] per unit s): ``until[p]`` (npairs,) holds the s up to which each
+    pair is certified, by the kernel or by an exact distance before (the caller's), and is
+    updated in place. Each step goes to the smallest ``until``; only the pairs whose
+    certificate ends within the step are bounded again at the new s, nearest first, the
+    coarse bound before the fine one, so a pair far from everything costs nothing for many
+    steps. Stops at 1 (FREE), on a witness (COLLIDING), or after a step of at most ``floor``
+    or ``budget`` steps (UNDECIDED, at the s that step reached); returns (verdict, s, steps)
+    and each pair's certified step from the s before the last step into ``step_out``: the
+    pairs at ``floor`` or under need an exact distance at s."""
     parent, jR, jt, kind, axis, column, mult, offset = tree
     gjoint, gbound, gradius, ball_start, ball_local, ball_radius = geom[:6]
     wit_start, wit_local, wit_radius = geom[6:]
     akind, astart, params = anchors
-    first, second, self_pair, margin = pairs
+    first, second, self_pair, margin = pairs[:4]
     oR, op, G, W, done = _scratch(len(parent), len(gjoint), len(ball_radius))
     q = np.empty(len(a))
     npairs = len(first)
-    coarse = np.empty(npairs)
+    heap = np.arange(npairs)  # the pairs, a binary min-heap keyed by their certificate's end
+    for i in range(npairs // 2 - 1, -1, -1):
+        _sift_down(heap, until, i, npairs)
     steps = 0
     while True:
         for k in range(len(a)):
             q[k] = a[k] + t * d[k]
         _forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op)
         _centres(gjoint, gbound, oR, op, G, done)
-        for p in range(npairs):  # coarse steps: the bounding balls alone
-            b = _pair_bound(
-                p, first, second, self_pair, margin, akind, astart, params,
-                gjoint, gradius, ball_start, ball_local, ball_radius, oR, op, G, W, done,
-                -1e300, TOLERANCE,
-            )  # fmt: skip
-            coarse[p] = max(_step(b, rates[p]), horizon[p] - t)
-        order = np.argsort(coarse)
-        need = 1.0 - t  # a pair certified this far needs no finer bound
+        need = 1.0 - t  # a pair certified this far needs no new bound
         step = need
-        for p in order:
-            if coarse[p] >= step:
-                step_out[p] = coarse[p]
-                continue
-            ahead = horizon[p] - t
+        # the pair whose certificate ends first, bounded again at t, while it limits the
+        # step (a renewed one still on top is the step: ahead == step then)
+        while npairs:
+            p = heap[0]
+            ahead = until[p] - t  # > 0: certified at t already, by the kernel or exactly
+            if ahead >= step:
+                break
+            coarse = _pair_coarse(
+                p, first, second, self_pair, margin, akind, astart, params, gradius, G
+            )
             cap = step * rates[p] if rates[p] > 0.0 else 1e300
-            # below floor · rate the step is at the floor anyway: stop refining there
-            stop = max(TOLERANCE, floor * rates[p])
-            b = _pair_bound(
-                p, first, second, self_pair, margin, akind, astart, params,
-                gjoint, gradius, ball_start, ball_local, ball_radius, oR, op, G, W, done,
-                cap, stop,
-            )  # fmt: skip
+            b = coarse
+            if coarse < cap:  # the coarse bound does not certify the step: refine
+                # below floor · rate the step is at the floor anyway: stop refining there
+                stop = max(TOLERANCE, floor * rates[p])
+                b = _fine(
+                    p, coarse, cap, stop, first, second, self_pair, margin,
+                    akind, astart, params, gjoint, gradius, ball_start, ball_local,
+                    ball_radius, oR, op, G, W, done,
+                )  # fmt: skip
             if b <= TOLERANCE and ahead <= 0.0 and _proven(
                 p, first, second, self_pair, margin, akind, astart, params,
                 gjoint, wit_start, wit_local, wit_radius, oR, op,
             ):  # fmt: skip
                 return COLLIDING, t, steps
-            step_out[p] = max(_step(b, rates[p]), ahead)
-            step = min(step, step_out[p])
+            until[p] = max(until[p], t + _step(b, rates[p]))
+            step = min(step, until[p] - t)
+            _sift_down(heap, until, 0, npairs)  # p's certificate ends later now
         steps += 1
         if step >= need:
             return FREE, 1.0, steps
-        t += step  # certified, by the bound or by an exact distance
         if step <= floor or steps >= budget:
-            return UNDECIDED, t, steps
+            for k in range(npairs):
+                step_out[k] = until[k] - t
+            return UNDECIDED, t + step, steps
+        t += step  # certified, by the bound or by an exact distance
+
+
+@numba.njit(cache=True, nogil=True)
+def _sift_down(heap, key, i, n):
+    """Restore the min-heap ``heap[:n]`` (of indices into ``key``) below position ``i``."""
+    while True:
+        low, left = i, 2 * i + 1
+        if left < n and key[heap[left]] < key[heap[low]]:
+            low = left
+        if left + 1 < n and key[heap[left + 1]] < key[heap[low]]:
+            low = left + 1
+        if low == i:
+            return
+        heap[i], heap[low] = heap[low], heap[i]
+        i = low
 
 
 @numba.njit(cache=True, nogil=True, inline="always")

@@ -200,7 +200,7 @@ class MotionChecker(Checker):
         rates = np.abs(d) @ self._pair_radii
         top = float(rates.max())
         floor = FLOOR_M / top if top > 0 else 1.0
-        horizon = np.zeros(npairs)
+        until = np.zeros(npairs)  # s up to which each pair is certified free
         step_out = np.empty(npairs)
         last_gap = np.full(npairs, np.inf)
         t, total, exact = 0.0, 0, 0
@@ -209,7 +209,7 @@ class MotionChecker(Checker):
         while True:
             budget = MAX_STEPS - total if probed else min(QUICK_STEPS, MAX_STEPS - total)
             verdict, t, steps = march(
-                a, d, t, rates, horizon, floor, budget,
+                a, d, t, rates, until, floor, budget,
                 c.tree, c.geom, c.anchors, c.pairs, step_out,
             )  # fmt: skip
             total += steps
@@ -237,7 +237,7 @@ class MotionChecker(Checker):
                 break
             speed = rates[near]
             ahead = np.divide(gaps, speed, out=np.full(len(near), np.inf), where=speed > 0)
-            horizon[near] = t + ahead
+            until[near] = np.maximum(until[near], t + ahead)
             closing = gaps < last_gap[near]
             last_gap[near] = gaps
             if closing.any() and not looked_ahead:
