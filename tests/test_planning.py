@@ -583,3 +583,26 @@ def test_a_budget_ends_planning_the_same_way_at_any_load(five):
     for bad in (0, 2.5, True, "10"):
         with pytest.raises(armplan.InvalidArgumentError, match="max_checks must be a whole"):
             plan(five.world, q.start, q.goal, max_checks=bad)
+
+
+def test_plan_reuses_one_context_per_world_and_releases_it_with_the_world():
+    """plan(world, ...) is PlanningContext.of(world).plan(...): the same context for every
+    call on a world (its joint space made once), the same path as a context's own query with
+    the same seed and budget, and the context goes when the world does."""
+    import gc
+    import weakref
+
+    from armplan.planning import PlanningContext
+
+    scene = load_scene("examples/scenes/irb120_table.yaml")
+    world, query = scene.world, scene.queries[0]
+    context = PlanningContext.of(world)
+    assert PlanningContext.of(world) is context
+    first = plan(world, query.start, query.goal, seed=3, **NO_CLOCK)
+    assert PlanningContext.of(world) is context and context.space is PlanningContext.of(world).space
+    again = PlanningContext(world).plan(query.start, query.goal, seed=3, **NO_CLOCK)
+    assert first.solved and np.array_equal(first.path, again.path)
+    gone = weakref.ref(context)
+    del scene, world, context, first, again
+    gc.collect()
+    assert gone() is None

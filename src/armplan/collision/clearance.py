@@ -202,6 +202,8 @@ class Clearance:
         Q = np.ascontiguousarray(Q, dtype=np.float64)
         if len(self.pairs[0]) == 0:
             return np.full(len(Q), np.inf), np.zeros(len(Q), dtype=bool)
+        if threads <= 1 or len(Q) < SERIAL_ROWS:
+            return kernel.bounds_serial(Q, self.tree, self.geom, self.anchors, self.pairs)
         return kernel.bounds(Q, self.tree, self.geom, self.anchors, self.pairs, threads)
 
 

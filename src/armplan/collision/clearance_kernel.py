@@ -44,6 +44,7 @@ __all__ = [
     "TOLERANCE",
     "UNDECIDED",
     "bounds",
+    "bounds_serial",
     "march",
     "verdicts",
     "verdicts_serial",
@@ -350,47 +351,63 @@ def verdicts(Q, tree, geom, anchors, pairs, chunks):
     return out
 
 
-# bounds() repeats verdicts()'s loop on purpose: the verdict stops at the first proof and
-# refines each pair only down to the tolerance; one loop for both would test the mode in the
-# hottest loop of the kernel
-@numba.njit(cache=True, parallel=True)
-def bounds(Q, tree, geom, anchors, pairs, chunks):
-    """For each row of ``Q`` (N, dof): the lower bound [m] of the smallest distance minus
-    margin over the pairs (where positive), and whether a witness proves a collision. Pairs
-    are refined in the order of their coarse bounds, so one whose coarse bound exceeds the
-    smallest bound found so far is never refined."""
+# _bound_rows repeats _verdict_rows's loop on purpose: the verdict stops at the first proof
+# and refines each pair only down to the tolerance; one loop for both would test the mode in
+# the hottest loop of the kernel
+@numba.njit(cache=True, nogil=True)
+def _bound_rows(Q, lo, hi, low, proof, tree, geom, anchors, pairs):
+    """:func:`bounds` of rows ``lo:hi`` of ``Q`` into ``low`` and ``proof``, on this thread.
+    Pairs are refined in the order of their coarse bounds, so one whose coarse bound exceeds
+    the smallest bound found so far is never refined."""
     parent, jR, jt, kind, axis, column, mult, offset = tree
     gjoint, gbound, gradius, ball_start, ball_local, ball_radius = geom[:6]
     wit_start, wit_local, wit_radius = geom[6:]
     akind, astart, params = anchors
     first, second, self_pair, margin = pairs
+    oR, op, G, W, done = _scratch(len(parent), len(gjoint), len(ball_radius))
+    coarse = np.empty(len(first))
+    for i in range(lo, hi):
+        _forward(Q[i], parent, jR, jt, kind, axis, column, mult, offset, oR, op)
+        _centres(gjoint, gbound, oR, op, G, done)
+        _coarse(first, second, self_pair, margin, akind, astart, params, gradius, G, coarse)
+        best = 1e300
+        proof[i] = False
+        for p in np.argsort(coarse):
+            if coarse[p] >= best and (proof[i] or coarse[p] > TOLERANCE):
+                break  # the rest can neither lower the bound nor prove a collision
+            b = _fine(
+                p, coarse[p], best, -1e300, first, second, self_pair, margin,
+                akind, astart, params, gjoint, gradius, ball_start, ball_local,
+                ball_radius, oR, op, G, W, done,
+            )  # fmt: skip
+            best = min(best, b)
+            if b <= TOLERANCE and not proof[i]:
+                proof[i] = _proven(
+                    p, first, second, self_pair, margin, akind, astart, params,
+                    gjoint, wit_start, wit_local, wit_radius, oR, op,
+                )  # fmt: skip
+        low[i] = best
+
+
+@numba.njit(cache=True, nogil=True)
+def bounds_serial(Q, tree, geom, anchors, pairs):
+    """:func:`bounds` on the calling thread (see :func:`verdicts_serial`)."""
+    low = np.empty(len(Q))
+    proof = np.zeros(len(Q), dtype=np.bool_)
+    _bound_rows(Q, 0, len(Q), low, proof, tree, geom, anchors, pairs)
+    return low, proof
+
+
+@numba.njit(cache=True, parallel=True)
+def bounds(Q, tree, geom, anchors, pairs, chunks):
+    """For each row of ``Q`` (N, dof): the lower bound [m] of the smallest distance minus
+    margin over the pairs (where positive), and whether a witness proves a collision."""
     n = len(Q)
     low = np.empty(n)
     proof = np.zeros(n, dtype=np.bool_)
     size = (n + chunks - 1) // chunks
     for c in prange(chunks):
-        oR, op, G, W, done = _scratch(len(parent), len(gjoint), len(ball_radius))
-        coarse = np.empty(len(first))
-        for i in range(c * size, min(n, (c + 1) * size)):
-            _forward(Q[i], parent, jR, jt, kind, axis, column, mult, offset, oR, op)
-            _centres(gjoint, gbound, oR, op, G, done)
-            _coarse(first, second, self_pair, margin, akind, astart, params, gradius, G, coarse)
-            best = 1e300
-            for p in np.argsort(coarse):
-                if coarse[p] >= best and (proof[i] or coarse[p] > TOLERANCE):
-                    break  # the rest can neither lower the bound nor prove a collision
-                b = _fine(
-                    p, coarse[p], best, -1e300, first, second, self_pair, margin,
-                    akind, astart, params, gjoint, gradius, ball_start, ball_local,
-                    ball_radius, oR, op, G, W, done,
-                )  # fmt: skip
-                best = min(best, b)
-                if b <= TOLERANCE and not proof[i]:
-                    proof[i] = _proven(
-                        p, first, second, self_pair, margin, akind, astart, params,
-                        gjoint, wit_start, wit_local, wit_radius, oR, op,
-                    )  # fmt: skip
-            low[i] = best
+        _bound_rows(Q, c * size, min(n, (c + 1) * size), low, proof, tree, geom, anchors, pairs)
     return low, proof
 
 

@@ -12,7 +12,7 @@ from .checks import (
 )
 from .grid import PlanningGrid, conservative_grid
 from .ompl_planners import OMPL_PLANNERS, make_ompl_planner
-from .plan import PlanResult, free_status, plan, require_free
+from .plan import PlanningContext, PlanResult, free_status, plan, require_free
 from .registry import (
     available_planners,
     make_planner,
@@ -30,6 +30,7 @@ __all__ = [
     "MotionChecker",
     "PathCheck",
     "PlanResult",
+    "PlanningContext",
     "PlanningGrid",
     "SpaceInformationChecker",
     "available_planners",

@@ -39,6 +39,7 @@ from .space import JointSpace
 __all__ = [
     "NO_GOAL_SET",
     "PlanResult",
+    "PlanningContext",
     "check_seed",
     "explored_states",
     "free_status",
@@ -125,18 +126,28 @@ def free_status(
     """Whether ``q`` can be planned from or to: ``"free"``, ``"collision"``, or
     ``"too_close"`` (within :data:`~armplan.planning.checks.CONTACT_M` of contact: no
     certified motion leaves or reaches it); the closest pair and its signed distance [m] where
-    the sphere kernel cannot tell the state clear (else None and the kernel's lower bound of
-    that distance; None and NaN when the world has no pairs)."""
+    coal measured it, else None and a lower bound of the smallest distance minus margin (NaN
+    when the world has no pairs).
+
+    Cheapest first: the sphere kernel's bound; where it cannot tell the state clear, coal's
+    collision check and every pair's distance with meshes as their convex hulls (a lower
+    bound, ~4 µs a pair); coal's all-pair mesh distance (15 ms on the Panda) only for a state
+    in collision or within the contact distance by the hulls."""
     if not world.geometry.collisionPairs:
         return "free", None, float("nan")
     bound = float(world.clearance_bound(q, threads=1))
     if bound > CONTACT_M:  # free and clear: no coal distance (milliseconds with meshes)
         return "free", None, bound
+    if not world.in_collision(q):
+        pairs = range(len(world.geometry.collisionPairs))
+        gaps = world.pair_distance_bounds(q, pairs) - np.asarray(world.pair_margins)
+        if float(gaps.min()) > CONTACT_M:
+            return "free", None, float(gaps.min())
     nearest = world.distance(q)
     pair, distance = nearest.pair, nearest.distance
     if world.in_collision(q):
         return "collision", pair, distance
-    if nearest is not None and distance - world.margin <= CONTACT_M:
+    if distance - world.margin <= CONTACT_M:
         return "too_close", pair, distance
     return "free", pair, distance
 
@@ -173,79 +184,143 @@ def plan(
     resolution_deg: float = 1.0,
     max_checks: int | None = None,
 ) -> PlanResult:
-    """Plan from ``start`` to ``goal`` (dof,) [rad] among ``world``'s obstacles with the planner
-    ``planner`` (a name of :func:`~armplan.planning.registry.available_planners`) for at most
-    ``time_limit`` seconds; ``seed`` seeds OMPL's random generator (see :func:`seed_ompl`).
+    """:meth:`PlanningContext.plan` in ``world``'s context (built on the first call, reused by
+    every later one on the same world: a loop of ``plan()`` calls costs what a context's
+    queries do)."""
+    return PlanningContext.of(world).plan(
+        start,
+        goal,
+        planner=planner,
+        time_limit=time_limit,
+        seed=seed,
+        simplify=simplify,
+        params=params,
+        validity=validity,
+        resolution_deg=resolution_deg,
+        max_checks=max_checks,
+    )
 
-    ``goal`` may be a goal set (k, dof), every IK solution of a pose: the path ends at
-    whichever goal the planner reaches (``PlanResult.goal_index``). OMPL's planners get them
-    all at once (``ob.GoalStates``: RRTConnect roots its goal tree at each), except those of
-    :data:`NO_GOAL_SET`; armplan's own planners (LOS, A*), which walk towards one goal, and
-    those try them nearest first (joint-space distance), each attempt given an equal share
-    of the time left.
 
-    ``validity``: ``"world"`` checks states and motions with the collision world
-    (:class:`~armplan.planning.checks.MotionChecker`); ``"grid"`` looks them up on the
-    conservative C-space grid of ``resolution_deg`` (2- and 3-joint robots,
-    :class:`~armplan.planning.grid_checks.GridChecker`). Either way the path is re-validated
-    against the world.
+class PlanningContext:
+    """What every planning query in one collision world shares, built once: the joint space
+    (OMPL's state space of the robot's joints) and the world's sphere model and compiled
+    kernel, loaded or compiled here rather than in the first query. The world's own caches
+    (coal's broad phase, thread pools, the convex-hull geometry, the conservative grids) are
+    kept with the world. Each query still builds its own OMPL ``SimpleSetup``, validity checker
+    and planner (0.2 ms on the Panda): they hold the query's start, goal and counters.
 
-    ``max_checks``: a budget of configurations the collision checks may evaluate (coal's
-    calls included); planning stops on it as on the time limit, whichever comes first. A
-    budget ends a run at the same point on a busy machine as on a quiet one (same seed, same
-    result), which a time limit cannot: tests plan on budgets. A goal set's attempts share it
-    as they share the time."""
-    t_call = time.perf_counter()
-    if not (np.isfinite(time_limit) and 0 < time_limit <= MAX_TIME_S):
-        raise InvalidArgumentError(f"time_limit must be in (0, {MAX_TIME_S:g}] s, got {time_limit}")
-    if max_checks is not None and (
-        isinstance(max_checks, bool)
-        or not isinstance(max_checks, int | np.integer)
-        or max_checks < 1
-    ):
-        raise InvalidArgumentError(f"max_checks must be a whole number >= 1, got {max_checks!r}")
-    q0 = require_free(world, start, "start")
-    goals = _goal_rows(world, goal)
-    seed_ompl(seed)
+    ``PlanningContext.of(world)`` is the context :func:`plan` uses for ``world`` (one per
+    world, released with it); a context made directly is its caller's."""
 
-    def once(rows: NDArray[np.float64], seconds: float, checks: int | None) -> PlanResult:
-        return _plan_once(
-            world,
-            q0,
-            rows,
-            seconds,
-            checks,
-            planner=planner,
-            params=params,
-            validity=validity,
-            resolution_deg=resolution_deg,
-            simplify=simplify,
-        )
+    def __init__(self, world: CollisionWorld) -> None:
+        self.world = world
+        self.space = JointSpace(world.robot)
+        if world.geometry.collisionPairs:
+            world.clearance  # noqa: B018 (the kernel's arrays, built once per world)
 
-    def whole(result: PlanResult) -> PlanResult:  # time_s: the call, its checks included
-        return dataclasses.replace(result, time_s=time.perf_counter() - t_call)
+    @classmethod
+    def of(cls, world: CollisionWorld) -> PlanningContext:
+        """The context shared by every :func:`plan` call on ``world``."""
+        # kept on the world (a cycle the collector frees with it): a weak mapping from the
+        # world would never release it, the context refers to its world
+        context = world.__dict__.get("_planning_context")
+        if context is None:
+            context = world.__dict__["_planning_context"] = cls(world)
+        return context
 
-    if len(goals) == 1 or (planner in OMPL_PLANNERS and planner not in NO_GOAL_SET):
-        return whole(once(goals, float(time_limit), max_checks))
-    space = JointSpace(world.robot)
-    order = np.argsort([space.length(np.stack([q0, g])) for g in goals], kind="stable")
-    deadline = time.perf_counter() + float(time_limit)
-    tried: list[PlanResult] = []
-    spent = 0
-    for n, i in enumerate(order):
-        share = (deadline - time.perf_counter()) / (len(order) - n)
-        checks = None if max_checks is None else (max_checks - spent) // (len(order) - n)
-        if share <= 0 or (checks is not None and checks < 1):
-            break
-        result = once(goals[i : i + 1], share, checks)
-        spent += result.configurations_checked
-        tried.append(dataclasses.replace(result, goal_index=int(i) if result.solved else -1))
-        if result.solved:
-            break
-    if not tried:  # no time left for any attempt: the nearest goal, for its status
-        last = once(goals[order[:1]], 1e-3, 1)
-        return whole(dataclasses.replace(last, goal_index=int(order[0]) if last.solved else -1))
-    return whole(_combined(tried))
+    def plan(
+        self,
+        start: ArrayLike,
+        goal: ArrayLike,
+        *,
+        planner: str = "RRTConnect",
+        time_limit: float = 1.0,
+        seed: int = 0,
+        simplify: bool = False,
+        params: Mapping[str, Any] | None = None,
+        validity: str = "world",
+        resolution_deg: float = 1.0,
+        max_checks: int | None = None,
+    ) -> PlanResult:
+        """Plan from ``start`` to ``goal`` (dof,) [rad] among ``world``'s obstacles with the planner
+        ``planner`` (a name of :func:`~armplan.planning.registry.available_planners`) for at most
+        ``time_limit`` seconds; ``seed`` seeds OMPL's random generator (see :func:`seed_ompl`).
+
+        ``goal`` may be a goal set (k, dof), every IK solution of a pose: the path ends at
+        whichever goal the planner reaches (``PlanResult.goal_index``). OMPL's planners get them
+        all at once (``ob.GoalStates``: RRTConnect roots its goal tree at each), except those of
+        :data:`NO_GOAL_SET`; armplan's own planners (LOS, A*), which walk towards one goal, and
+        those try them nearest first (joint-space distance), each attempt given an equal share
+        of the time left.
+
+        ``validity``: ``"world"`` checks states and motions with the collision world
+        (:class:`~armplan.planning.checks.MotionChecker`); ``"grid"`` looks them up on the
+        conservative C-space grid of ``resolution_deg`` (2- and 3-joint robots,
+        :class:`~armplan.planning.grid_checks.GridChecker`). Either way the path is re-validated
+        against the world.
+
+        ``max_checks``: a budget of configurations the collision checks may evaluate (coal's
+        calls included); planning stops on it as on the time limit, whichever comes first. A
+        budget ends a run at the same point on a busy machine as on a quiet one (same seed, same
+        result), which a time limit cannot: tests plan on budgets. A goal set's attempts share it
+        as they share the time."""
+        t_call = time.perf_counter()
+        if not (np.isfinite(time_limit) and 0 < time_limit <= MAX_TIME_S):
+            raise InvalidArgumentError(
+                f"time_limit must be in (0, {MAX_TIME_S:g}] s, got {time_limit}"
+            )
+        if max_checks is not None and (
+            isinstance(max_checks, bool)
+            or not isinstance(max_checks, int | np.integer)
+            or max_checks < 1
+        ):
+            raise InvalidArgumentError(
+                f"max_checks must be a whole number >= 1, got {max_checks!r}"
+            )
+        world = self.world
+        q0 = require_free(world, start, "start")
+        goals = _goal_rows(world, goal)
+        seed_ompl(seed)
+
+        def once(rows: NDArray[np.float64], seconds: float, checks: int | None) -> PlanResult:
+            return _plan_once(
+                world,
+                q0,
+                rows,
+                seconds,
+                checks,
+                planner=planner,
+                params=params,
+                validity=validity,
+                resolution_deg=resolution_deg,
+                simplify=simplify,
+                space=self.space,
+            )
+
+        def whole(result: PlanResult) -> PlanResult:  # time_s: the call, its checks included
+            return dataclasses.replace(result, time_s=time.perf_counter() - t_call)
+
+        if len(goals) == 1 or (planner in OMPL_PLANNERS and planner not in NO_GOAL_SET):
+            return whole(once(goals, float(time_limit), max_checks))
+        space = self.space
+        order = np.argsort([space.length(np.stack([q0, g])) for g in goals], kind="stable")
+        deadline = time.perf_counter() + float(time_limit)
+        tried: list[PlanResult] = []
+        spent = 0
+        for n, i in enumerate(order):
+            share = (deadline - time.perf_counter()) / (len(order) - n)
+            checks = None if max_checks is None else (max_checks - spent) // (len(order) - n)
+            if share <= 0 or (checks is not None and checks < 1):
+                break
+            result = once(goals[i : i + 1], share, checks)
+            spent += result.configurations_checked
+            tried.append(dataclasses.replace(result, goal_index=int(i) if result.solved else -1))
+            if result.solved:
+                break
+        if not tried:  # no time left for any attempt: the nearest goal, for its status
+            last = once(goals[order[:1]], 1e-3, 1)
+            return whole(dataclasses.replace(last, goal_index=int(order[0]) if last.solved else -1))
+        return whole(_combined(tried))
 
 
 def _goal_rows(world: CollisionWorld, goal: ArrayLike) -> NDArray[np.float64]:
@@ -292,10 +367,11 @@ def _plan_once(
     validity: str,
     resolution_deg: float,
     simplify: bool,
+    space: JointSpace | None = None,
 ) -> PlanResult:
     """One OMPL solve from ``q0`` to the goal set ``goals`` (k, dof), checked as in :func:`plan`."""
     t_call = time.perf_counter()
-    setup, space, checker = make_setup(world, q0, goals, validity, resolution_deg)
+    setup, space, checker = make_setup(world, q0, goals, validity, resolution_deg, space)
     exact = checker if isinstance(checker, MotionChecker) else MotionChecker(world, space)
     si = setup.getSpaceInformation()
     chosen = make_planner(planner, si, world, params)
@@ -363,14 +439,15 @@ def make_setup(
     goal: NDArray[np.float64],
     validity: str = "world",
     resolution_deg: float = 1.0,
+    space: JointSpace | None = None,
 ) -> tuple[og.SimpleSetup, JointSpace, Checker]:
     """OMPL's SimpleSetup for ``start`` → ``goal`` in ``world``: the joint space, the state
     validity checker and the motion validator of ``validity`` (see :func:`plan`; no planner
     yet). ``goal`` (dof,) or a goal set (k, dof), given to OMPL as ``ob.GoalStates``; the
     checker's ``query`` holds the first goal. With the grid, a start or goal in a blocked
-    cell is a PlanningError."""
+    cell is a PlanningError. ``space``: the robot's JointSpace, made here when not given."""
     goals = np.atleast_2d(np.asarray(goal, dtype=float))
-    space = JointSpace(world.robot)
+    space = JointSpace(world.robot) if space is None else space
     checker: Checker
     if validity == "world":
         checker = MotionChecker(world, space)
