@@ -106,6 +106,30 @@ def cmd_robots(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_families(args: argparse.Namespace) -> int:
+    """Scene families as benchmark problems: one scene file per problem (see
+    :mod:`armplan.bench.families`)."""
+    from .bench.families import FAMILIES, write_family
+
+    families = list(args.family or FAMILIES)
+    unknown = [f for f in families if f not in FAMILIES]
+    if unknown:
+        raise InvalidArgumentError(f"unknown families {unknown}; families: {', '.join(FAMILIES)}")
+    written: dict[str, list[str]] = {}
+    for family in families:
+        paths = write_family(Path(args.out), args.robot, family, args.n, args.seed)
+        written[family] = [str(p) for p in paths]
+        if not args.quiet:
+            print(f"{family}: {len(paths)} problems", file=sys.stderr)
+    record = {"robot": args.robot, "seed": args.seed, "out": args.out, "files": written}
+    emit(
+        args,
+        record,
+        lambda: print(f"wrote {sum(map(len, written.values()))} scene files to {args.out}"),
+    )
+    return 0
+
+
 def cmd_spheres(args: argparse.Namespace) -> int:
     """The sphere model of a robot: balls and witnesses per collision geometry, the volume of
     each cover over its solid's, the totals."""
@@ -250,6 +274,13 @@ def cmd_ik(args: argparse.Namespace) -> int:
     return 0 if result.success else 1
 
 
+PLANNERS_DEFAULT = "RRTConnect,RRT,PRM,astar"
+
+
+def _names(text: str) -> tuple[str, ...]:
+    return tuple(p.strip() for p in text.split(",") if p.strip())
+
+
 def _bench_out(args: argparse.Namespace, record: dict[str, Any], table: str) -> None:
     """A benchmark's result through :func:`~armplan._emit.emit`: its table as the text."""
     emit(args, record, lambda: print(table))
@@ -281,13 +312,15 @@ def _bench(args: argparse.Namespace) -> int:
         )
         _bench_out(args, record, format_cspace_report(record))
         return 130 if record["interrupted"] else 0
+    if args.bench == "plan" and args.vs:
+        return _bench_plan_vs(args)
     if args.bench == "plan":
         from .bench.plan import PlanBenchConfig, format_plan_report, run_plan_benchmark
 
         record = run_plan_benchmark(
             PlanBenchConfig(
-                suite=args.suite,
-                planners=tuple(p.strip() for p in args.planners.split(",") if p.strip()),
+                suite=args.suite or "examples/scenes",
+                planners=_names(args.planners or PLANNERS_DEFAULT),
                 runs=args.runs,
                 time_limit=args.time,
                 out=args.out,
@@ -376,6 +409,41 @@ def _bench(args: argparse.Namespace) -> int:
         record = run_fk_benchmark(robot, FKBenchConfig(args.robot, args.n, args.repeats, args.seed))
         _bench_out(args, record, format_fk_report(record))
     return 130 if record.get("interrupted") else 0
+
+
+def _bench_plan_vs(args: argparse.Namespace) -> int:
+    """``bench plan --vs roboplan``: armplan's plan() against roboplan's RRTConnect."""
+    from .bench.plan_vs import VS_SUITE, PlanVsConfig, format_plan_vs_report, run_plan_vs_roboplan
+
+    given = {
+        "--no-simplify": args.no_simplify,
+        "--plain-baseline": args.plain_baseline,
+        "--validity": args.validity != "world",
+        "--param": bool(args.param),
+        "--workers": args.workers != 1,
+        "--dask": args.dask is not None,
+    }
+    if any(given.values()):
+        raise InvalidArgumentError(
+            f"--vs roboplan runs armplan's plan() (unsimplified) against roboplan's RRTConnect: "
+            f"drop {', '.join(k for k, v in given.items() if v)} (it takes --suite, --planners, "
+            "--runs, --pairs, --time, --seed, --recheck-mm)"
+        )
+    config = PlanVsConfig(
+        suite=(args.suite,) if args.suite else VS_SUITE,
+        planners=_names(args.planners or "RRTConnect"),
+        runs=args.runs,
+        pairs=args.pairs,
+        time_limit=args.time,
+        seed=args.seed,
+        recheck_mm=args.recheck_mm,
+    )
+    record = run_plan_vs_roboplan(config, progress=not args.quiet)
+    from .bench import report
+
+    summary = report.write_json_atomic(Path(args.out) / "vs_roboplan.json", record)
+    emit(args, record, lambda: print(f"{format_plan_vs_report(record)}\nwrote {summary}"))
+    return 130 if record["interrupted"] else 0
 
 
 def cmd_cspace(args: argparse.Namespace) -> int:
@@ -600,6 +668,16 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument(*JSON_ARG, **JSON_OPTS)
     s.set_defaults(func=cmd_robots)
 
+    s = sub.add_parser("families", help="scene families as benchmark problems (scene files)")
+    s.add_argument("--robot", default="panda", choices=["panda", "irb120"])
+    s.add_argument("--family", action="append", help="one of the families (repeat; default all)")
+    s.add_argument("--n", type=_positive, default=20, help="problems per family")
+    s.add_argument("--seed", type=_seed, default=0)
+    s.add_argument("--out", required=True, help="folder for the scene files")
+    s.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    s.add_argument(*JSON_ARG, **JSON_OPTS)
+    s.set_defaults(func=cmd_families)
+
     s = sub.add_parser("spheres", help="a robot's sphere model: balls per geometry, volume")
     s.add_argument("--robot", default="irb120", help="name, URDF path (default irb120)")
     s.add_argument("--srdf", help="SRDF with the robot's disabled collision pairs")
@@ -730,9 +808,30 @@ def build_parser() -> argparse.ArgumentParser:
     b.set_defaults(func=cmd_bench)
 
     b = bsub.add_parser("plan", help="planners on every query of a suite (OMPL Benchmark)")
-    b.add_argument("--suite", default="examples/scenes", help="folder of scene files, or one")
-    b.add_argument("--planners", default="RRTConnect,RRT,PRM,astar", help="comma-separated")
-    b.add_argument("--runs", type=_positive, default=10)
+    b.add_argument(
+        "--suite",
+        help="folder of scene files, or one (default: examples/scenes; with --vs, the Panda "
+        "and IRB 120 scenes)",
+    )
+    b.add_argument(
+        "--planners",
+        help=f"comma-separated (default {PLANNERS_DEFAULT}; with --vs, armplan's: RRTConnect)",
+    )
+    b.add_argument("--runs", type=_positive, default=10, help="runs (with --vs: seeds) a problem")
+    b.add_argument(
+        "--vs",
+        choices=["roboplan"],
+        help="armplan's plan() against roboplan's RRTConnect, whole calls, paths re-checked",
+    )
+    b.add_argument(
+        "--pairs",
+        type=_positive,
+        default=30,
+        help="with --vs: random start/goal pairs for a scene without queries",
+    )
+    b.add_argument(
+        "--recheck-mm", type=_positive_float, default=1.0, help="with --vs: re-check spacing [mm]"
+    )
     b.add_argument("--time", type=_positive_float, default=1.0, help="time limit per run [s]")
     b.add_argument(
         "--out", default="out/bench/plan", help="folder for logs/, plan.db, summary.json"
