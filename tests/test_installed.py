@@ -78,6 +78,8 @@ COMMANDS = [
     ["cspace", "--scene", "point.yaml", "--resolution", "5"],
     ["plan", "--scene", "examples/scenes/point.yaml", "--query", "q1", "--planner", "astar"],
     ["plan-pose", "--scene", "irb120_pick", "--query", "pick", "--planner", "RRTConnect"],
+    ["plan", "--scene", "examples/scenes/families/irb120/box_00.yaml", "--query", "box_00"],
+    ["families", "--robot", "irb120", "--family", "box", "--n", "1", "--out", "families"],
     ["view", "--scene", "irb120_pick.yaml", "--query", "pick", "--html", "pick.html"],
     ["bench", "fk", "--n", "10", "--quiet"],
     ["bench", "ik", "--n", "2", "--solver", "opw", "--quiet"],

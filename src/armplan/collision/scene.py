@@ -412,7 +412,8 @@ def shipped_scenes() -> tuple[str, ...]:
 
 def resolve_scene(path: str | Path) -> Path:
     """``path`` if it exists; else, for a bare name (``irb120_pick``, ``point.yaml``) or the
-    README's ``examples/scenes/NAME`` outside a checkout, the shipped scene of that name;
+    README's ``examples/scenes/...`` outside a checkout (``examples/scenes/families/panda``
+    too), the shipped scene or folder of that name;
     else ``path`` as given (reading it then fails naming it). A missing file in any other
     folder is never replaced by a shipped one."""
     p = Path(path).expanduser()
@@ -421,6 +422,8 @@ def resolve_scene(path: str | Path) -> Path:
         return p
     if p == Path("examples/scenes"):
         return folder
+    if p.is_relative_to("examples/scenes") and (folder / p.relative_to("examples/scenes")).exists():
+        return folder / p.relative_to("examples/scenes")  # a family's folder or problem
     if p.parent not in (Path(), Path("examples/scenes")):
         return p
     for name in (p.name, *(p.name + suffix for suffix in SUFFIXES)):
