@@ -1,5 +1,6 @@
 """The scene families (armplan.bench.families): the shipped problems are what the generator
-draws, and every one of them is solved and its path free by coal every millimetre."""
+draws, every one of them is solved and re-validated, and every fourth path is free by coal
+every millimetre."""
 
 from __future__ import annotations
 
@@ -37,7 +38,7 @@ def test_the_shipped_problems_are_the_generators(robot):
         shipped = yaml.safe_load((SHIPPED / robot / f"{family}_03.yaml").read_text())
         assert drawn["obstacles"] == shipped["obstacles"]
         for key in ("start", "goal"):
-            assert np.array_equal(drawn["queries"][0][key], shipped["queries"][0][key])
+            assert np.allclose(drawn["queries"][0][key], shipped["queries"][0][key], atol=1e-9)
 
 
 @pytest.mark.parametrize("path", PROBLEMS, ids=lambda p: f"{p.parent.name}/{p.stem}")

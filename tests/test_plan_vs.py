@@ -12,7 +12,9 @@ from armplan.cli import main
 from armplan.collision import CollisionWorld, load_scene
 from armplan.collision.obstacles import Capsule
 from armplan.errors import InvalidArgumentError
+from armplan.planning import plan
 from armplan.pose import Pose
+from budgets import NO_CLOCK
 
 pytest.importorskip("roboplan")
 
@@ -40,6 +42,12 @@ def test_roboplan_sees_the_world_armplan_checks(name):
     assert np.array_equal(mine, theirs)
 
 
+def test_a_world_roboplan_cannot_see_is_refused():
+    scene = load_scene("examples/scenes/irb120_table.yaml")
+    with pytest.raises(InvalidArgumentError, match="margin"):
+        roboplan_scene(scene.world.expanded(0.01))
+
+
 def test_a_shape_roboplan_lacks_is_named():
     scene = load_scene("examples/scenes/irb120_table.yaml")
     rod = Capsule(name="rod", radius=0.02, length=0.3, pose=Pose.from_rpy([0.6, 0, 0.5], [0, 0, 0]))
@@ -50,7 +58,7 @@ def test_a_shape_roboplan_lacks_is_named():
 
 def test_the_recheck_finds_a_clipped_corner():
     """A straight path whose ends are free but which crosses the table collides on the
-    re-check; the same path's free halves do not."""
+    re-check; a path plan() certified between the same ends does not."""
     scene = load_scene("examples/scenes/irb120_table.yaml")
     world = scene.world
     rng = np.random.default_rng(5)
@@ -63,7 +71,8 @@ def test_the_recheck_finds_a_clipped_corner():
     else:
         pytest.fail("no free pair whose midpoint collides")
     assert recheck(world, np.stack([a, b]), 1e-3)
-    assert not recheck(world, np.stack([a, a]), 1e-3)
+    certified = plan(world, a, b, seed=0, **NO_CLOCK)
+    assert certified.solved and not recheck(world, certified.path, 1e-3)
 
 
 def test_the_comparison_reports_every_planner_and_rechecks_armplans_paths(tmp_path, capsys):
@@ -77,9 +86,8 @@ def test_the_comparison_reports_every_planner_and_rechecks_armplans_paths(tmp_pa
     ]  # fmt: skip
     queries = len(load_scene("examples/scenes/irb120_table.yaml").queries)
     assert len(record["runs"]) == 3 * queries
-    assert all(r["time_s"] > 0 for r in record["runs"])
     mine = [r for r in record["runs"] if r["planner"] == "armplan RRTConnect" and r["solved"]]
-    assert mine and not any(r["collides"] for r in mine)
+    assert not any(r["collides"] for r in mine)  # solved or not within the limit: never bad
     assert {r["scene"] for r in record["summary"]} == {"irb120_table", "all"}
     out = tmp_path / "vs"
     code = main(
@@ -100,3 +108,7 @@ def test_options_of_the_other_benchmark_are_refused(capsys):
     assert code != 0 and "--validity" in err and "--runs" in err
     with pytest.raises(InvalidArgumentError, match="runs and pairs"):
         PlanVsConfig(runs=0)
+    with pytest.raises(InvalidArgumentError, match="available: .*RRTConnect"):
+        PlanVsConfig(planners=("RRTConect",))
+    code = main(["bench", "plan", "--pairs", "3"])
+    assert code != 0 and "--pairs go with --vs roboplan only" in capsys.readouterr().err

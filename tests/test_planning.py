@@ -590,19 +590,54 @@ def test_plan_reuses_one_context_per_world_and_releases_it_with_the_world():
     call on a world (its joint space made once), the same path as a context's own query with
     the same seed and budget, and the context goes when the world does."""
     import gc
+    import importlib
     import weakref
 
     from armplan.planning import PlanningContext
 
     scene = load_scene("examples/scenes/irb120_table.yaml")
     world, query = scene.world, scene.queries[0]
-    context = PlanningContext.of(world)
-    assert PlanningContext.of(world) is context
-    first = plan(world, query.start, query.goal, seed=3, **NO_CLOCK)
-    assert PlanningContext.of(world) is context and context.space is PlanningContext.of(world).space
+    made = []
+
+    class Counted(JointSpace):
+        def __init__(self, robot):
+            made.append(robot)
+            super().__init__(robot)
+
+    with pytest.MonkeyPatch.context() as patch:
+        # the module, not the function plan() its package exports under the same name
+        patch.setattr(importlib.import_module("armplan.planning.plan"), "JointSpace", Counted)
+        context = PlanningContext.of(world)
+        first = plan(world, query.start, query.goal, seed=3, **NO_CLOCK)
+        plan(world, query.goal, query.start, seed=4, **NO_CLOCK)
+    assert PlanningContext.of(world) is context and len(made) == 1
     again = PlanningContext(world).plan(query.start, query.goal, seed=3, **NO_CLOCK)
     assert first.solved and np.array_equal(first.path, again.path)
     gone = weakref.ref(context)
     del scene, world, context, first, again
     gc.collect()
     assert gone() is None
+
+
+def test_free_status_near_obstacles_is_a_lower_bound_of_coals_distance():
+    """Where the sphere kernel cannot tell a state clear (its bound <= 0), free_status decides
+    by coal's collision check and the hull distances certified motions use: a free state near
+    the Panda's obstacles is "free" with a lower bound of coal's mesh distance (or, within
+    contact by the hulls, "too_close" naming the nearest pair); a colliding one names its pair."""
+    from armplan.planning import CONTACT_M, free_status
+
+    scene = load_scene("examples/scenes/panda_pyroboplan.yaml")
+    world = scene.world
+    Q = scene.robot.random_configurations(400, np.random.default_rng(2))
+    colliding = world.exact_in_collision_batch(Q)
+    near = Q[(world.clearance_bound(Q) <= 0) & ~colliding]
+    assert len(near) >= 10
+    for q in near[:30]:
+        status, pair, low = free_status(world, q)
+        exact = world.distance(q).distance
+        if status == "free":
+            assert pair is None and CONTACT_M < low <= exact + 1e-9
+        else:
+            assert status == "too_close" and pair is not None
+    status, pair, _ = free_status(world, Q[colliding][0])
+    assert status == "collision" and pair is not None

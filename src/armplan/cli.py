@@ -317,6 +317,10 @@ def _bench(args: argparse.Namespace) -> int:
     if args.bench == "plan":
         from .bench.plan import PlanBenchConfig, format_plan_report, run_plan_benchmark
 
+        vs_only = [f for f, v in (("--pairs", args.pairs), ("--recheck-mm", args.recheck_mm)) if v]
+        if vs_only:
+            raise InvalidArgumentError(f"{', '.join(vs_only)} go with --vs roboplan only")
+
         record = run_plan_benchmark(
             PlanBenchConfig(
                 suite=args.suite or "examples/scenes",
@@ -433,10 +437,10 @@ def _bench_plan_vs(args: argparse.Namespace) -> int:
         suite=(args.suite,) if args.suite else VS_SUITE,
         planners=_names(args.planners or "RRTConnect"),
         runs=args.runs,
-        pairs=args.pairs,
+        pairs=args.pairs or 30,
         time_limit=args.time,
         seed=args.seed,
-        recheck_mm=args.recheck_mm,
+        recheck_mm=args.recheck_mm or 1.0,
     )
     record = run_plan_vs_roboplan(config, progress=not args.quiet)
     from .bench import report
@@ -826,15 +830,16 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument(
         "--pairs",
         type=_positive,
-        default=30,
-        help="with --vs: random start/goal pairs for a scene without queries",
+        help="with --vs: random start/goal pairs for a scene without queries (default 30)",
     )
     b.add_argument(
-        "--recheck-mm", type=_positive_float, default=1.0, help="with --vs: re-check spacing [mm]"
+        "--recheck-mm", type=_positive_float, help="with --vs: re-check spacing [mm] (default 1)"
     )
     b.add_argument("--time", type=_positive_float, default=1.0, help="time limit per run [s]")
     b.add_argument(
-        "--out", default="out/bench/plan", help="folder for logs/, plan.db, summary.json"
+        "--out",
+        default="out/bench/plan",
+        help="folder for logs/, plan.db, summary.json (with --vs: vs_roboplan.json)",
     )
     b.add_argument("--seed", type=_seed, default=0)
     b.add_argument("--no-simplify", action="store_true", help="do not simplify the paths")

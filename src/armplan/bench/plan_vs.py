@@ -45,8 +45,8 @@ from ..collision import CollisionWorld, Scene, load_scene
 from ..collision.scene import resolve_scene
 from ..collision.world import OBSTACLE_PREFIX
 from ..errors import InvalidArgumentError, MissingDependencyError
-from ..planning import JointSpace, plan
-from ..planning.plan import check_seed
+from ..planning import JointSpace, available_planners, plan
+from ..planning.plan import MAX_TIME_S, check_seed
 from ..robot.sweep import sweep_radii
 from .report import Progress, format_table, percentile, run_metadata
 
@@ -96,8 +96,17 @@ class PlanVsConfig:
         if not (math.isfinite(self.recheck_mm) and self.recheck_mm > 0):
             raise InvalidArgumentError(f"recheck_mm must be > 0, got {self.recheck_mm}")
         check_seed(self.seed)
-        if not self.planners:
-            raise InvalidArgumentError("planners must name at least one of armplan's planners")
+        known = available_planners()
+        unknown = [p for p in self.planners if p not in known]
+        if not self.planners or unknown:
+            raise InvalidArgumentError(
+                f"planners must name armplan's planners, got {list(self.planners)}; "
+                f"available: {', '.join(known)}"
+            )
+        if self.time_limit > MAX_TIME_S:
+            raise InvalidArgumentError(
+                f"time_limit must be in (0, {MAX_TIME_S:g}] s, got {self.time_limit}"
+            )
 
 
 def _roboplan() -> tuple[Any, Any]:
@@ -123,6 +132,15 @@ def roboplan_scene(world: CollisionWorld) -> tuple[Any, list[str], NDArray[np.fl
 
     core, _ = _roboplan()
     robot = world.robot
+    settings = {"margin": world.margin, "inflation": world.inflation}
+    if world.link_radius is not None:
+        settings["link_radius"] = world.link_radius
+    kept = {k: v for k, v in settings.items() if v}
+    if kept:  # roboplan's coal checks the solids as they are
+        raise InvalidArgumentError(
+            f"roboplan checks the robot's solids as they are; this world sets {kept}: compare "
+            "on a world without margin, inflation or link_radius"
+        )
     if robot.urdf_path is None:
         raise InvalidArgumentError(f"robot {robot.name!r} has no URDF file for roboplan")
     dirs = [str(d) for d in robot.package_dirs]

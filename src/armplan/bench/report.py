@@ -38,6 +38,8 @@ _PACKAGES = (
     "meshcat",
     "example-robot-data",
     "toppra",
+    "numba",
+    "roboplan",
 )
 
 

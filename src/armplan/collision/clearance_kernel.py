@@ -431,12 +431,13 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, step
     most ``rates[p]`` [m] per unit s): ``until[p]`` (npairs,) holds the s up to which each
     pair is certified, by the kernel or by an exact distance before (the caller's), and is
     updated in place. Each step goes to the smallest ``until``; only the pairs whose
-    certificate ends within the step are bounded again at the new s, nearest first, the
-    coarse bound before the fine one, so a pair far from everything costs nothing for many
-    steps. Stops at 1 (FREE), on a witness (COLLIDING), or after a step of at most ``floor``
-    or ``budget`` steps (UNDECIDED, at the s that step reached); returns (verdict, s, steps)
-    and each pair's certified step from the s before the last step into ``step_out``: the
-    pairs at ``floor`` or under need an exact distance at s."""
+    certificate ends within the step are bounded again at the new s, the one whose
+    certificate ends first first, the coarse bound before the fine one, so a pair far from
+    everything costs nothing for many steps. Stops at 1 (FREE), on a witness (COLLIDING),
+    or after a step of at most ``floor`` or ``budget`` steps (UNDECIDED, at the s that step
+    reached); returns (verdict, s, steps) and, when UNDECIDED, each pair's certified step
+    from the s before the last step into ``step_out`` (untouched otherwise): the pairs at
+    ``floor`` or under need an exact distance at s."""
     parent, jR, jt, kind, axis, column, mult, offset = tree
     gjoint, gbound, gradius, ball_start, ball_local, ball_radius = geom[:6]
     wit_start, wit_local, wit_radius = geom[6:]
@@ -460,7 +461,7 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, step
         # step (a renewed one still on top is the step: ahead == step then)
         while npairs:
             p = heap[0]
-            ahead = until[p] - t  # > 0: certified at t already, by the kernel or exactly
+            ahead = until[p] - t  # > 0: certified at t already (0: the pair set the last step)
             if ahead >= step:
                 break
             coarse = _pair_coarse(

@@ -70,9 +70,10 @@ _BATCH_THREADS = [min(2, os.cpu_count() or 1)]
 
 def set_batch_threads(threads: int) -> None:
     """Threads each batched collision call of a :class:`MotionChecker` made from now on uses
-    (default: 2, or 1 on a one-core machine; 2 threads beat 1 even on a batch of 8 states:
-    37 against 60 µs on the IRB 120). Processes that share the cores lower it, or their
-    OpenMP threads fight over the cores."""
+    (default: 2, or 1 on a one-core machine). The sphere kernel checks batches of fewer than
+    :data:`~armplan.collision.clearance.SERIAL_ROWS` rows (a motion's probes) on the calling
+    thread whatever this says: its parallel region costs ~80 µs to start. Processes that
+    share the cores lower it, or their OpenMP threads fight over the cores."""
     if threads < 1:
         from ..errors import InvalidArgumentError
 

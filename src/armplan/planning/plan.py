@@ -28,6 +28,7 @@ from ompl import util as ou
 
 from .._checks import frozen
 from ..collision import CollisionWorld
+from ..collision.clearance_kernel import TOLERANCE
 from ..errors import InvalidArgumentError, PlanningError
 from .checks import CONTACT_M, CheckCounts, Checker, MotionChecker, revalidate
 from .grid import conservative_grid
@@ -124,32 +125,28 @@ def free_status(
     world: CollisionWorld, q: NDArray[np.float64]
 ) -> tuple[str, tuple[str, str] | None, float]:
     """Whether ``q`` can be planned from or to: ``"free"``, ``"collision"``, or
-    ``"too_close"`` (within :data:`~armplan.planning.checks.CONTACT_M` of contact: no
-    certified motion leaves or reaches it); the closest pair and its signed distance [m] where
-    coal measured it, else None and a lower bound of the smallest distance minus margin (NaN
-    when the world has no pairs).
+    ``"too_close"`` (within :data:`~armplan.planning.checks.CONTACT_M` of contact by the
+    distances certified motions use: no certified motion leaves or reaches it); the closest
+    pair and its signed distance [m] where coal measured it, else None and a lower bound of
+    the smallest distance minus margin (NaN when the world has no pairs).
 
     Cheapest first: the sphere kernel's bound; where it cannot tell the state clear, coal's
-    collision check and every pair's distance with meshes as their convex hulls (a lower
-    bound, ~4 µs a pair); coal's all-pair mesh distance (15 ms on the Panda) only for a state
-    in collision or within the contact distance by the hulls."""
+    collision check, then every pair's distance with meshes as their convex hulls (what
+    :class:`~armplan.planning.checks.MotionChecker` measures near contact); coal's all-pair
+    mesh distance only to name the pair of a state in collision or too close."""
     if not world.geometry.collisionPairs:
         return "free", None, float("nan")
     bound = float(world.clearance_bound(q, threads=1))
     if bound > CONTACT_M:  # free and clear: no coal distance (milliseconds with meshes)
         return "free", None, bound
-    if not world.in_collision(q):
+    colliding = world.in_collision(q)
+    if not colliding:
         pairs = range(len(world.geometry.collisionPairs))
-        gaps = world.pair_distance_bounds(q, pairs) - np.asarray(world.pair_margins)
+        gaps = world.pair_distance_bounds(q, pairs) - np.asarray(world.pair_margins) - TOLERANCE
         if float(gaps.min()) > CONTACT_M:
             return "free", None, float(gaps.min())
     nearest = world.distance(q)
-    pair, distance = nearest.pair, nearest.distance
-    if world.in_collision(q):
-        return "collision", pair, distance
-    if distance - world.margin <= CONTACT_M:
-        return "too_close", pair, distance
-    return "free", pair, distance
+    return ("collision" if colliding else "too_close"), nearest.pair, nearest.distance
 
 
 def require_free(world: CollisionWorld, q: ArrayLike, name: str) -> NDArray[np.float64]:
@@ -165,7 +162,8 @@ def require_free(world: CollisionWorld, q: ArrayLike, name: str) -> NDArray[np.f
         raise PlanningError(
             f"{name} is {1e3 * distance:.3g} mm from a collision ({pair[0]} against "
             f"{pair[1]}): in contact, so no certified motion can leave or reach it (at least "
-            f"{1e3 * CONTACT_M:.3g} mm is needed); move it"
+            f"{1e3 * CONTACT_M:.3g} mm is needed, with meshes measured as their convex hulls); "
+            "move it"
         )
     return arr
 
@@ -215,8 +213,9 @@ class PlanningContext:
     def __init__(self, world: CollisionWorld) -> None:
         self.world = world
         self.space = JointSpace(world.robot)
-        if world.geometry.collisionPairs:
-            world.clearance  # noqa: B018 (the kernel's arrays, built once per world)
+        if world.geometry.collisionPairs:  # the kernel's arrays built, its code loaded
+            robot = world.robot
+            world.clearance.verdicts(np.clip(np.zeros((1, robot.dof)), robot.lower, robot.upper))
 
     @classmethod
     def of(cls, world: CollisionWorld) -> PlanningContext:
