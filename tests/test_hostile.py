@@ -252,7 +252,15 @@ def test_ctrl_c_while_the_command_starts_is_quiet():
         stderr=subprocess.PIPE,
         text=True,
     )
-    time.sleep(0.1)  # inside the imports: they take ~0.6 s here
+    # inside the imports, after the entry point's handler: numpy's core is mapped (the
+    # package itself imports no numpy). A fixed sleep landed before the handler on a slow start.
+    maps = Path(f"/proc/{proc.pid}/maps")
+    if not maps.exists():
+        proc.kill()
+        pytest.skip("no /proc to see the imports progress")
+    deadline = time.monotonic() + 120
+    while "_multiarray_umath" not in maps.read_text() and time.monotonic() < deadline:
+        time.sleep(0.002)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130 and "Traceback" not in err, err
