@@ -134,13 +134,24 @@ class Checker(abc.ABC):
                 break
         return free
 
+    # a budget that ends planning from the callbacks: (configurations, the solve's condition)
+    stop_when: tuple[int, ob.PlannerTerminationCondition] | None = None
+
     def validity_function(self) -> Callable[[ob.State], bool]:
         space = self.space
 
         def valid(state: ob.State) -> bool:
-            return self.state_free(space.to_array(state))
+            free = self.state_free(space.to_array(state))
+            self.check_budget()
+            return free
 
         return valid
+
+    def check_budget(self) -> None:
+        """End the solve (its condition's ``terminate()``, a flag in C++) once ``stop_when``'s
+        budget of configurations is spent."""
+        if self.stop_when is not None and self.counts.configurations >= self.stop_when[0]:
+            self.stop_when[1].terminate()
 
     def motion_validator(self, si: ob.SpaceInformation) -> ob.MotionValidator:
         return _MotionValidator(si, self)
@@ -291,7 +302,9 @@ class _MotionValidator(ob.MotionValidator):
 
     def checkMotion(self, s1: ob.State, s2: ob.State) -> bool:
         space = self._checker.space
-        return self._checker.motion_free(space.to_array(s1), space.to_array(s2))
+        free = self._checker.motion_free(space.to_array(s1), space.to_array(s2))
+        self._checker.check_budget()
+        return free
 
 
 @dataclass

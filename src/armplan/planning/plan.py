@@ -114,6 +114,11 @@ class PlanResult:
         return self.status == "solved"
 
 
+# OMPL planners that evaluate the termination condition in a thread of their own (PRM's
+# solution thread): a budget reaches them through the validity callbacks, not a Python
+# condition (ompl 2.0.1's solve() keeps the GIL while it joins that thread)
+THREADED_PTC = ("PRM", "PRMstar", "LazyPRM", "LazyPRMstar", "SPARS", "SPARStwo")
+
 # coal calls a motion may make during simplification (planning's: checks.MAX_EXACT): a
 # shortcut that grazes an obstacle is refused sooner, and the simplification of the IRB 120
 # pick path took 1.2 s at 20 against 3.5 s at 200
@@ -377,7 +382,12 @@ def _plan_once(
     setup.setPlanner(chosen)
     t0 = time.perf_counter()
     stop = ob.timedPlannerTerminationCondition(float(time_limit))
-    if max_checks is not None:
+    if max_checks is not None and planner in THREADED_PTC:
+        # the condition is read from a second thread while solve() holds the GIL in join():
+        # a Python condition there deadlocked (seen once in four runs); the callbacks, on the
+        # solving thread, end the solve instead
+        checker.stop_when = (max_checks, stop)
+    elif max_checks is not None:
         counts = checker.counts
         budget = ob.PlannerTerminationCondition(lambda: counts.configurations >= max_checks)
         stop = ob.plannerOrTerminationCondition(stop, budget)
