@@ -345,7 +345,7 @@ def _summary(rows: list[dict[str, Any]], labels: list[str]) -> list[dict[str, An
     """Per scene and over all: per planner, runs, solved, median and p95 whole-call time,
     paths colliding on the re-check, median length; the ratio of armplan's first planner's
     median time to each other's."""
-    out = []
+    out: list[dict[str, Any]] = []
     groups = [*sorted({r["scene"] for r in rows}), "all"]
     for group in groups:
         mine = [r for r in rows if group in ("all", r["scene"])]
