@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numba
 import numpy as np
 import pytest
 
@@ -131,3 +132,39 @@ def test_a_start_a_tenth_of_a_millimetre_from_contact_can_be_left():
     toward = q.copy()
     toward[1] = 0.3
     assert not checker.motion_free(q, toward)
+
+
+@numba.njit
+def _convex_bounds(q, tree, geom, pairs, convex):
+    """Every pair's convex bound at ``q`` (the kernel's internals, as the march asks them)."""
+    parent, jR, jt, kind, axis, column, mult, offset = tree
+    first, second, self_pair, margin = pairs
+    oR, op = np.empty((len(parent), 3, 3)), np.empty((len(parent), 3))
+    kernel._forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op)
+    out = np.empty(len(first))
+    for p in range(len(first)):
+        out[p] = kernel._pair_convex(p, first, second, self_pair, margin, geom[0], convex, oR, op)
+    return out
+
+
+@pytest.mark.parametrize(
+    "name", ["panda_pyroboplan.yaml", "irb120_opening.yaml", "five_obstacles.yaml", "map_gap.yaml"]
+)
+def test_the_convex_bound_is_coals_hull_distance_from_below(name):
+    """The kernel's convex bound of every pair (GJK's separating-axis bound between convex
+    supersets) never exceeds coal's distance with meshes as their hulls, and equals it where
+    the pair is apart (coal's GJK decides to ~1e-9 m)."""
+    world = load_scene(SCENES / name).world
+    c = world.clearance
+    margins = np.asarray(world.pair_margins)
+    pairs = range(len(margins))
+    apart = 0
+    for q in world.robot.random_configurations(200, np.random.default_rng(11)):
+        mine = _convex_bounds(q, c.tree, c.geom, c.pairs, c.convex)
+        coal_hulls = world.pair_distance_bounds(q, pairs) - margins
+        assert (mine > -1e299).all()  # every shipped shape has a convex superset
+        assert (mine <= coal_hulls + 1e-9).all()
+        far = coal_hulls > 1e-3
+        apart += int(far.sum())
+        np.testing.assert_allclose(mine[far], coal_hulls[far], rtol=2e-2, atol=1e-9)
+    assert apart > 100

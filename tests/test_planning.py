@@ -620,24 +620,24 @@ def test_plan_reuses_one_context_per_world_and_releases_it_with_the_world():
 
 
 def test_free_status_near_obstacles_is_a_lower_bound_of_coals_distance():
-    """Where the sphere kernel cannot tell a state clear (its bound <= 0), free_status decides
-    by coal's collision check and the hull distances certified motions use: a free state near
-    the Panda's obstacles is "free" with a lower bound of coal's mesh distance (or, within
-    contact by the hulls, "too_close" naming the nearest pair); a colliding one names its pair."""
+    """Near the Panda's obstacles (coal's mesh distance under 5 cm) free_status says "free"
+    with the kernel's bound, which is a lower bound of coal's mesh distance and as tight as
+    coal's hull distance (the kernel's convex bound); a colliding state names its pair."""
     from armplan.planning import CONTACT_M, free_status
 
     scene = load_scene("examples/scenes/panda_pyroboplan.yaml")
     world = scene.world
     Q = scene.robot.random_configurations(400, np.random.default_rng(2))
     colliding = world.exact_in_collision_batch(Q)
-    near = Q[(world.clearance_bound(Q) <= 0) & ~colliding]
+    margins = np.asarray(world.pair_margins)
+    pairs = range(len(margins))
+    near = [q for q in Q[~colliding][:150] if world.distance(q).distance < 0.05]
     assert len(near) >= 10
-    for q in near[:30]:
+    for q in near:
         status, pair, low = free_status(world, q)
         exact = world.distance(q).distance
-        if status == "free":
-            assert pair is None and CONTACT_M < low <= exact + 1e-9
-        else:
-            assert status == "too_close" and pair is not None
+        hull = float((world.pair_distance_bounds(q, pairs) - margins).min())
+        assert status == "free" and pair is None
+        assert CONTACT_M < low <= exact + 1e-9 and low >= hull - 1e-6
     status, pair, _ = free_status(world, Q[colliding][0])
     assert status == "collision" and pair is not None

@@ -136,6 +136,26 @@ class Clearance:
             np.array(params, dtype=float),
         )
 
+        described = [_convex(objects[gid].geometry) for gid in moving]
+        for gid in fixed:
+            k, R, t, dim, radius, pts = _convex(objects[gid].geometry)
+            M = objects[gid].placement  # the anchor's placement is the world's
+            described.append(
+                (
+                    k,
+                    np.asarray(M.rotation, dtype=float),
+                    np.asarray(M.translation, dtype=float),
+                    dim,
+                    radius,
+                    pts,
+                )
+            )
+        self.convex = _convex_arrays(
+            [(k, *_placed_in(objects[gid].placement, R, t), dim, radius, pts)
+             for gid, (k, R, t, dim, radius, pts) in zip(moving, described, strict=False)]
+            + described[len(moving):]
+        )  # fmt: skip
+
         first, second, self_pair = [], [], []
         for p in geom.collisionPairs:
             a, b = p.first, p.second
@@ -191,8 +211,12 @@ class Clearance:
         if len(self.pairs[0]) == 0:
             return np.full(len(Q), kernel.FREE, dtype=np.int8)
         if threads <= 1 or len(Q) < SERIAL_ROWS:
-            return kernel.verdicts_serial(Q, self.tree, self.geom, self.anchors, self.pairs)
-        return kernel.verdicts(Q, self.tree, self.geom, self.anchors, self.pairs, threads)
+            return kernel.verdicts_serial(
+                Q, self.tree, self.geom, self.anchors, self.pairs, self.convex
+            )
+        return kernel.verdicts(
+            Q, self.tree, self.geom, self.anchors, self.pairs, self.convex, threads
+        )
 
     def bounds(
         self, Q: NDArray[np.float64], threads: int = 1
@@ -203,8 +227,69 @@ class Clearance:
         if len(self.pairs[0]) == 0:
             return np.full(len(Q), np.inf), np.zeros(len(Q), dtype=bool)
         if threads <= 1 or len(Q) < SERIAL_ROWS:
-            return kernel.bounds_serial(Q, self.tree, self.geom, self.anchors, self.pairs)
-        return kernel.bounds(Q, self.tree, self.geom, self.anchors, self.pairs, threads)
+            return kernel.bounds_serial(
+                Q, self.tree, self.geom, self.anchors, self.pairs, self.convex
+            )
+        return kernel.bounds(
+            Q, self.tree, self.geom, self.anchors, self.pairs, self.convex, threads
+        )
+
+
+def _convex(
+    shape: coal.CollisionGeometry,
+) -> tuple[int, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float,
+           NDArray[np.float64]]:  # fmt: skip
+    """The kernel's convex superset of ``shape`` in its own frame: (kind, rotation,
+    translation, dims, radius, points). Spheres and capsules are points grown by their radius,
+    boxes and cylinders exact, a convex polytope its vertices, a mesh the convex hull of its
+    vertices (coal's, as the world's hull distances use); anything else has none
+    (``CX_NONE``). Every kind is grown by coal's swept-sphere radius."""
+    eye, zero, no_points = np.eye(3), np.zeros(3), np.zeros((0, 3))
+    swept = swept_radius(shape)
+    if isinstance(shape, coal.Sphere):
+        return kernel.CX_POINTS, eye, zero, zero, shape.radius + swept, np.zeros((1, 3))
+    if isinstance(shape, coal.Capsule):
+        ends = np.array([[0.0, 0.0, -shape.halfLength], [0.0, 0.0, shape.halfLength]])
+        return kernel.CX_POINTS, eye, zero, zero, shape.radius + swept, ends
+    if isinstance(shape, coal.Box):
+        return kernel.CX_BOX, eye, zero, np.asarray(shape.halfSide, dtype=float), swept, no_points
+    if isinstance(shape, coal.Cylinder):
+        dims = np.array([shape.radius, shape.halfLength, 0.0])
+        return kernel.CX_CYLINDER, eye, zero, dims, swept, no_points
+    if isinstance(shape, coal.ConvexBase):
+        points = np.asarray(shape.points(), dtype=float).reshape(-1, 3)
+        return kernel.CX_POINTS, eye, zero, zero, swept, points
+    if isinstance(shape, coal.BVHModelBase):
+        mesh = shape.clone()
+        mesh.buildConvexRepresentation(False)
+        points = np.asarray(mesh.convex.points(), dtype=float).reshape(-1, 3)
+        return kernel.CX_POINTS, eye, zero, zero, 0.0, points
+    return kernel.CX_NONE, eye, zero, zero, 0.0, no_points
+
+
+def _placed_in(
+    M: Any, R: NDArray[np.float64], t: NDArray[np.float64]
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """A frame (R, t) in a geometry's own frame, expressed in its joint's frame (the
+    geometry's placement ``M``, pin.SE3)."""
+    MR, Mt = np.asarray(M.rotation, dtype=float), np.asarray(M.translation, dtype=float)
+    return MR @ R, MR @ t + Mt
+
+
+def _convex_arrays(items: list[tuple[Any, ...]]) -> tuple[NDArray[Any], ...]:
+    """The kernel's convex descriptors (kind, R, t, dims, radius, points) as arrays: kinds
+    (N,), rotations (N, 3, 3), translations (N, 3), dims (N, 3), radii (N,), the start of
+    each one's points (N + 1,) and the points (P, 3)."""
+    starts = np.cumsum([0, *(len(it[5]) for it in items)]).astype(np.int64)
+    return (
+        np.array([it[0] for it in items], dtype=np.int64),
+        np.ascontiguousarray(np.array([it[1] for it in items], dtype=float).reshape(-1, 3, 3)),
+        np.ascontiguousarray(np.array([it[2] for it in items], dtype=float).reshape(-1, 3)),
+        np.ascontiguousarray(np.array([it[3] for it in items], dtype=float).reshape(-1, 3)),
+        np.array([it[4] for it in items], dtype=float),
+        starts,
+        _stack([np.asarray(it[5], dtype=float).reshape(-1, 3) for it in items]),
+    )
 
 
 def _stack(parts: list[NDArray[np.float64]]) -> NDArray[np.float64]:

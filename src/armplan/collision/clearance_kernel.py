@@ -10,8 +10,13 @@ The arrays it reads are built once per world by :class:`armplan.collision.cleara
    anchor, the anchor's own distance function; two moving geometries, ball against ball),
    and only where that coarse bound could matter, the fine bound over the geometry's outer
    balls (:mod:`armplan.collision.spheres`);
-3. per pair whose fine bound is not clear, its witnesses: one inside the obstacle proves a
-   collision coal also reports.
+3. per pair whose fine bound is not clear (or, along a motion, limits the step), the convex
+   bound: GJK's separating-axis bound between convex supersets of the two solids (a mesh by
+   its convex hull, boxes, cylinders, spheres and capsules exactly, a polytope by its
+   vertices), as tight as coal's distance with meshes as hulls (within 1e-9 m where the pair
+   is apart, tested) at 1-2 µs a pair against ~40 µs through coal from Python;
+4. per pair still not clear, its witnesses: one inside the obstacle proves a collision coal
+   also reports.
 
 Anchors are the geometries fixed to the world (obstacles, a base link): spheres, capsules,
 boxes and cylinders by their exact signed distance; convex polytopes by the largest of their
@@ -21,7 +26,12 @@ lower bound, never a proof).
 Verdicts of :func:`verdicts`: FREE only where every pair's bound exceeds its margin by
 :data:`TOLERANCE` (coal then reports no collision either), COLLIDING only on a witness, else
 UNDECIDED (coal decides). :func:`march` walks a motion in steps certified by the bound and
-the sweep rates (how fast each geometry can move along the motion).
+the sweep rates (how fast each geometry can move along the motion), and
+:func:`motion_start` is the part of a motion's certification the kernel does alone.
+
+Why GJK here and not coal's: the kernel cannot call coal, and a step the balls leave short
+was handed back to Python for coal's distance, ~115 µs a call with its Python around it: on
+the Panda scene 70 % of a query went there (6,172 coal calls in 60 queries; 256 after).
 """
 
 from __future__ import annotations
@@ -45,13 +55,18 @@ __all__ = [
     "UNDECIDED",
     "bounds",
     "bounds_serial",
+    "convex_bound",
     "march",
+    "motion_start",
     "verdicts",
     "verdicts_serial",
 ]
 
 SPHERE, CAPSULE, BOX, CYLINDER, POLYTOPE, BALLS = 0, 1, 2, 3, 4, 5
 FREE, COLLIDING, UNDECIDED = 0, 1, 2
+# [m] a pair this near contact by its convex bound is left to coal (which blocks the motion
+# there: armplan.planning.checks.CONTACT_M is this)
+CONTACT_M = 1e-6
 # [m] a pair is proven free only this much beyond its margin: coal's GJK decides to 1e-9 m
 # (armplan's GJK_TOLERANCE) and the kernel's forward kinematics differs from Pinocchio's by
 # ~1e-15 m, so a bound this far clear is clear for coal too
@@ -296,7 +311,7 @@ def _scratch(njoints, ngeom, nballs):
 
 
 @numba.njit(cache=True, nogil=True)
-def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs):
+def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs, convex):
     """:func:`verdicts` of rows ``lo:hi`` of ``Q`` into ``out``, on this thread."""
     parent, jR, jt, kind, axis, column, mult, offset = tree
     gjoint, gbound, gradius, ball_start, ball_local, ball_radius = geom[:6]
@@ -320,6 +335,10 @@ def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs):
             )  # fmt: skip
             if b > TOLERANCE:
                 continue
+            if _pair_convex(
+                p, first, second, self_pair, margin, gjoint, convex, oR, op
+            ) > TOLERANCE:  # fmt: skip
+                continue
             if _proven(
                 p, first, second, self_pair, margin, akind, astart, params,
                 gjoint, wit_start, wit_local, wit_radius, oR, op,
@@ -331,23 +350,23 @@ def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs):
 
 
 @numba.njit(cache=True, nogil=True)
-def verdicts_serial(Q, tree, geom, anchors, pairs):
+def verdicts_serial(Q, tree, geom, anchors, pairs, convex):
     """:func:`verdicts` on the calling thread: a few rows cost less than a parallel
     region's start (~80 µs)."""
     out = np.empty(len(Q), dtype=np.int8)
-    _verdict_rows(Q, 0, len(Q), out, tree, geom, anchors, pairs)
+    _verdict_rows(Q, 0, len(Q), out, tree, geom, anchors, pairs, convex)
     return out
 
 
 @numba.njit(cache=True, parallel=True)
-def verdicts(Q, tree, geom, anchors, pairs, chunks):
+def verdicts(Q, tree, geom, anchors, pairs, convex, chunks):
     """FREE, COLLIDING or UNDECIDED (N,) int8 for each row of ``Q`` (N, dof), in ``chunks``
     parallel pieces (see the module doc)."""
     n = len(Q)
     out = np.empty(n, dtype=np.int8)
     size = (n + chunks - 1) // chunks
     for c in prange(chunks):
-        _verdict_rows(Q, c * size, min(n, (c + 1) * size), out, tree, geom, anchors, pairs)
+        _verdict_rows(Q, c * size, min(n, (c + 1) * size), out, tree, geom, anchors, pairs, convex)
     return out
 
 
@@ -355,7 +374,7 @@ def verdicts(Q, tree, geom, anchors, pairs, chunks):
 # and refines each pair only down to the tolerance; one loop for both would test the mode in
 # the hottest loop of the kernel
 @numba.njit(cache=True, nogil=True)
-def _bound_rows(Q, lo, hi, low, proof, tree, geom, anchors, pairs):
+def _bound_rows(Q, lo, hi, low, proof, tree, geom, anchors, pairs, convex):
     """:func:`bounds` of rows ``lo:hi`` of ``Q`` into ``low`` and ``proof``, on this thread.
     Pairs are refined in the order of their coarse bounds, so one whose coarse bound exceeds
     the smallest bound found so far is never refined."""
@@ -380,6 +399,10 @@ def _bound_rows(Q, lo, hi, low, proof, tree, geom, anchors, pairs):
                 akind, astart, params, gjoint, gradius, ball_start, ball_local,
                 ball_radius, oR, op, G, W, done,
             )  # fmt: skip
+            if b < best:  # the pair may set the bound: its convex bound, as tight as coal's
+                b = max(b, _pair_convex(
+                    p, first, second, self_pair, margin, gjoint, convex, oR, op
+                ))  # fmt: skip
             best = min(best, b)
             if b <= TOLERANCE and not proof[i]:
                 proof[i] = _proven(
@@ -390,16 +413,16 @@ def _bound_rows(Q, lo, hi, low, proof, tree, geom, anchors, pairs):
 
 
 @numba.njit(cache=True, nogil=True)
-def bounds_serial(Q, tree, geom, anchors, pairs):
+def bounds_serial(Q, tree, geom, anchors, pairs, convex):
     """:func:`bounds` on the calling thread (see :func:`verdicts_serial`)."""
     low = np.empty(len(Q))
     proof = np.zeros(len(Q), dtype=np.bool_)
-    _bound_rows(Q, 0, len(Q), low, proof, tree, geom, anchors, pairs)
+    _bound_rows(Q, 0, len(Q), low, proof, tree, geom, anchors, pairs, convex)
     return low, proof
 
 
 @numba.njit(cache=True, parallel=True)
-def bounds(Q, tree, geom, anchors, pairs, chunks):
+def bounds(Q, tree, geom, anchors, pairs, convex, chunks):
     """For each row of ``Q`` (N, dof): the lower bound [m] of the smallest distance minus
     margin over the pairs (where positive), and whether a witness proves a collision."""
     n = len(Q)
@@ -407,7 +430,9 @@ def bounds(Q, tree, geom, anchors, pairs, chunks):
     proof = np.zeros(n, dtype=np.bool_)
     size = (n + chunks - 1) // chunks
     for c in prange(chunks):
-        _bound_rows(Q, c * size, min(n, (c + 1) * size), low, proof, tree, geom, anchors, pairs)
+        _bound_rows(
+            Q, c * size, min(n, (c + 1) * size), low, proof, tree, geom, anchors, pairs, convex
+        )
     return low, proof
 
 
@@ -425,7 +450,7 @@ def _pair_coarse(p, first, second, self_pair, margin, akind, astart, params, gra
 
 
 @numba.njit(cache=True, nogil=True)
-def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, step_out):
+def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, convex, step_out):
     """Walk the motion ``a + s·d`` from ``s = t`` to 1 in steps the bound certifies. At s,
     pair p's bound b certifies it free for ``Δs <= b / rates[p]`` (its geometries move at
     most ``rates[p]`` [m] per unit s): ``until[p]`` (npairs,) holds the s up to which each
@@ -447,6 +472,7 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, step
     q = np.empty(len(a))
     npairs = len(first)
     heap = np.arange(npairs)  # the pairs, a binary min-heap keyed by their certificate's end
+    sure = np.zeros(npairs, dtype=np.bool_)  # certified by the convex bound at their last bound
     for i in range(npairs // 2 - 1, -1, -1):
         _sift_down(heap, until, i, npairs)
     steps = 0
@@ -477,6 +503,13 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, step
                     akind, astart, params, gjoint, gradius, ball_start, ball_local,
                     ball_radius, oR, op, G, W, done,
                 )  # fmt: skip
+            sure[p] = False
+            if b < cap:  # the balls limit the step: the convex bound, as tight as coal
+                exact = _pair_convex(
+                    p, first, second, self_pair, margin, gjoint, convex, oR, op
+                )  # fmt: skip
+                b = max(b, exact)
+                sure[p] = exact > CONTACT_M  # as tight as coal's: no coal asked at the floor
             if b <= TOLERANCE and ahead <= 0.0 and _proven(
                 p, first, second, self_pair, margin, akind, astart, params,
                 gjoint, wit_start, wit_local, wit_radius, oR, op,
@@ -488,11 +521,308 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, step
         steps += 1
         if step >= need:
             return FREE, 1.0, steps
+        if step <= floor and not steps >= budget:
+            # small steps certified by convex bounds go on; a pair the balls alone
+            # bounded there (no convex superset) needs coal
+            for k in range(npairs):
+                if until[k] - t <= floor and not sure[k]:
+                    break
+            else:
+                t += step
+                continue
         if step <= floor or steps >= budget:
             for k in range(npairs):
                 step_out[k] = until[k] - t
             return UNDECIDED, t + step, steps
         t += step  # certified, by the bound or by an exact distance
+
+
+@numba.njit(cache=True, nogil=True)
+def motion_start(
+    a, d, radii, floor_m, quick, max_steps, probes, tree, geom, anchors, pairs, convex,
+    rates, until, step_out,
+):  # fmt: skip
+    """The part of certifying the motion ``a + s·d`` (s in [0, 1]) the kernel decides alone
+    (:meth:`armplan.planning.checks.MotionChecker.certify` goes on from here with coal):
+
+    1. ``rates`` (npairs,) ← ``|d| @ radii`` (how fast each pair's distance can change [m per
+       unit s]), ``until`` ← 0, and the floor: ``floor_m`` [m] of motion in s;
+    2. a :func:`march` of ``quick`` steps;
+    3. if that does not decide, the verdicts of ``a + probes[k]·d``: a COLLIDING one blocks
+       the motion, an UNDECIDED one needs coal (probed = 2, returned before going on);
+    4. all probes FREE (probed = 1), and no pair at the floor: the march goes on up to
+       ``max_steps`` steps in all.
+
+    Returns (verdict, s, steps, probed, floor): FREE, COLLIDING (a witness, or a probe), or
+    UNDECIDED at s, with ``step_out`` written as :func:`march` writes it."""
+    npairs = len(pairs[0])
+    top = 0.0
+    for p in range(npairs):
+        r = 0.0
+        for j in range(len(d)):
+            r += abs(d[j]) * radii[j, p]
+        rates[p] = r
+        until[p] = 0.0
+        top = max(top, r)
+    floor = floor_m / top if top > 0.0 else 1.0
+    verdict, t, steps = march(
+        a, d, 0.0, rates, until, floor, min(quick, max_steps), tree, geom, anchors, pairs,
+        convex, step_out,
+    )  # fmt: skip
+    if verdict != UNDECIDED:
+        return verdict, t, steps, 0, floor
+    Q = np.empty((len(probes), len(a)))
+    for k in range(len(probes)):
+        for j in range(len(a)):
+            Q[k, j] = a[j] + probes[k] * d[j]
+    seen = np.empty(len(probes), dtype=np.int8)
+    _verdict_rows(Q, 0, len(probes), seen, tree, geom, anchors, pairs, convex)
+    probed = 1
+    for k in range(len(probes)):
+        if seen[k] == COLLIDING:
+            return COLLIDING, t, steps, 1, floor
+        if seen[k] == UNDECIDED:
+            probed = 2
+    if probed == 2:
+        return UNDECIDED, t, steps, 2, floor
+    low = 1e300
+    for p in range(npairs):
+        low = min(low, step_out[p])
+    if low <= floor:  # a pair at the floor: coal measures it
+        return UNDECIDED, t, steps, 1, floor
+    verdict, t, more = march(
+        a,
+        d,
+        t,
+        rates,
+        until,
+        floor,
+        max_steps - steps,
+        tree,
+        geom,
+        anchors,
+        pairs,
+        convex,
+        step_out,
+    )
+    return verdict, t, steps + more, 1, floor
+
+
+# Convex bounds: where the balls cannot certify a step, the distance between convex supersets
+# of the two solids (a mesh by its convex hull, a cylinder, box, sphere or capsule exactly, a
+# polytope by its vertices), grown by their radii. Any direction u gives a rigorous lower
+# bound, min over x in A - B of x·u = -(h_A(-u) + h_B(u)) with h the support function (the
+# separating-axis bound): GJK only chooses u well, so its arithmetic can cost tightness,
+# never correctness. Kinds of a convex descriptor:
+CX_NONE, CX_POINTS, CX_BOX, CX_CYLINDER = -1, 0, 1, 2
+GJK_ITERATIONS = 48  # GJK iterations of one bound at most
+GJK_GAP = 1e-6  # relative gap between GJK's upper and lower bounds at which it stops
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _support(kind, R, t, dim, pts, lo, hi, ux, uy, uz):
+    """The point of convex set (kind, placement R, t, dims, points ``pts[lo:hi]``) farthest
+    along (ux, uy, uz), in world coordinates (its radius left out)."""
+    lx = R[0, 0] * ux + R[1, 0] * uy + R[2, 0] * uz  # Rᵀ u
+    ly = R[0, 1] * ux + R[1, 1] * uy + R[2, 1] * uz
+    lz = R[0, 2] * ux + R[1, 2] * uy + R[2, 2] * uz
+    if kind == CX_BOX:
+        px = dim[0] if lx >= 0.0 else -dim[0]
+        py = dim[1] if ly >= 0.0 else -dim[1]
+        pz = dim[2] if lz >= 0.0 else -dim[2]
+    elif kind == CX_CYLINDER:
+        rho = math.sqrt(lx * lx + ly * ly)
+        px = dim[0] * lx / rho if rho > 0.0 else 0.0
+        py = dim[0] * ly / rho if rho > 0.0 else 0.0
+        pz = dim[1] if lz >= 0.0 else -dim[1]
+    else:
+        best, at = -1e300, lo
+        for i in range(lo, hi):
+            s = pts[i, 0] * lx + pts[i, 1] * ly + pts[i, 2] * lz
+            if s > best:
+                best, at = s, i
+        px, py, pz = pts[at, 0], pts[at, 1], pts[at, 2]
+    return (
+        t[0] + R[0, 0] * px + R[0, 1] * py + R[0, 2] * pz,
+        t[1] + R[1, 0] * px + R[1, 1] * py + R[1, 2] * pz,
+        t[2] + R[2, 0] * px + R[2, 1] * py + R[2, 2] * pz,
+    )
+
+
+@numba.njit(cache=True, nogil=True)
+def _closest(S, n):
+    """The point of the simplex ``S[:n]`` (n <= 4 points, rows of a (4, 3) array) nearest the
+    origin; ``S`` is reduced in place to the vertices that carry it. Returns (x, y, z, n);
+    n = 0 when the origin lies in the tetrahedron."""
+    if n == 1:
+        return S[0, 0], S[0, 1], S[0, 2], 1
+    if n == 2:
+        return _segment(S)
+    if n == 3:
+        return _triangle(S, 0, 1, 2)
+    # a tetrahedron: the origin inside it, or the nearest of its faces
+    best, pick = 1e300, -1
+    bx = by = bz = 0.0
+    out = np.empty((4, 3))
+    for f in range(4):
+        if not _beyond(S, f):
+            continue
+        T = np.empty((4, 3))
+        k = 0
+        for i in range(4):
+            if i != f:
+                T[k] = S[i]
+                k += 1
+        x, y, z, m = _triangle(T, 0, 1, 2)
+        d = x * x + y * y + z * z
+        if d < best:
+            best, pick = d, m
+            out[:m] = T[:m]
+            bx, by, bz = x, y, z
+    if pick < 0:
+        return 0.0, 0.0, 0.0, 0
+    S[:pick] = out[:pick]
+    return bx, by, bz, pick
+
+
+@numba.njit(cache=True, nogil=True)
+def _beyond(S, f):
+    """Whether the origin lies beyond the face of tetrahedron ``S`` opposite vertex ``f``
+    (on the other side of it from ``f``)."""
+    i, j, k = (f + 1) % 4, (f + 2) % 4, (f + 3) % 4
+    ax, ay, az = S[i, 0], S[i, 1], S[i, 2]
+    bx, by, bz = S[j, 0] - ax, S[j, 1] - ay, S[j, 2] - az
+    cx, cy, cz = S[k, 0] - ax, S[k, 1] - ay, S[k, 2] - az
+    nx, ny, nz = by * cz - bz * cy, bz * cx - bx * cz, bx * cy - by * cx
+    side_f = nx * (S[f, 0] - ax) + ny * (S[f, 1] - ay) + nz * (S[f, 2] - az)
+    side_o = -(nx * ax + ny * ay + nz * az)
+    return side_f * side_o <= 0.0
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _segment(S):
+    ax, ay, az = S[0, 0], S[0, 1], S[0, 2]
+    dx, dy, dz = S[1, 0] - ax, S[1, 1] - ay, S[1, 2] - az
+    dd = dx * dx + dy * dy + dz * dz
+    lam = -(ax * dx + ay * dy + az * dz) / dd if dd > 0.0 else 0.0
+    if lam <= 0.0:
+        return ax, ay, az, 1
+    if lam >= 1.0:
+        S[0] = S[1]
+        return S[0, 0], S[0, 1], S[0, 2], 1
+    return ax + lam * dx, ay + lam * dy, az + lam * dz, 2
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _triangle(S, ia, ib, ic):
+    """Nearest point to the origin of triangle S[ia], S[ib], S[ic] (Ericson, Real-Time
+    Collision Detection, 5.1.5), S reduced to its carrying vertices."""
+    ax, ay, az = S[ia, 0], S[ia, 1], S[ia, 2]
+    bx, by, bz = S[ib, 0], S[ib, 1], S[ib, 2]
+    cx, cy, cz = S[ic, 0], S[ic, 1], S[ic, 2]
+    abx, aby, abz = bx - ax, by - ay, bz - az
+    acx, acy, acz = cx - ax, cy - ay, cz - az
+    d1 = -(abx * ax + aby * ay + abz * az)
+    d2 = -(acx * ax + acy * ay + acz * az)
+    if d1 <= 0.0 and d2 <= 0.0:
+        S[0, 0], S[0, 1], S[0, 2] = ax, ay, az
+        return ax, ay, az, 1
+    d3 = -(abx * bx + aby * by + abz * bz)
+    d4 = -(acx * bx + acy * by + acz * bz)
+    if d3 >= 0.0 and d4 <= d3:
+        S[0, 0], S[0, 1], S[0, 2] = bx, by, bz
+        return bx, by, bz, 1
+    vc = d1 * d4 - d3 * d2
+    if vc <= 0.0 and d1 >= 0.0 and d3 <= 0.0:
+        v = d1 / (d1 - d3)
+        S[0, 0], S[0, 1], S[0, 2] = ax, ay, az
+        S[1, 0], S[1, 1], S[1, 2] = bx, by, bz
+        return ax + v * abx, ay + v * aby, az + v * abz, 2
+    d5 = -(abx * cx + aby * cy + abz * cz)
+    d6 = -(acx * cx + acy * cy + acz * cz)
+    if d6 >= 0.0 and d5 <= d6:
+        S[0, 0], S[0, 1], S[0, 2] = cx, cy, cz
+        return cx, cy, cz, 1
+    vb = d5 * d2 - d1 * d6
+    if vb <= 0.0 and d2 >= 0.0 and d6 <= 0.0:
+        w = d2 / (d2 - d6)
+        S[0, 0], S[0, 1], S[0, 2] = ax, ay, az
+        S[1, 0], S[1, 1], S[1, 2] = cx, cy, cz
+        return ax + w * acx, ay + w * acy, az + w * acz, 2
+    va = d3 * d6 - d5 * d4
+    if va <= 0.0 and (d4 - d3) >= 0.0 and (d5 - d6) >= 0.0:
+        w = (d4 - d3) / ((d4 - d3) + (d5 - d6))
+        S[0, 0], S[0, 1], S[0, 2] = bx, by, bz
+        S[1, 0], S[1, 1], S[1, 2] = cx, cy, cz
+        return bx + w * (cx - bx), by + w * (cy - by), bz + w * (cz - bz), 2
+    denom = 1.0 / (va + vb + vc)
+    v, w = vb * denom, vc * denom
+    S[0, 0], S[0, 1], S[0, 2] = ax, ay, az
+    S[1, 0], S[1, 1], S[1, 2] = bx, by, bz
+    S[2, 0], S[2, 1], S[2, 2] = cx, cy, cz
+    return ax + abx * v + acx * w, ay + aby * v + acy * w, az + abz * v + acz * w, 3
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def convex_bound(ka, Ra, ta, da, kb, Rb, tb, db, pts, alo, ahi, blo, bhi):
+    """A lower bound [m] of the distance between convex sets A and B (each a kind, a world
+    placement R, t, dims and points ``pts[lo:hi]``; their radii left out): the best
+    separating-axis bound over GJK's directions (see above); <= 0 where they may touch."""
+    S = np.empty((4, 3))
+    x0, y0, z0 = _support(ka, Ra, ta, da, pts, alo, ahi, 1.0, 0.0, 0.0)
+    x1, y1, z1 = _support(kb, Rb, tb, db, pts, blo, bhi, -1.0, 0.0, 0.0)
+    vx, vy, vz = x0 - x1, y0 - y1, z0 - z1
+    S[0, 0], S[0, 1], S[0, 2] = vx, vy, vz
+    n = 1
+    best = -1e300
+    for _ in range(GJK_ITERATIONS):
+        norm = math.sqrt(vx * vx + vy * vy + vz * vz)
+        if norm <= 1e-12:
+            break  # the origin is in A - B: they touch or overlap
+        ax, ay, az = _support(ka, Ra, ta, da, pts, alo, ahi, -vx, -vy, -vz)
+        bx, by, bz = _support(kb, Rb, tb, db, pts, blo, bhi, vx, vy, vz)
+        wx, wy, wz = ax - bx, ay - by, az - bz
+        low = (vx * wx + vy * wy + vz * wz) / norm
+        best = max(best, low)
+        if norm - best <= GJK_GAP * norm + 1e-12:
+            break
+        S[n, 0], S[n, 1], S[n, 2] = wx, wy, wz
+        vx, vy, vz, n = _closest(S, n + 1)
+        if n == 0:
+            break
+    return best
+
+
+@numba.njit(cache=True, nogil=True)
+def _placement(j, R, t, oR, op, Rw, tw):
+    """The world placement of a frame placed at (R, t) in joint ``j``'s frame."""
+    for r in range(3):
+        for c in range(3):
+            Rw[r, c] = oR[j, r, 0] * R[0, c] + oR[j, r, 1] * R[1, c] + oR[j, r, 2] * R[2, c]
+        tw[r] = op[j, r] + oR[j, r, 0] * t[0] + oR[j, r, 1] * t[1] + oR[j, r, 2] * t[2]
+
+
+@numba.njit(cache=True, nogil=True)
+def _pair_convex(p, first, second, self_pair, margin, gjoint, convex, oR, op):
+    """Pair ``p``'s convex lower bound [m] of its distance minus margin (see above), or
+    -1e300 where one of its solids has no convex superset."""
+    ckind, cR, ct, cdim, cradius, cstart, cpts = convex
+    g = first[p]
+    h = second[p] if self_pair[p] else len(gjoint) + second[p]
+    if ckind[g] == CX_NONE or ckind[h] == CX_NONE:
+        return -1e300
+    Ra, ta = np.empty((3, 3)), np.empty(3)
+    _placement(gjoint[g], cR[g], ct[g], oR, op, Ra, ta)
+    if self_pair[p]:
+        Rb, tb = np.empty((3, 3)), np.empty(3)
+        _placement(gjoint[h], cR[h], ct[h], oR, op, Rb, tb)
+    else:
+        Rb, tb = cR[h], ct[h]
+    low = convex_bound(
+        ckind[g], Ra, ta, cdim[g], ckind[h], Rb, tb, cdim[h], cpts,
+        cstart[g], cstart[g + 1], cstart[h], cstart[h + 1],
+    )  # fmt: skip
+    return low - cradius[g] - cradius[h] - margin[p]
 
 
 @numba.njit(cache=True, nogil=True)

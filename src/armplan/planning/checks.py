@@ -9,16 +9,21 @@ configuration on it is, and that is *certified by clearance*, not sampled:
   :mod:`armplan.robot.sweep`, ``Σ_j R_jg |d_j]`` per moving geometry g, the two of a self pair
   summed), the pair stays apart for ``Δs < b_p / r_p``;
 * the compiled march (:func:`armplan.collision.clearance_kernel.march`) steps by the smallest
-  of these with ``b_p`` the sphere kernel's bound, so steps grow with the clearance;
-* where a step would fall under :data:`FLOOR_M` of motion, coal measures the distance of the
-  pairs that close (a mesh by its convex hull: a lower bound), and certifies them as far as
-  that distance goes;
+  of these with ``b_p`` the sphere kernel's bound, and where the balls limit the step, the
+  kernel's convex bound (GJK between convex supersets: as tight as coal's distance with meshes
+  as hulls), so steps grow with the clearance and stay certified down to contact;
+* where a step would fall under :data:`FLOOR_M` of motion for a pair the kernel has no convex
+  bound of (or one within :data:`CONTACT_M` by it), coal measures the distance of the pairs
+  that close (a mesh by its convex hull: a lower bound), and certifies them as far as that
+  distance goes;
 * a pair within :data:`CONTACT_M` of contact blocks the motion, as does a witness of a
   collision, or a motion that needs more than :data:`MAX_STEPS` steps.
 
 No spacing and no margin: a start 0.1 mm from contact can be left, and the whole motion is
 free, not only its samples (no board of any thickness is crossed, no corner clipped). A motion
-costs one kernel call where the robot stays clear, a few coal distances where it comes near.
+costs one kernel call (:func:`~armplan.collision.clearance_kernel.motion_start`) unless a
+probe or a pair needs coal; coal distances only where a pair comes within a micrometre or
+has no convex superset (a plane, an octree).
 Every path a planner returns is certified again (:func:`revalidate`), state by state and motion
 by motion, with fresh counts.
 """
@@ -37,7 +42,15 @@ from numpy.typing import NDArray
 from ompl import base as ob
 
 from ..collision import CollisionWorld
-from ..collision.clearance_kernel import COLLIDING, FREE, TOLERANCE, UNDECIDED, march
+from ..collision.clearance_kernel import (
+    COLLIDING,
+    CONTACT_M,  # [m] a pair this near contact blocks a motion: it cannot be certified past
+    FREE,
+    TOLERANCE,
+    UNDECIDED,
+    motion_start,
+)
+from ..collision.clearance_kernel import march as march_kernel
 from .space import JointSpace
 
 __all__ = [
@@ -46,6 +59,7 @@ __all__ = [
     "MAX_STEPS",
     "CheckCounts",
     "Checker",
+    "MarchState",
     "MotionChecker",
     "PathCheck",
     "SpaceInformationChecker",
@@ -55,7 +69,6 @@ __all__ = [
     "set_batch_threads",
 ]
 
-CONTACT_M = 1e-6  # [m] a pair this near contact blocks a motion: it cannot be certified past
 FLOOR_M = 1e-3  # [m] of motion: a certified step shorter than this asks coal for distances
 MAX_STEPS = 10_000  # certified steps of one motion at most (then it counts as blocked)
 # coal distance calls of one motion at most (likewise): a motion that slides along an obstacle
@@ -100,6 +113,7 @@ class Checker(abc.ABC):
     # the start and goal of the problem this checker serves, when armplan set it up
     # (make_setup): planners read them here, not from OMPL (see planners/inputs.py)
     query: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
+    goals: NDArray[np.float64] | None = None  # the goal set (k, dof) of that problem
 
     @abc.abstractmethod
     def state_free(self, q: NDArray[np.float64]) -> bool:
@@ -158,6 +172,21 @@ class Checker(abc.ABC):
 
 
 @dataclass
+class MarchState:
+    """A motion's per-pair arrays while it is certified: each pair's rate [m per unit s], the
+    s up to which it is certified, its last certified step (see
+    :func:`~armplan.collision.clearance_kernel.march`)."""
+
+    rates: NDArray[np.float64]
+    until: NDArray[np.float64]
+    step_out: NDArray[np.float64]
+
+    @classmethod
+    def empty(cls, npairs: int) -> MarchState:
+        return cls(np.empty(npairs), np.zeros(npairs), np.empty(npairs))
+
+
+@dataclass
 class MotionChecker(Checker):
     """States and motions of ``world``'s robot, motions certified by clearance (see the
     module doc)."""
@@ -202,39 +231,51 @@ class MotionChecker(Checker):
 
     def certify(self, a: NDArray[np.float64], d: NDArray[np.float64], counts: CheckCounts) -> bool:
         """Whether every configuration ``a + s·d``, s in [0, 1], is free (the module doc's
-        march); the work is added to ``counts``."""
+        march): the kernel's part (:func:`~armplan.collision.clearance_kernel.motion_start`),
+        then :meth:`certify_rest`; the work is added to ``counts``."""
         a = np.ascontiguousarray(a, dtype=np.float64)
         d = np.ascontiguousarray(d, dtype=np.float64)
-        c = self._clearance
-        npairs = len(c.world_pairs)
+        npairs = len(self._clearance.world_pairs)
         if npairs == 0:
             return True
-        rates = np.abs(d) @ self._pair_radii
-        top = float(rates.max())
-        floor = FLOOR_M / top if top > 0 else 1.0
-        until = np.zeros(npairs)  # s up to which each pair is certified free
-        step_out = np.empty(npairs)
-        last_gap = np.full(npairs, np.inf)
-        t, total, exact = 0.0, 0, 0
-        free = False
-        probed = looked_ahead = False
+        march = MarchState.empty(npairs)
+        c = self._clearance
+        verdict, t, total, probed, floor = motion_start(
+            a, d, self._pair_radii, FLOOR_M, QUICK_STEPS, MAX_STEPS, PROBES,
+            c.tree, c.geom, c.anchors, c.pairs, c.convex, march.rates, march.until,
+            march.step_out,
+        )  # fmt: skip
+        return self.certify_rest(a, d, verdict, t, total, probed, floor, march, counts)
+
+    def certify_rest(
+        self, a: NDArray[np.float64], d: NDArray[np.float64], verdict: int, t: float,
+        total: int, probed: int, floor: float, march: MarchState, counts: CheckCounts,
+    ) -> bool:  # fmt: skip
+        """The rest of :meth:`certify` after the kernel's part returned ``verdict`` at s =
+        ``t`` after ``total`` steps (``probed``: 0 no probes, 1 all free, 2 some undecided;
+        ``floor`` in s; ``march`` its per-pair arrays): coal decides undecided probes and
+        measures the pairs that reach the floor, the march goes on between. All the motion's
+        work, the kernel's part included, is added to ``counts``."""
+        c = self._clearance
+        rates, until, step_out = march.rates, march.until, march.step_out
+        last_gap = np.full(len(rates), np.inf)
+        exact = 0
+        free = looked_ahead = False
+        if probed:
+            counts.configurations += len(PROBES)
         while True:
-            budget = MAX_STEPS - total if probed else min(QUICK_STEPS, MAX_STEPS - total)
-            verdict, t, steps = march(
-                a, d, t, rates, until, floor, budget,
-                c.tree, c.geom, c.anchors, c.pairs, step_out,
-            )  # fmt: skip
-            total += steps
-            if verdict == UNDECIDED and not probed:
-                # not certified in a few steps: a blocked motion, the common case while a
-                # tree grows, usually shows it at one of a few probes, cheaper than marching
-                # up to the obstacle
-                probed = True
+            if probed == 2:  # an undecided probe: coal decides the probes
+                probed = 1
                 counts.configurations += len(PROBES)
                 if self._any_collides(a + PROBES[:, None] * d):
                     break
-                if step_out.min() > floor:
-                    continue  # only the quick budget stopped the march
+                if step_out.min() > floor:  # only the quick budget stopped the march
+                    verdict, t, steps = march_kernel(
+                        a, d, t, rates, until, floor, MAX_STEPS - total,
+                        c.tree, c.geom, c.anchors, c.pairs, c.convex, step_out,
+                    )  # fmt: skip
+                    total += steps
+                    continue
             if verdict == FREE:
                 free = True
                 break
@@ -256,6 +297,11 @@ class MotionChecker(Checker):
                 looked_ahead = True  # once a motion: the probes cost coal calls of their own
                 if self._blocked_ahead(a, d, t, float(ahead[closing].min()), counts):
                     break
+            verdict, t, steps = march_kernel(
+                a, d, t, rates, until, floor, MAX_STEPS - total,
+                c.tree, c.geom, c.anchors, c.pairs, c.convex, step_out,
+            )  # fmt: skip
+            total += steps
         counts.configurations += total + exact
         counts.exact += exact
         return free
