@@ -82,11 +82,12 @@ def test_the_comparison_reports_every_planner_and_rechecks_armplans_paths(tmp_pa
     config = PlanVsConfig(suite=("examples/scenes/irb120_table.yaml",), runs=1, time_limit=2.0)
     record = run_plan_vs_roboplan(config)
     assert record["planners"] == [
-        "armplan RRTConnect", "roboplan 0.05 rad", "roboplan 0.005 rad",
+        "armplan RRTC", "armplan RRTConnect", "roboplan 0.05 rad", "roboplan 0.005 rad",
     ]  # fmt: skip
     queries = len(load_scene("examples/scenes/irb120_table.yaml").queries)
-    assert len(record["runs"]) == 3 * queries
-    mine = [r for r in record["runs"] if r["planner"] == "armplan RRTConnect" and r["solved"]]
+    assert len(record["runs"]) == 4 * queries
+    mine = [r for r in record["runs"] if r["planner"].startswith("armplan") and r["solved"]]
+    assert len(mine) == 2 * queries  # RRTC and RRTConnect solve the table's queries
     assert not any(r["collides"] for r in mine)  # solved or not within the limit: never bad
     assert {r["scene"] for r in record["summary"]} == {"irb120_table", "all"}
     out = tmp_path / "vs"
@@ -99,7 +100,7 @@ def test_the_comparison_reports_every_planner_and_rechecks_armplans_paths(tmp_pa
     text = capsys.readouterr().out
     assert code == 0 and "roboplan 0.05 rad" in text and "armplan / it" in text
     saved = json.loads((out / "vs_roboplan.json").read_text())
-    assert saved["benchmark"] == "plan_vs_roboplan" and len(saved["runs"]) == 3 * queries
+    assert saved["benchmark"] == "plan_vs_roboplan" and len(saved["runs"]) == 4 * queries
 
 
 def test_options_of_the_other_benchmark_are_refused(capsys):

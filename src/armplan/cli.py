@@ -435,7 +435,7 @@ def _bench_plan_vs(args: argparse.Namespace) -> int:
         )
     config = PlanVsConfig(
         suite=(args.suite,) if args.suite else VS_SUITE,
-        planners=_names(args.planners or "RRTConnect"),
+        planners=_names(args.planners) if args.planners else PlanVsConfig.planners,
         runs=args.runs,
         pairs=args.pairs or 30,
         time_limit=args.time,
@@ -819,7 +819,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     b.add_argument(
         "--planners",
-        help=f"comma-separated (default {PLANNERS_DEFAULT}; with --vs, armplan's: RRTConnect)",
+        help=f"comma-separated (default {PLANNERS_DEFAULT}; with --vs, armplan's: RRTC,RRTConnect)",
     )
     b.add_argument("--runs", type=_positive, default=10, help="runs (with --vs: seeds) a problem")
     b.add_argument(

@@ -76,7 +76,7 @@ class PlanVsConfig:
     ``recheck_mm`` [mm] of robot motion."""
 
     suite: Sequence[str] = VS_SUITE
-    planners: Sequence[str] = ("RRTConnect",)
+    planners: Sequence[str] = ("RRTC", "RRTConnect")
     runs: int = 3
     pairs: int = 30
     time_limit: float = 1.0

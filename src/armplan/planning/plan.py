@@ -34,7 +34,7 @@ from .checks import CONTACT_M, CheckCounts, Checker, MotionChecker, revalidate
 from .grid import conservative_grid
 from .grid_checks import GridChecker
 from .ompl_planners import OMPL_PLANNERS
-from .registry import make_planner
+from .registry import make_planner, plans_goal_sets
 from .space import JointSpace
 
 __all__ = [
@@ -253,8 +253,9 @@ class PlanningContext:
         ``goal`` may be a goal set (k, dof), every IK solution of a pose: the path ends at
         whichever goal the planner reaches (``PlanResult.goal_index``). OMPL's planners get them
         all at once (``ob.GoalStates``: RRTConnect roots its goal tree at each), except those of
-        :data:`NO_GOAL_SET`; armplan's own planners (LOS, A*), which walk towards one goal, and
-        those try them nearest first (joint-space distance), each attempt given an equal share
+        :data:`NO_GOAL_SET`; so does armplan's ``RRTC`` (a goal tree rooted at each goal).
+        armplan's other planners (LOS, A*) walk towards one goal, and those try them nearest
+        first (joint-space distance), each attempt given an equal share
         of the time left.
 
         ``validity``: ``"world"`` checks states and motions with the collision world
@@ -304,7 +305,11 @@ class PlanningContext:
         def whole(result: PlanResult) -> PlanResult:  # time_s: the call, its checks included
             return dataclasses.replace(result, time_s=time.perf_counter() - t_call)
 
-        if len(goals) == 1 or (planner in OMPL_PLANNERS and planner not in NO_GOAL_SET):
+        if (
+            len(goals) == 1
+            or (planner in OMPL_PLANNERS and planner not in NO_GOAL_SET)
+            or plans_goal_sets(planner)
+        ):
             return whole(once(goals, float(time_limit), max_checks))
         space = self.space
         order = np.argsort([space.length(np.stack([q0, g])) for g in goals], kind="stable")
@@ -482,6 +487,7 @@ def make_setup(
     else:
         raise InvalidArgumentError(f"validity must be 'world' or 'grid', got {validity!r}")
     checker.query = (np.array(start, dtype=float), goals[0].copy())
+    checker.goals = goals.copy()
     setup = og.SimpleSetup(space.space)
     si = setup.getSpaceInformation()
     setup.setStateValidityChecker(checker.validity_function())

@@ -29,6 +29,7 @@ __all__ = [
     "available_planners",
     "make_planner",
     "planner_supports",
+    "plans_goal_sets",
     "register_planner",
     "unsupported_reason",
 ]
@@ -37,6 +38,7 @@ PLUGIN_GROUP = "armplan.planners"
 PlannerFactory = Callable[[ob.SpaceInformation, CollisionWorld, Mapping[str, Any]], ob.Planner]
 Supports = Callable[[CollisionWorld], "str | None"]  # why it cannot plan there, or None
 _OURS: dict[str, tuple[PlannerFactory, Supports | None]] = {}
+_GOAL_SETS: set[str] = set()  # armplan's planners that plan to a whole goal set at once
 # OMPL planners that fail on the compound spaces of robots with circle joints (checked)
 INFORMED = ("BITstar", "InformedRRTstar")
 PROJECTED = ("KPIECE1", "BKPIECE1", "LBKPIECE1")
@@ -44,13 +46,29 @@ CIRCLES = "this robot's full-turn joints make a compound (SO2) space: use anothe
 _LOADED: list[bool] = []
 
 
-def register_planner(name: str, factory: PlannerFactory, supports: Supports | None = None) -> None:
+def register_planner(
+    name: str,
+    factory: PlannerFactory,
+    supports: Supports | None = None,
+    goal_sets: bool = False,
+) -> None:
     """Make ``factory`` available as ``name``; ``supports(world)`` returns why the planner
-    cannot plan in ``world``, or None where it can (default: anywhere). A name already taken
-    is an InvalidArgumentError."""
+    cannot plan in ``world``, or None where it can (default: anywhere); ``goal_sets``: the
+    planner reads the whole goal set of its problem (the checker's ``goals``), so
+    :func:`~armplan.planning.plan.plan` gives it all goals at once rather than one at a time.
+    A name already taken is an InvalidArgumentError."""
     if name in OMPL_PLANNERS or name in _OURS:
         raise InvalidArgumentError(f"planner name {name!r} is taken; choose another")
     _OURS[name] = (factory, supports)
+    if goal_sets:
+        _GOAL_SETS.add(name)
+
+
+def plans_goal_sets(name: str) -> bool:
+    """Whether armplan's planner ``name`` plans to a whole goal set at once (see
+    :func:`register_planner`)."""
+    _load_plugins()
+    return name in _GOAL_SETS
 
 
 def _load_plugins() -> None:

@@ -1,0 +1,201 @@
+"""``RRTC``: RRTConnect compiled with the clearance kernel, as an OMPL planner.
+
+The search is :func:`.rrtc_kernel.rrtc` (see its module doc): OMPL's RRTConnect without a
+Python call per motion. Motions are certified exactly as
+:class:`~armplan.planning.checks.MotionChecker` certifies them (the kernel's part compiled,
+coal's part here), so a path is as provably free as one of OMPL's planners; only the search
+loop moved. It plans to a goal set at once (its goal tree has a root at each goal) and tries
+the straight motion to each goal first, nearest first (a start that is a goal is returned as
+it is). Parameters: ``range`` (the longest extension, OMPL's name; default 0.2 of the space's
+maximum extent, OMPL's default). It needs ``validity="world"``.
+
+Why not OMPL's own: OMPL's RRTConnect calls the checker from Python for every motion and
+state. ``armplan bench plan --vs roboplan --planners RRTC,RRTConnect`` (default suite, 10
+seeds, one run, 2026-12-22): median whole ``plan()`` call on the Panda scene 5.6 ms against
+OMPL's 7.4 ms, 27 against 72 ms through the IRB 120's window, 6.5 against 9.5 ms on the
+shelf; the same on the pick scene (7.3 against 6.9 ms).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+from ompl import base as ob
+from ompl import geometric as og
+from ompl import util as ou
+
+from armplan.collision import CollisionWorld
+from armplan.errors import InvalidArgumentError, PlanningError
+from armplan.planning.checks import (
+    FLOOR_M,
+    MAX_STEPS,
+    PROBES,
+    QUICK_STEPS,
+    MarchState,
+    MotionChecker,
+    checker_of,
+)
+from armplan.planning.registry import register_planner
+from armplan.planning.space import JointSpace
+
+from . import rrtc_kernel as kernel
+from .inputs import start_and_goal
+
+__all__ = ["RRTCPlanner"]
+
+CHUNK = 64  # iterations between two looks at the termination condition
+CAPACITY = 1024  # nodes a tree holds at first (doubled when full)
+
+
+class RRTCPlanner(ob.Planner):
+    """RRTC on ``si`` for ``world`` (see the module doc)."""
+
+    def __init__(
+        self, si: ob.SpaceInformation, world: CollisionWorld, range: float | None = None
+    ) -> None:
+        super().__init__(si, "RRTC")
+        self.world = world
+        self.space = JointSpace(world.robot)
+        self.range = float(range) if range is not None else 0.2 * si.getMaximumExtent()
+        self.explored_count = 0
+        self.iterations = 0
+        self.handed_back = 0  # motions the kernel handed back to coal
+
+    def solve(self, ptc: ob.PlannerTerminationCondition) -> ob.PlannerStatus:
+        si = self.getSpaceInformation()
+        checker = checker_of(si, self.space)
+        if not isinstance(checker, MotionChecker):
+            raise PlanningError(
+                "RRTC certifies motions with the world's sphere kernel: plan with validity='world'"
+            )
+        start, first = start_and_goal(self, self.space)
+        goals = checker.goals if checker.goals is not None else first[None]
+        path = self._search(checker, start, np.atleast_2d(goals), ptc)
+        if path is None:
+            return ob.PlannerStatus(ob.PlannerStatus.TIMEOUT)
+        solution = og.PathGeometric(si)
+        for q in path:
+            solution.append(self.space.new_state(q))
+        self.getProblemDefinition().addSolutionPath(solution, False, 0.0, self.getName())
+        return ob.PlannerStatus(ob.PlannerStatus.EXACT_SOLUTION)
+
+    def _search(
+        self,
+        checker: MotionChecker,
+        start: NDArray[np.float64],
+        goals: NDArray[np.float64],
+        ptc: ob.PlannerTerminationCondition,
+    ) -> list[NDArray[np.float64]] | None:
+        """The path from ``start`` to one of ``goals``, or None when ``ptc`` ended the search."""
+        space, world = self.space, self.world
+        dof, k = len(start), len(goals)
+        self.explored_count, self.handed_back = 1 + k, 0
+        if not world.geometry.collisionPairs:  # nothing can collide: the nearest goal
+            gaps = [space.length(np.stack([start, g])) for g in goals]
+            return [start, goals[int(np.argmin(gaps))]]
+        clearance = world.clearance
+        nodes = np.empty((2, max(CAPACITY, 2 * k), dof))
+        parent = np.full(nodes.shape[:2], -1, dtype=np.int64)
+        # the goal tree's roots nearest first: the direct motions are tried in this order
+        order = np.argsort([space.length(np.stack([start, g])) for g in goals], kind="stable")
+        nodes[0, 0], nodes[1, :k] = start, goals[order]
+        count = np.array([1, k], dtype=np.int64)
+        reg = np.zeros(kernel.REG.SIZE, dtype=np.int64)
+        reg[kernel.REG.VERDICT] = kernel.NO_VERDICT
+        regf = np.array([self.range, 0.0, 0.0])
+        pending = np.zeros((3, dof))
+        consts = np.concatenate([[FLOOR_M, QUICK_STEPS, MAX_STEPS], PROBES])
+        march = MarchState.empty(len(clearance.world_pairs))
+        compound = bool(space.circle.any())
+        kernel.seed(int(ou.RNG().uniformInt(0, 2**31 - 2)))
+        counts = checker.counts
+        seen = np.zeros(2, dtype=np.int64)  # the kernel's counters already in counts
+        try:
+            while True:
+                code = kernel.rrtc(
+                    reg, regf, nodes, parent, count, pending, space.lower, space.upper,
+                    space.circle, compound, clearance.pair_radii, consts, CHUNK,
+                    clearance.tree, clearance.geom, clearance.anchors, clearance.pairs,
+                    clearance.convex, march.rates, march.until, march.step_out,
+                )  # fmt: skip
+                counters = reg[[kernel.REG.CONFIGS, kernel.REG.MOTIONS]]
+                counts.configurations += int(counters[0] - seen[0])
+                counts.motions += int(counters[1] - seen[1])
+                seen = counters
+                if code == kernel.SOLVED:
+                    return _path(nodes, parent, reg)
+                if code == kernel.FULL:
+                    nodes, parent = _grown(nodes, parent)
+                    continue
+                if code == kernel.NEED:
+                    self.handed_back += 1
+                    a = nodes[reg[kernel.REG.TREE], reg[kernel.REG.NEAREST]].copy()
+                    free = checker.certify_rest(
+                        a, pending[2].copy(), int(reg[kernel.REG.VERDICT_OUT]), float(regf[1]),
+                        int(reg[kernel.REG.STEPS]), int(reg[kernel.REG.PROBED]),
+                        float(regf[2]), march, counts,
+                    )  # fmt: skip
+                    reg[kernel.REG.VERDICT] = kernel.FREE_IN if free else kernel.BLOCKED_IN
+                checker.check_budget()
+                if ptc():
+                    return None
+        finally:
+            self.explored_count = int(count.sum())
+            self.iterations = int(reg[kernel.REG.ITERATIONS])
+
+    def exploration(self) -> dict[str, Any]:
+        """The last search's work: its iterations (samples drawn) and the motions the kernel
+        handed back to coal."""
+        return {"iterations": self.iterations, "handed_back": self.handed_back}
+
+    def clear(self) -> None:
+        super().clear()
+        self.explored_count = self.iterations = self.handed_back = 0
+
+
+def _path(
+    nodes: NDArray[np.float64], parent: NDArray[np.int64], reg: NDArray[np.int64]
+) -> list[NDArray[np.float64]]:
+    """Start root → the start tree's meeting node, then the goal tree's meeting node → its
+    root."""
+    head: list[NDArray[np.float64]] = []
+    i = int(reg[kernel.REG.SOL_START])
+    while i >= 0:
+        head.append(nodes[0, i].copy())
+        i = int(parent[0, i])
+    tail: list[NDArray[np.float64]] = []
+    i = int(reg[kernel.REG.SOL_GOAL])
+    while i >= 0:
+        tail.append(nodes[1, i].copy())
+        i = int(parent[1, i])
+    return head[::-1] + tail
+
+
+def _grown(
+    nodes: NDArray[np.float64], parent: NDArray[np.int64]
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """The trees' arrays with twice the room."""
+    n = nodes.shape[1]
+    more = np.empty((2, 2 * n, nodes.shape[2]))
+    more[:, :n] = nodes
+    links = np.full((2, 2 * n), -1, dtype=np.int64)
+    links[:, :n] = parent
+    return more, links
+
+
+def _make(si: ob.SpaceInformation, world: CollisionWorld, params: dict[str, Any]) -> RRTCPlanner:
+    unknown = sorted(set(params) - {"range"})
+    if unknown:
+        raise InvalidArgumentError(f"RRTC has no parameter(s) {unknown}; parameters: range")
+    value = params.get("range")
+    if value is not None:
+        number = value if isinstance(value, int | float) and not isinstance(value, bool) else None
+        if number is None or not (math.isfinite(number) and number > 0):
+            raise InvalidArgumentError(f"RRTC parameter range={value!r}: expected a number > 0")
+    return RRTCPlanner(si, world, value)
+
+
+register_planner("RRTC", _make, goal_sets=True)
