@@ -19,6 +19,7 @@ shelf; the same on the pick scene (7.3 against 6.9 ms).
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -60,6 +61,7 @@ class RRTCPlanner(ob.Planner):
         self.world = world
         self.space = JointSpace(world.robot)
         self.range = float(range) if range is not None else 0.2 * si.getMaximumExtent()
+        _warm(world, self.space)
         self.explored_count = 0
         self.iterations = 0
         self.handed_back = 0  # motions the kernel handed back to coal
@@ -91,59 +93,44 @@ class RRTCPlanner(ob.Planner):
     ) -> list[NDArray[np.float64]] | None:
         """The path from ``start`` to one of ``goals``, or None when ``ptc`` ended the search."""
         space, world = self.space, self.world
-        dof, k = len(start), len(goals)
-        self.explored_count, self.handed_back = 1 + k, 0
+        self.explored_count, self.handed_back = 1 + len(goals), 0
         if not world.geometry.collisionPairs:  # nothing can collide: the nearest goal
             gaps = [space.length(np.stack([start, g])) for g in goals]
             return [start, goals[int(np.argmin(gaps))]]
         clearance = world.clearance
-        nodes = np.empty((2, max(CAPACITY, 2 * k), dof))
-        parent = np.full(nodes.shape[:2], -1, dtype=np.int64)
         # the goal tree's roots nearest first: the direct motions are tried in this order
         order = np.argsort([space.length(np.stack([start, g])) for g in goals], kind="stable")
-        nodes[0, 0], nodes[1, :k] = start, goals[order]
-        count = np.array([1, k], dtype=np.int64)
-        reg = np.zeros(kernel.REG.SIZE, dtype=np.int64)
-        reg[kernel.REG.VERDICT] = kernel.NO_VERDICT
-        regf = np.array([self.range, 0.0, 0.0])
-        pending = np.zeros((3, dof))
-        consts = np.concatenate([[FLOOR_M, QUICK_STEPS, MAX_STEPS], PROBES])
-        march = MarchState.empty(len(clearance.world_pairs))
-        compound = bool(space.circle.any())
+        run = _Run.new(space, clearance, start, goals[order], self.range)
         kernel.seed(int(ou.RNG().uniformInt(0, 2**31 - 2)))
         counts = checker.counts
         seen = np.zeros(2, dtype=np.int64)  # the kernel's counters already in counts
+        reg, pending, march = run.reg, run.pending, run.march
         try:
             while True:
-                code = kernel.rrtc(
-                    reg, regf, nodes, parent, count, pending, space.lower, space.upper,
-                    space.circle, compound, clearance.pair_radii, consts, CHUNK,
-                    clearance.tree, clearance.geom, clearance.anchors, clearance.pairs,
-                    clearance.convex, march.rates, march.until, march.step_out,
-                )  # fmt: skip
+                code = run.step(CHUNK)
                 counters = reg[[kernel.REG.CONFIGS, kernel.REG.MOTIONS]]
                 counts.configurations += int(counters[0] - seen[0])
                 counts.motions += int(counters[1] - seen[1])
                 seen = counters
                 if code == kernel.SOLVED:
-                    return _path(nodes, parent, reg)
+                    return _path(run.nodes, run.parent, reg)
                 if code == kernel.FULL:
-                    nodes, parent = _grown(nodes, parent)
+                    run.grow()
                     continue
                 if code == kernel.NEED:
                     self.handed_back += 1
-                    a = nodes[reg[kernel.REG.TREE], reg[kernel.REG.NEAREST]].copy()
+                    a = run.nodes[reg[kernel.REG.TREE], reg[kernel.REG.NEAREST]].copy()
                     free = checker.certify_rest(
-                        a, pending[2].copy(), int(reg[kernel.REG.VERDICT_OUT]), float(regf[1]),
-                        int(reg[kernel.REG.STEPS]), int(reg[kernel.REG.PROBED]),
-                        float(regf[2]), march, counts,
+                        a, pending[2].copy(), int(reg[kernel.REG.VERDICT_OUT]),
+                        float(run.regf[1]), int(reg[kernel.REG.STEPS]),
+                        int(reg[kernel.REG.PROBED]), float(run.regf[2]), march, counts,
                     )  # fmt: skip
                     reg[kernel.REG.VERDICT] = kernel.FREE_IN if free else kernel.BLOCKED_IN
                 checker.check_budget()
                 if ptc():
                     return None
         finally:
-            self.explored_count = int(count.sum())
+            self.explored_count = int(run.count.sum())
             self.iterations = int(reg[kernel.REG.ITERATIONS])
 
     def exploration(self) -> dict[str, Any]:
@@ -174,16 +161,73 @@ def _path(
     return head[::-1] + tail
 
 
-def _grown(
-    nodes: NDArray[np.float64], parent: NDArray[np.int64]
-) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
-    """The trees' arrays with twice the room."""
-    n = nodes.shape[1]
-    more = np.empty((2, 2 * n, nodes.shape[2]))
-    more[:, :n] = nodes
-    links = np.full((2, 2 * n), -1, dtype=np.int64)
-    links[:, :n] = parent
-    return more, links
+@dataclass
+class _Run:
+    """One search's arrays, as :func:`.rrtc_kernel.rrtc` reads and writes them."""
+
+    space: JointSpace
+    clearance: Any
+    nodes: NDArray[np.float64]
+    parent: NDArray[np.int64]
+    count: NDArray[np.int64]
+    reg: NDArray[np.int64]
+    regf: NDArray[np.float64]
+    pending: NDArray[np.float64]
+    consts: NDArray[np.float64]
+    march: MarchState
+
+    @classmethod
+    def new(
+        cls, space: JointSpace, clearance: Any, start: NDArray[np.float64],
+        goals: NDArray[np.float64], reach: float,
+    ) -> _Run:  # fmt: skip
+        """A search from ``start`` to the goal rows ``goals`` (k, dof), k >= 0."""
+        dof, k = len(start), len(goals)
+        nodes = np.empty((2, max(CAPACITY, 2 * k), dof))
+        parent = np.full(nodes.shape[:2], -1, dtype=np.int64)
+        nodes[0, 0], nodes[1, :k] = start, goals
+        reg = np.zeros(kernel.REG.SIZE, dtype=np.int64)
+        reg[kernel.REG.VERDICT] = kernel.NO_VERDICT
+        return cls(
+            space, clearance, nodes, parent, np.array([1, k], dtype=np.int64), reg,
+            np.array([reach, 0.0, 0.0]), np.zeros((3, dof)),
+            np.concatenate([[FLOOR_M, QUICK_STEPS, MAX_STEPS], PROBES]),
+            MarchState.empty(len(clearance.world_pairs)),
+        )  # fmt: skip
+
+    def step(self, chunk: int) -> int:
+        """Run the search until it returns (SOLVED, NEED, PAUSE after ``chunk`` iterations,
+        or FULL)."""
+        space, c, march = self.space, self.clearance, self.march
+        code = kernel.rrtc(
+            self.reg, self.regf, self.nodes, self.parent, self.count, self.pending,
+            space.lower, space.upper, space.circle, bool(space.circle.any()),
+            c.pair_radii, self.consts, chunk, c.tree, c.geom, c.anchors, c.pairs,
+            c.convex, march.rates, march.until, march.step_out,
+        )  # fmt: skip
+        return int(code)
+
+    def grow(self) -> None:
+        """Twice the room in both trees."""
+        n = self.nodes.shape[1]
+        nodes = np.empty((2, 2 * n, self.nodes.shape[2]))
+        nodes[:, :n] = self.nodes
+        parent = np.full((2, 2 * n), -1, dtype=np.int64)
+        parent[:, :n] = self.parent
+        self.nodes, self.parent = nodes, parent
+
+
+def _warm(world: CollisionWorld, space: JointSpace) -> None:
+    """Load (or compile, once per install) the search's code before a timed solve: a search
+    with no goal, stopped before its first iteration."""
+    if world.geometry.collisionPairs and not _WARM:
+        start = np.clip(np.zeros(world.robot.dof), space.lower, space.upper)
+        run = _Run.new(space, world.clearance, start, np.zeros((0, len(start))), 1.0)
+        run.step(0)
+        _WARM.append(True)
+
+
+_WARM: list[bool] = []
 
 
 def _make(si: ob.SpaceInformation, world: CollisionWorld, params: dict[str, Any]) -> RRTCPlanner:

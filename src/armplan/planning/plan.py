@@ -207,7 +207,8 @@ def plan(
 class PlanningContext:
     """What every planning query in one collision world shares, built once: the joint space
     (OMPL's state space of the robot's joints) and the world's sphere model and compiled
-    kernel, loaded or compiled here rather than in the first query. The world's own caches
+    kernel (its verdicts and its motion certification), loaded or compiled here rather than in
+    the first query. The world's own caches
     (coal's broad phase, thread pools, the convex-hull geometry, the conservative grids) are
     kept with the world. Each query still builds its own OMPL ``SimpleSetup``, validity checker
     and planner (0.2 ms on the Panda): they hold the query's start, goal and counters.
@@ -220,7 +221,10 @@ class PlanningContext:
         self.space = JointSpace(world.robot)
         if world.geometry.collisionPairs:  # the kernel's arrays built, its code loaded
             robot = world.robot
-            world.clearance.verdicts(np.clip(np.zeros((1, robot.dof)), robot.lower, robot.upper))
+            q = np.clip(np.zeros(robot.dof), robot.lower, robot.upper)
+            world.clearance.verdicts(q[None])
+            # a motion's certification too (its march), so no timed solve compiles it
+            MotionChecker(world, self.space).certify(q, np.zeros(robot.dof), CheckCounts())
 
     @classmethod
     def of(cls, world: CollisionWorld) -> PlanningContext:
