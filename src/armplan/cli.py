@@ -17,7 +17,7 @@ from typing import Any, NoReturn
 
 import numpy as np
 
-from . import ik
+from . import _signals, ik
 from ._emit import JSON_ARG, JSON_OPTS, emit
 from .cli_pipeline import add_commands
 from .errors import ArmplanError, InvalidArgumentError, JointLimitError, QuaternionError
@@ -291,8 +291,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
     with interrupt_once():  # a second Ctrl-C must not cost the finished rows' JSON
         code = _bench(args)
-    if code == 130:
-        print("armplan: interrupted; what had finished is reported above", file=sys.stderr)
+    if code == _signals.status():
+        # a new line first: the progress line (\r) may still be open
+        print("\narmplan: interrupted; what had finished is reported above", file=sys.stderr)
     return code
 
 
@@ -311,7 +312,7 @@ def _bench(args: argparse.Namespace) -> int:
             progress=not args.quiet,
         )
         _bench_out(args, record, format_cspace_report(record))
-        return 130 if record["interrupted"] else 0
+        return _signals.status() if record["interrupted"] else 0
     if args.bench == "plan" and args.vs:
         return _bench_plan_vs(args)
     if args.bench == "plan":
@@ -341,7 +342,7 @@ def _bench(args: argparse.Namespace) -> int:
         )
         summary = report.write_json_atomic(Path(args.out) / "summary.json", record)
         emit(args, record, lambda: print(f"{format_plan_report(record)}\nwrote {summary}"))
-        return 130 if record["interrupted"] else 0
+        return _signals.status() if record["interrupted"] else 0
     if args.bench == "pipeline":
         from .bench.pipeline import (
             PipelineBenchConfig,
@@ -354,7 +355,7 @@ def _bench(args: argparse.Namespace) -> int:
             progress=not args.quiet,
         )
         _bench_out(args, record, format_pipeline_report(record))
-        return 130 if record["interrupted"] else 0
+        return _signals.status() if record["interrupted"] else 0
     if args.bench == "collision":
         from .bench.collision import (
             CollisionBenchConfig,
@@ -375,7 +376,7 @@ def _bench(args: argparse.Namespace) -> int:
             progress=not args.quiet,
         )
         _bench_out(args, record, format_collision_report(record))
-        return 130 if record["interrupted"] else 0
+        return _signals.status() if record["interrupted"] else 0
     robot = _robot(args)
     if args.bench == "ik" and args.vs:
         from .bench.ik_vs import VsConfig, format_vs_report, run_vs_tracik
@@ -412,7 +413,7 @@ def _bench(args: argparse.Namespace) -> int:
 
         record = run_fk_benchmark(robot, FKBenchConfig(args.robot, args.n, args.repeats, args.seed))
         _bench_out(args, record, format_fk_report(record))
-    return 130 if record.get("interrupted") else 0
+    return _signals.status() if record.get("interrupted") else 0
 
 
 def _bench_plan_vs(args: argparse.Namespace) -> int:
@@ -447,7 +448,7 @@ def _bench_plan_vs(args: argparse.Namespace) -> int:
 
     summary = report.write_json_atomic(Path(args.out) / "vs_roboplan.json", record)
     emit(args, record, lambda: print(f"{format_plan_vs_report(record)}\nwrote {summary}"))
-    return 130 if record["interrupted"] else 0
+    return _signals.status() if record["interrupted"] else 0
 
 
 def cmd_cspace(args: argparse.Namespace) -> int:
@@ -992,8 +993,10 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     Exit status: 0 done, 1 not solved, 2 bad input (one line ``armplan: error: ...``), 3 an
     internal error (one line naming the exception; ``--debug`` shows the traceback), 130
-    interrupted, 141 the output pipe closed."""
+    interrupted (143 by SIGTERM, 129 by SIGHUP: both stop a command as Ctrl-C does), 141 the
+    output pipe closed."""
     args = build_parser().parse_args(argv)
+    _signals.install()
     try:
         _outputs_writable(args)
         return int(args.func(args))
@@ -1002,7 +1005,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except KeyboardInterrupt:
         print("armplan: interrupted", file=sys.stderr)
-        return 130
+        return _signals.status()
     except BrokenPipeError:  # the reader went away (| head): stop quietly, as cat does
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141

@@ -4,7 +4,6 @@ timed trajectory) and ``armplan view`` (the scene, and a pipeline result, in mes
 from __future__ import annotations
 
 import argparse
-import signal
 import time
 from typing import Any
 
@@ -95,7 +94,8 @@ def cmd_view(args: argparse.Namespace) -> int:
 
     scene = load_scene(args.scene)
     goal, start = _goal(args, scene)
-    signal.signal(signal.SIGTERM, _stop)  # the meshcat server goes with us (the with below)
+    # SIGTERM and SIGHUP stop it as Ctrl-C does (armplan._signals): the meshcat server goes
+    # with us (the with below)
     if goal is not None:
         from .pipeline import plan_to_pose
 
@@ -113,10 +113,6 @@ def cmd_view(args: argparse.Namespace) -> int:
         print(f"meshcat viewer: {view.url}  (Ctrl-C to stop)", flush=True)
         while True:  # the server lives as long as this process
             time.sleep(3600)
-
-
-def _stop(_signum: int, _frame: Any) -> None:
-    raise KeyboardInterrupt
 
 
 def _hinted(fn: Any, args: argparse.Namespace, *call: Any, **options: Any) -> Any:

@@ -21,12 +21,15 @@ from __future__ import annotations
 
 import contextlib
 import gc
+import hashlib
 import io
 import os
+import re
 import sqlite3
 import tempfile
 import zlib
-from collections.abc import Collection, Sequence
+from collections.abc import Collection, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -250,8 +253,59 @@ def _run_problem(
     return _benchmark(bench, before, after, extra, config, los), skipped, said
 
 
+LOCK_FILE = ".armplan-bench.lock"  # in --out while a benchmark writes there
+
+
 def _file(problem: str) -> str:
-    return problem.replace(":", "__")
+    """A problem's name (``scene:query``) as a log file's name: ``:`` becomes ``__`` and any
+    character but letters, digits, ``.``, ``-`` and ``_`` becomes ``_`` (a query named
+    ``../../x`` cannot write outside ``--out``), with a digest of the name where one was
+    replaced, so two names stay two files."""
+    plain = problem.replace(":", "__")
+    safe = re.sub(r"[^A-Za-z0-9._-]", "_", plain).lstrip(".") or "_"
+    if safe != plain:
+        safe = f"{safe[:150]}-{hashlib.sha256(problem.encode()).hexdigest()[:10]}"
+    return safe
+
+
+@contextmanager
+def _locked(out: Path) -> Iterator[None]:
+    """``out`` held by this process for the block: a second benchmark into the same folder
+    is refused (InvalidArgumentError naming the process) rather than mixing or losing
+    either's results; a lock left by a process that no longer runs is taken over."""
+    lock = out / LOCK_FILE
+    for _ in range(2):
+        try:
+            fd = os.open(lock, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
+        except FileExistsError:
+            try:
+                pid = int(lock.read_text().strip() or "0")
+            except (OSError, ValueError):
+                pid = 0
+            if pid > 0 and _running(pid):
+                raise InvalidArgumentError(
+                    f"--out {str(out)!r} is in use by another benchmark (PID {pid}): wait for "
+                    "it to end, or give another folder"
+                ) from None
+            lock.unlink(missing_ok=True)  # stale: its process is gone
+            continue
+        with os.fdopen(fd, "w") as f:
+            f.write(str(os.getpid()))
+        break
+    try:
+        yield
+    finally:
+        lock.unlink(missing_ok=True)
+
+
+def _running(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 def _benchmark(
@@ -496,8 +550,19 @@ def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[
         raise InvalidArgumentError(f"workers must be >= 1, got {config.workers}")
     problems = suite_problems(config.suite)
     out = Path(config.out)
+    out.mkdir(parents=True, exist_ok=True)
+    with _locked(out):
+        return _run_locked(config, problems, out, progress)
+
+
+def _run_locked(
+    config: PlanBenchConfig, problems: list[Any], out: Path, progress: bool
+) -> dict[str, Any]:
+    """:func:`run_plan_benchmark` in ``out``, held by this process."""
     logs_dir = out / "logs"
     logs_dir.mkdir(parents=True, exist_ok=True)
+    for stale in logs_dir.glob("*.log"):  # an earlier run's: this run's summary lists its own
+        stale.unlink()
     done: dict[str, dict[str, Any]] = {}
 
     def keep(outcome: dict[str, Any]) -> None:

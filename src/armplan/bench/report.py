@@ -5,17 +5,15 @@ from __future__ import annotations
 import datetime as _dt
 import os
 import platform
-import signal
 import sys
-import threading
-from collections.abc import Callable, Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Callable, Sequence
 from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from .. import _signals
 from .._files import atomic_write
 from .._table import format_table
 
@@ -94,25 +92,10 @@ class Progress:
                 print(file=sys.stderr)
 
 
-@contextmanager
-def interrupt_once() -> Iterator[None]:
-    """Inside the block the first Ctrl-C raises KeyboardInterrupt (the benchmark stops and
-    keeps its finished rows) and later ones are ignored until the block ends, so the record
-    is still written: two Ctrl-C 20 ms apart used to abort the JSON. Outside the main thread
-    (where signals cannot be handled) it does nothing."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-
-    def first(_signum: int, _frame: object) -> None:
-        signal.signal(signal.SIGINT, signal.SIG_IGN)
-        raise KeyboardInterrupt
-
-    previous = signal.signal(signal.SIGINT, first)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)
+def interrupt_once() -> Any:
+    """:func:`armplan._signals.once`: the first SIGINT, SIGTERM or SIGHUP stops the block,
+    later ones wait until it ends."""
+    return _signals.once()
 
 
 def run_interruptible(

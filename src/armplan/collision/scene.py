@@ -59,7 +59,15 @@ from .obstacles import (
 from .queries import Query, parse_queries
 from .world import CollisionWorld
 
-__all__ = ["OBSTACLE_TYPES", "Scene", "SceneError", "load_scene", "parse_scene"]
+__all__ = [
+    "MAX_SCENE_VALUES",
+    "OBSTACLE_TYPES",
+    "Scene",
+    "SceneError",
+    "expanded_size",
+    "load_scene",
+    "parse_scene",
+]
 
 PLANAR = {"planar2r": 2, "planar3r": 3}
 POINT2D_KEYS = ("name", "bounds", "radius")
@@ -123,6 +131,9 @@ def _fail(source: str, where: str, message: str) -> SceneError:
     return SceneError(f"{source}: {where}: {message}")
 
 
+MAX_ANGLE = 1000.0  # [rad or deg] an rpy angle beyond this is a slip, not an orientation
+
+
 def _pose(spec: Any, source: str, where: str) -> Pose:
     if spec is None:
         return Pose.identity()
@@ -139,19 +150,49 @@ def _pose(spec: Any, source: str, where: str) -> Pose:
     orientations = [k for k in ("quaternion_wxyz", "rpy", "matrix") if k in spec]
     if len(orientations) > 1:
         raise _fail(source, where, f"give one orientation, got {orientations}")
+    if "matrix" in spec and "position" in spec:
+        raise _fail(
+            source, where, "give position or matrix, not both (the matrix holds the position)"
+        )
     degrees = _flag(spec, "degrees", source, where)
+    if degrees and "rpy" not in spec:
+        raise _fail(source, f"{where}.degrees", "applies to rpy angles only; there are none here")
+    for field in ("position", "quaternion_wxyz", "rpy", "matrix"):
+        if field in spec and not _numbers_only(spec[field]):
+            raise _fail(source, f"{where}.{field}", f"must be numbers, got {spec[field]!r}")
     try:
         if "matrix" in spec:
             return Pose.from_matrix(spec["matrix"])
         position = spec.get("position", [0.0, 0.0, 0.0])
+        if not isinstance(position, list | tuple) or len(position) not in (2, 3):
+            raise _fail(source, f"{where}.position", f"needs 2 or 3 numbers, got {position!r}")
         if len(position) == 2:
             position = [*position, 0.0]
         if "quaternion_wxyz" in spec:
             return Pose.from_quaternion(position, spec["quaternion_wxyz"])
         rpy = np.asarray(spec.get("rpy", [0.0, 0.0, 0.0]), dtype=float)
+        if rpy.shape != (3,) or not np.all(np.abs(rpy) <= MAX_ANGLE):
+            raise _fail(
+                source,
+                f"{where}.rpy",
+                f"needs 3 angles within ±{MAX_ANGLE:g} (rad, or degrees), got {spec['rpy']!r}",
+            )
         return Pose.from_rpy(position, np.deg2rad(rpy) if degrees else rpy)
+    except SceneError:
+        raise
     except (ArmplanError, TypeError, ValueError) as exc:
         raise _fail(source, where, str(exc)) from None
+
+
+def _numbers_only(value: Any) -> bool:
+    """Whether ``value`` is a number or nested lists of numbers (no booleans, no strings)."""
+    if isinstance(value, bool):
+        return False
+    if isinstance(value, int | float):
+        return True
+    if isinstance(value, list | tuple):
+        return all(_numbers_only(v) for v in value)
+    return False
 
 
 def _number(
@@ -209,6 +250,12 @@ def _obstacle(entry: Any, index: int, frames: Mapping[str, Pose], source: str) -
         raise _fail(
             source, f"{where}.frame", f"unknown frame {frame!r}; frames: {', '.join(frames)}"
         )
+    for field in fields:
+        if field in entry and not _numbers_only(entry[field]):
+            raise _fail(source, f"{where}.{field}", f"must be numbers, got {entry[field]!r}")
+    name = entry.get("name", f"{kind}{index}")
+    if not isinstance(name, str) or not name:
+        raise _fail(source, f"{where}.name", f"must be a non-empty string, got {name!r}")
     kwargs: dict[str, Any] = {k: entry[k] for k in fields if k in entry}
     if "size" in kwargs:
         kwargs["size"] = (
@@ -218,7 +265,7 @@ def _obstacle(entry: Any, index: int, frames: Mapping[str, Pose], source: str) -
         return cls(
             pose=_pose(entry.get("pose"), source, f"{where}.pose"),
             frame=frame,
-            name=str(entry.get("name", f"{kind}{index}")),
+            name=name,
             **kwargs,
         )
     except SceneError:
@@ -272,7 +319,17 @@ def _robot(spec: Any, source: str, folder: Path | None) -> tuple[Robot, float | 
         n = PLANAR[name]
         _only(spec, (*PLANAR_KEYS, *(f"l{i + 1}" for i in range(n))), source, "robot", name)
         if "lengths" in spec:
-            lengths = [float(v) for v in spec["lengths"]]
+            raw_lengths = spec["lengths"]
+            if not (
+                isinstance(raw_lengths, list)
+                and len(raw_lengths) == n
+                and _numbers_only(raw_lengths)
+                and all(math.isfinite(v) for v in raw_lengths)
+            ):
+                raise _fail(
+                    source, "robot.lengths", f"needs {n} finite numbers, got {raw_lengths!r}"
+                )
+            lengths = [float(v) for v in raw_lengths]
         else:
             defaults = (1.0, 0.8, 0.5)
             lengths = [_number(spec, f"l{i + 1}", source, "robot", defaults[i]) for i in range(n)]
@@ -336,9 +393,58 @@ def _allowed(raw: Any, source: str) -> list[tuple[str, str]]:
     return [(a, b) for a, b in raw]
 
 
+MAX_SCENE_VALUES = 2_000_000  # values a scene may hold once YAML's aliases are expanded
+
+
+def expanded_size(data: Any, cap: int = MAX_SCENE_VALUES) -> int:
+    """How many values ``data`` (parsed YAML/JSON: mappings, lists, scalars) holds once every
+    shared part is counted each time it appears (what YAML's aliases expand to), counted in
+    time linear in the distinct parts; stops counting past ``cap``."""
+    sizes: dict[int, int] = {}
+
+    def size(value: Any) -> int:
+        if isinstance(value, Mapping):
+            children: Any = [*value.keys(), *value.values()]
+        elif isinstance(value, list | tuple):
+            children = value
+        else:
+            return 1
+        key = id(value)
+        if key in sizes:
+            return sizes[key]
+        sizes[key] = cap + 1  # a cycle (a YAML alias inside itself) counts as too many
+        total = 1
+        for child in children:
+            total += size(child)
+            if total > cap:
+                break
+        sizes[key] = min(total, cap + 1)
+        return sizes[key]
+
+    import sys
+
+    limit = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(limit, 10_000))
+    try:
+        return size(data)
+    except RecursionError:
+        return cap + 1  # nested deeper than any scene
+    finally:
+        sys.setrecursionlimit(limit)
+
+
 def parse_scene(data: Any, source: str = "<scene>", folder: Path | None = None) -> Scene:
     """Build a :class:`Scene` from parsed YAML/JSON data (see the module doc); relative robot
-    file paths are looked up in ``folder`` first."""
+    file paths are looked up in ``folder`` first. Data that expands to more than
+    :data:`MAX_SCENE_VALUES` values (YAML aliases nested in aliases) is refused before it is
+    read."""
+    if expanded_size(data) > MAX_SCENE_VALUES:
+        raise _fail(
+            source,
+            "top level",
+            f"expands to more than {MAX_SCENE_VALUES:,} values (YAML aliases nested in "
+            "aliases?): not a scene",
+        )
     if not isinstance(data, Mapping):
         raise _fail(source, "top level", "a scene must be a mapping with 'robot' and 'obstacles'")
     unknown = set(data) - set(TOP_LEVEL_KEYS)
@@ -361,6 +467,16 @@ def parse_scene(data: Any, source: str = "<scene>", folder: Path | None = None) 
     if not isinstance(raw, list):
         raise _fail(source, "obstacles", "must be a list")
     obstacles = tuple(_obstacle(e, i, frames, source) for i, e in enumerate(raw))
+    first: dict[str, int] = {}
+    for i, obstacle in enumerate(obstacles):
+        if obstacle.name in first:
+            raise _fail(
+                source,
+                f"obstacles[{i}].name",
+                f"{obstacle.name!r} is also the name of obstacles[{first[obstacle.name]}]: "
+                "names must be unique (allowed_collisions refers to them)",
+            )
+        first[obstacle.name] = i
     allowed = _allowed(data.get("allowed_collisions"), source)
     try:
         world = CollisionWorld(
@@ -432,6 +548,16 @@ def resolve_scene(path: str | Path) -> Path:
     return p
 
 
+def _unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    """A JSON object, refused when a key repeats (json keeps the last one without a word)."""
+    out: dict[str, Any] = {}
+    for key, value in pairs:
+        if key in out:
+            raise json.JSONDecodeError(f"duplicated key {key!r}", "", 0)
+        out[key] = value
+    return out
+
+
 def _loader() -> type:
     """PyYAML's safe loader reading ``1e-12`` as a number: YAML 1.1, which PyYAML follows,
     wants a dot (``1.0e-12``) and read ``link_radius: 1e-12`` as the string '1e-12'."""
@@ -440,7 +566,21 @@ def _loader() -> type:
     import yaml
 
     class Loader(yaml.SafeLoader):
-        pass
+        def construct_mapping(self, node: Any, deep: bool = False) -> Any:
+            # YAML wants unique keys; PyYAML keeps the last one without a word
+            seen: set[Any] = set()
+            for key_node, _ in node.value:
+                if key_node.tag == "tag:yaml.org,2002:merge":
+                    continue
+                key = self.construct_object(key_node, deep=deep)
+                if isinstance(key, list | dict):
+                    continue  # unhashable: PyYAML's own error names it
+                if key in seen:
+                    raise yaml.constructor.ConstructorError(
+                        None, None, f"duplicated key {key!r}", key_node.start_mark
+                    )
+                seen.add(key)
+            return super().construct_mapping(node, deep=deep)
 
     number = re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$")
     Loader.add_implicit_resolver("tag:yaml.org,2002:float", number, list("-+0123456789"))
@@ -458,7 +598,11 @@ def load_scene(path: str | Path) -> Scene:
     import yaml
 
     try:
-        data = json.loads(text) if p.suffix.lower() == ".json" else yaml.load(text, _loader())
+        data = (
+            json.loads(text, object_pairs_hook=_unique_keys)
+            if p.suffix.lower() == ".json"
+            else yaml.load(text, _loader())
+        )
     except (json.JSONDecodeError, yaml.YAMLError) as exc:
         raise SceneError(
             f"{p}: not valid {'JSON' if p.suffix == '.json' else 'YAML'}: "

@@ -1,0 +1,229 @@
+"""Regression tests for the defects of the new-user trial of 2026-12
+(``shared/reports/new-user-trial-2026-12.md``), one or more per defect, named by its number."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+from armplan.cli import main
+from armplan.collision import load_scene, parse_scene
+from armplan.collision.scene import MAX_SCENE_VALUES, SceneError, expanded_size
+
+P = "type: point, position: [1.4, 0.3]"
+
+
+def _scene(tmp_path, text: str, name: str = "s.yaml"):
+    path = tmp_path / name
+    path.write_text(textwrap.dedent(text))
+    return path
+
+
+def _bomb(levels: int) -> str:
+    rows = ["&l0 [lol, lol, lol, lol, lol, lol, lol, lol, lol, lol]"]
+    rows += [f"&l{i} [{', '.join([f'*l{i - 1}'] * 10)}]" for i in range(1, levels)]
+    return "[" + ", ".join(rows) + "]"
+
+
+@pytest.mark.parametrize("field", ["name", "vertices"])
+def test_d1_a_yaml_alias_bomb_is_refused_before_it_is_expanded(tmp_path, field):
+    kind = "box, size: [0.1, 0.1, 0.1]" if field == "name" else "polygon"
+    path = _scene(
+        tmp_path,
+        f"robot: {{name: planar2r}}\nobstacles:\n  - {{type: {kind}, {field}: {_bomb(9)}}}\n",
+    )
+    with pytest.raises(SceneError, match="expands to more than"):
+        load_scene(path)
+
+
+def test_d1_the_expanded_size_counts_shared_parts_each_time():
+    shared = list(range(10))
+    assert expanded_size([shared, shared]) == 1 + 2 * 11
+    assert expanded_size({"a": [1, 2]}) == 1 + 1 + 3
+    deep: list = []
+    for _ in range(7):
+        deep = [deep] * 10
+    assert expanded_size(deep) > MAX_SCENE_VALUES
+    cycle: list = []
+    cycle.append(cycle)
+    assert expanded_size(cycle) > MAX_SCENE_VALUES
+
+
+@pytest.mark.parametrize(
+    "lengths", ["abc", "5", "[null, 1]", "[1, 2, 3]", "[1, .inf]", "[true, 1]"]
+)
+def test_d7_planar_lengths_that_are_not_numbers_are_a_scene_error(tmp_path, lengths):
+    path = _scene(tmp_path, f"robot: {{name: planar2r, lengths: {lengths}}}\nobstacles: []\n")
+    with pytest.raises(SceneError, match=r"robot.lengths: needs 2 finite numbers"):
+        load_scene(path)
+    assert main(["plan", "--scene", str(path), "--start", "0", "0", "--goal", "1", "1"]) == 2
+
+
+def test_d12_position_beside_matrix_is_refused(tmp_path):
+    path = _scene(
+        tmp_path,
+        """\
+        robot: {name: irb120}
+        obstacles:
+          - {type: box, name: b, size: [0.1, 0.1, 0.1], pose: {position: [5, 5, 5],
+             matrix: [[1,0,0,0.4],[0,1,0,0],[0,0,1,0.3],[0,0,0,1]]}}
+        """,
+    )
+    with pytest.raises(SceneError, match="give position or matrix, not both"):
+        load_scene(path)
+
+
+def test_d13_a_duplicated_key_is_named(tmp_path):
+    top = _scene(
+        tmp_path,
+        """\
+        robot: {name: planar2r}
+        obstacles: [{type: point, position: [1.45, 0.35]}]
+        obstacles: []
+        """,
+    )
+    with pytest.raises(SceneError, match="duplicated key 'obstacles'"):
+        load_scene(top)
+    inner = _scene(
+        tmp_path,
+        f"robot: {{name: planar2r}}\nobstacles: [{{{P}, position: [9, 9]}}]\n",
+        "inner.yaml",
+    )
+    with pytest.raises(SceneError, match="duplicated key 'position'"):
+        load_scene(inner)
+    as_json = tmp_path / "s.json"
+    as_json.write_text('{"robot": {"name": "planar2r"}, "obstacles": [], "obstacles": []}')
+    with pytest.raises(SceneError, match="duplicated key 'obstacles'"):
+        load_scene(as_json)
+    # a merge key is not a duplicate: the explicit name overrides the merged one
+    merged = _scene(
+        tmp_path,
+        """\
+        robot: {name: planar2r}
+        obstacles: [&b {type: point, position: [1.4, 0.3], name: a}, {<<: *b, name: p}]
+        """,
+        "merged.yaml",
+    )
+    assert [o.name for o in load_scene(merged).obstacles] == ["a", "p"]
+
+
+@pytest.mark.parametrize(
+    "obstacle, message",
+    [
+        ("{type: box, size: [true, 0.2, 0.5]}", r"size: must be numbers"),
+        ("{type: box, size: ['0.3', 0.2, 0.5]}", r"size: must be numbers"),
+        (f"{{{P}, name: [1, 2]}}", r"name: must be a non-empty string"),
+        (f"{{{P}, pose: {{rpy: [0, 0, 1e300]}}}}", r"rpy: needs 3 angles"),
+        (f"{{{P}, pose: {{quaternion_wxyz: [1, 0, 0, 0], degrees: true}}}}", "rpy angles only"),
+        (f"{{{P}, pose: {{position: null}}}}", r"position: must be numbers"),
+    ],
+)
+def test_d20_d25_lenient_or_cryptic_scene_values_are_named(tmp_path, obstacle, message):
+    path = _scene(tmp_path, f"robot: {{name: planar2r}}\nobstacles:\n  - {obstacle}\n")
+    with pytest.raises(SceneError, match=message):
+        load_scene(path)
+
+
+def test_d20_duplicate_obstacle_names_are_refused():
+    data = {
+        "robot": {"name": "planar2r"},
+        "obstacles": [
+            {"type": "point", "position": [1.4, 0.3], "name": "p"},
+            {"type": "point", "position": [1.5, 0.3], "name": "p"},
+        ],
+    }
+    with pytest.raises(
+        SceneError, match=r"obstacles\[1\].name: 'p' is also the name of obstacles\[0\]"
+    ):
+        parse_scene(data)
+
+
+def test_every_shipped_scene_still_loads():
+    from armplan.collision.scene import shipped_scenes
+
+    for name in shipped_scenes():
+        assert load_scene(name).robot is not None
+
+
+def _suite(tmp_path, queries: str) -> Path:
+    path = tmp_path / "s.yaml"
+    path.write_text(f"robot: {{name: planar2r}}\nobstacles: []\nqueries: {queries}\n")
+    return path
+
+
+def test_d2_a_query_name_cannot_write_outside_out(tmp_path):
+    suite = _suite(
+        tmp_path,
+        "[{name: '../../../../escaped', start: [0, 0], goal: [1, 1]},"
+        " {name: 'a b/c', start: [0, 0], goal: [1, 1]}]",
+    )
+    out = tmp_path / "o"
+    code = main(
+        ["bench", "plan", "--suite", str(suite), "--planners", "RRTConnect", "--runs", "1",
+         "--time", "0.5", "--out", str(out), "--quiet"]
+    )  # fmt: skip
+    assert code == 0
+    written = sorted(p for p in tmp_path.rglob("*") if p.is_file())
+    outside = [p for p in written if out not in p.parents and p != suite]
+    assert outside == []
+    logs = sorted(p.name for p in (out / "logs").iterdir())
+    assert len(logs) == 2 and all("/" not in n and not n.startswith(".") for n in logs)
+    assert [p for p in (out / "logs").iterdir() if p.is_dir()] == []
+
+
+def test_d11_d21_a_second_benchmark_into_a_busy_out_is_refused_and_stale_logs_go(tmp_path, capsys):
+    from armplan.bench.plan import LOCK_FILE
+
+    suite = _suite(tmp_path, "[{name: q, start: [0, 0], goal: [1, 1]}]")
+    out = tmp_path / "o"
+    out.mkdir()
+    (out / "logs").mkdir()
+    (out / "logs" / "old__run.log").write_text("from an earlier run")
+    args = ["bench", "plan", "--suite", str(suite), "--planners", "RRTConnect", "--runs", "1",
+            "--time", "0.5", "--out", str(out), "--quiet"]  # fmt: skip
+    (out / LOCK_FILE).write_text(str(os.getppid()))  # a live process holds it
+    assert main(args) == 2
+    assert "is in use by another benchmark" in capsys.readouterr().err
+    (out / LOCK_FILE).write_text("999999999")  # a process that is gone: taken over
+    assert main(args) == 0
+    assert not (out / LOCK_FILE).exists()
+    assert [p.name for p in (out / "logs").iterdir()] == ["s__q.log"]
+
+
+@pytest.mark.parametrize("signum, status", [(signal.SIGTERM, 143), (signal.SIGHUP, 129)])
+def test_d10_sigterm_and_sighup_keep_the_finished_problems_like_ctrl_c(tmp_path, signum, status):
+    """A benchmark stopped by SIGTERM (timeout, CI) or SIGHUP (the terminal closed) reports
+    what had finished and writes its summary, as Ctrl-C does, with 128 + the signal."""
+    suite = tmp_path / "suite"
+    suite.mkdir()
+    for k in range(3):
+        (suite / f"s{k}.yaml").write_text(
+            "robot: {name: planar2r}\nobstacles: [{type: point, position: [1.2, 0.6]}]\n"
+            "queries: [{name: q, start: [0, 0], goal: [2.5, 1]}]\n"
+        )
+    out = tmp_path / "o"
+    script = Path(sys.executable).with_name("armplan")
+    proc = subprocess.Popen(
+        [str(script), "bench", "plan", "--suite", str(suite), "--planners", "RRTConnect,RRTstar",
+         "--runs", "2", "--time", "0.5", "--out", str(out)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    logs = out / "logs"
+    while not (logs.is_dir() and any(logs.glob("*.log"))):  # one problem finished
+        assert proc.poll() is None, proc.communicate()
+        time.sleep(0.05)
+    proc.send_signal(signum)
+    stdout, stderr = proc.communicate(timeout=600)
+    assert proc.returncode == status, stderr
+    record = json.loads((out / "summary.json").read_text())
+    assert record["interrupted"] is True and record["rows"]
+    assert "interrupted" in stderr and "Traceback" not in stderr
+    assert "Planning benchmark" in stdout  # the finished problems' table
