@@ -203,6 +203,19 @@ class MotionChecker(Checker):
         self._clearance = clearance
         self._margins = np.asarray(self.world.pair_margins, dtype=float)
 
+    def warm(self, q: NDArray[np.float64]) -> None:
+        """Load (or compile) the kernel code a certification runs (its start and the march
+        it goes on with) on the null motion at ``q``, so no timed solve loads it."""
+        if not self._clearance.world_pairs:
+            return
+        a = np.ascontiguousarray(q, dtype=np.float64)
+        march, c = MarchState.empty(len(self._clearance.world_pairs)), self._clearance
+        self.certify(a, np.zeros_like(a), CheckCounts())
+        march_kernel(
+            a, np.zeros_like(a), 0.0, march.rates * 0.0, march.until, 1.0, 1,
+            c.tree, c.geom, c.anchors, c.pairs, c.convex, march.step_out,
+        )  # fmt: skip
+
     def state_free(self, q: NDArray[np.float64]) -> bool:
         self.counts.states += 1
         self.counts.configurations += 1

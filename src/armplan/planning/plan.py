@@ -224,7 +224,7 @@ class PlanningContext:
             q = np.clip(np.zeros(robot.dof), robot.lower, robot.upper)
             world.clearance.verdicts(q[None])
             # a motion's certification too (its march), so no timed solve compiles it
-            MotionChecker(world, self.space).certify(q, np.zeros(robot.dof), CheckCounts())
+            MotionChecker(world, self.space).warm(q)
 
     @classmethod
     def of(cls, world: CollisionWorld) -> PlanningContext:
