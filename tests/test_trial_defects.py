@@ -227,3 +227,87 @@ def test_d10_sigterm_and_sighup_keep_the_finished_problems_like_ctrl_c(tmp_path,
     assert record["interrupted"] is True and record["rows"]
     assert "interrupted" in stderr and "Traceback" not in stderr
     assert "Planning benchmark" in stdout  # the finished problems' table
+
+
+def test_d3_a_planar_goal_point_on_a_spatial_arm_is_refused(capsys):
+    from armplan import InvalidArgumentError
+    from armplan.pipeline import plan_to_pose
+
+    scene = load_scene("examples/scenes/irb120_pick.yaml")
+    with pytest.raises(InvalidArgumentError, match=r"\(x, y\) is for planar arms"):
+        plan_to_pose(scene, (0.5, 0.1))
+    code = main(
+        ["plan-pose", "--scene", "examples/scenes/irb120_pick.yaml", "--goal-position", "0.5",
+         "0.1", "--start", "0", "-20", "30", "0", "60", "0", "--degrees"]
+    )  # fmt: skip
+    assert code == 2 and "give (x, y, z)" in capsys.readouterr().err
+
+
+def _plan_args(*more: str) -> list[str]:
+    return ["plan", "--scene", "examples/scenes/five_obstacles.yaml", "--start", "10", "-20",
+            "--goal", "120", "30", "--degrees", *more]  # fmt: skip
+
+
+def test_d6_the_json_file_is_written_when_stdout_closes_early(tmp_path):
+    script = Path(sys.executable).with_name("armplan")
+    target = tmp_path / "a.json"
+    proc = subprocess.run(
+        f"'{script}' {' '.join(_plan_args('--json', str(target)))} | true",
+        shell=True, capture_output=True, text=True, cwd=Path(__file__).parents[1],
+    )  # fmt: skip
+    assert proc.returncode == 0
+    assert json.loads(target.read_text())["solved"] is True
+
+
+def test_d8_json_to_dev_stdout_through_a_pipe_and_a_redirect(tmp_path):
+    script = Path(sys.executable).with_name("armplan")
+    args = " ".join(_plan_args("--json", "/dev/stdout"))
+    root = Path(__file__).parents[1]
+    piped = subprocess.run(
+        f"'{script}' {args} | cat", shell=True, capture_output=True, text=True, cwd=root
+    )
+    assert piped.returncode == 0, piped.stderr
+    assert " deg" in piped.stdout and '"solved": true' in piped.stdout
+    out = tmp_path / "out.txt"
+    redirected = subprocess.run(f"'{script}' {args} > '{out}'", shell=True, cwd=root)
+    assert redirected.returncode == 0
+    text = out.read_text()
+    assert " deg" in text and '"solved": true' in text  # the text kept, the record after it
+
+
+def test_d17_a_trajectory_of_too_many_samples_is_refused_by_dt():
+    import numpy as np
+
+    from armplan import InvalidArgumentError
+    from armplan.pipeline import plan_to_pose
+
+    scene = load_scene("examples/scenes/irb120_pick.yaml")
+    goal = scene.robot.fk(np.radians([152.19, -86.61, -67.44, -42.37, -27.68, 82.95]))
+    with pytest.raises(InvalidArgumentError, match=r"dt=1e-09 s samples .* at most 1,000,000"):
+        plan_to_pose(scene, goal, start=np.radians([0, -20, 30, 0, 60, 0]), dt=1e-9)
+
+
+def test_d18_plan_reports_solve_and_simplify_apart(capsys):
+    assert main(_plan_args("--planner", "astar", "--simplify", "--json")) == 0
+    record = json.loads(capsys.readouterr().out)
+    parts = record["solve_time_s"] + record["simplify_time_s"] + record["revalidate_time_s"]
+    assert record["simplify_time_s"] > 0 and parts <= record["time_s"]
+    assert main(_plan_args("--planner", "astar", "--simplify")) == 0
+    assert "simplify" in capsys.readouterr().out.splitlines()[0]
+
+
+def test_d18_simplification_ends_on_its_budget_the_same_way_twice(monkeypatch):
+    import importlib
+
+    planning = importlib.import_module("armplan.planning.plan")
+
+    scene = load_scene("examples/scenes/five_obstacles.yaml")
+    query = scene.queries[0]
+    full = planning.plan(scene.world, query.start, query.goal, planner="astar", simplify=True)
+    monkeypatch.setattr(planning, "SIMPLIFY_CHECKS", 20)
+    cut = [
+        planning.plan(scene.world, query.start, query.goal, planner="astar", simplify=True)
+        for _ in range(2)
+    ]
+    assert cut[0].solved and cut[0].configurations_checked < full.configurations_checked
+    assert cut[0].path.tolist() == cut[1].path.tolist()

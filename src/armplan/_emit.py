@@ -49,12 +49,21 @@ def json_text(record: Any, indent: int | None = None) -> str:
 
 def emit(args: argparse.Namespace, record: Any, text: Callable[[], None]) -> None:
     """The command's result: ``record`` as JSON on stdout with ``--json``; else ``text()``,
-    and with ``--json FILE`` the record written there."""
+    and with ``--json FILE`` the record written there first (an output pipe closed early
+    cannot cost it); ``FILE`` may be the command's own stdout or stderr (``/dev/stdout``),
+    which then gets the record after the text."""
     if args.json is True:
         print(json_text(record))
         return
-    text()
-    if isinstance(args.json, str):
-        from ._files import atomic_write_text
+    if isinstance(args.json, str):  # the file first: a closed stdout must not cost it
+        from ._files import _own_stream, atomic_write_text
 
+        if _own_stream(args.json) is None:
+            wrote = atomic_write_text(args.json, json_text(record, indent=2) + chr(10))
+            text()
+            print(f"wrote {wrote}")
+            return
+        text()  # --json /dev/stdout: the record after the text, on the same stream
         print(f"wrote {atomic_write_text(args.json, json_text(record, indent=2) + chr(10))}")
+        return
+    text()

@@ -9,6 +9,7 @@ import stat
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 __all__ = ["atomic_write", "atomic_write_text", "read_capped", "require_writable"]
 
@@ -23,6 +24,10 @@ def atomic_write(
     the link ``/dev/stdout`` by a regular file). A ``path`` that exists and is not a regular
     file is never replaced: a device or a FIFO (``/dev/null``, a pipe) is written through, a
     folder is an error."""
+    stream = _own_stream(path)
+    if stream is not None:  # /dev/stdout, /proc/self/fd/1, ...: through the stream itself
+        _through(stream, write, suffix)
+        return Path(path)
     target = Path(path)
     if target.is_symlink():  # write where the link points; never replace the link itself
         target = target.resolve()
@@ -52,6 +57,42 @@ def atomic_write(
         Path(tmp).unlink(missing_ok=True)
         raise
     return target
+
+
+def _own_stream(path: str | os.PathLike[str]) -> Any:
+    """``sys.stdout`` or ``sys.stderr`` where ``path`` is the file one of them writes to
+    (``/dev/stdout`` into a pipe or a redirect: the pipe has no path to write a temporary
+    file beside, and renaming over the redirect's file would lose what was printed to it),
+    else None."""
+    import sys
+
+    try:
+        st = os.stat(path)  # follows links, /proc's fd links too
+    except OSError:
+        return None
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            if os.path.samestat(st, os.fstat(stream.fileno())):
+                return stream
+        except (OSError, ValueError, AttributeError):  # no descriptor (captured)
+            continue
+    return None
+
+
+def _through(stream: Any, write: Callable[[str], None], suffix: str) -> None:
+    """``write`` into a private temporary file, its bytes then appended to ``stream`` after
+    what was printed there."""
+    fd, tmp = tempfile.mkstemp(prefix=".armplan-", suffix=suffix)
+    os.close(fd)
+    try:
+        write(tmp)
+        data = Path(tmp).read_bytes()
+    finally:
+        Path(tmp).unlink(missing_ok=True)
+    stream.flush()
+    out = stream.fileno()
+    while data:
+        data = data[os.write(out, data) :]
 
 
 _HELD: dict[Path, int] = {}  # FIFOs checked up front: their write end, until the write

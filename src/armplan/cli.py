@@ -562,6 +562,9 @@ def cmd_plan(args: argparse.Namespace) -> int:
         "path": result.path.tolist(),
         "length": result.length if result.solved else None,
         "time_s": result.time_s,
+        "solve_time_s": result.solve_time_s,
+        "simplify_time_s": result.simplify_time_s,
+        "revalidate_time_s": result.revalidate_time_s,
         "explored": result.explored,
         "collision_checks": {
             "states": result.states_checked,
@@ -575,7 +578,10 @@ def cmd_plan(args: argparse.Namespace) -> int:
 
     def text() -> None:
         print(
-            f"{args.scene}: {result.planner} {result.status} in {1e3 * result.time_s:.1f} ms, "
+            f"{args.scene}: {result.planner} {result.status} in {1e3 * result.time_s:.1f} ms "
+            f"(solve {1e3 * result.solve_time_s:.1f}"
+            + (f", simplify {1e3 * result.simplify_time_s:.1f}" if result.simplified else "")
+            + f", re-check {1e3 * result.revalidate_time_s:.1f}), "
             f"{len(result.path)} states, length {result.length:.4f} {_length_unit(scene.robot)}, "
             f"{result.configurations_checked} configurations checked, {result.explored} "
             "states explored"

@@ -38,6 +38,7 @@ from ..ik import IKResult, solve
 from ..planning import JointSpace, MotionChecker, PlanResult, plan
 from ..planning.plan import check_seed
 from ..pose import Pose
+from ..robot.model import Robot
 from .goals import GoalSolution, classify, outside_limits
 from .trajectory import Trajectory, check_limits, time_parameterise
 
@@ -231,6 +232,11 @@ def plan_to_pose(
         raise InvalidArgumentError(f"time_limit must be > 0 s, got {time_limit}")
     w = _weights(robot, weights)
     target, mask = _target(goal)
+    if mask == "xy" and not _planar(robot):
+        raise InvalidArgumentError(
+            f"a goal point (x, y) is for planar arms; {robot.name!r} moves its tool in 3-D: "
+            "give (x, y, z)"
+        )
     timings: dict[str, float] = {}
 
     def result(status: str, message: str, **found: Any) -> PipelineResult:
@@ -327,6 +333,14 @@ def _weights(robot, weights: ArrayLike | None) -> NDArray[np.float64]:
     if np.any(w < 0):
         raise InvalidArgumentError(f"weights must be >= 0, got {w.tolist()}")
     return w
+
+
+def _planar(robot: Robot) -> bool:
+    """Whether ``robot``'s tool stays in the plane z = 0 (a planar arm, the point robot):
+    checked at 16 random configurations (a spatial arm leaves the plane at almost all)."""
+    rng = np.random.default_rng(0)
+    heights = robot.fk_batch(robot.random_configurations(16, rng)).position[:, 2]
+    return bool(np.all(np.abs(heights) < 1e-9))
 
 
 def _target(goal: Pose | ArrayLike) -> tuple[Pose, str]:

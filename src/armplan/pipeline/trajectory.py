@@ -171,6 +171,9 @@ def _densified(points: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.concatenate(out)
 
 
+MAX_SAMPLES = 1_000_000  # samples of one trajectory at most (each a configuration and more)
+
+
 def _timed(
     pieces: list[NDArray[np.float64]],
     vmax: NDArray[np.float64],
@@ -201,6 +204,11 @@ def _timed(
         if timed is None:
             raise PlanningError("TOPP-RA found no time parameterisation of the path")
         duration = float(timed.duration)
+        if duration / dt > MAX_SAMPLES:
+            raise InvalidArgumentError(
+                f"dt={dt:g} s samples the {duration:.3g} s trajectory {duration / dt:.3g} times; "
+                f"at most {MAX_SAMPLES:,} samples: use dt >= {duration / MAX_SAMPLES:.3g} s"
+            )
         t = np.unique(np.concatenate([np.arange(0.0, duration, dt), [duration]]))
         if times:
             t = t[1:]  # the previous piece ends where this one starts

@@ -123,6 +123,9 @@ THREADED_PTC = ("PRM", "PRMstar", "LazyPRM", "LazyPRMstar", "SPARS", "SPARStwo")
 # shortcut that grazes an obstacle is refused sooner, and the simplification of the IRB 120
 # pick path took 1.2 s at 20 against 3.5 s at 200
 SIMPLIFY_EXACT = 20
+# configurations one simplification may check (its budget: the same path at any load)
+SIMPLIFY_CHECKS = 200_000
+MIN_SIMPLIFY_S = 0.1  # [s] simplification's time when the solve used all of the limit
 MAX_TIME_S = 1e6  # [s] OMPL turned 1e10 s into a deadline already past (a 1.6 ms timeout)
 
 
@@ -413,9 +416,16 @@ def _plan_once(
             t_simplify = time.perf_counter()
             if isinstance(checker, MotionChecker):  # a refused shortcut costs length only
                 checker.max_exact = SIMPLIFY_EXACT
-            # to completion: a time bound would make the path depend on the machine's load
-            # (issue 22's D18 asks for a bound; a budget of motions is the way to give one)
-            setup.simplifySolution()
+            # bounded by a budget of configurations (the same path at any load) and by the
+            # time the solve left (a wall-clock bound, reached only by a huge path)
+            budget = checker.counts.configurations + SIMPLIFY_CHECKS
+            counts = checker.counts
+            left = max(float(time_limit) - solving, MIN_SIMPLIFY_S)
+            done = ob.plannerOrTerminationCondition(
+                ob.timedPlannerTerminationCondition(left),
+                ob.PlannerTerminationCondition(lambda: counts.configurations >= budget),
+            )
+            setup.simplifySolution(done)
             simplifying = time.perf_counter() - t_simplify
         path = solution_array(setup, space)
     del setup, si, chosen, stop
