@@ -73,7 +73,13 @@ class LOSPlanner(ob.Planner):
         self.world, self.variant = world, LOS_PLANNERS[name]
         self.hybrid = name == "LOS+RRTConnect"
         self.space = JointSpace(world.robot)
-        self.step = float(step) if step is not None else si.getMaximumExtent() / 50
+        extent = si.getMaximumExtent()
+        self.step = float(step) if step is not None else extent / 50
+        if self.step > extent:
+            raise InvalidArgumentError(
+                f"{name} parameter step={self.step:g} is longer than the whole space "
+                f"(its extent {extent:.4g}): give a step <= {extent:.4g}"
+            )
         default_epsilon = 1.0 if world.robot.dof == 2 else 5.0
         self.epsilon = float(epsilon) if epsilon is not None else default_epsilon
         self.max_steps, self.detour, self.range = int(max_steps), float(detour), range

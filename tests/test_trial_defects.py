@@ -211,17 +211,19 @@ def test_d10_sigterm_and_sighup_keep_the_finished_problems_like_ctrl_c(tmp_path,
         )
     out = tmp_path / "o"
     script = Path(sys.executable).with_name("armplan")
-    proc = subprocess.Popen(
-        [str(script), "bench", "plan", "--suite", str(suite), "--planners", "RRTConnect,RRTstar",
-         "--runs", "2", "--time", "0.5", "--out", str(out)],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-    )  # fmt: skip
-    logs = out / "logs"
-    while not (logs.is_dir() and any(logs.glob("*.log"))):  # one problem finished
-        assert proc.poll() is None, proc.communicate()
-        time.sleep(0.05)
-    proc.send_signal(signum)
-    stdout, stderr = proc.communicate(timeout=600)
+    err = tmp_path / "err"
+    with err.open("w") as sink:
+        proc = subprocess.Popen(
+            [str(script), "bench", "plan", "--suite", str(suite), "--planners",
+             "RRTConnect,RRTstar", "--runs", "2", "--time", "0.5", "--out", str(out)],
+            stdout=subprocess.PIPE, stderr=sink, text=True,
+        )  # fmt: skip
+        while "1/3" not in err.read_text():  # the progress line: one problem kept
+            assert proc.poll() is None, err.read_text()
+            time.sleep(0.05)
+        proc.send_signal(signum)
+        stdout, _ = proc.communicate(timeout=600)
+    stderr = err.read_text()
     assert proc.returncode == status, stderr
     record = json.loads((out / "summary.json").read_text())
     assert record["interrupted"] is True and record["rows"]
@@ -311,3 +313,95 @@ def test_d18_simplification_ends_on_its_budget_the_same_way_twice(monkeypatch):
     ]
     assert cut[0].solved and cut[0].configurations_checked < full.configurations_checked
     assert cut[0].path.tolist() == cut[1].path.tolist()
+
+
+def test_d14_resolution_sets_the_grid_planners_grid_or_is_refused(capsys):
+    counts = []
+    for r in ("2", "5"):
+        assert main(_plan_args("--planner", "astar", "--resolution", r, "--json")) == 0
+        counts.append(len(json.loads(capsys.readouterr().out)["path"]))
+    assert counts[0] > counts[1]  # a finer grid, more states
+    assert main(_plan_args("--planner", "astar", "--resolution", "360")) == 2
+    assert "--resolution (resolution_deg) must be in (0, 90]" in capsys.readouterr().err
+    assert main(_plan_args("--resolution", "3")) == 2
+    assert "--validity world has none" in capsys.readouterr().err
+    assert main(_plan_args("--planner", "astar", "--resolution", "3", "--param",
+                           "resolution_deg=2")) == 2  # fmt: skip
+    assert "not both" in capsys.readouterr().err
+
+
+def test_d15_a_figure_is_written_in_the_format_its_extension_names(tmp_path, capsys):
+    svg = tmp_path / "a.svg"
+    assert main(_plan_args("--png", str(svg))) == 0
+    assert svg.read_text().lstrip().startswith(("<?xml", "<svg"))
+    assert main(_plan_args("--png", str(tmp_path / "a.jpg"))) == 2
+    assert "must end in .png, .svg" in capsys.readouterr().err
+    assert not (tmp_path / "a.jpg").exists()
+
+
+def test_d16_a_start_that_is_a_goal_is_returned_without_motion():
+    from armplan.planning import plan
+
+    scene = load_scene("examples/scenes/irb120_pick.yaml")
+    q = scene.queries[0].goal
+    for planner in ("RRTConnect", "RRTC", "LOS+RRTConnect", "PRM"):
+        result = plan(scene.world, q, q, planner=planner)
+        assert result.solved and result.length == 0.0, planner
+
+
+def test_d22_a_los_step_longer_than_the_space_is_refused(capsys):
+    assert main(_plan_args("--planner", "LOS", "--param", "step=1e9")) == 2
+    assert "longer than the whole space" in capsys.readouterr().err
+
+
+def test_d23_d29_a_failed_plan_pose_says_how_its_goals_were_tried():
+    from armplan.pipeline import plan_to_pose
+
+    scene = load_scene("examples/scenes/irb120_pick.yaml")
+    result = plan_to_pose(scene, scene.robot.fk(scene.queries[0].goal), time_limit=1e-6)
+    assert result.status == "no_path"
+    tried = result.plan.goals_tried
+    assert f"{tried} of" in result.message and "s each" in result.message
+
+
+def test_d24_plan_names_its_options_not_the_apis_arguments(capsys):
+    assert main(_plan_args("--time", "1e300")) == 2
+    err = capsys.readouterr().err
+    assert "--time must be in" in err and "time_limit" not in err
+
+
+def test_d26_an_output_that_cannot_be_made_says_why(capsys):
+    assert main(_plan_args("--json", "/proc/version")) == 2
+    assert "no new file can be made in '/proc'" in capsys.readouterr().err
+
+
+def test_d27_bench_plan_caps_the_time_limit_as_plan_does(tmp_path, capsys):
+    suite = _suite(tmp_path, "[{name: q, start: [0, 0], goal: [1, 1]}]")
+    assert main(["bench", "plan", "--suite", str(suite), "--time", "1e9", "--out",
+                 str(tmp_path / "o")]) == 2  # fmt: skip
+    assert "(0, 1e+06] s" in capsys.readouterr().err
+
+
+def test_d28_an_interrupted_pipeline_benchmark_says_so_in_its_table():
+    from armplan.bench.pipeline import (
+        PipelineBenchConfig,
+        format_pipeline_report,
+        run_pipeline_benchmark,
+    )
+
+    config = PipelineBenchConfig("examples/scenes/irb120_pick.yaml", n=2, seeds=1, time_limit=1)
+    record = run_pipeline_benchmark(config)
+    assert "interrupted" not in format_pipeline_report(record).splitlines()[0]
+    record["interrupted"] = True  # as a Ctrl-C after the first pose leaves it
+    assert "goal poses of 2 (interrupted)" in format_pipeline_report(record).splitlines()[0]
+
+
+def test_d31_help_lists_our_planners_and_counts_read_right(tmp_path, capsys):
+    with pytest.raises(SystemExit):
+        main(["plan", "--help"])
+    text = capsys.readouterr().out
+    assert "LOS+RRTConnect" in text and "RRTC" in text
+    suite = _suite(tmp_path, "[{name: q, start: [0, 0], goal: [1, 1]}]")
+    assert main(["bench", "plan", "--suite", str(suite), "--planners", "RRTConnect", "--runs",
+                 "1", "--time", "0.5", "--out", str(tmp_path / "o"), "--quiet"]) == 0  # fmt: skip
+    assert "1 problem," in capsys.readouterr().out

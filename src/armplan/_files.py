@@ -158,6 +158,8 @@ def require_writable(path: str | os.PathLike[str], what: str) -> Path:
         if reader is not None:
             _HELD[target.resolve()] = reader
         return target
+    if target.exists() and not os.access(target, os.W_OK):
+        raise InvalidArgumentError(f"{what} {str(path)!r} cannot be written: it is read-only")
     existing = target.parent
     while not existing.exists() and existing != existing.parent:
         existing = existing.parent
@@ -167,9 +169,10 @@ def require_writable(path: str | os.PathLike[str], what: str) -> Path:
         fd, probe = tempfile.mkstemp(prefix=f".{target.name}.", dir=existing)
         os.close(fd)
         os.unlink(probe)
-    except OSError as exc:
+    except OSError as exc:  # the file is written beside itself first, then renamed
         raise InvalidArgumentError(
-            f"{what} {str(path)!r} cannot be written: {exc.strerror or exc}"
+            f"{what} {str(path)!r} cannot be written: no new file can be made in "
+            f"{str(existing)!r} ({exc.strerror or exc})"
         ) from None
     return target
 

@@ -516,6 +516,23 @@ def _length_unit(robot: Robot) -> str:
     return "m" if not robot.revolute.any() else "(rad and m)"
 
 
+GRID_PLANNERS = ("astar", "ucs", "bfs", "greedy")  # armplan.planners' grid searches
+_CLI_NAMES = (  # what plan()'s messages call an argument, and the option that sets it
+    ("time_limit", "--time"),
+    ("validity='world'", "--validity world"),
+    ("validity='grid'", "--validity grid"),
+    ("use resolution_deg", "use --resolution"),
+    ("a finer resolution_deg", "a finer --resolution"),
+    ("resolution_deg must", "--resolution (resolution_deg) must"),
+)
+
+
+def _cli_names(message: str) -> str:
+    for api, option in _CLI_NAMES:
+        message = message.replace(api, option)
+    return message
+
+
 def cmd_plan(args: argparse.Namespace) -> int:
     from .collision import load_scene
     from .planning import plan
@@ -537,18 +554,36 @@ def cmd_plan(args: argparse.Namespace) -> int:
     else:
         start = _joints_in_limits(args.start, args.degrees, scene.robot, "--start")
         goal = _joints_in_limits(args.goal, args.degrees, scene.robot, "--goal")
-    result = plan(
-        scene.world,
-        start,
-        goal,
-        planner=args.planner,
-        time_limit=args.time,
-        seed=args.seed,
-        simplify=args.simplify,
-        params=dict(args.param or []),
-        validity=args.validity,
-        resolution_deg=args.resolution,
-    )
+    params = dict(args.param or [])
+    resolution = 1.0 if args.resolution is None else args.resolution
+    if args.resolution is not None:  # the grid it sets: the grid planners' or the validity's
+        if args.planner in GRID_PLANNERS:
+            if "resolution_deg" in params and params["resolution_deg"] != args.resolution:
+                raise InvalidArgumentError(
+                    "give the grid once: --resolution or --param resolution_deg, not both"
+                )
+            params["resolution_deg"] = args.resolution
+        elif args.validity != "grid":
+            raise InvalidArgumentError(
+                "--resolution sets the grid of the grid planners "
+                f"({', '.join(GRID_PLANNERS)}) and of --validity grid; {args.planner} with "
+                "--validity world has none"
+            )
+    try:
+        result = plan(
+            scene.world,
+            start,
+            goal,
+            planner=args.planner,
+            time_limit=args.time,
+            seed=args.seed,
+            simplify=args.simplify,
+            params=params,
+            validity=args.validity,
+            resolution_deg=resolution,
+        )
+    except ArmplanError as exc:  # named by the command's options, not the API's arguments
+        raise type(exc)(_cli_names(str(exc))) from None
     if args.png:
         from .plots.planning import save_plan_figure
 
@@ -904,8 +939,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument(
         "--planner",
         default="RRTConnect",
-        help="astar, ucs, bfs, greedy (grid search, 2-3 joints) or an OMPL planner: "
-        "RRTConnect (default), RRT, PRM, PRMstar, RRTstar, BITstar, KPIECE1, ...",
+        help="RRTC (RRTConnect compiled with armplan's kernel), the LOS family (LOS, LOSnD, "
+        "LOS*, LOS+RRTConnect), astar, ucs, bfs, greedy (grid search, 2-3 joints) or an OMPL "
+        "planner: RRTConnect (default), RRT, PRM, PRMstar, RRTstar, BITstar, KPIECE1, ...",
     )
     s.add_argument("--start", type=float, nargs="+", metavar="Q")
     s.add_argument("--goal", type=float, nargs="+", metavar="Q")
@@ -929,7 +965,11 @@ def build_parser() -> argparse.ArgumentParser:
         "on the conservative C-space grid (2-3 joints)",
     )
     s.add_argument(
-        "--resolution", type=_positive_float, default=1.0, metavar="DEG", help="grid cells [deg]"
+        "--resolution",
+        type=_positive_float,
+        default=None,
+        metavar="DEG",
+        help="grid cells [deg] of the grid planners and of --validity grid (default 1)",
     )
     s.add_argument(
         "--png",
@@ -970,6 +1010,10 @@ def _outputs_writable(args: argparse.Namespace) -> None:
             if not value:
                 raise InvalidArgumentError(f"--{dest} is empty; give a file name")
             path = require_writable(value, f"--{dest}").resolve()
+            if dest == "png":  # a figure: its format by the extension
+                from .plots._mpl import figure_format
+
+                figure_format(value, f"--{dest}")
             if path.exists() and not path.is_file():
                 continue  # a device or a FIFO: written through, by as many as like
             if path in files:

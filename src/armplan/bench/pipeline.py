@@ -162,8 +162,9 @@ def format_pipeline_report(record: dict[str, Any]) -> str:
     )
     return "\n".join(
         [
-            f"pipeline benchmark: {c['scene']}, {record['poses_done']} goal poses, planner "
-            f"{c['planner']}, seed {c['seed']}",
+            f"pipeline benchmark: {c['scene']}, {record['poses_done']} goal poses"
+            + (f" of {c['n']} (interrupted)" if record["interrupted"] else "")
+            + f", planner {c['planner']}, seed {c['seed']}",
             table,
             f"nearest IK solution blocked on {100 * f['nearest_blocked_rate']:.1f}% of the poses;"
             f" time ratio goal set / nearest {f['time_ratio_all_to_nearest']:.3g}",

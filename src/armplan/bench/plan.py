@@ -56,7 +56,13 @@ from ..planning import (
 )
 from ..planning.checks import Checker, set_batch_threads
 from ..planning.grid_checks import GridChecker
-from ..planning.plan import explored_states, make_setup, seed_ompl, solution_array
+from ..planning.plan import (
+    MAX_TIME_S,
+    explored_states,
+    make_setup,
+    seed_ompl,
+    solution_array,
+)
 from .parallel import run_jobs
 from .report import format_table, percentile, run_metadata
 
@@ -540,8 +546,11 @@ def run_plan_benchmark(config: PlanBenchConfig, progress: bool = False) -> dict[
             f"parameters given for planner(s) {stray} that are not benchmarked; "
             f"planners: {', '.join(config.planners)}"
         )
-    if config.runs < 1 or not config.time_limit > 0:
-        raise InvalidArgumentError("runs must be >= 1 and time_limit > 0 s")
+    if config.runs < 1 or not 0 < config.time_limit <= MAX_TIME_S:
+        raise InvalidArgumentError(
+            f"runs must be >= 1 and the time limit in (0, {MAX_TIME_S:g}] s, got "
+            f"{config.runs} and {config.time_limit:g}"
+        )
     if config.validity not in VALIDITIES:
         raise InvalidArgumentError(
             f"validity must be one of {', '.join(VALIDITIES)}, got {config.validity!r}"
@@ -618,10 +627,14 @@ def _run_locked(
     }
 
 
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
+
+
 def format_plan_report(record: dict[str, Any]) -> str:
     i = record["inputs"]
     head = (
-        f"Planning benchmark: {len(i['problems'])} problems, {i['runs']} runs of at most "
+        f"Planning benchmark: {_count(len(i['problems']), 'problem')}, {i['runs']} runs of at most "
         f"{i['time_limit_s']:g} s per planner (times and lengths: medians; lengths of solved "
         "runs in joint space)"
     )
@@ -665,7 +678,7 @@ def format_plan_report(record: dict[str, Any]) -> str:
         for planner, reason in planners.items():
             reasons.setdefault(f"{planner}: {reason}", []).append(problem)
     for why, problems in reasons.items():
-        out.append(f"skipped {why} ({len(problems)} problems: {', '.join(problems)})")
+        out.append(f"skipped {why} ({_count(len(problems), 'problem')}: {', '.join(problems)})")
     ratios = [
         [
             r["problem"],

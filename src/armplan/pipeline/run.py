@@ -36,7 +36,7 @@ from ..collision.scene import Scene, load_scene
 from ..errors import InvalidArgumentError, PlanningError
 from ..ik import IKResult, solve
 from ..planning import JointSpace, MotionChecker, PlanResult, plan
-from ..planning.plan import check_seed
+from ..planning.plan import check_seed, takes_goal_sets
 from ..pose import Pose
 from ..robot.model import Robot
 from .goals import GoalSolution, classify, outside_limits
@@ -293,7 +293,7 @@ def plan_to_pose(
         return result(
             "no_path",
             f"{planner} found no path to any of the {len(free)} free goal solution(s) within "
-            f"{time_limit:g} s ({run.status}{why})",
+            f"{time_limit:g} s ({run.status}{why}; {_tried(run, len(free), time_limit)})",
             **found,
         )
     chosen = free[run.goal_index]
@@ -333,6 +333,17 @@ def _weights(robot, weights: ArrayLike | None) -> NDArray[np.float64]:
     if np.any(w < 0):
         raise InvalidArgumentError(f"weights must be >= 0, got {w.tolist()}")
     return w
+
+
+def _tried(run: PlanResult, free: int, time_limit: float) -> str:
+    """How a failed plan to ``free`` goals spent its time: all at once, or one after the
+    other with a share each (planners that walk to one goal)."""
+    if takes_goal_sets(run.planner):
+        return "all goals at once"
+    return (
+        f"{run.goals_tried} of {free} goals tried one after the other, about "
+        f"{time_limit / free:.3g} s each: a longer time limit gives each more"
+    )
 
 
 def _planar(robot: Robot) -> bool:

@@ -212,7 +212,7 @@ class MotionChecker(Checker):
         march, c = MarchState.empty(len(self._clearance.world_pairs)), self._clearance
         self.certify(a, np.zeros_like(a), CheckCounts())
         march_kernel(
-            a, np.zeros_like(a), 0.0, march.rates * 0.0, march.until, 1.0, 1,
+            a, np.zeros_like(a), 0.0, np.zeros_like(march.until), march.until, 1.0, 1,
             c.tree, c.geom, c.anchors, c.pairs, c.convex, march.step_out,
         )  # fmt: skip
 

@@ -49,6 +49,7 @@ __all__ = [
     "require_free",
     "seed_ompl",
     "solution_array",
+    "takes_goal_sets",
 ]
 
 ou.setLogLevel(ou.LOG_WARN)  # OMPL's Info/Debug lines off; callers may lower the level again
@@ -127,6 +128,13 @@ SIMPLIFY_EXACT = 20
 SIMPLIFY_CHECKS = 200_000
 MIN_SIMPLIFY_S = 0.1  # [s] simplification's time when the solve used all of the limit
 MAX_TIME_S = 1e6  # [s] OMPL turned 1e10 s into a deadline already past (a 1.6 ms timeout)
+
+
+def takes_goal_sets(planner: str) -> bool:
+    """Whether :func:`plan` gives ``planner`` a goal set at once (OMPL's planners but those
+    of :data:`NO_GOAL_SET`, and armplan's that say so), rather than one goal after the
+    other, nearest first, each with an equal share of the time left."""
+    return (planner in OMPL_PLANNERS and planner not in NO_GOAL_SET) or plans_goal_sets(planner)
 
 
 def free_status(
@@ -312,11 +320,27 @@ class PlanningContext:
         def whole(result: PlanResult) -> PlanResult:  # time_s: the call, its checks included
             return dataclasses.replace(result, time_s=time.perf_counter() - t_call)
 
-        if (
-            len(goals) == 1
-            or (planner in OMPL_PLANNERS and planner not in NO_GOAL_SET)
-            or plans_goal_sets(planner)
-        ):
+        at_goal = [i for i, g in enumerate(goals) if self.space.length(np.stack([q0, g])) <= 1e-12]
+        if at_goal:  # the start is a goal: no motion (a planner would still wander, or turn
+            # a wrist a full turn to a 2π copy of the goal)
+            i = at_goal[0]
+            return whole(
+                PlanResult(
+                    planner=planner,
+                    status="solved",
+                    path=frozen(np.stack([q0, goals[i]])),
+                    length=0.0,
+                    time_s=0.0,
+                    states_checked=0,
+                    motions_checked=0,
+                    configurations_checked=0,
+                    revalidation_checks=0,
+                    simplified=False,
+                    explored=0,
+                    goal_index=i,
+                )
+            )
+        if len(goals) == 1 or takes_goal_sets(planner):
             return whole(once(goals, float(time_limit), max_checks))
         space = self.space
         order = np.argsort([space.length(np.stack([q0, g])) for g in goals], kind="stable")

@@ -12,14 +12,13 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._files import atomic_write
 from ..angles import TWO_PI, wrap_angle
 from ..collision.obstacles import Box, ConvexMesh, Point, Polygon, Segment
 from ..collision.scene import Scene
 from ..collision.world import CollisionWorld
 from ..cspace.scene_cspace import build_cspace, cspace_grid
 from ..pose import Pose
-from ._mpl import pyplot
+from ._mpl import pyplot, save
 
 __all__ = ["cspace_image", "densify", "draw_obstacle", "save_cspace_figure", "seam_pieces"]
 
@@ -160,6 +159,6 @@ def save_cspace_figure(
     ax_c.set_title(f"C-space ({method}, {resolution_deg:g}° cells, {kind}{thick})")
     fig.tight_layout()
     try:
-        return atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=100, format="png"), ".png")
+        return save(fig, path, 100)
     finally:
         plt.close(fig)

@@ -8,10 +8,9 @@ from typing import Any
 
 import numpy as np
 
-from .._files import atomic_write
 from ..ik.base import IKResult
 from ..robot.model import Robot
-from ._mpl import pyplot
+from ._mpl import pyplot, save
 
 __all__ = ["plot_ghost_arms", "plot_uncertainty", "save_ik_figure"]
 
@@ -90,6 +89,6 @@ def save_ik_figure(robot: Robot, result: IKResult, path: str | os.PathLike[str])
         plot_uncertainty(result, fig.add_subplot(1, 2, 2))
     fig.tight_layout()
     try:
-        return atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=110, format="png"), ".png")
+        return save(fig, path, 110)
     finally:
         plt.close(fig)

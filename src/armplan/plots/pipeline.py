@@ -16,10 +16,9 @@ from typing import Any
 
 import numpy as np
 
-from .._files import atomic_write
 from ..collision.scene import Scene
 from ..pose import Pose
-from ._mpl import pyplot
+from ._mpl import pyplot, save
 from .cspace import cspace_image, densify, draw_obstacle, seam_pieces
 
 __all__ = ["save_pipeline_figure"]
@@ -35,7 +34,7 @@ def save_pipeline_figure(scene: Scene, result: Any, path: str | os.PathLike[str]
     fig = _planar(plt, scene, result) if planar else _joints(plt, scene, result)
     fig.tight_layout()
     try:
-        return atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=100, format="png"), ".png")
+        return save(fig, path, 100)
     finally:
         plt.close(fig)
 

@@ -18,12 +18,11 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .._files import atomic_write
 from ..collision.scene import Scene
 from ..errors import InvalidArgumentError
 from ..planning.plan import PlanResult
 from ..pose import Pose
-from ._mpl import pyplot
+from ._mpl import pyplot, save
 from .cspace import cspace_image, densify, draw_obstacle, seam_pieces
 
 __all__ = ["figure_unsupported", "save_plan_figure"]
@@ -99,7 +98,7 @@ def save_plan_figure(
         )
     fig.tight_layout()
     try:
-        return atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=100, format="png"), ".png")
+        return save(fig, path, 100)
     finally:
         plt.close(fig)
 
