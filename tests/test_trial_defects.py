@@ -405,3 +405,97 @@ def test_d31_help_lists_our_planners_and_counts_read_right(tmp_path, capsys):
     assert main(["bench", "plan", "--suite", str(suite), "--planners", "RRTConnect", "--runs",
                  "1", "--time", "0.5", "--out", str(tmp_path / "o"), "--quiet"]) == 0  # fmt: skip
     assert "1 problem," in capsys.readouterr().out
+
+
+def _listening_addresses(port: int) -> set[str]:
+    """The local addresses (hex, as /proc/net/tcp writes them) listening on ``port``."""
+    found = set()
+    for line in Path("/proc/net/tcp").read_text().splitlines()[1:]:
+        local, state = line.split()[1], line.split()[3]
+        address, hex_port = local.split(":")
+        if state == "0A" and int(hex_port, 16) == port:
+            found.add(address)
+    return found
+
+
+@pytest.mark.skipif(not Path("/proc/net/tcp").exists(), reason="needs Linux's /proc/net/tcp")
+def test_d9_the_viewer_listens_on_localhost_and_its_server_ends_on_sighup():
+    script = Path(sys.executable).with_name("armplan")
+    proc = subprocess.Popen(
+        [str(script), "view", "--scene", "examples/scenes/five_obstacles.yaml"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        cwd=Path(__file__).parents[1],
+    )  # fmt: skip
+    assert proc.stdout is not None
+    line = proc.stdout.readline()  # "meshcat viewer: http://127.0.0.1:PORT/static/ ..."
+    assert "http://127.0.0.1:" in line, (line, proc.stderr.read() if proc.poll() else "")
+    port = int(line.split("http://127.0.0.1:")[1].split("/")[0])
+    assert _listening_addresses(port) == {"0100007F"}  # 127.0.0.1, not 0.0.0.0
+    proc.send_signal(signal.SIGHUP)
+    assert proc.wait(timeout=60) == 129
+    deadline = time.monotonic() + 30
+    while _listening_addresses(port) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not _listening_addresses(port)  # the server went with it
+
+
+def test_d4_huge_bounds_end_on_the_algorithms_own_terms():
+    """A point robot in a 1e6 m square: the first motion is one certified step, not 2.8e8
+    states (the trial's run did not end in 90 s)."""
+    from armplan.planning import plan
+    from budgets import NO_CLOCK
+
+    scene = parse_scene(
+        {
+            "robot": {"name": "point2d", "bounds": [[0, 1e6], [0, 1e6]]},
+            "obstacles": [{"type": "point", "position": [500000, 500001]}],
+        }
+    )
+    result = plan(scene.world, [1.0, 1.0], [999999.0, 999999.0], **NO_CLOCK)
+    assert result.solved and result.configurations_checked < 1000
+
+
+def test_d19_careless_api_calls_raise_armplan_errors():
+    from armplan import InvalidArgumentError
+    from armplan.pipeline import plan_to_pose
+    from armplan.planning import plan
+    from armplan.viz import view_result
+
+    scene = load_scene("examples/scenes/five_obstacles.yaml")
+    q = scene.queries[0]
+    w, a, b = scene.world, q.start, q.goal
+    bad = [
+        (lambda: plan(w, a, b, time_limit="1"), "time_limit must be a number"),
+        (lambda: plan(w, a, b, params=[("range", 1)]), "params must be a mapping"),
+        (lambda: plan(None, a, b), "world must be a CollisionWorld"),
+        (lambda: plan(w, a, b, simplify="no"), "simplify must be True or False"),
+        (lambda: plan(w, a, b, params={"range": True}), "got a boolean"),
+        (lambda: plan_to_pose(scene, "pick"), "got the string 'pick'"),
+        (lambda: view_result(scene, plan(scene.world, q.start, q.goal)), "PipelineResult"),
+    ]  # fmt: skip
+    for call, message in bad:
+        with pytest.raises(InvalidArgumentError, match=message):
+            call()
+
+
+def test_d21_a_json_scene_that_differs_from_its_yaml_namesake_is_benchmarked(tmp_path):
+    from armplan.bench.plan import skipped_files, suite_problems
+
+    suite = tmp_path / "suite"
+    suite.mkdir()
+    (suite / "s.yaml").write_text(
+        "robot: {name: planar2r}\nobstacles: []\n"
+        "queries: [{name: q, start: [0, 0], goal: [1, 1]}]\n"
+    )
+    (suite / "s.json").write_text(
+        '{"robot": {"name": "planar2r"}, "obstacles": [{"type": "point", "position": [1.4, 0.5]}],'
+        ' "queries": [{"name": "q", "start": [0, 0], "goal": [2, 2]}]}'
+    )
+    names = [p.name for p in suite_problems(str(suite))]
+    assert names == ["s.json:q", "s.yaml:q"] and skipped_files(str(suite)) == {}
+    (suite / "s.json").write_text(
+        '{"robot": {"name": "planar2r"}, "obstacles": [],'
+        ' "queries": [{"name": "q", "start": [0, 0], "goal": [1, 1]}]}'
+    )  # the same scene: a twin, skipped
+    assert [p.name for p in suite_problems(str(suite))] == ["s:q"]
+    assert "a twin of s.yaml" in skipped_files(str(suite))["s.json"]

@@ -25,6 +25,7 @@ __all__ = [
     "UnknownRobotError",
     "UnknownSolverError",
     "UnsupportedRobotError",
+    "ViewerError",
 ]
 
 
@@ -102,3 +103,7 @@ class UnsupportedRobotError(ArmplanError):
 
 class MissingDependencyError(ArmplanError, ImportError):
     """An optional dependency is not installed (the message names the package and the extra)."""
+
+
+class ViewerError(ArmplanError):
+    """The meshcat viewer could not start (its server ended at once)."""

@@ -42,7 +42,7 @@ from ompl import tools as ot
 from .._files import atomic_write, atomic_write_text
 from ..collision import Scene, load_scene
 from ..collision.queries import Query
-from ..collision.scene import resolve_scene
+from ..collision.scene import resolve_scene, scene_data
 from ..errors import InvalidArgumentError, PlanningError
 from ..planning import (
     JointSpace,
@@ -129,11 +129,12 @@ def suite_problems(suite: str) -> list[Problem]:
         raise InvalidArgumentError(f"suite {suite!r} is neither a folder nor a scene file")
     problems = []
     for file in files:
-        if file.suffix == ".json" and file.with_suffix(".yaml") in files:
+        if _twin(file, files):
             continue
         scene = load_scene(file)
+        stem = file.name if _stem_taken(file, files) else file.stem
         for query in scene.queries:
-            name = f"{file.stem}:{query.name}"
+            name = f"{stem}:{query.name}"
             for end, q in (("start", query.start), ("goal", query.goal)):
                 try:
                     require_free(scene.world, q, end)
@@ -145,6 +146,22 @@ def suite_problems(suite: str) -> list[Problem]:
     return problems
 
 
+def _twin(file: Path, files: list[Path]) -> bool:
+    """Whether ``file`` is a JSON copy of a YAML scene beside it (the same data)."""
+    yaml_file = file.with_suffix(".yaml")
+    return (
+        file.suffix == ".json" and yaml_file in files and scene_data(file) == scene_data(yaml_file)
+    )
+
+
+def _stem_taken(file: Path, files: list[Path]) -> bool:
+    """Whether another scene of the suite has ``file``'s stem (then problems are named by
+    the whole file name)."""
+    return any(f != file and f.stem == file.stem and not _twin(f, files) for f in files) and (
+        not _twin(file, files)
+    )
+
+
 def skipped_files(suite: str) -> dict[str, str]:
     """Scene files of ``suite`` that hold no problem, with the reason."""
     path = Path(suite)
@@ -153,8 +170,8 @@ def skipped_files(suite: str) -> dict[str, str]:
     files = sorted(p for p in path.iterdir() if p.suffix.lower() in (".yaml", ".yml", ".json"))
     out = {}
     for file in files:
-        if file.suffix == ".json" and file.with_suffix(".yaml") in files:
-            out[file.name] = f"a twin of {file.with_suffix('.yaml').name}"
+        if _twin(file, files):
+            out[file.name] = f"a twin of {file.with_suffix('.yaml').name} (the same scene)"
         elif not load_scene(file).queries:
             out[file.name] = "no queries"
     return out

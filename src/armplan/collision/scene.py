@@ -67,6 +67,7 @@ __all__ = [
     "expanded_size",
     "load_scene",
     "parse_scene",
+    "scene_data",
 ]
 
 PLANAR = {"planar2r": 2, "planar3r": 3}
@@ -587,9 +588,8 @@ def _loader() -> type:
     return Loader
 
 
-def load_scene(path: str | Path) -> Scene:
-    """Read a ``.yaml``/``.yml`` or ``.json`` scene file (or a shipped one by name, see
-    :func:`resolve_scene`)."""
+def scene_data(path: str | Path) -> Any:
+    """The parsed YAML/JSON of the scene file ``path`` (see :func:`load_scene`), unchecked."""
     p = resolve_scene(path)
     try:
         text = read_capped(p, MAX_SCENE_BYTES, "scene file")
@@ -598,7 +598,7 @@ def load_scene(path: str | Path) -> Scene:
     import yaml
 
     try:
-        data = (
+        return (
             json.loads(text, object_pairs_hook=_unique_keys)
             if p.suffix.lower() == ".json"
             else yaml.load(text, _loader())
@@ -608,4 +608,11 @@ def load_scene(path: str | Path) -> Scene:
             f"{p}: not valid {'JSON' if p.suffix == '.json' else 'YAML'}: "
             f"{' '.join(str(exc).split())}"
         ) from None
+
+
+def load_scene(path: str | Path) -> Scene:
+    """Read a ``.yaml``/``.yml`` or ``.json`` scene file (or a shipped one by name, see
+    :func:`resolve_scene`)."""
+    p = resolve_scene(path)
+    data = scene_data(p)
     return parse_scene(data, str(p), p.parent)

@@ -356,6 +356,11 @@ def _planar(robot: Robot) -> bool:
 
 def _target(goal: Pose | ArrayLike) -> tuple[Pose, str]:
     """The goal as a pose and the IK mask it implies (a point: its position only)."""
+    if isinstance(goal, str):
+        raise InvalidArgumentError(
+            f"goal must be a Pose, a 4×4 matrix or a point, got the string {goal!r} (a scene's "
+            "query: scene.robot.fk(scene.query(name).goal))"
+        )
     if isinstance(goal, Pose):
         return goal, "pose"
     if np.shape(goal) == (4, 4):

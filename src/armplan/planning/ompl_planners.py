@@ -78,6 +78,8 @@ def _typed(current: Any, value: Any) -> Any:
             raise ValueError("expected true or false")
         return text in ("1", "true", "yes", "on")
     if isinstance(current, int | float):
+        if isinstance(value, bool):
+            raise ValueError("expected a number, got a boolean")
         number = float(value)
         if not (math.isfinite(number) and number >= 0):
             raise ValueError("expected a finite number >= 0")

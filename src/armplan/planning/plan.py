@@ -201,6 +201,10 @@ def plan(
     """:meth:`PlanningContext.plan` in ``world``'s context (built on the first call, reused by
     every later one on the same world: a loop of ``plan()`` calls costs what a context's
     queries do)."""
+    if not isinstance(world, CollisionWorld):
+        raise InvalidArgumentError(
+            f"world must be a CollisionWorld (a scene's .world), got {type(world).__name__}"
+        )
     return PlanningContext.of(world).plan(
         start,
         goal,
@@ -285,6 +289,18 @@ class PlanningContext:
         result), which a time limit cannot: tests plan on budgets. A goal set's attempts share it
         as they share the time."""
         t_call = time.perf_counter()
+        if isinstance(time_limit, bool) or not isinstance(time_limit, int | float | np.number):
+            raise InvalidArgumentError(
+                f"time_limit must be a number of seconds, got {time_limit!r}"
+            )
+        if not isinstance(simplify, bool | np.bool_):
+            raise InvalidArgumentError(f"simplify must be True or False, got {simplify!r}")
+        if params is not None and not isinstance(params, Mapping):
+            raise InvalidArgumentError(
+                f"params must be a mapping of parameter name to value, got {type(params).__name__}"
+            )
+        if not isinstance(planner, str):
+            raise InvalidArgumentError(f"planner must be a planner's name, got {planner!r}")
         if not (np.isfinite(time_limit) and 0 < time_limit <= MAX_TIME_S):
             raise InvalidArgumentError(
                 f"time_limit must be in (0, {MAX_TIME_S:g}] s, got {time_limit}"

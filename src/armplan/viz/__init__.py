@@ -18,6 +18,7 @@ from __future__ import annotations
 import contextlib
 import io
 import math
+import os
 import subprocess
 from collections.abc import Sequence
 from pathlib import Path
@@ -29,7 +30,7 @@ from numpy.typing import NDArray
 
 from .._files import atomic_write_text
 from ..collision.scene import PLANAR
-from ..errors import MissingDependencyError
+from ..errors import InvalidArgumentError, MissingDependencyError, ViewerError
 from ..robot.sweep import sweep_radii
 from .screenshot import chromium, screenshot
 
@@ -65,6 +66,26 @@ def _meshcat() -> Any:
     return meshcat
 
 
+def _start_server() -> tuple[subprocess.Popen[bytes], str]:
+    """meshcat's server as :mod:`armplan.viz._server` runs it, and its ZeroMQ address."""
+    import sys
+
+    process = subprocess.Popen(
+        [sys.executable, "-u", "-m", "armplan.viz._server", str(os.getpid())],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,  # Ctrl-C in the terminal reaches armplan, which stops it
+    )
+    assert process.stdout is not None
+    for raw in process.stdout:
+        line = raw.decode("utf-8", "replace").strip()
+        if line.startswith("zmq_url="):
+            process.stdout.readline()  # web_url=...: the viewer asks the server for it
+            return process, line.removeprefix("zmq_url=")
+    process.wait()
+    raise ViewerError(f"the meshcat server ended at start (status {process.returncode})")
+
+
 class SceneView:
     """A meshcat view of ``scene`` (see the module doc); ``zmq_url`` joins a running meshcat
     server instead of starting one. Use as a context manager, or :meth:`close` it: the
@@ -76,8 +97,15 @@ class SceneView:
         self.scene = scene
         self.robot = scene.robot
         self.world = scene.world
-        with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its URL: see .url
-            self.viewer = mc.Visualizer(zmq_url=zmq_url)
+        self._server: subprocess.Popen[bytes] | None = None
+        if zmq_url is None:  # ours: on 127.0.0.1, ended with this process (viz._server)
+            self._server, zmq_url = _start_server()
+        try:
+            with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its URL: .url
+                self.viewer = mc.Visualizer(zmq_url=zmq_url)
+        except BaseException:
+            self._stop_server()
+            raise
         try:
             self._build()
         except BaseException:
@@ -163,7 +191,10 @@ class SceneView:
 
     def close(self) -> None:
         """Stop the meshcat server this view started."""
-        process = getattr(self.viewer.window, "server_proc", None)
+        self._stop_server()
+
+    def _stop_server(self) -> None:
+        process = self._server
         if process is not None and process.poll() is None:
             process.terminate()
             try:
@@ -284,6 +315,12 @@ def view_result(scene: Scene, result: PipelineResult, zmq_url: str | None = None
     """A view of a pipeline result: the scene, the goal's IK solutions as ghosts, the tool
     path and the trajectory's animation (or the robot at the start when nothing was
     planned)."""
+    if not hasattr(result, "solutions") or not hasattr(result, "trajectory"):
+        raise InvalidArgumentError(
+            f"view_result shows a PipelineResult (plan_to_pose's), got "
+            f"{type(result).__name__}; a PlanResult's path: SceneView(scene).animate(times, "
+            "result.path)"
+        )
     view = SceneView(scene, zmq_url)
     try:
         view.add_ghosts(result.solutions)
