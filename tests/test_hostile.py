@@ -314,7 +314,7 @@ def test_sizes_and_limits_found_by_a_new_user(capsys, monkeypatch):
 
     plan = ["plan", "--scene", "five_obstacles", "--start", "10", "-20", "--goal", "120", "30"]
     code, _, err = run(capsys, *plan, "--degrees", "--time", "1e10")  # OMPL: a past deadline
-    assert code == 2 and "time_limit must be in" in _one_error_line(err)
+    assert code == 2 and "--time must be in" in _one_error_line(err)
 
     def huge(_args):
         raise MemoryError("Unable to allocate 43.7 TiB")

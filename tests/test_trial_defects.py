@@ -498,4 +498,37 @@ def test_d21_a_json_scene_that_differs_from_its_yaml_namesake_is_benchmarked(tmp
         ' "queries": [{"name": "q", "start": [0, 0], "goal": [1, 1]}]}'
     )  # the same scene: a twin, skipped
     assert [p.name for p in suite_problems(str(suite))] == ["s:q"]
-    assert "a twin of s.yaml" in skipped_files(str(suite))["s.json"]
+    assert skipped_files(str(suite))["s.json"] == "a twin of s.yaml"
+
+
+def test_first_run_notice_knows_when_the_kernels_are_cached(tmp_path, monkeypatch, capsys):
+    """Issue 22 part 3: the kernels' cache entries are found by name (without importing
+    numba); a missing or stale one makes a terminal run say it compiles, once."""
+    from armplan import _compile
+
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))
+    assert not _compile.cached()
+    for module, function in _compile.KERNELS:
+        source, name = _compile._index(module, function)
+        (tmp_path / module.replace(".", "_")).mkdir()
+        entry = tmp_path / module.replace(".", "_") / name
+        entry.write_text("")
+        os.utime(entry, (source.stat().st_mtime + 1, source.stat().st_mtime + 1))
+    assert _compile.cached()
+    os.utime(entry, (0, 0))  # older than its source: stale
+    assert not _compile.cached()
+    monkeypatch.setattr(_compile, "_terminal", lambda: True)
+    monkeypatch.setattr(_compile, "_SAID", [])
+    _compile.announce()
+    _compile.announce()
+    assert capsys.readouterr().err.count("compiling its kernels") == 1
+
+
+def test_d20_prm_without_neighbours_is_refused():
+    from armplan import InvalidArgumentError
+    from armplan.planning import plan
+
+    scene = load_scene("examples/scenes/five_obstacles.yaml")
+    q = scene.queries[0]
+    with pytest.raises(InvalidArgumentError, match="max_nearest_neighbors=0: must be >= 1"):
+        plan(scene.world, q.start, q.goal, planner="PRM", params={"max_nearest_neighbors": 0})

@@ -1038,6 +1038,13 @@ def _outputs_writable(args: argparse.Namespace) -> None:
                 )
 
 
+def _compiling() -> tuple[Any, ...]:
+    """The commands whose first run compiles kernels (planning, IK, the pipeline)."""
+    from .cli_pipeline import cmd_plan_pose, cmd_view
+
+    return (cmd_plan, cmd_demo, cmd_bench, cmd_ik, cmd_plan_pose, cmd_view, cmd_cspace)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``armplan`` command.
 
@@ -1049,6 +1056,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     _signals.install()
     try:
         _outputs_writable(args)
+        if getattr(args, "func", None) in _compiling():  # a first run says what it waits for
+            from ._compile import announce
+
+            announce()
         return int(args.func(args))
     except ArmplanError as exc:
         print(f"armplan: error: {' '.join(str(exc).split())}", file=sys.stderr)

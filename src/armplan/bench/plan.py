@@ -171,7 +171,7 @@ def skipped_files(suite: str) -> dict[str, str]:
     out = {}
     for file in files:
         if _twin(file, files):
-            out[file.name] = f"a twin of {file.with_suffix('.yaml').name} (the same scene)"
+            out[file.name] = f"a twin of {file.with_suffix('.yaml').name}"
         elif not load_scene(file).queries:
             out[file.name] = "no queries"
     return out

@@ -6,6 +6,7 @@ import datetime as _dt
 import os
 import platform
 import sys
+import time
 from collections.abc import Callable, Sequence
 from importlib import metadata
 from pathlib import Path
@@ -79,17 +80,33 @@ def write_json_atomic(path: str | os.PathLike[str], payload: dict[str, Any]) -> 
 
 
 class Progress:
-    """Progress on stderr, about every 5 % of ``total``; silent when disabled."""
+    """Progress on stderr, about every 5 % of ``total``, with an estimate of the time left
+    (the mean time per item so far); silent when disabled."""
 
     def __init__(self, total: int, label: str, enabled: bool = True) -> None:
         self.total, self.label, self.enabled = total, label, enabled
         self._step = max(1, total // 20)
+        self._start = time.monotonic()
 
     def update(self, done: int) -> None:
         if self.enabled and (done % self._step == 0 or done == self.total):
-            print(f"\r{self.label}: {done}/{self.total}", end="", file=sys.stderr, flush=True)
+            left = ""
+            if 0 < done < self.total:
+                seconds = (time.monotonic() - self._start) / done * (self.total - done)
+                left = f", about {_duration(seconds)} left"
+            # the line is rewritten in place: padded over a longer previous one
+            line = f"{self.label}: {done}/{self.total}{left}"
+            print(f"\r{line:<60}", end="", file=sys.stderr, flush=True)
             if done == self.total:
                 print(file=sys.stderr)
+
+
+def _duration(seconds: float) -> str:
+    if seconds < 90:
+        return f"{seconds:.0f} s"
+    if seconds < 5400:
+        return f"{seconds / 60:.0f} min"
+    return f"{seconds / 3600:.1f} h"
 
 
 def interrupt_once() -> Any:

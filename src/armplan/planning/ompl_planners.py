@@ -40,6 +40,13 @@ def _setter(name: str) -> str:
     return "set" + "".join(part[:1].upper() + part[1:] for part in name.split("_"))
 
 
+# parameters whose 0 OMPL accepts but that leave the planner unable to work
+AT_LEAST_ONE = {
+    "max_nearest_neighbors": "must be >= 1: a PRM connects each new state to that many "
+    "neighbours (0 ran to the time limit without a word)",
+}
+
+
 def make_ompl_planner(
     name: str, si: ob.SpaceInformation, params: Mapping[str, Any] | None = None
 ) -> ob.Planner:
@@ -64,6 +71,8 @@ def make_ompl_planner(
             typed = _typed(current, value)
             if key.endswith("bias") and not typed <= 1:
                 raise ValueError("a probability must be in [0, 1]")
+            if key in AT_LEAST_ONE and not typed >= 1:
+                raise ValueError(AT_LEAST_ONE[key])
             setter(typed)
         except (TypeError, ValueError) as exc:
             raise InvalidArgumentError(f"{name} parameter {key}={value!r}: {exc}") from None

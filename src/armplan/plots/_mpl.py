@@ -31,8 +31,10 @@ def pyplot() -> Any:
 
 def figure_format(path: str | os.PathLike[str], what: str = "figure") -> str:
     """The format a figure at ``path`` is written in, by its extension (InvalidArgumentError
-    naming ``what`` and the valid ones for any other)."""
+    naming ``what`` and the valid ones for any other; PNG into a device or a FIFO)."""
     suffix = Path(path).suffix.lower().lstrip(".")
+    if not suffix and Path(path).exists() and not Path(path).is_file():
+        return "png"  # a device or a FIFO (/dev/null, a pipe): PNG, as before
     if suffix not in FIGURE_FORMATS:
         raise InvalidArgumentError(
             f"{what} {str(path)!r}: a figure's file name must end in "
