@@ -52,9 +52,7 @@ def cached() -> bool:
         if found is None:
             continue
         source, name = found
-        places = (
-            list(Path(root).rglob(name)) if root else [source.parent / "__pycache__" / name]
-        )
+        places = list(Path(root).rglob(name)) if root else [source.parent / "__pycache__" / name]
         fresh = [p for p in places if p.exists() and p.stat().st_mtime >= source.stat().st_mtime]
         if not fresh:
             return False
