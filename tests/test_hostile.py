@@ -95,13 +95,16 @@ def test_bench_fk_keeps_finished_timings_on_ctrl_c(monkeypatch, irb120):
 def test_a_second_ctrl_c_is_ignored_while_a_benchmark_finishes():
     from armplan.bench.report import interrupt_once
 
+    # what the process had before (Python's default handler; SIG_IGN where it was started
+    # with SIGINT ignored, as a non-interactive shell's background job is)
+    before = signal.getsignal(signal.SIGINT)
     with interrupt_once():
         with pytest.raises(KeyboardInterrupt):
             os.kill(os.getpid(), signal.SIGINT)
             time.sleep(1)
         os.kill(os.getpid(), signal.SIGINT)  # ignored: the record is being written
         time.sleep(0.05)
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert signal.getsignal(signal.SIGINT) is before
 
 
 def test_an_unexpected_exception_is_one_line_with_status_3(capsys, monkeypatch):
