@@ -246,8 +246,9 @@ def test_d3_a_planar_goal_point_on_a_spatial_arm_is_refused(capsys):
 
 
 def _plan_args(*more: str) -> list[str]:
+    # a time limit no run reaches: the plan ends on the planner's own termination
     return ["plan", "--scene", "examples/scenes/five_obstacles.yaml", "--start", "10", "-20",
-            "--goal", "120", "30", "--degrees", *more]  # fmt: skip
+            "--goal", "120", "30", "--degrees", "--time", "10000", *more]  # fmt: skip
 
 
 def test_d6_the_json_file_is_written_when_stdout_closes_early(tmp_path):
@@ -305,12 +306,10 @@ def test_d18_simplification_ends_on_its_budget_the_same_way_twice(monkeypatch):
 
     scene = load_scene("examples/scenes/five_obstacles.yaml")
     query = scene.queries[0]
-    full = planning.plan(scene.world, query.start, query.goal, planner="astar", simplify=True)
+    args = {"planner": "astar", "simplify": True, "time_limit": 1e4}  # the budget binds
+    full = planning.plan(scene.world, query.start, query.goal, **args)
     monkeypatch.setattr(planning, "SIMPLIFY_CHECKS", 20)
-    cut = [
-        planning.plan(scene.world, query.start, query.goal, planner="astar", simplify=True)
-        for _ in range(2)
-    ]
+    cut = [planning.plan(scene.world, query.start, query.goal, **args) for _ in range(2)]
     assert cut[0].solved and cut[0].configurations_checked < full.configurations_checked
     assert cut[0].path.tolist() == cut[1].path.tolist()
 
