@@ -141,9 +141,11 @@ def _convex_bounds(q, tree, geom, pairs, convex):
     first, second, self_pair, margin = pairs
     oR, op = np.empty((len(parent), 3, 3)), np.empty((len(parent), 3))
     kernel._forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op)
-    out = np.empty(len(first))
+    out, X = np.empty(len(first)), np.empty((kernel.GJK_ROWS, 3))
     for p in range(len(first)):
-        out[p] = kernel._pair_convex(p, first, second, self_pair, margin, geom[0], convex, oR, op)
+        out[p] = kernel._pair_convex(
+            p, first, second, self_pair, margin, geom[0], convex, oR, op, X, kernel.GJK_GAP
+        )
     return out
 
 

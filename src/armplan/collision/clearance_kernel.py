@@ -14,7 +14,8 @@ The arrays it reads are built once per world by :class:`armplan.collision.cleara
    bound: GJK's separating-axis bound between convex supersets of the two solids (a mesh by
    its convex hull, boxes, cylinders, spheres and capsules exactly, a polytope by its
    vertices), as tight as coal's distance with meshes as hulls (within 1e-9 m where the pair
-   is apart, tested) at 1-2 µs a pair against ~40 µs through coal from Python;
+   is apart, tested) at ~1 µs a pair (0.7 µs to the 1 % a step needs) against ~40 µs
+   through coal from Python;
 4. per pair still not clear, its witnesses: one inside the obstacle proves a collision coal
    also reports.
 
@@ -307,6 +308,7 @@ def _scratch(njoints, ngeom, nballs):
         np.empty((ngeom, 3)),
         np.empty((nballs, 3)),
         np.zeros(ngeom, dtype=np.bool_),
+        np.empty((GJK_ROWS, 3)),
     )
 
 
@@ -318,7 +320,7 @@ def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs, convex):
     wit_start, wit_local, wit_radius = geom[6:]
     akind, astart, params = anchors
     first, second, self_pair, margin = pairs
-    oR, op, G, W, done = _scratch(len(parent), len(gjoint), len(ball_radius))
+    oR, op, G, W, done, X = _scratch(len(parent), len(gjoint), len(ball_radius))
     coarse = np.empty(len(first))
     for i in range(lo, hi):
         _forward(Q[i], parent, jR, jt, kind, axis, column, mult, offset, oR, op)
@@ -336,7 +338,7 @@ def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs, convex):
             if b > TOLERANCE:
                 continue
             if _pair_convex(
-                p, first, second, self_pair, margin, gjoint, convex, oR, op
+                p, first, second, self_pair, margin, gjoint, convex, oR, op, X, STEP_GAP
             ) > TOLERANCE:  # fmt: skip
                 continue
             if _proven(
@@ -383,7 +385,7 @@ def _bound_rows(Q, lo, hi, low, proof, tree, geom, anchors, pairs, convex):
     wit_start, wit_local, wit_radius = geom[6:]
     akind, astart, params = anchors
     first, second, self_pair, margin = pairs
-    oR, op, G, W, done = _scratch(len(parent), len(gjoint), len(ball_radius))
+    oR, op, G, W, done, X = _scratch(len(parent), len(gjoint), len(ball_radius))
     coarse = np.empty(len(first))
     for i in range(lo, hi):
         _forward(Q[i], parent, jR, jt, kind, axis, column, mult, offset, oR, op)
@@ -401,7 +403,7 @@ def _bound_rows(Q, lo, hi, low, proof, tree, geom, anchors, pairs, convex):
             )  # fmt: skip
             if b < best:  # the pair may set the bound: its convex bound, as tight as coal's
                 b = max(b, _pair_convex(
-                    p, first, second, self_pair, margin, gjoint, convex, oR, op
+                    p, first, second, self_pair, margin, gjoint, convex, oR, op, X, GJK_GAP
                 ))  # fmt: skip
             best = min(best, b)
             if b <= TOLERANCE and not proof[i]:
@@ -468,7 +470,7 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, conv
     wit_start, wit_local, wit_radius = geom[6:]
     akind, astart, params = anchors
     first, second, self_pair, margin = pairs[:4]
-    oR, op, G, W, done = _scratch(len(parent), len(gjoint), len(ball_radius))
+    oR, op, G, W, done, X = _scratch(len(parent), len(gjoint), len(ball_radius))
     q = np.empty(len(a))
     npairs = len(first)
     heap = np.arange(npairs)  # the pairs, a binary min-heap keyed by their certificate's end
@@ -495,21 +497,21 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, conv
             )
             cap = step * rates[p] if rates[p] > 0.0 else 1e300
             b = coarse
-            if coarse < cap:  # the coarse bound does not certify the step: refine
-                # below floor · rate the step is at the floor anyway: stop refining there
-                stop = max(TOLERANCE, floor * rates[p])
-                b = _fine(
-                    p, coarse, cap, stop, first, second, self_pair, margin,
-                    akind, astart, params, gjoint, gradius, ball_start, ball_local,
-                    ball_radius, oR, op, G, W, done,
-                )  # fmt: skip
             sure[p] = False
-            if b < cap:  # the balls limit the step: the convex bound, as tight as coal
+            if coarse < cap:  # the coarse bound does not certify the step
+                # the convex bound, as tight as coal's, where the pair has convex supersets
                 exact = _pair_convex(
-                    p, first, second, self_pair, margin, gjoint, convex, oR, op
+                    p, first, second, self_pair, margin, gjoint, convex, oR, op, X, STEP_GAP
                 )  # fmt: skip
-                b = max(b, exact)
-                sure[p] = exact > CONTACT_M  # as tight as coal's: no coal asked at the floor
+                if exact > NO_CONVEX:
+                    b = max(coarse, exact)
+                    sure[p] = exact > CONTACT_M  # no coal asked at the floor
+                else:  # its balls, down to the floor (below it the step is at the floor)
+                    b = _fine(
+                        p, coarse, cap, max(TOLERANCE, floor * rates[p]), first, second,
+                        self_pair, margin, akind, astart, params, gjoint, gradius, ball_start,
+                        ball_local, ball_radius, oR, op, G, W, done,
+                    )  # fmt: skip
             if b <= TOLERANCE and ahead <= 0.0 and _proven(
                 p, first, second, self_pair, margin, akind, astart, params,
                 gjoint, wit_start, wit_local, wit_radius, oR, op,
@@ -615,212 +617,227 @@ def motion_start(
 # separating-axis bound): GJK only chooses u well, so its arithmetic can cost tightness,
 # never correctness. Kinds of a convex descriptor:
 CX_NONE, CX_POINTS, CX_BOX, CX_CYLINDER = -1, 0, 1, 2
+NO_CONVEX = -1e299  # a convex bound at or below this: the pair has no convex superset
 GJK_ITERATIONS = 48  # GJK iterations of one bound at most
-GJK_GAP = 1e-6  # relative gap between GJK's upper and lower bounds at which it stops
+# relative gaps between GJK's upper and lower bounds at which it stops: the tight one for
+# :func:`bounds` (a clearance as coal measures it), the loose one for verdicts and steps (a
+# bound 1 % short costs 1 % shorter steps; 40 % fewer iterations on the IRB 120's shapes)
+GJK_GAP = 1e-6
+STEP_GAP = 1e-2
+
+
+# Rows of the GJK scratch ``X`` (GJK_ROWS, 3) one call of the kernel allocates once: A's
+# placement (R's rows, then t), B's, the simplex, a face of it, the best face (no allocation
+# per bound: five small arrays a bound and five per tetrahedron cost ~60 % of its time)
+_A, _B, _S, _F, _O = 0, 4, 8, 12, 16
+GJK_ROWS = 20
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
-def _support(kind, R, t, dim, pts, lo, hi, ux, uy, uz):
-    """The point of convex set (kind, placement R, t, dims, points ``pts[lo:hi]``) farthest
-    along (ux, uy, uz), in world coordinates (its radius left out)."""
-    lx = R[0, 0] * ux + R[1, 0] * uy + R[2, 0] * uz  # Rᵀ u
-    ly = R[0, 1] * ux + R[1, 1] * uy + R[2, 1] * uz
-    lz = R[0, 2] * ux + R[1, 2] * uy + R[2, 2] * uz
+def _support(kind, X, at, d0, d1, d2, pts, lo, hi, ux, uy, uz):
+    """The point of convex set (kind, placement ``X[at:at + 4]``, dims d0-d2, points
+    ``pts[lo:hi]``) farthest along (ux, uy, uz), in world coordinates (its radius left out)."""
+    lx = X[at, 0] * ux + X[at + 1, 0] * uy + X[at + 2, 0] * uz  # Rᵀ u
+    ly = X[at, 1] * ux + X[at + 1, 1] * uy + X[at + 2, 1] * uz
+    lz = X[at, 2] * ux + X[at + 1, 2] * uy + X[at + 2, 2] * uz
     if kind == CX_BOX:
-        px = dim[0] if lx >= 0.0 else -dim[0]
-        py = dim[1] if ly >= 0.0 else -dim[1]
-        pz = dim[2] if lz >= 0.0 else -dim[2]
+        px = d0 if lx >= 0.0 else -d0
+        py = d1 if ly >= 0.0 else -d1
+        pz = d2 if lz >= 0.0 else -d2
     elif kind == CX_CYLINDER:
         rho = math.sqrt(lx * lx + ly * ly)
-        px = dim[0] * lx / rho if rho > 0.0 else 0.0
-        py = dim[0] * ly / rho if rho > 0.0 else 0.0
-        pz = dim[1] if lz >= 0.0 else -dim[1]
+        px = d0 * lx / rho if rho > 0.0 else 0.0
+        py = d0 * ly / rho if rho > 0.0 else 0.0
+        pz = d1 if lz >= 0.0 else -d1
     else:
-        best, at = -1e300, lo
-        for i in range(lo, hi):
-            s = pts[i, 0] * lx + pts[i, 1] * ly + pts[i, 2] * lz
+        best, i = -1e300, lo
+        for k in range(lo, hi):
+            s = pts[k, 0] * lx + pts[k, 1] * ly + pts[k, 2] * lz
             if s > best:
-                best, at = s, i
-        px, py, pz = pts[at, 0], pts[at, 1], pts[at, 2]
+                best, i = s, k
+        px, py, pz = pts[i, 0], pts[i, 1], pts[i, 2]
+    t = at + 3
     return (
-        t[0] + R[0, 0] * px + R[0, 1] * py + R[0, 2] * pz,
-        t[1] + R[1, 0] * px + R[1, 1] * py + R[1, 2] * pz,
-        t[2] + R[2, 0] * px + R[2, 1] * py + R[2, 2] * pz,
+        X[t, 0] + X[at, 0] * px + X[at, 1] * py + X[at, 2] * pz,
+        X[t, 1] + X[at + 1, 0] * px + X[at + 1, 1] * py + X[at + 1, 2] * pz,
+        X[t, 2] + X[at + 2, 0] * px + X[at + 2, 1] * py + X[at + 2, 2] * pz,
     )
 
 
 @numba.njit(cache=True, nogil=True)
-def _closest(S, n):
-    """The point of the simplex ``S[:n]`` (n <= 4 points, rows of a (4, 3) array) nearest the
-    origin; ``S`` is reduced in place to the vertices that carry it. Returns (x, y, z, n);
-    n = 0 when the origin lies in the tetrahedron."""
+def _closest(X, n):
+    """The point of the simplex ``X[_S:_S + n]`` (n <= 4 points) nearest the origin; the
+    simplex is reduced in place to the vertices that carry it. Returns (x, y, z, n); n = 0
+    when the origin lies in the tetrahedron."""
     if n == 1:
-        return S[0, 0], S[0, 1], S[0, 2], 1
+        return X[_S, 0], X[_S, 1], X[_S, 2], 1
     if n == 2:
-        return _segment(S)
+        return _segment(X)
     if n == 3:
-        return _triangle(S, 0, 1, 2)
+        return _triangle(X, _S, _S + 1, _S + 2, _S)
     # a tetrahedron: the origin inside it, or the nearest of its faces
     best, pick = 1e300, -1
     bx = by = bz = 0.0
-    out = np.empty((4, 3))
     for f in range(4):
-        if not _beyond(S, f):
+        if not _beyond(X, f):
             continue
-        T = np.empty((4, 3))
-        k = 0
-        for i in range(4):
-            if i != f:
-                T[k] = S[i]
-                k += 1
-        x, y, z, m = _triangle(T, 0, 1, 2)
+        i, j, k = _S + (f + 1) % 4, _S + (f + 2) % 4, _S + (f + 3) % 4
+        x, y, z, m = _triangle(X, i, j, k, _F)
         d = x * x + y * y + z * z
         if d < best:
             best, pick = d, m
-            out[:m] = T[:m]
+            for r in range(m):
+                X[_O + r, 0], X[_O + r, 1], X[_O + r, 2] = X[_F + r, 0], X[_F + r, 1], X[_F + r, 2]
             bx, by, bz = x, y, z
     if pick < 0:
         return 0.0, 0.0, 0.0, 0
-    S[:pick] = out[:pick]
+    for r in range(pick):
+        X[_S + r, 0], X[_S + r, 1], X[_S + r, 2] = X[_O + r, 0], X[_O + r, 1], X[_O + r, 2]
     return bx, by, bz, pick
 
 
 @numba.njit(cache=True, nogil=True)
-def _beyond(S, f):
-    """Whether the origin lies beyond the face of tetrahedron ``S`` opposite vertex ``f``
-    (on the other side of it from ``f``)."""
-    i, j, k = (f + 1) % 4, (f + 2) % 4, (f + 3) % 4
-    ax, ay, az = S[i, 0], S[i, 1], S[i, 2]
-    bx, by, bz = S[j, 0] - ax, S[j, 1] - ay, S[j, 2] - az
-    cx, cy, cz = S[k, 0] - ax, S[k, 1] - ay, S[k, 2] - az
+def _beyond(X, f):
+    """Whether the origin lies beyond the face of the tetrahedron ``X[_S:_S + 4]`` opposite
+    vertex ``f`` (on the other side of it from ``f``)."""
+    i, j, k, f = _S + (f + 1) % 4, _S + (f + 2) % 4, _S + (f + 3) % 4, _S + f
+    ax, ay, az = X[i, 0], X[i, 1], X[i, 2]
+    bx, by, bz = X[j, 0] - ax, X[j, 1] - ay, X[j, 2] - az
+    cx, cy, cz = X[k, 0] - ax, X[k, 1] - ay, X[k, 2] - az
     nx, ny, nz = by * cz - bz * cy, bz * cx - bx * cz, bx * cy - by * cx
-    side_f = nx * (S[f, 0] - ax) + ny * (S[f, 1] - ay) + nz * (S[f, 2] - az)
+    side_f = nx * (X[f, 0] - ax) + ny * (X[f, 1] - ay) + nz * (X[f, 2] - az)
     side_o = -(nx * ax + ny * ay + nz * az)
     return side_f * side_o <= 0.0
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
-def _segment(S):
-    ax, ay, az = S[0, 0], S[0, 1], S[0, 2]
-    dx, dy, dz = S[1, 0] - ax, S[1, 1] - ay, S[1, 2] - az
+def _segment(X):
+    ax, ay, az = X[_S, 0], X[_S, 1], X[_S, 2]
+    dx, dy, dz = X[_S + 1, 0] - ax, X[_S + 1, 1] - ay, X[_S + 1, 2] - az
     dd = dx * dx + dy * dy + dz * dz
     lam = -(ax * dx + ay * dy + az * dz) / dd if dd > 0.0 else 0.0
     if lam <= 0.0:
         return ax, ay, az, 1
     if lam >= 1.0:
-        S[0] = S[1]
-        return S[0, 0], S[0, 1], S[0, 2], 1
+        X[_S, 0], X[_S, 1], X[_S, 2] = X[_S + 1, 0], X[_S + 1, 1], X[_S + 1, 2]
+        return X[_S, 0], X[_S, 1], X[_S, 2], 1
     return ax + lam * dx, ay + lam * dy, az + lam * dz, 2
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
-def _triangle(S, ia, ib, ic):
-    """Nearest point to the origin of triangle S[ia], S[ib], S[ic] (Ericson, Real-Time
-    Collision Detection, 5.1.5), S reduced to its carrying vertices."""
-    ax, ay, az = S[ia, 0], S[ia, 1], S[ia, 2]
-    bx, by, bz = S[ib, 0], S[ib, 1], S[ib, 2]
-    cx, cy, cz = S[ic, 0], S[ic, 1], S[ic, 2]
+def _triangle(X, ia, ib, ic, o):
+    """Nearest point to the origin of triangle X[ia], X[ib], X[ic] (Ericson, Real-Time
+    Collision Detection, 5.1.5); the vertices that carry it into rows ``o`` on (read first,
+    so ``o`` may be one of the three)."""
+    ax, ay, az = X[ia, 0], X[ia, 1], X[ia, 2]
+    bx, by, bz = X[ib, 0], X[ib, 1], X[ib, 2]
+    cx, cy, cz = X[ic, 0], X[ic, 1], X[ic, 2]
     abx, aby, abz = bx - ax, by - ay, bz - az
     acx, acy, acz = cx - ax, cy - ay, cz - az
     d1 = -(abx * ax + aby * ay + abz * az)
     d2 = -(acx * ax + acy * ay + acz * az)
     if d1 <= 0.0 and d2 <= 0.0:
-        S[0, 0], S[0, 1], S[0, 2] = ax, ay, az
+        X[o, 0], X[o, 1], X[o, 2] = ax, ay, az
         return ax, ay, az, 1
     d3 = -(abx * bx + aby * by + abz * bz)
     d4 = -(acx * bx + acy * by + acz * bz)
     if d3 >= 0.0 and d4 <= d3:
-        S[0, 0], S[0, 1], S[0, 2] = bx, by, bz
+        X[o, 0], X[o, 1], X[o, 2] = bx, by, bz
         return bx, by, bz, 1
     vc = d1 * d4 - d3 * d2
     if vc <= 0.0 and d1 >= 0.0 and d3 <= 0.0:
         v = d1 / (d1 - d3)
-        S[0, 0], S[0, 1], S[0, 2] = ax, ay, az
-        S[1, 0], S[1, 1], S[1, 2] = bx, by, bz
+        X[o, 0], X[o, 1], X[o, 2] = ax, ay, az
+        X[o + 1, 0], X[o + 1, 1], X[o + 1, 2] = bx, by, bz
         return ax + v * abx, ay + v * aby, az + v * abz, 2
     d5 = -(abx * cx + aby * cy + abz * cz)
     d6 = -(acx * cx + acy * cy + acz * cz)
     if d6 >= 0.0 and d5 <= d6:
-        S[0, 0], S[0, 1], S[0, 2] = cx, cy, cz
+        X[o, 0], X[o, 1], X[o, 2] = cx, cy, cz
         return cx, cy, cz, 1
     vb = d5 * d2 - d1 * d6
     if vb <= 0.0 and d2 >= 0.0 and d6 <= 0.0:
         w = d2 / (d2 - d6)
-        S[0, 0], S[0, 1], S[0, 2] = ax, ay, az
-        S[1, 0], S[1, 1], S[1, 2] = cx, cy, cz
+        X[o, 0], X[o, 1], X[o, 2] = ax, ay, az
+        X[o + 1, 0], X[o + 1, 1], X[o + 1, 2] = cx, cy, cz
         return ax + w * acx, ay + w * acy, az + w * acz, 2
     va = d3 * d6 - d5 * d4
     if va <= 0.0 and (d4 - d3) >= 0.0 and (d5 - d6) >= 0.0:
         w = (d4 - d3) / ((d4 - d3) + (d5 - d6))
-        S[0, 0], S[0, 1], S[0, 2] = bx, by, bz
-        S[1, 0], S[1, 1], S[1, 2] = cx, cy, cz
+        X[o, 0], X[o, 1], X[o, 2] = bx, by, bz
+        X[o + 1, 0], X[o + 1, 1], X[o + 1, 2] = cx, cy, cz
         return bx + w * (cx - bx), by + w * (cy - by), bz + w * (cz - bz), 2
     denom = 1.0 / (va + vb + vc)
     v, w = vb * denom, vc * denom
-    S[0, 0], S[0, 1], S[0, 2] = ax, ay, az
-    S[1, 0], S[1, 1], S[1, 2] = bx, by, bz
-    S[2, 0], S[2, 1], S[2, 2] = cx, cy, cz
+    X[o, 0], X[o, 1], X[o, 2] = ax, ay, az
+    X[o + 1, 0], X[o + 1, 1], X[o + 1, 2] = bx, by, bz
+    X[o + 2, 0], X[o + 2, 1], X[o + 2, 2] = cx, cy, cz
     return ax + abx * v + acx * w, ay + aby * v + acy * w, az + abz * v + acz * w, 3
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
-def convex_bound(ka, Ra, ta, da, kb, Rb, tb, db, pts, alo, ahi, blo, bhi):
-    """A lower bound [m] of the distance between convex sets A and B (each a kind, a world
-    placement R, t, dims and points ``pts[lo:hi]``; their radii left out): the best
-    separating-axis bound over GJK's directions (see above); <= 0 where they may touch."""
-    S = np.empty((4, 3))
-    x0, y0, z0 = _support(ka, Ra, ta, da, pts, alo, ahi, 1.0, 0.0, 0.0)
-    x1, y1, z1 = _support(kb, Rb, tb, db, pts, blo, bhi, -1.0, 0.0, 0.0)
+def convex_bound(ka, da, kb, db, pts, alo, ahi, blo, bhi, X, gap):
+    """A lower bound [m] of the distance between convex sets A and B (each a kind, dims and
+    points ``pts[lo:hi]``, their radii left out; placed in the world by rows ``X[0:4]`` (A: R's
+    rows, then t) and ``X[4:8]`` (B) of the scratch ``X`` (:data:`GJK_ROWS`, 3)): the best
+    separating-axis bound over GJK's directions (see above), within the relative ``gap`` of
+    the distance where they are apart; <= 0 where they may touch."""
+    a0, a1, a2, b0, b1, b2 = da[0], da[1], da[2], db[0], db[1], db[2]
+    x0, y0, z0 = _support(ka, X, _A, a0, a1, a2, pts, alo, ahi, 1.0, 0.0, 0.0)
+    x1, y1, z1 = _support(kb, X, _B, b0, b1, b2, pts, blo, bhi, -1.0, 0.0, 0.0)
     vx, vy, vz = x0 - x1, y0 - y1, z0 - z1
-    S[0, 0], S[0, 1], S[0, 2] = vx, vy, vz
+    X[_S, 0], X[_S, 1], X[_S, 2] = vx, vy, vz
     n = 1
     best = -1e300
     for _ in range(GJK_ITERATIONS):
         norm = math.sqrt(vx * vx + vy * vy + vz * vz)
         if norm <= 1e-12:
             break  # the origin is in A - B: they touch or overlap
-        ax, ay, az = _support(ka, Ra, ta, da, pts, alo, ahi, -vx, -vy, -vz)
-        bx, by, bz = _support(kb, Rb, tb, db, pts, blo, bhi, vx, vy, vz)
+        ax, ay, az = _support(ka, X, _A, a0, a1, a2, pts, alo, ahi, -vx, -vy, -vz)
+        bx, by, bz = _support(kb, X, _B, b0, b1, b2, pts, blo, bhi, vx, vy, vz)
         wx, wy, wz = ax - bx, ay - by, az - bz
         low = (vx * wx + vy * wy + vz * wz) / norm
         best = max(best, low)
-        if norm - best <= GJK_GAP * norm + 1e-12:
+        if norm - best <= gap * norm + 1e-12:
             break
-        S[n, 0], S[n, 1], S[n, 2] = wx, wy, wz
-        vx, vy, vz, n = _closest(S, n + 1)
+        X[_S + n, 0], X[_S + n, 1], X[_S + n, 2] = wx, wy, wz
+        vx, vy, vz, n = _closest(X, n + 1)
         if n == 0:
             break
     return best
 
 
 @numba.njit(cache=True, nogil=True)
-def _placement(j, R, t, oR, op, Rw, tw):
-    """The world placement of a frame placed at (R, t) in joint ``j``'s frame."""
+def _placement(j, R, t, oR, op, X, at):
+    """The world placement of a frame placed at (R, t) in joint ``j``'s frame, into
+    ``X[at:at + 4]`` (R's rows, then t)."""
     for r in range(3):
         for c in range(3):
-            Rw[r, c] = oR[j, r, 0] * R[0, c] + oR[j, r, 1] * R[1, c] + oR[j, r, 2] * R[2, c]
-        tw[r] = op[j, r] + oR[j, r, 0] * t[0] + oR[j, r, 1] * t[1] + oR[j, r, 2] * t[2]
+            X[at + r, c] = oR[j, r, 0] * R[0, c] + oR[j, r, 1] * R[1, c] + oR[j, r, 2] * R[2, c]
+        X[at + 3, r] = op[j, r] + oR[j, r, 0] * t[0] + oR[j, r, 1] * t[1] + oR[j, r, 2] * t[2]
 
 
 @numba.njit(cache=True, nogil=True)
-def _pair_convex(p, first, second, self_pair, margin, gjoint, convex, oR, op):
+def _pair_convex(p, first, second, self_pair, margin, gjoint, convex, oR, op, X, gap):
     """Pair ``p``'s convex lower bound [m] of its distance minus margin (see above), or
-    -1e300 where one of its solids has no convex superset."""
+    -1e300 where one of its solids has no convex superset; ``X`` the GJK scratch, ``gap`` its
+    relative tolerance (:func:`convex_bound`)."""
     ckind, cR, ct, cdim, cradius, cstart, cpts = convex
     g = first[p]
     h = second[p] if self_pair[p] else len(gjoint) + second[p]
     if ckind[g] == CX_NONE or ckind[h] == CX_NONE:
-        return -1e300
-    Ra, ta = np.empty((3, 3)), np.empty(3)
-    _placement(gjoint[g], cR[g], ct[g], oR, op, Ra, ta)
+        return -1e300  # below NO_CONVEX
+    _placement(gjoint[g], cR[g], ct[g], oR, op, X, _A)
     if self_pair[p]:
-        Rb, tb = np.empty((3, 3)), np.empty(3)
-        _placement(gjoint[h], cR[h], ct[h], oR, op, Rb, tb)
+        _placement(gjoint[h], cR[h], ct[h], oR, op, X, _B)
     else:
-        Rb, tb = cR[h], ct[h]
+        for r in range(3):
+            for c in range(3):
+                X[_B + r, c] = cR[h, r, c]
+            X[_B + 3, r] = ct[h, r]
     low = convex_bound(
-        ckind[g], Ra, ta, cdim[g], ckind[h], Rb, tb, cdim[h], cpts,
-        cstart[g], cstart[g + 1], cstart[h], cstart[h + 1],
+        ckind[g], cdim[g], ckind[h], cdim[h], cpts,
+        cstart[g], cstart[g + 1], cstart[h], cstart[h + 1], X, gap,
     )  # fmt: skip
     return low - cradius[g] - cradius[h] - margin[p]
 
