@@ -77,7 +77,10 @@ MAX_STEPS = 10_000  # certified steps of one motion at most (then it counts as b
 MAX_EXACT = 200
 # where a motion is probed before the march: its end, then halves and quarters and eighths
 PROBES = np.array([1.0, 0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875])
-QUICK_STEPS = 4  # certified steps tried before the probes: a short free motion needs no probe
+# certified steps tried before the probes: a motion one step certifies needs no probe. 1
+# rather than 4: a blocked motion found by the probes sooner (RRTC on the IRB 120 scenes,
+# 80 queries × 2: mean whole call 17.4 → 14.4 ms; the Panda's unchanged)
+QUICK_STEPS = 1
 _BATCH_THREADS = [min(2, os.cpu_count() or 1)]
 
 
