@@ -19,8 +19,11 @@ lint: $(STAMP)
 	$(BIN)/ruff format --check $(LINTED)
 	$(BIN)/mypy
 
+# the suite in one process per core (pytest-xdist; 4 at most: each loads Pinocchio, coal and
+# the kernels), the installed-wheel tests together in one of them (one wheel, one compile)
+TEST_WORKERS ?= auto
 test: lint
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n $(TEST_WORKERS) --maxprocesses 4 --dist loadgroup
 
 demo: $(STAMP)
 	$(BIN)/armplan demo

@@ -15,6 +15,10 @@ from pathlib import Path
 
 import pytest
 
+# one pytest-xdist worker runs them all (``make test``: --dist loadgroup): one wheel built and
+# its kernels compiled once
+pytestmark = pytest.mark.xdist_group("wheel")
+
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = (
     "armplan",
