@@ -124,3 +124,16 @@ COMMANDS = [
 def test_each_command_runs_from_the_installed_wheel(installed, args):
     done = _run(installed, *args)
     assert done.returncode == 0, (args, done.stderr[-2000:])
+
+
+def test_the_wheels_first_run_left_its_kernels_cached(installed):
+    """The demo (the first command above) compiled the wheel's kernels in processes of their
+    own (armplan._compile), into the cache the next process loads."""
+    done = _run(installed, "demo", "--out", "demo")  # a first run if it is the only test
+    assert done.returncode == 0, done.stderr[-2000:]
+    _, env, work = installed
+    ask = "from armplan import _compile; print(_compile.cached())"
+    out = subprocess.run(
+        [sys.executable, "-c", ask], cwd=work, env=env, capture_output=True, text=True
+    )
+    assert out.stdout.strip() == "True", out.stderr[-2000:]

@@ -500,27 +500,43 @@ def test_d21_a_json_scene_that_differs_from_its_yaml_namesake_is_benchmarked(tmp
     assert skipped_files(str(suite))["s.json"] == "a twin of s.yaml"
 
 
-def test_first_run_notice_knows_when_the_kernels_are_cached(tmp_path, monkeypatch, capsys):
-    """Issue 22 part 3: the kernels' cache entries are found by name (without importing
-    numba); a missing or stale one makes a terminal run say it compiles, once."""
+def test_a_first_run_compiles_the_kernels_in_processes_of_their_own_and_says_so_once(
+    tmp_path, monkeypatch
+):
+    """Issue 22 part 3: numba's own cache says whether the kernels are compiled (an empty
+    cache folder: not); compile_kernels compiles every group in a process of its own, after
+    which each is cached and the next process loads them; prepare compiles only when needed
+    and says so once, on a terminal."""
     from armplan import _compile
 
-    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))
-    assert not _compile.cached()
-    for module, function in _compile.KERNELS:
-        source, name = _compile._index(module, function)
-        (tmp_path / module.replace(".", "_")).mkdir()
-        entry = tmp_path / module.replace(".", "_") / name
-        entry.write_text("")
-        os.utime(entry, (source.stat().st_mtime + 1, source.stat().st_mtime + 1))
+    empty = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "numba")}
+    ask = [sys.executable, "-c", "from armplan import _compile; print(_compile.cached())"]
+    done = subprocess.run(ask, env=empty, capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "False"
+    took = _compile.compile_kernels()
+    assert set(took) == set(_compile.GROUPS)
+    assert all(seconds is not None for seconds in took.values()), took
     assert _compile.cached()
-    os.utime(entry, (0, 0))  # older than its source: stale
-    assert not _compile.cached()
+    calls = []
+    monkeypatch.setattr(_compile, "compile_kernels", lambda progress: calls.append(progress))
+    monkeypatch.setattr(_compile, "_DONE", [])
+    _compile.prepare()  # cached: nothing to do
+    assert calls == []
+    monkeypatch.setattr(_compile, "cached", lambda: False)
     monkeypatch.setattr(_compile, "_terminal", lambda: True)
-    monkeypatch.setattr(_compile, "_SAID", [])
-    _compile.announce()
-    _compile.announce()
-    assert capsys.readouterr().err.count("compiling its kernels") == 1
+    _compile.prepare()
+    _compile.prepare()
+    assert calls == [True]
+
+
+def test_the_first_run_progress_line_names_the_compile(monkeypatch, capsys):
+    """The line a terminal shows while the kernels compile (here already cached: seconds)."""
+    from armplan import _compile
+
+    _compile.compile_kernels(progress=True)
+    err = capsys.readouterr().err
+    assert err.count("compiling its kernels, once for this install") == 1
+    assert f"of {len(_compile.GROUPS)} done" in err and "compiled in" in err
 
 
 def test_d20_prm_without_neighbours_is_refused():

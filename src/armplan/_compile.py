@@ -1,76 +1,199 @@
-"""Whether armplan's compiled kernels are in numba's cache yet, and the one notice a user
-gets when they are not: a fresh install compiles them once (about a minute on this project's
-2-core host) on its first planning or IK command, and says so instead of a silent minute.
+"""The first run: armplan's kernels compiled once, in two processes, with a word on screen.
 
-The check reads file names only (no import of numba or of the kernels): numba caches a
-function as ``<module>.<function>-<line>.py311.nbi`` beside its source (in ``__pycache__``,
-or under ``NUMBA_CACHE_DIR``), and an index older than its source is stale.
+numba compiles a kernel on its first call and caches it on disk; a fresh install compiles
+them all on its first planning or IK command, ~110 s of one core on this project's 2-core
+host (the first ``armplan demo`` took 107 s). A compile is single-threaded, so
+:func:`compile_kernels` runs the groups of :data:`GROUPS` (the IK kernels of a 6-axis arm; the
+collision and planning kernels; a planar arm's IK), which share no kernel, each in a process
+of its own, on what the demo runs, and the command goes on from numba's cache: the first
+``armplan demo`` took 107 s, 56 s this way (quiet, this host).
+
+:func:`cached` asks numba's own cache (its index file, stamped with the source's hash) for one
+kernel of each group, so a cache outside the source tree (a read-only install, or
+``NUMBA_CACHE_DIR``) counts, and a source edited since does not. Commands that compile call
+:func:`prepare` first: nothing when cached, else the compile, with a line of progress where
+stderr is a terminal (a log or a pipe keeps the command's own lines).
 """
 
 from __future__ import annotations
 
+import importlib
+import multiprocessing
 import os
-import re
+import signal
 import sys
-from importlib import util
-from pathlib import Path
+import time
+from collections.abc import Callable
+from typing import Any
 
-__all__ = ["KERNELS", "announce", "cached"]
+__all__ = ["GROUPS", "KERNELS", "cached", "compile_kernels", "prepare"]
 
-# (module, function) whose cache entries stand for each group of kernels
+GROUPS = ("ik", "planning", "planar")  # started in this order, at most one per core
+# (module, function) whose cache entry stands for each group of kernels
 KERNELS = (
+    ("armplan.ik.sir_kernel", "_poses"),
     ("armplan.collision.clearance_kernel", "march"),
     ("armplan.planners.rrtc_kernel", "rrtc"),
-    ("armplan.ik.sir_kernel", "_poses"),
 )
 
 
-def _index(module: str, function: str) -> tuple[Path, str] | None:
-    """The source file of ``module`` and the name numba gives ``function``'s index file."""
-    spec = util.find_spec(module)
-    if spec is None or spec.origin is None:
-        return None
-    source = Path(spec.origin)
-    text = source.read_text(encoding="utf-8")
-    found = re.search(rf"^def {re.escape(function)}\(", text, re.M)
-    if found is None:
-        return None
-    lines = text.splitlines()
-    line = text.count("\n", 0, found.start())  # 0-based: the def
-    while line > 0 and lines[line - 1].lstrip().startswith("@"):
-        line -= 1  # numba names the cache by the first decorator's line (co_firstlineno)
-    line += 1
-    tag = f"py{sys.version_info.major}{sys.version_info.minor}"
-    return source, f"{module.rsplit('.', 1)[1]}.{function}-{line}.{tag}.nbi"
+def _entry_cached(module: str, function: str) -> bool:
+    """Whether numba's cache holds a current entry of ``module.function`` (a kernel with
+    ``cache=True``); True where that cannot be told (no cache, another numba's layout)."""
+    dispatcher = getattr(importlib.import_module(module), function)
+    try:
+        return bool(dispatcher._cache._cache_file._load_index())
+    except AttributeError:  # numba's private layout changed: assume cached, compile lazily
+        return True
 
 
 def cached() -> bool:
-    """Whether every kernel group of :data:`KERNELS` has a current cache entry."""
-    root = os.environ.get("NUMBA_CACHE_DIR")
-    for module, function in KERNELS:
-        found = _index(module, function)
-        if found is None:
-            continue
-        source, name = found
-        places = list(Path(root).rglob(name)) if root else [source.parent / "__pycache__" / name]
-        fresh = [p for p in places if p.exists() and p.stat().st_mtime >= source.stat().st_mtime]
-        if not fresh:
-            return False
-    return True
+    """Whether every kernel of :data:`KERNELS` has a current entry in numba's cache."""
+    return all(_entry_cached(module, function) for module, function in KERNELS)
 
 
-def announce() -> None:
-    """Say on stderr, once per process, that the kernels are being compiled, where they are
-    not cached yet and stderr is a terminal (a log or a pipe keeps the command's own lines)."""
-    if _SAID or not _terminal() or cached():
+def prepare() -> None:
+    """Before a command that compiles: where the kernels are not cached, compile them
+    (:func:`compile_kernels`), saying so once on a terminal."""
+    if _DONE or cached():
         return
-    _SAID.append(True)
-    print(
+    _DONE.append(True)
+    compile_kernels(progress=_terminal())
+
+
+def compile_kernels(progress: bool = False) -> dict[str, float | None]:
+    """Compile (or load) the kernels of each group of :data:`GROUPS` in a process of its own,
+    at most one per core at a time; the seconds each took (None: it failed, and the command
+    compiles what it needs itself). ``progress``: a line on stderr, updated each second.
+    Ctrl-C (or TERM, HUP) stops the processes and raises KeyboardInterrupt."""
+    context = multiprocessing.get_context("spawn")
+    results = context.Queue()
+    waiting = list(GROUPS)
+    running: dict[str, Any] = {}
+    took: dict[str, float | None] = {}
+    cores = max(1, min(len(GROUPS), os.cpu_count() or 1))
+    t0 = time.perf_counter()
+    say = _line(progress)
+    say(
         "armplan: compiling its kernels, once for this install (about a minute on 2 cores; "
-        "later runs load them in under a second) ...",
-        file=sys.stderr,
-        flush=True,
+        "later runs load them in under a second)"
     )
+    try:
+        while waiting or running:
+            while waiting and len(running) < cores:
+                group = waiting.pop(0)
+                running[group] = context.Process(
+                    target=_child, args=(group, os.getpid(), results), daemon=True
+                )
+                running[group].start()
+            while not results.empty():
+                group, seconds = results.get()
+                took[group] = seconds
+            for group, process in list(running.items()):
+                if not process.is_alive():
+                    process.join()
+                    took.setdefault(group, None)
+                    del running[group]
+            say(f"  {time.perf_counter() - t0:.0f} s, {len(took)} of {len(GROUPS)} done", True)
+            if running:
+                time.sleep(0.2 if not progress else 1.0)
+    finally:
+        for process in running.values():  # interrupted: stop the compiles
+            process.terminate()
+            process.join()
+    while not results.empty():
+        group, seconds = results.get()
+        took[group] = seconds
+    say(f"  compiled in {time.perf_counter() - t0:.0f} s\n", True)
+    return took
+
+
+def _line(progress: bool) -> Callable[..., None]:
+    def say(text: str, again: bool = False) -> None:
+        if progress:
+            print(("\r" if again else "") + text + ("" if again else "\n"), end="",
+                  file=sys.stderr, flush=True)  # fmt: skip
+
+    return say
+
+
+def _child(group: str, parent: int, results: Any) -> None:
+    """A compile process: Ctrl-C is its parent's to handle (which stops it), and it ends with
+    its parent."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    from ._signals import die_with_parent
+
+    die_with_parent(parent)
+    t0 = time.perf_counter()
+    try:
+        WARM[group]()
+    except Exception:  # the command compiles what it needs itself
+        results.put((group, None))
+        return
+    results.put((group, time.perf_counter() - t0))
+
+
+def _warm_ik() -> None:
+    """The IK kernels the demo and ``armplan ik`` run for a 6-axis arm: SIR for a pose, OPW's
+    branches (the solutions outside the limits)."""
+    from .collision.scene import parse_scene
+    from .demo import IRB120_PICK
+    from .ik import solve
+    from .ik.opw import polished_branches
+
+    irb = parse_scene(IRB120_PICK, "<warm>")
+    pose = irb.robot.fk(irb.query("pick").goal)
+    solve(irb.robot, pose, solver="sir", seed=0)
+    polished_branches(irb.robot, pose)
+
+
+def _warm_planar() -> None:
+    """SIR for a planar arm's point (its own specialisations: a group of its own, to balance
+    the two processes)."""
+    from .collision.scene import parse_scene
+    from .demo import PLANAR_2R, PLANAR_2R_GOAL
+    from .ik import solve
+    from .pose import Pose
+
+    planar = parse_scene(PLANAR_2R, "<warm>")
+    point = Pose.from_rpy([*PLANAR_2R_GOAL, 0.0], [0.0, 0.0, 0.0])
+    solve(planar.robot, point, solver="sir", seed=0, mask="xy")
+
+
+def _warm_planning() -> None:
+    """Every collision and planning kernel the demo and ``armplan plan`` run: the planning
+    context (verdicts, bounds, the march), RRTC, OMPL's RRTConnect and LOS through the
+    certified motions, a simplification and a trajectory; A* and LOS on a planar arm's grid."""
+    import numpy as np
+
+    from .collision.scene import parse_scene
+    from .demo import IRB120_PICK, PLANAR_2R
+    from .pipeline.trajectory import time_parameterise
+    from .planning import plan
+    from .planning.checks import MotionChecker
+    from .planning.space import JointSpace
+
+    irb = parse_scene(IRB120_PICK, "<warm>")
+    pick = irb.query("pick")
+    for planner in ("RRTC", "LOS+RRTConnect", "RRTConnect"):
+        found = plan(irb.world, pick.start, pick.goal, planner=planner, simplify=True,
+                     max_checks=50_000)  # fmt: skip
+    if found.solved:
+        robot = irb.robot
+        checker = MotionChecker(irb.world, JointSpace(robot))
+        ones = np.ones(robot.dof)
+        time_parameterise(checker, found.path, ones, ones, 0.01)
+    planar = parse_scene(PLANAR_2R, "<warm>")
+    reach = planar.query("reach")
+    for planner in ("astar", "LOS"):
+        plan(planar.world, reach.start, reach.goal, planner=planner, max_checks=50_000)
+
+
+WARM: dict[str, Callable[[], None]] = {
+    "ik": _warm_ik,
+    "planning": _warm_planning,
+    "planar": _warm_planar,
+}
 
 
 def _terminal() -> bool:
@@ -80,4 +203,4 @@ def _terminal() -> bool:
         return False
 
 
-_SAID: list[bool] = []
+_DONE: list[bool] = []

@@ -5,12 +5,17 @@ status is 128 + the signal's number (130, 143, 129), as a shell reports it."""
 
 from __future__ import annotations
 
+import ctypes
+import os
 import signal
+import sys
 import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 
-__all__ = ["STOPPING", "install", "once", "status"]
+__all__ = ["STOPPING", "die_with_parent", "install", "once", "status"]
+
+PR_SET_PDEATHSIG = 1  # linux/prctl.h
 
 STOPPING = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 _LAST = [int(signal.SIGINT)]  # the signal that stopped the command
@@ -57,3 +62,16 @@ def once() -> Iterator[None]:
     finally:
         for s, handler in previous.items():
             signal.signal(s, handler)
+
+
+def die_with_parent(parent: int) -> None:
+    """SIGTERM to this process when its parent ``parent`` ends, however it ends (Linux's
+    ``PR_SET_PDEATHSIG``; elsewhere nothing): a helper process armplan starts (the viewer's
+    server, a kernel compile) is not left running, re-parented to init."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(PR_SET_PDEATHSIG, int(signal.SIGTERM))
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent:  # the parent ended before the request: end now
+        sys.exit(0)

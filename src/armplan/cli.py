@@ -1056,10 +1056,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     _signals.install()
     try:
         _outputs_writable(args)
-        if getattr(args, "func", None) in _compiling():  # a first run says what it waits for
-            from ._compile import announce
+        if getattr(args, "func", None) in _compiling():  # a first run compiles, and says so
+            from ._compile import prepare
 
-            announce()
+            prepare()
         return int(args.func(args))
     except ArmplanError as exc:
         print(f"armplan: error: {' '.join(str(exc).split())}", file=sys.stderr)

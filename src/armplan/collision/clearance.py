@@ -20,13 +20,13 @@ from typing import Any
 
 import coal
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from ..robot.sweep import geometry_sweep_radii
 from . import clearance_kernel as kernel
 from .spheres import CELL_M, cover, swept_radius
 
-__all__ = ["Clearance"]
+__all__ = ["Clearance", "kernel_array"]
 
 # fewer rows than this are checked on the calling thread: a parallel region costs ~80 µs to
 # start, about 8 Panda configurations
@@ -207,7 +207,7 @@ class Clearance:
 
     def verdicts(self, Q: NDArray[np.float64], threads: int = 1) -> NDArray[np.int8]:
         """FREE / COLLIDING / UNDECIDED (N,) of the kernel for configurations ``Q`` (N, dof)."""
-        Q = np.ascontiguousarray(Q, dtype=np.float64)
+        Q = kernel_array(Q)
         if len(self.pairs[0]) == 0:
             return np.full(len(Q), kernel.FREE, dtype=np.int8)
         if threads <= 1 or len(Q) < SERIAL_ROWS:
@@ -223,7 +223,7 @@ class Clearance:
     ) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
         """Lower bounds (N,) [m] of the smallest signed distance minus margin, and where a
         witness proves a collision."""
-        Q = np.ascontiguousarray(Q, dtype=np.float64)
+        Q = kernel_array(Q)
         if len(self.pairs[0]) == 0:
             return np.full(len(Q), np.inf), np.zeros(len(Q), dtype=bool)
         if threads <= 1 or len(Q) < SERIAL_ROWS:
@@ -233,6 +233,14 @@ class Clearance:
         return kernel.bounds(
             Q, self.tree, self.geom, self.anchors, self.pairs, self.convex, threads
         )
+
+
+def kernel_array(x: ArrayLike) -> NDArray[np.float64]:
+    """``x`` as the kernels' arrays are typed: C-contiguous float64, writeable. numba compiles
+    a read-only array as a type of its own, so a frozen path (a PlanResult's) compiled every
+    kernel it met a second time: 13 s of the first demo."""
+    arr = np.ascontiguousarray(x, dtype=np.float64)
+    return arr if arr.flags.writeable else arr.copy()
 
 
 def _convex(

@@ -42,6 +42,7 @@ from numpy.typing import NDArray
 from ompl import base as ob
 
 from ..collision import CollisionWorld
+from ..collision.clearance import kernel_array
 from ..collision.clearance_kernel import (
     COLLIDING,
     CONTACT_M,  # [m] a pair this near contact blocks a motion: it cannot be certified past
@@ -211,7 +212,7 @@ class MotionChecker(Checker):
         it goes on with) on the null motion at ``q``, so no timed solve loads it."""
         if not self._clearance.world_pairs:
             return
-        a = np.ascontiguousarray(q, dtype=np.float64)
+        a = kernel_array(q)
         march, c = MarchState.empty(len(self._clearance.world_pairs)), self._clearance
         self.certify(a, np.zeros_like(a), CheckCounts())
         march_kernel(
@@ -249,8 +250,7 @@ class MotionChecker(Checker):
         """Whether every configuration ``a + s·d``, s in [0, 1], is free (the module doc's
         march): the kernel's part (:func:`~armplan.collision.clearance_kernel.motion_start`),
         then :meth:`certify_rest`; the work is added to ``counts``."""
-        a = np.ascontiguousarray(a, dtype=np.float64)
-        d = np.ascontiguousarray(d, dtype=np.float64)
+        a, d = kernel_array(a), kernel_array(d)
         npairs = len(self._clearance.world_pairs)
         if npairs == 0:
             return True

@@ -9,28 +9,15 @@ Run as ``python -m armplan.viz._server PARENT_PID``; prints meshcat's ``zmq_url=
 
 from __future__ import annotations
 
-import ctypes
 import os
-import signal
 import sys
 from typing import Any
 
-PR_SET_PDEATHSIG = 1  # linux/prctl.h
-
-
-def _die_with(parent: int) -> None:
-    """SIGTERM to this process when its parent ends (Linux; elsewhere nothing)."""
-    try:
-        libc = ctypes.CDLL(None, use_errno=True)
-        libc.prctl(PR_SET_PDEATHSIG, int(signal.SIGTERM))
-    except (OSError, AttributeError):
-        return
-    if os.getppid() != parent:  # the parent ended before the request: end now
-        sys.exit(0)
+from .._signals import die_with_parent
 
 
 def main() -> None:
-    _die_with(int(sys.argv[1]) if len(sys.argv) > 1 else os.getppid())
+    die_with_parent(int(sys.argv[1]) if len(sys.argv) > 1 else os.getppid())
     import tornado.web
 
     listen = tornado.web.Application.listen
