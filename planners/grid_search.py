@@ -41,12 +41,11 @@ import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import breadth_first_order, dijkstra
 
 from armplan._checks import as_array
 from armplan.errors import InvalidArgumentError, ShapeError
@@ -299,7 +298,7 @@ def _heap_kernel(canon, h, deltas, costs, src, dst, weight):
 
 
 @functools.lru_cache(maxsize=4)
-def _graph(shape: Shape, wrap: Wrap, spacing: Spacing, occupied: bytes) -> csr_matrix:
+def _graph(shape: Shape, wrap: Wrap, spacing: Spacing, occupied: bytes) -> Any:
     """The free-cell graph, nodes numbered by flat cell index (occupied cells have no edges).
     No two moves join the same pair of cells (see ``_check_wrap``): csr_matrix would add them."""
     canon = _tables(shape, wrap, occupied)
@@ -318,6 +317,8 @@ def _graph(shape: Shape, wrap: Wrap, spacing: Spacing, occupied: bytes) -> csr_m
         weights.append(np.full(int(ok.sum()), cost))
     n = math.prod(shape)
     edges = (np.concatenate(weights), (np.concatenate(rows), np.concatenate(cols)))
+    from scipy.sparse import csr_matrix  # here: scipy.sparse costs every command ~0.15 s
+
     return csr_matrix(edges, shape=(n, n))
 
 
@@ -326,6 +327,8 @@ def _csgraph_search(
 ) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
     """Uniform-cost (scipy's dijkstra) or breadth-first search; the path and the cells an
     early-exit search would have expanded, in its order."""
+    from scipy.sparse.csgraph import breadth_first_order, dijkstra
+
     shape = grid.shape
     graph = _graph(shape, wrap, spacing, grid.tobytes())
     src, dst = (int(np.ravel_multi_index(c, shape)) for c in (start, goal))

@@ -24,7 +24,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy import ndimage
 
 from .._checks import frozen
 from ..angles import TWO_PI
@@ -72,6 +71,8 @@ class PlanningGrid:
         pad = [(CLEARANCE_CAP, CLEARANCE_CAP) if w else (0, 0) for w in self.wrap]
         padded = np.pad(free, pad, mode="wrap")
         inside = tuple(slice(lo, lo + n) for (lo, _), n in zip(pad, self.shape, strict=True))
+        from scipy import ndimage  # here: scipy.ndimage costs every command ~0.2 s
+
         distance = ndimage.distance_transform_cdt(padded, metric="chessboard")[inside]
         out = np.minimum(distance, CLEARANCE_CAP).astype(np.int32)
         out.setflags(write=False)
