@@ -356,3 +356,9 @@ def _trace(parent: NDArray[np.integer], node: int) -> list[int]:
 def _cells(flat: list[int] | NDArray[np.intp], shape: Shape) -> NDArray[np.intp]:
     """Cells ``(m, ndim)`` of flat indices into ``shape``."""
     return np.stack(np.unravel_index(np.asarray(flat, dtype=np.intp), shape), axis=-1)
+
+
+# every kernel above keyed by all kernel sources (armplan._kernel_cache)
+from armplan._kernel_cache import stamp as _stamp  # noqa: E402
+
+_stamp(globals())

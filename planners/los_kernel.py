@@ -200,3 +200,9 @@ def walk_slice(
     where[:2] = here
     where[2], where[3] = rotation, nearest
     return origins[:n], moves[:n], free[:n], points[:p]
+
+
+# every kernel above keyed by all kernel sources (armplan._kernel_cache)
+from armplan._kernel_cache import stamp as _stamp  # noqa: E402
+
+_stamp(globals())

@@ -234,3 +234,9 @@ def rrtc(
             reg[REG.PHASE] = _CONNECT
             reg[REG.TREE] = 1 - t
         # _CONNECT advanced: it goes on towards the same target
+
+
+# every kernel above keyed by all kernel sources (armplan._kernel_cache)
+from armplan._kernel_cache import stamp as _stamp  # noqa: E402
+
+_stamp(globals())

@@ -144,7 +144,7 @@ def _convex_bounds(q, tree, geom, pairs, convex):
     out, X = np.empty(len(first)), np.empty((kernel.GJK_ROWS, 3))
     for p in range(len(first)):
         out[p] = kernel._pair_convex(
-            p, first, second, self_pair, margin, geom[0], convex, oR, op, X, kernel.GJK_GAP
+            p, first, second, self_pair, margin, geom[0], convex, oR, op, X, kernel.GJK_GAP, np.inf
         )
     return out
 

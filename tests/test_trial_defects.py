@@ -547,3 +547,49 @@ def test_d20_prm_without_neighbours_is_refused():
     q = scene.queries[0]
     with pytest.raises(InvalidArgumentError, match="max_nearest_neighbors=0: must be >= 1"):
         plan(scene.world, q.start, q.goal, planner="PRM", params={"max_nearest_neighbors": 0})
+
+
+KERNEL_MODULES = (
+    "armplan.collision.clearance_kernel",
+    "armplan.ik.arm_kernel",
+    "armplan.ik.chain_kernel",
+    "armplan.ik.opw_kernel",
+    "armplan.ik.sir_kernel",
+    "armplan.ik.solutions_kernel",
+    "armplan.planning.grid_checks",
+    "armplan.planners.grid_search",
+    "armplan.planners.los_kernel",
+    "armplan.planners.rrtc_kernel",
+)
+
+
+def test_every_kernel_is_keyed_by_the_sources_of_the_kernels_it_calls():
+    """A stale caller of a changed callee crashed (RRTC after an edit of the clearance
+    kernel): every cached kernel is keyed by its module's source and the stamps of the kernel
+    modules it uses, so a change of the clearance kernel re-keys RRTC's search."""
+    import hashlib
+    import importlib
+
+    from armplan import _kernel_cache
+
+    modules = {name: importlib.import_module(name) for name in KERNEL_MODULES}
+    for name, module in modules.items():
+        source = Path(module.__file__).read_text(encoding="utf-8")
+        kernels = [
+            v for v in vars(module).values()
+            if getattr(getattr(v, "py_func", None), "__module__", None) == name
+            and getattr(v, "_cache", None) is not None
+        ]  # fmt: skip
+        assert ("cache=True" in source) == bool(kernels), name
+        assert all(k._cache._cache_file._source_stamp == ("armplan", _kernel_cache.STAMPS[name])
+                   for k in kernels), name  # fmt: skip
+    rrtc = modules["armplan.planners.rrtc_kernel"]
+    clearance = "armplan.collision.clearance_kernel"
+    expected = hashlib.sha256(Path(rrtc.__file__).read_bytes())
+    expected.update(f"{clearance}:{_kernel_cache.STAMPS[clearance]}".encode())
+    assert _kernel_cache.STAMPS[rrtc.__name__] == expected.hexdigest()
+    sir = "armplan.ik.sir_kernel"
+    assert (
+        _kernel_cache.STAMPS[sir]
+        != hashlib.sha256(Path(modules[sir].__file__).read_bytes()).hexdigest()
+    )  # it uses the chain kernels: their stamps are in its own

@@ -15,7 +15,9 @@ The arrays it reads are built once per world by :class:`armplan.collision.cleara
    its convex hull, boxes, cylinders, spheres and capsules exactly, a polytope by its
    vertices), as tight as coal's distance with meshes as hulls (within 1e-9 m where the pair
    is apart, tested) at ~1 µs a pair (0.7 µs to the 1 % a step needs) against ~40 µs
-   through coal from Python;
+   through coal from Python. Where both solids have a small support (boxes, cylinders, a few
+   points: :func:`_cheap_convex`) a verdict asks it before the balls, stopped as soon as it
+   clears the pair, and a march asks it instead of the balls;
 4. per pair still not clear, its witnesses: one inside the obstacle proves a collision coal
    also reports.
 
@@ -330,6 +332,15 @@ def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs, convex):
         for p in range(len(first)):
             if coarse[p] > TOLERANCE:
                 continue
+            # shapes with a small support (primitives): the convex bound first, stopped once
+            # it clears the pair (~3 GJK iterations against ~100 ball pairs), the balls where
+            # it cannot; a mesh's hull costs more than its balls: the balls first
+            cheap = _cheap_convex(p, first, second, self_pair, len(gjoint), convex[0], convex[5])
+            if cheap and _pair_convex(
+                p, first, second, self_pair, margin, gjoint, convex, oR, op, X, STEP_GAP,
+                TOLERANCE,
+            ) > TOLERANCE:  # fmt: skip
+                continue
             b = _fine(
                 p, coarse[p], TOLERANCE, TOLERANCE, first, second, self_pair, margin,
                 akind, astart, params, gjoint, gradius, ball_start, ball_local,
@@ -337,8 +348,9 @@ def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs, convex):
             )  # fmt: skip
             if b > TOLERANCE:
                 continue
-            if _pair_convex(
-                p, first, second, self_pair, margin, gjoint, convex, oR, op, X, STEP_GAP
+            if not cheap and _pair_convex(
+                p, first, second, self_pair, margin, gjoint, convex, oR, op, X, STEP_GAP,
+                TOLERANCE,
             ) > TOLERANCE:  # fmt: skip
                 continue
             if _proven(
@@ -403,7 +415,8 @@ def _bound_rows(Q, lo, hi, low, proof, tree, geom, anchors, pairs, convex):
             )  # fmt: skip
             if b < best:  # the pair may set the bound: its convex bound, as tight as coal's
                 b = max(b, _pair_convex(
-                    p, first, second, self_pair, margin, gjoint, convex, oR, op, X, GJK_GAP
+                    p, first, second, self_pair, margin, gjoint, convex, oR, op, X, GJK_GAP,
+                    math.inf,
                 ))  # fmt: skip
             best = min(best, b)
             if b <= TOLERANCE and not proof[i]:
@@ -501,7 +514,8 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, conv
             if coarse < cap:  # the coarse bound does not certify the step
                 # the convex bound, as tight as coal's, where the pair has convex supersets
                 exact = _pair_convex(
-                    p, first, second, self_pair, margin, gjoint, convex, oR, op, X, STEP_GAP
+                    p, first, second, self_pair, margin, gjoint, convex, oR, op, X, STEP_GAP,
+                    math.inf,
                 )  # fmt: skip
                 if exact > NO_CONVEX:
                     b = max(coarse, exact)
@@ -776,12 +790,13 @@ def _triangle(X, ia, ib, ic, o):
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
-def convex_bound(ka, da, kb, db, pts, alo, ahi, blo, bhi, X, gap):
+def convex_bound(ka, da, kb, db, pts, alo, ahi, blo, bhi, X, gap, enough):
     """A lower bound [m] of the distance between convex sets A and B (each a kind, dims and
     points ``pts[lo:hi]``, their radii left out; placed in the world by rows ``X[0:4]`` (A: R's
     rows, then t) and ``X[4:8]`` (B) of the scratch ``X`` (:data:`GJK_ROWS`, 3)): the best
     separating-axis bound over GJK's directions (see above), within the relative ``gap`` of
-    the distance where they are apart; <= 0 where they may touch."""
+    the distance where they are apart, or the first that reaches ``enough``; <= 0 where they
+    may touch."""
     a0, a1, a2, b0, b1, b2 = da[0], da[1], da[2], db[0], db[1], db[2]
     x0, y0, z0 = _support(ka, X, _A, a0, a1, a2, pts, alo, ahi, 1.0, 0.0, 0.0)
     x1, y1, z1 = _support(kb, X, _B, b0, b1, b2, pts, blo, bhi, -1.0, 0.0, 0.0)
@@ -798,13 +813,31 @@ def convex_bound(ka, da, kb, db, pts, alo, ahi, blo, bhi, X, gap):
         wx, wy, wz = ax - bx, ay - by, az - bz
         low = (vx * wx + vy * wy + vz * wz) / norm
         best = max(best, low)
-        if norm - best <= gap * norm + 1e-12:
+        if norm - best <= gap * norm + 1e-12 or best >= enough:
             break
         X[_S + n, 0], X[_S + n, 1], X[_S + n, 2] = wx, wy, wz
         vx, vy, vz, n = _closest(X, n + 1)
         if n == 0:
             break
     return best
+
+
+CHEAP_SUPPORT = 8  # points of a convex descriptor whose GJK costs less than its balls
+
+
+@numba.njit(cache=True, nogil=True)
+def _cheap_convex(p, first, second, self_pair, ngeom, ckind, cstart):
+    """Whether pair ``p``'s convex descriptors are boxes, cylinders or at most
+    :data:`CHEAP_SUPPORT` points each (a sphere's centre, a capsule's ends, a small polytope):
+    GJK then costs less than the outer balls."""
+    g = first[p]
+    h = second[p] if self_pair[p] else ngeom + second[p]
+    for k in (g, h):
+        if ckind[k] == CX_NONE:
+            return False
+        if ckind[k] == CX_POINTS and cstart[k + 1] - cstart[k] > CHEAP_SUPPORT:
+            return False
+    return True
 
 
 @numba.njit(cache=True, nogil=True)
@@ -818,10 +851,10 @@ def _placement(j, R, t, oR, op, X, at):
 
 
 @numba.njit(cache=True, nogil=True)
-def _pair_convex(p, first, second, self_pair, margin, gjoint, convex, oR, op, X, gap):
+def _pair_convex(p, first, second, self_pair, margin, gjoint, convex, oR, op, X, gap, enough):
     """Pair ``p``'s convex lower bound [m] of its distance minus margin (see above), or
     -1e300 where one of its solids has no convex superset; ``X`` the GJK scratch, ``gap`` its
-    relative tolerance (:func:`convex_bound`)."""
+    relative tolerance, ``enough`` a bound at which it may stop (:func:`convex_bound`)."""
     ckind, cR, ct, cdim, cradius, cstart, cpts = convex
     g = first[p]
     h = second[p] if self_pair[p] else len(gjoint) + second[p]
@@ -835,11 +868,12 @@ def _pair_convex(p, first, second, self_pair, margin, gjoint, convex, oR, op, X,
             for c in range(3):
                 X[_B + r, c] = cR[h, r, c]
             X[_B + 3, r] = ct[h, r]
+    grown = cradius[g] + cradius[h] + margin[p]
     low = convex_bound(
         ckind[g], cdim[g], ckind[h], cdim[h], cpts,
-        cstart[g], cstart[g + 1], cstart[h], cstart[h + 1], X, gap,
+        cstart[g], cstart[g + 1], cstart[h], cstart[h + 1], X, gap, enough + grown,
     )  # fmt: skip
-    return low - cradius[g] - cradius[h] - margin[p]
+    return low - grown
 
 
 @numba.njit(cache=True, nogil=True)
@@ -863,3 +897,9 @@ def _step(bound, rate):
     if bound <= TOLERANCE:
         return 0.0
     return bound / rate if rate > 0.0 else 1e300
+
+
+# every kernel above keyed by all kernel sources (armplan._kernel_cache)
+from armplan._kernel_cache import stamp as _stamp  # noqa: E402
+
+_stamp(globals())

@@ -198,3 +198,9 @@ def _newton_kernel(chain, goal, X, lo, hi):
         err[i] = newton_row(chain, goal, x, lo, hi, work, e, J, A, g, M, v, dx)
         X[i] = x
     return X, err
+
+
+# every kernel above keyed by all kernel sources (armplan._kernel_cache)
+from armplan._kernel_cache import stamp as _stamp  # noqa: E402
+
+_stamp(globals())

@@ -160,3 +160,9 @@ def frame_pose(rotations, translations, axes, columns, frame_R, frame_t, q, R, p
         rotations, translations, axes, columns, frame_R, frame_t, q, R, p,
         np.empty((n, 3)), np.empty((n, 3)),
     )  # fmt: skip
+
+
+# every kernel above keyed by all kernel sources (armplan._kernel_cache)
+from armplan._kernel_cache import stamp as _stamp  # noqa: E402
+
+_stamp(globals())

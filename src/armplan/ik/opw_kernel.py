@@ -194,3 +194,9 @@ def _solve(
         frame_pose(*chain, out[i], R, p)
         out_pos[i], out_rot[i] = pose_error(R_target, p_target, R, p)
     return out, out_pos, out_rot, len(out)
+
+
+# every kernel above keyed by all kernel sources (armplan._kernel_cache)
+from armplan._kernel_cache import stamp as _stamp  # noqa: E402
+
+_stamp(globals())

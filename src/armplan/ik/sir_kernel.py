@@ -593,3 +593,9 @@ def _label(arm, first, q):
     t5 = wrap(q[4])
     wrist = 2 if abs(t5) < SINGULAR_WRIST else (0 if t5 > 0 else 1)
     return back * 6 + down * 3 + wrist
+
+
+# every kernel above keyed by all kernel sources (armplan._kernel_cache)
+from armplan._kernel_cache import stamp as _stamp  # noqa: E402
+
+_stamp(globals())

@@ -119,3 +119,9 @@ def pose_error(R_target, p_target, R, p):
     angle = math.atan2(0.5 * math.sqrt(v0 * v0 + v1 * v1 + v2 * v2),
                        0.5 * (M[0, 0] + M[1, 1] + M[2, 2] - 1.0))  # fmt: skip
     return dp, angle
+
+
+# every kernel above keyed by all kernel sources (armplan._kernel_cache)
+from armplan._kernel_cache import stamp as _stamp  # noqa: E402
+
+_stamp(globals())

@@ -266,3 +266,9 @@ def _point_blocked(blocked, shape, wrap, strides, x0, dx, t, low, high):
         if blocked[flat]:
             return True, looked
     return False, looked
+
+
+# every kernel above keyed by all kernel sources (armplan._kernel_cache)
+from armplan._kernel_cache import stamp as _stamp  # noqa: E402
+
+_stamp(globals())
