@@ -4,7 +4,7 @@ A* on the explicit (conservative) C-space and OMPL's RRTConnect side by side, ea
 re-checked state by state and motion by motion. With ``--png`` the 2R arm's paths are drawn in
 the workspace and the C-space: a path short in joint space is not straight for the tool.
 
-Run:  python examples/06_plan_queries.py [--headless] [--scene FILE] [--png FILE]
+Run:  python examples/06_plan_queries.py [--headless] [--scene FILE] [--png FILE] [--time S]
 """
 
 from __future__ import annotations
@@ -20,14 +20,20 @@ DEFAULT_SCENE = Path(__file__).parent / "scenes" / "five_obstacles.yaml"
 
 
 def plan_queries(
-    scene_path: str | Path, planners: tuple[str, ...] = ("astar", "RRTConnect")
+    scene_path: str | Path,
+    planners: tuple[str, ...] = ("astar", "RRTConnect"),
+    time_limit: float = 1.0,
 ) -> list[dict[str, Any]]:
-    """One row per (query, planner): status, time, length, explored states, the path."""
+    """One row per (query, planner): status, time, length, explored states, the path. Each
+    plan stops when it has a path, or after ``time_limit`` [s]."""
     scene = load_scene(scene_path)
     rows = []
     for query in scene.queries:
         for name in planners:
-            result = plan(scene.world, query.start, query.goal, planner=name, simplify=True)
+            result = plan(
+                scene.world, query.start, query.goal, planner=name, simplify=True,
+                time_limit=time_limit,
+            )  # fmt: skip
             rows.append({"query": query.name, "planner": name, "result": result})
     return rows
 
@@ -37,8 +43,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--headless", action="store_true", help="no windows (nothing to show)")
     parser.add_argument("--scene", default=str(DEFAULT_SCENE))
     parser.add_argument("--png", help="workspace | C-space figure of the first query (2R arm)")
+    parser.add_argument("--time", type=float, default=1.0, help="time limit of each plan [s]")
     args = parser.parse_args(argv)
-    rows = plan_queries(args.scene)
+    rows = plan_queries(args.scene, time_limit=args.time)
     for row in rows:
         r = row["result"]
         print(

@@ -6,7 +6,7 @@ the nearest solution only (what one IK answer gives) cannot succeed, planning to
 free set does. Without ``--headless`` the viewer stays up (its URL is printed; Ctrl-C ends);
 ``--html`` saves the page, ``--png`` the joints over time.
 
-Run:  python examples/08_plan_to_pose.py [--headless] [--html FILE] [--png FILE]
+Run:  python examples/08_plan_to_pose.py [--headless] [--html FILE] [--png FILE] [--time S]
 """
 
 from __future__ import annotations
@@ -26,11 +26,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--headless", action="store_true", help="no live viewer")
     parser.add_argument("--html", help="save the viewer page here")
     parser.add_argument("--png", help="save the joint positions and velocities here")
+    parser.add_argument("--time", type=float, default=5.0, help="time limit of the plan [s]")
     args = parser.parse_args(argv)
     scene = load_scene(SCENE)
     query = scene.query("pick")
     goal = scene.robot.fk(query.goal)
-    result = plan_to_pose(scene, goal, query.start)
+    result = plan_to_pose(scene, goal, query.start, time_limit=args.time)
     print(result.summary())
     nearest = min(result.solutions, key=lambda s: float(abs(s.q - query.start).sum()))
     print(f"the IK solution nearest the start: {nearest.describe()}")

@@ -13,6 +13,9 @@ import pytest
 
 import armplan
 from armplan.cli import main
+from budgets import UNTIMED as UNTIMED_S
+
+UNTIMED = ["--time", str(UNTIMED_S)]  # planning ends on the planner's own termination
 
 
 def nums(values) -> list[str]:
@@ -242,7 +245,7 @@ def test_demo_and_console_script(tmp_path):
     """The demo plans both scenes, and every file its summary names exists; the goal pose it
     prints, typed back (quaternion rounded to four decimals), plans too."""
     done = subprocess.run(
-        [sys.executable, "-m", "armplan.cli", "demo", "--out", str(tmp_path / "demo")],
+        [sys.executable, "-m", "armplan.cli", "demo", "--out", str(tmp_path / "demo"), *UNTIMED],
         capture_output=True,
         text=True,
         check=True,
@@ -254,7 +257,7 @@ def test_demo_and_console_script(tmp_path):
     command = next(line for line in out.splitlines() if "armplan plan-pose" in line)
     args = command.split("armplan ", 1)[1].split()
     again = subprocess.run(
-        [sys.executable, "-m", "armplan.cli", *args],
+        [sys.executable, "-m", "armplan.cli", *args, *UNTIMED],
         capture_output=True,
         text=True,
         cwd=Path(__file__).resolve().parents[1],
@@ -454,6 +457,7 @@ def test_srdf_option_reaches_the_robot(tmp_path, capsys):
 def test_plan_command(capsys, tmp_path):
     query = (
         "plan --scene examples/scenes/five_obstacles.yaml --start 10 -20 --goal 120 30 --degrees"
+        " --time 10000"
     )
     code = main([*query.split(), "--json", "--param", "range=0.5"])
     out = json.loads(capsys.readouterr().out)
@@ -466,7 +470,7 @@ def test_plan_command(capsys, tmp_path):
     assert code == 2 and "goal is in collision: link_2 against" in capsys.readouterr().err
     code = main(["plan", "--scene", scene, "--start", "0", "--goal", "1", "1"])
     assert code == 2 and "--start must have shape (2,)" in capsys.readouterr().err
-    code = main([*query.split()[:-1], "--goal", "200", "30", "--degrees"])
+    code = main([*query.split()[:-3], "--goal", "200", "30", "--degrees"])
     err = capsys.readouterr().err
     assert (
         code == 2 and "--goal[0] (joint_1) = 200 deg is outside its limits [-180, 180] deg" in err
@@ -485,7 +489,8 @@ def test_plan_by_query_with_a_grid_planner(tmp_path, capsys):
         "obstacles: [{type: polygon, vertices: [[4, 0], [5, 0], [5, 5], [4, 5]]}]\n"
         "queries: [{name: over, start: [1, 1], goal: [9, 1]}]\n"
     )
-    code = main(["plan", "--scene", str(scene), "--query", "over", "--planner", "astar", "--json"])
+    code = main(["plan", "--scene", str(scene), "--query", "over", "--planner", "astar", "--json",
+                 *UNTIMED])  # fmt: skip
     out = json.loads(capsys.readouterr().out)
     assert code == 0 and out["solved"] and out["explored"] > 0
     assert max(y for _, y in out["path"]) > 5  # over the wall
@@ -508,7 +513,7 @@ def test_bench_plan_writes_logs_a_planner_arena_database_and_a_summary(small_sui
     import sqlite3
 
     out = tmp_path / "out"
-    argv = f"bench plan --suite {small_suite} --planners RRTConnect,astar --runs 2 --time 2"
+    argv = f"bench plan --suite {small_suite} --planners RRTConnect,astar --runs 2 --time 10000"
     assert main([*argv.split(), "--out", str(out), "--quiet"]) == 0
     record = json.loads((out / "summary.json").read_text())
     assert len(record["inputs"]["problems"]) == 4 and len(record["logs"]) == 4
@@ -558,7 +563,7 @@ def test_bench_plan_runs_the_los_family_with_its_columns_in_parallel_and_on_dask
 
     def run(out, **kw):
         config = bench.PlanBenchConfig(
-            str(small_suite), ("LOS", "LOS+RRTConnect", "RRTConnect"), runs=2, time_limit=20.0,
+            str(small_suite), ("LOS", "LOS+RRTConnect", "RRTConnect"), runs=2, time_limit=UNTIMED_S,
             out=str(tmp_path / out), **kw,
         )  # fmt: skip
         return bench.run_plan_benchmark(config)
@@ -617,8 +622,7 @@ def test_plan_says_why_a_los_walk_ended(capsys):
         "zigzag",
         "--planner",
         "LOS",
-        "--time",
-        "10",
+        *UNTIMED,
     ]
     assert main([*argv, "--json"]) == 1
     out = json.loads(capsys.readouterr().out)
@@ -699,7 +703,7 @@ def test_bench_plan_grid_validity_names_what_each_problem_used(tmp_path, capsys)
     for name in ("segment.yaml", "irb120_table.yaml"):
         (suite / name).write_text((Path("examples/scenes") / name).read_text())
     out = tmp_path / "o"
-    argv = f"bench plan --suite {suite} --planners LOS+RRTConnect --runs 1 --time 2 --quiet"
+    argv = f"bench plan --suite {suite} --planners LOS+RRTConnect --runs 1 --time 10000 --quiet"
     assert main([*argv.split(), "--validity", "grid", "--out", str(out)]) == 0
     record = json.loads((out / "summary.json").read_text())
     assert record["validity"]["segment:q1"].startswith("grid (0.0175/0.0175 [rad, m] cells)")
@@ -788,12 +792,25 @@ def test_bench_pipeline_runs_small_and_writes_json(capsys, tmp_path):
         "--json",
         str(out),
         "--quiet",
+        *UNTIMED,
     )
     assert code == 0 and "goal set (all free IK solutions)" in text
     record = json.loads(out.read_text())
     f = record["figures"]
     assert record["poses_done"] == 3 and f["all_success_rate"] >= f["nearest_success_rate"]
     assert f["query_seeds"] == 1 and f["query_median_plan_s"] > 0
+
+
+def test_view_and_demo_take_the_plans_time_limit(capsys, tmp_path):
+    """``view`` and ``demo`` take ``--time`` for their plans; ``view`` without a goal plans
+    nothing, so a time there is refused rather than ignored."""
+    code, _, err = run(capsys, "view", "--scene", "irb120_pick", "--time", "5")
+    assert code == 2 and "--time is the plan's: give the goal" in err
+    code, out, _ = run(capsys, "view", "--scene", "five_obstacles", "--goal-position", "0.9",
+                       "0.9", "--time", "1e-9", "--html", str(tmp_path / "v.html"))  # fmt: skip
+    assert code == 0 and out.startswith("no_path") and "within 1e-09 s" in out, out
+    code, _, err = run(capsys, "demo", "--time", "0")
+    assert code == 2 and "--time: must be > 0" in err
 
 
 def test_plan_pose_arguments(capsys):

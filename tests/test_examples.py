@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from budgets import UNTIMED
+
 EXAMPLES = sorted((Path(__file__).parent.parent / "examples").glob("[0-9][0-9]_*.py"))
 
 
@@ -22,6 +24,8 @@ def test_example_runs(path: Path, capsys, tmp_path: Path):
     args = ["--headless"] + (["--n", "500"] if "batch" in path.stem else [])
     if "--png" in path.read_text():
         args += ["--png", str(tmp_path / "figure.png")]
+    if '"--time"' in path.read_text():  # its plans end on the planner's own termination
+        args += ["--time", str(UNTIMED)]
     assert module.main(args) == 0
     assert capsys.readouterr().out.strip()
     if "--png" in args:

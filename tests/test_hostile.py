@@ -193,13 +193,29 @@ def test_outputs_onto_a_fifo_are_written_through_not_replaced(capsys, tmp_path):
     atomic write used to put a regular file in place of /dev/null when run as root."""
     fifo = tmp_path / "out.json"
     os.mkfifo(fifo)
-    got: list[bytes] = []
-    reader = threading.Thread(target=lambda: got.append(fifo.read_bytes()), daemon=True)
-    reader.start()
-    code, _, err = run(capsys, "bench", "fk", "--n", "5", "--repeats", "1", "--json", str(fifo))
-    reader.join(10)
+    reader = _fifo_reader(fifo)  # open before the command: no race with a reader thread
+    try:
+        code, _, err = run(capsys, "bench", "fk", "--n", "5", "--repeats", "1", "--json", str(fifo))
+        got = _drain(reader)
+    finally:
+        os.close(reader)
     assert code == 0, err
-    assert fifo.is_fifo() and got and b'"benchmark": "fk"' in got[0]
+    assert fifo.is_fifo() and b'"benchmark": "fk"' in got
+
+
+def _fifo_reader(fifo: Path) -> int:
+    """The FIFO's read end, opened without waiting for a writer: a writer's open then
+    succeeds at once, and what it writes (less than the pipe's 64 KiB) waits in the pipe."""
+    return os.open(fifo, os.O_RDONLY | os.O_NONBLOCK)
+
+
+def _drain(fd: int) -> bytes:
+    """Everything in the pipe, up to its end (every writer gone). BlockingIOError if a writer
+    still holds it open with nothing more written."""
+    chunks = []
+    while chunk := os.read(fd, 65536):
+        chunks.append(chunk)
+    return b"".join(chunks)
 
 
 @pytest.mark.skipif(not Path("/dev/full").exists(), reason="no /dev/full here")
@@ -462,14 +478,14 @@ def test_a_fifo_checked_is_let_go_when_the_command_fails(capsys, tmp_path):
     its reader sees the end of the data instead of waiting."""
     fifo = tmp_path / "out.json"
     os.mkfifo(fifo)
-    got: list[bytes] = []
-    reader = threading.Thread(target=lambda: got.append(fifo.read_bytes()), daemon=True)
-    reader.start()
-    time.sleep(0.2)  # the reader is in open()
-    code, _, err = run(capsys, "fk", "--q", "0", "0", "--json", str(fifo))
-    reader.join(10)
+    reader = _fifo_reader(fifo)
+    try:
+        code, _, err = run(capsys, "fk", "--q", "0", "0", "--json", str(fifo))
+        got = _drain(reader)  # BlockingIOError if the command still held the write end
+    finally:
+        os.close(reader)
     assert code == 2 and "must have shape (6,)" in _one_error_line(err)
-    assert not reader.is_alive() and got == [b""]
+    assert got == b""
 
 
 @pytest.mark.skipif(not Path("/dev/null").is_char_device(), reason="no /dev/null here")

@@ -74,17 +74,35 @@ def test_the_wheel_is_what_runs(installed):
     assert not (work / "examples").exists()
 
 
+# a plan must succeed for its command to exit 0: these end on the planner's own termination
+UNTIMED = ["--time", "10000"]
 COMMANDS = [
-    ["demo", "--out", "demo"],
+    ["demo", "--out", "demo", *UNTIMED],
     ["robots"],
     ["fk", "--q", "0", "0", "0", "0", "0", "0"],
     ["ik", "--position", "0.3", "0", "0.5", "--rpy", "0", "90", "0", "--degrees"],
     ["cspace", "--scene", "point.yaml", "--resolution", "5"],
-    ["plan", "--scene", "examples/scenes/point.yaml", "--query", "q1", "--planner", "astar"],
-    ["plan-pose", "--scene", "irb120_pick", "--query", "pick", "--planner", "RRTConnect"],
-    ["plan", "--scene", "examples/scenes/families/irb120/box_00.yaml", "--query", "box_00"],
+    [
+        "plan",
+        "--scene",
+        "examples/scenes/point.yaml",
+        "--query",
+        "q1",
+        "--planner",
+        "astar",
+        *UNTIMED,
+    ],
+    ["plan-pose", "--scene", "irb120_pick", "--query", "pick", "--planner", "RRTConnect", *UNTIMED],
+    [
+        "plan",
+        "--scene",
+        "examples/scenes/families/irb120/box_00.yaml",
+        "--query",
+        "box_00",
+        *UNTIMED,
+    ],
     ["families", "--robot", "irb120", "--family", "box", "--n", "1", "--out", "families"],
-    ["view", "--scene", "irb120_pick.yaml", "--query", "pick", "--html", "pick.html"],
+    ["view", "--scene", "irb120_pick.yaml", "--query", "pick", "--html", "pick.html", *UNTIMED],
     ["bench", "fk", "--n", "10", "--quiet"],
     ["bench", "ik", "--n", "2", "--solver", "opw", "--quiet"],
     ["bench", "cspace", "--repeats", "1", "--resolutions", "5", "--quiet"],
@@ -129,7 +147,7 @@ def test_each_command_runs_from_the_installed_wheel(installed, args):
 def test_the_wheels_first_run_left_its_kernels_cached(installed):
     """The demo (the first command above) compiled the wheel's kernels in processes of their
     own (armplan._compile), into the cache the next process loads."""
-    done = _run(installed, "demo", "--out", "demo")  # a first run if it is the only test
+    done = _run(installed, "demo", "--out", "demo", *UNTIMED)  # a first run if it is alone
     assert done.returncode == 0, done.stderr[-2000:]
     _, env, work = installed
     ask = "from armplan import _compile; print(_compile.cached())"

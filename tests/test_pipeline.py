@@ -14,6 +14,7 @@ from armplan.collision import load_scene
 from armplan.errors import InvalidArgumentError, JointLimitError
 from armplan.pipeline import plan_to_pose
 from armplan.planning import JointSpace, MotionChecker, revalidate
+from budgets import NO_CLOCK, UNTIMED
 
 SCENES = Path(__file__).resolve().parents[1] / "examples" / "scenes"
 START_2R = np.deg2rad([-47.2, 4.1])
@@ -51,7 +52,7 @@ def _check_trajectory(scene, result):
 
 @pytest.mark.parametrize("planner", ["astar", "LOS+RRTConnect"])
 def test_a_2r_arm_reaches_a_point(five, planner):
-    result = plan_to_pose(five, (0.9, 0.9), START_2R, planner=planner)
+    result = plan_to_pose(five, (0.9, 0.9), START_2R, planner=planner, time_limit=UNTIMED)
     assert result.status == "solved", result.message
     assert len(result.solutions) == 2 and result.counts()["free"] == 2
     _check_trajectory(five, result)
@@ -63,7 +64,7 @@ def test_the_irb120_reaches_past_the_crate_through_another_solution(pick):
     plans to the free ones and reaches one of them."""
     query = pick.query("pick")
     goal = pick.robot.fk(query.goal)
-    result = plan_to_pose(pick, goal, query.start)
+    result = plan_to_pose(pick, goal, query.start, time_limit=UNTIMED)
     assert result.status == "solved", result.message
     nearest = int(np.argmin([np.linalg.norm(s.q - query.start) for s in result.solutions]))
     assert result.solutions[nearest].status == "collision"
@@ -98,12 +99,16 @@ def test_the_goal_set_does_at_least_as_well_as_the_nearest_solution(pick):
     goals += [pick.robot.fk(pick.robot.random_configuration(rng)) for _ in range(5)]
     gained = 0
     for goal in goals:
-        every = plan_to_pose(pick, goal, query.start, planner="RRTConnect", seed=1)
+        every = plan_to_pose(
+            pick, goal, query.start, planner="RRTConnect", seed=1, time_limit=UNTIMED
+        )
         assert every.ik is not None and every.ik.success
         nearest = int(np.argmin(every.ik.distances(query.start)))
         single_ok = False
         if every.solutions[nearest].status == "free":
-            one = plan_to_pose(pick, goal, query.start, planner="RRTConnect", choose="nearest")
+            one = plan_to_pose(
+                pick, goal, query.start, planner="RRTConnect", choose="nearest", time_limit=UNTIMED
+            )
             single_ok = one.solved
         assert every.solved or not single_ok
         gained += every.solved and not single_ok
@@ -115,10 +120,12 @@ def test_shortest_keeps_the_shortest_of_the_plans_to_each_solution(five):
     solution, planned one by one."""
     from armplan.planning import plan
 
-    best = plan_to_pose(five, (0.9, 0.9), START_2R, planner="astar", choose="shortest")
+    best = plan_to_pose(
+        five, (0.9, 0.9), START_2R, planner="astar", choose="shortest", time_limit=UNTIMED
+    )
     assert best.solved and best.counts()["free"] == 2
     lengths = [
-        plan(five.world, START_2R, s.q, planner="astar", simplify=True).length
+        plan(five.world, START_2R, s.q, planner="astar", simplify=True, **NO_CLOCK).length
         for s in best.solutions
     ]
     assert best.plan.length == pytest.approx(min(lengths))
@@ -134,7 +141,9 @@ def test_outside_limits_and_too_close_solutions_are_reported(pick, five):
 
     robot = pick.robot
     goal = robot.fk(np.deg2rad([30, 20, -15, 40, 50, -60]))
-    result = plan_to_pose(pick, goal, pick.query("pick").start, planner="RRTConnect")
+    result = plan_to_pose(
+        pick, goal, pick.query("pick").start, planner="RRTConnect", time_limit=UNTIMED
+    )
     outside = [s for s in result.solutions if s.status == "outside_limits"]
     assert outside
     for s in outside:
@@ -171,7 +180,9 @@ def test_bad_arguments_are_refused_before_any_work(five):
 def test_a_pose_start_and_json(pick):
     query = pick.query("pick")
     start_pose = pick.robot.fk(query.start)
-    result = plan_to_pose(pick, pick.robot.fk(query.goal), start_pose, planner="RRTConnect")
+    result = plan_to_pose(
+        pick, pick.robot.fk(query.goal), start_pose, planner="RRTConnect", time_limit=UNTIMED
+    )
     assert result.solved
     assert pick.robot.fk(result.start).isclose(start_pose, 1e-9, 1e-9)
     record = result.to_json()
@@ -179,7 +190,9 @@ def test_a_pose_start_and_json(pick):
     assert math.isclose(record["trajectory"]["duration_s"], result.trajectory.duration)
     again = Pose.from_quaternion(record["goal"]["position"], record["goal"]["quaternion_wxyz"])
     assert again.isclose(result.goal, 1e-12, 1e-12)
-    as_matrix = plan_to_pose(pick, result.goal.matrix, query.start, planner="RRTConnect")
+    as_matrix = plan_to_pose(
+        pick, result.goal.matrix, query.start, planner="RRTConnect", time_limit=UNTIMED
+    )
     assert as_matrix.solved and len(as_matrix.solutions) == len(result.solutions)
 
 
@@ -190,7 +203,9 @@ def test_short_and_trivial_moves_are_timed(pick):
 
     query = pick.query("pick")
     goal = pick.robot.fk(query.goal)
-    exact = plan_to_pose(pick, goal, query.goal + 1e-4, planner="LOS+RRTConnect")
+    exact = plan_to_pose(
+        pick, goal, query.goal + 1e-4, planner="LOS+RRTConnect", time_limit=UNTIMED
+    )
     assert exact.solved and exact.trajectory.duration > 0
     checker = MotionChecker(pick.world, JointSpace(pick.robot))
     path = np.stack([query.goal, query.goal + 0.1 * TINY_RAD])

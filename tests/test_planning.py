@@ -205,10 +205,10 @@ def test_no_nanobind_leak_messages_at_exit():
         "from armplan.collision import CollisionWorld\n"
         "from armplan.planning import plan\n"
         "arm = armplan.Robot.planar()\n"
-        "r = plan(CollisionWorld(arm, link_radius=0.0), np.zeros(2), np.ones(2))\n"
+        "r = plan(CollisionWorld(arm, link_radius=0.0), np.zeros(2), np.ones(2), time_limit=1e4)\n"
         "print(r.status)\n"
     )
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
     assert done.returncode == 0 and done.stdout.strip() == "solved"
     assert "leak" not in done.stderr and "Info:" not in done.stderr, done.stderr
 
@@ -251,7 +251,7 @@ def test_grid_planners_give_free_paths(five, method):
 def test_astar_is_shortest_on_the_grid_and_expands_least(five):
     start, goal = np.radians([10, -20]), np.radians([120, 30])
     runs = {
-        m: plan(five.world, start, goal, planner=m, params={"resolution_deg": 2.0})
+        m: plan(five.world, start, goal, planner=m, params={"resolution_deg": 2.0}, **NO_CLOCK)
         for m in ("astar", "ucs")
     }
     # equal grid costs (test_grid_search); the spliced start and goal differ by under a cell
@@ -266,7 +266,7 @@ def test_grid_planner_reports_no_path_on_a_disconnected_space(planar2r):
         Polygon(vertices=[[-3, -0.01], [-0.5, -0.01], [-0.5, 0.01], [-3, 0.01]]),
     ]
     world = CollisionWorld(planar2r, walls, link_radius=0.0)
-    result = plan(world, np.array([0.5, 0.0]), np.array([-2.5, 0.0]), planner="astar")
+    result = plan(world, np.array([0.5, 0.0]), np.array([-2.5, 0.0]), planner="astar", **NO_CLOCK)
     assert result.status == "no_path" and not result.solved and len(result.path) == 0
 
 
@@ -417,9 +417,10 @@ def test_bitstar_leaves_no_nanobind_leak_lines():
         "from armplan.planning import plan\n"
         f"s = load_scene({str(SCENES / 'irb120_table.yaml')!r})\n"
         "q = s.queries[0]\n"
-        "print(plan(s.world, q.start, q.goal, planner='BITstar').status)\n"
+        "print(plan(s.world, q.start, q.goal, planner='BITstar', time_limit=1e4,"
+        " max_checks=20_000).status)\n"
     )
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
     assert done.returncode == 0 and done.stdout.strip() == "solved"
     assert "leak" not in done.stderr, done.stderr[-500:]
 
@@ -560,10 +561,10 @@ def test_prm_plans_to_a_goal_set_without_hanging():
         f"scene = load_scene({str(SCENES / 'five_obstacles.yaml')!r})\n"
         "q = scene.query('q1')\n"
         "goals = np.array([q.goal, q.goal + [0.05, 0.0]])\n"
-        "r = plan(scene.world, q.start, goals, planner='PRM', time_limit=1.0)\n"
+        "r = plan(scene.world, q.start, goals, planner='PRM', time_limit=1e4)\n"
         "print(r.status, r.goal_index)\n"
     )
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr
     status, index = done.stdout.split()
     assert status == "solved" and index in ("0", "1")

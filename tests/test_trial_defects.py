@@ -204,7 +204,7 @@ def test_d10_sigterm_and_sighup_keep_the_finished_problems_like_ctrl_c(tmp_path,
     what had finished and writes its summary, as Ctrl-C does, with 128 + the signal."""
     suite = tmp_path / "suite"
     suite.mkdir()
-    for k in range(3):
+    for k in range(6):  # 5 problems (5 s of RRTstar) still to run when the signal comes
         (suite / f"s{k}.yaml").write_text(
             "robot: {name: planar2r}\nobstacles: [{type: point, position: [1.2, 0.6]}]\n"
             "queries: [{name: q, start: [0, 0], goal: [2.5, 1]}]\n"
@@ -218,7 +218,7 @@ def test_d10_sigterm_and_sighup_keep_the_finished_problems_like_ctrl_c(tmp_path,
              "RRTConnect,RRTstar", "--runs", "2", "--time", "0.5", "--out", str(out)],
             stdout=subprocess.PIPE, stderr=sink, text=True,
         )  # fmt: skip
-        while "1/3" not in err.read_text():  # the progress line: one problem kept
+        while "1/6" not in err.read_text():  # the progress line: one problem kept
             assert proc.poll() is None, err.read_text()
             time.sleep(0.05)
         proc.send_signal(signum)

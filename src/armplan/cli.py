@@ -19,7 +19,7 @@ import numpy as np
 
 from . import _signals, ik
 from ._emit import JSON_ARG, JSON_OPTS, emit
-from .cli_pipeline import add_commands
+from .cli_pipeline import PLAN_TIME_S, add_commands
 from .errors import ArmplanError, InvalidArgumentError, JointLimitError, QuaternionError
 from .pose import Pose
 from .robot import Robot, available_robots, load_robot
@@ -639,7 +639,7 @@ def _save_npy(path: str, grid: np.ndarray) -> None:
 def cmd_demo(args: argparse.Namespace) -> int:
     from .demo import run_demo
 
-    print(run_demo(seed=args.seed, out=args.out))
+    print(run_demo(seed=args.seed, out=args.out, time_limit=args.time))
     return 0
 
 
@@ -987,6 +987,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.add_argument("--seed", type=_seed, default=0)
     s.add_argument("--out", default="out/demo", help="folder for the figures and pages")
+    s.add_argument(
+        "--time",
+        type=_positive_float,
+        default=PLAN_TIME_S,
+        help=f"planning time [s] of each plan (default {PLAN_TIME_S:g})",
+    )
     s.set_defaults(func=cmd_demo)
     return p
 

@@ -18,6 +18,7 @@ __all__ = ["CHOICES", "add_commands"]
 # armplan.pipeline.CHOICES, written out: importing the pipeline (OMPL, TOPP-RA) here would
 # add a second to every command's start (a test keeps the two equal)
 CHOICES = ("all", "nearest", "shortest")
+PLAN_TIME_S = 5.0  # [s] plan_to_pose's default time limit (the pipeline is imported lazily)
 
 
 def _goal(args: argparse.Namespace, scene: Any) -> tuple[Any, Any]:
@@ -96,10 +97,15 @@ def cmd_view(args: argparse.Namespace) -> int:
     goal, start = _goal(args, scene)
     # SIGTERM and SIGHUP stop it as Ctrl-C does (armplan._signals): the meshcat server goes
     # with us (the with below)
+    if goal is None and args.time is not None:
+        raise InvalidArgumentError(
+            "--time is the plan's: give the goal (--query or --goal-position)"
+        )
     if goal is not None:
         from .pipeline import plan_to_pose
 
-        result = _hinted(plan_to_pose, args, scene, goal, start, seed=args.seed)
+        limit = PLAN_TIME_S if args.time is None else args.time
+        result = _hinted(plan_to_pose, args, scene, goal, start, seed=args.seed, time_limit=limit)
         print(result.summary())
         view = view_result(scene, result)
     else:
@@ -186,8 +192,8 @@ def add_commands(sub: Any, positive_float: Any, seed: Any) -> None:
     s.add_argument(
         "--time",
         type=positive_float,
-        default=5.0,
-        help="planning time [s] (a planner stops when it has a path)",
+        default=PLAN_TIME_S,
+        help=f"planning time [s] (a planner stops when it has a path; default {PLAN_TIME_S:g})",
     )
     s.add_argument(*JSON_ARG, **JSON_OPTS)
     s.add_argument("--html", metavar="FILE", help="write the viewer page (meshcat, offline)")
@@ -197,4 +203,9 @@ def add_commands(sub: Any, positive_float: Any, seed: Any) -> None:
     s = sub.add_parser("view", help="the scene (and a plan to a pose) in the meshcat viewer")
     _goal_arguments(s, seed)
     s.add_argument("--html", metavar="FILE", help="write a self-contained page and exit")
+    s.add_argument(
+        "--time",
+        type=positive_float,
+        help=f"planning time [s] of the plan to the goal (default {PLAN_TIME_S:g})",
+    )
     s.set_defaults(func=cmd_view)

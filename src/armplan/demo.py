@@ -58,8 +58,9 @@ IRB120_PICK: dict[str, Any] = {
 }
 
 
-def run_demo(seed: int = 0, out: str | Path = "out/demo") -> str:
-    """Run both pipelines, write figures and pages under ``out``; the report as text."""
+def run_demo(seed: int = 0, out: str | Path = "out/demo", time_limit: float = 5.0) -> str:
+    """Run both pipelines, write figures and pages under ``out``; the report as text.
+    ``time_limit`` [s] bounds each plan (a planner stops when it has a path)."""
     from .plots.pipeline import save_pipeline_figure
     from .viz import view_result
 
@@ -73,13 +74,20 @@ def run_demo(seed: int = 0, out: str | Path = "out/demo") -> str:
             "planar 2R → (0.9, 0.9)",
             planar,
             plan_to_pose(
-                planar, PLANAR_2R_GOAL, planar.query("reach").start, planner="astar", seed=seed
+                planar,
+                PLANAR_2R_GOAL,
+                planar.query("reach").start,
+                planner="astar",
+                seed=seed,
+                time_limit=time_limit,
             ),
         ),
         (
             "IRB 120 past the crate",
             irb,
-            plan_to_pose(irb, irb.robot.fk(pick.goal), pick.start, seed=seed),
+            plan_to_pose(
+                irb, irb.robot.fk(pick.goal), pick.start, seed=seed, time_limit=time_limit
+            ),
         ),
     ]
     files: list[Path] = []
