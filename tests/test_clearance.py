@@ -134,6 +134,22 @@ def test_a_start_a_tenth_of_a_millimetre_from_contact_can_be_left():
     assert not checker.motion_free(q, toward)
 
 
+def test_a_motion_blocked_at_its_end_evaluates_one_probe():
+    """The probes go in order, the motion's end first, and stop at the first collision: a
+    motion into a box that swallows the tool at its end costs its quick steps and one probe."""
+    from armplan.planning.checks import QUICK_STEPS
+    from armplan.robot.loaders import load_robot
+
+    robot = load_robot("irb120")
+    a, b = np.zeros(6), np.array([1.2, 0.0, 0.0, 0.0, 0.0, 0.0])
+    box = Box(pose=Pose.from_rotation(robot.fk(b).position, np.eye(3)), size=(0.3, 0.3, 0.3))
+    world = CollisionWorld(robot, [box])
+    assert not world.exact_in_collision(a) and world.exact_in_collision(b)
+    counts = CheckCounts()
+    assert not MotionChecker(world, JointSpace(robot)).certify(a, b - a, counts)
+    assert counts.configurations == QUICK_STEPS + 1 and counts.exact == 0
+
+
 @numba.njit
 def _convex_bounds(q, tree, geom, pairs, convex):
     """Every pair's convex bound at ``q`` (the kernel's internals, as the march asks them)."""

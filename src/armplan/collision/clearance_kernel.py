@@ -315,8 +315,9 @@ def _scratch(njoints, ngeom, nballs):
 
 
 @numba.njit(cache=True, nogil=True)
-def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs, convex):
-    """:func:`verdicts` of rows ``lo:hi`` of ``Q`` into ``out``, on this thread."""
+def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs, convex, first_hit=False):
+    """:func:`verdicts` of rows ``lo:hi`` of ``Q`` into ``out``, on this thread; with
+    ``first_hit``, up to the first COLLIDING row. Returns the end of the rows written."""
     parent, jR, jt, kind, axis, column, mult, offset = tree
     gjoint, gbound, gradius, ball_start, ball_local, ball_radius = geom[:6]
     wit_start, wit_local, wit_radius = geom[6:]
@@ -361,6 +362,9 @@ def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs, convex):
                 break
             verdict = UNDECIDED
         out[i] = verdict
+        if first_hit and verdict == COLLIDING:
+            return i + 1
+    return hi
 
 
 @numba.njit(cache=True, nogil=True)
@@ -564,8 +568,10 @@ def motion_start(
     1. ``rates`` (npairs,) ← ``|d| @ radii`` (how fast each pair's distance can change [m per
        unit s]), ``until`` ← 0, and the floor: ``floor_m`` [m] of motion in s;
     2. a :func:`march` of ``quick`` steps;
-    3. if that does not decide, the verdicts of ``a + probes[k]·d``: a COLLIDING one blocks
-       the motion, an UNDECIDED one needs coal (probed = 2, returned before going on);
+    3. if that does not decide, the verdicts of ``a + probes[k]·d`` in the probes' order: the
+       first COLLIDING one blocks the motion (the probes after it are not evaluated; those
+       evaluated are counted in ``steps``, with probed = 0), an UNDECIDED one needs coal
+       (probed = 2, returned before going on);
     4. all probes FREE (probed = 1), and no pair at the floor: the march goes on up to
        ``max_steps`` steps in all.
 
@@ -592,11 +598,12 @@ def motion_start(
         for j in range(len(a)):
             Q[k, j] = a[j] + probes[k] * d[j]
     seen = np.empty(len(probes), dtype=np.int8)
-    _verdict_rows(Q, 0, len(probes), seen, tree, geom, anchors, pairs, convex)
+    # in the probes' order (the motion's end first), up to the first collision
+    done = _verdict_rows(Q, 0, len(probes), seen, tree, geom, anchors, pairs, convex, True)
     probed = 1
-    for k in range(len(probes)):
-        if seen[k] == COLLIDING:
-            return COLLIDING, t, steps, 1, floor
+    for k in range(done):
+        if seen[k] == COLLIDING:  # the probes evaluated counted as steps: the motion ends
+            return COLLIDING, t, steps + done, 0, floor
         if seen[k] == UNDECIDED:
             probed = 2
     if probed == 2:
