@@ -409,16 +409,19 @@ class PathCheck:
 
 
 def revalidate(checker: MotionChecker, path: NDArray[np.float64]) -> PathCheck:
-    """Check every state of ``path`` (k, dof) (limits, then the world) and certify every
-    motion between consecutive states again, with fresh counts."""
+    """Check every state of ``path`` (k, dof) (limits, then the world, in one batch: the
+    first bad one is reported) and certify every motion between consecutive states again,
+    with fresh counts."""
     world, space = checker.world, checker.space
     counts = CheckCounts()
-    for i, q in enumerate(path):
-        counts.configurations += 1
-        if not np.all((q >= space.lower - 1e-9) & (q <= space.upper + 1e-9)) or world.in_collision(
-            q
-        ):
-            return PathCheck(False, counts.configurations, bad_state=i)
+    path = np.asarray(path, dtype=float)
+    inside = np.all((path >= space.lower - 1e-9) & (path <= space.upper + 1e-9), axis=1)
+    bad = ~inside
+    if inside.any():
+        bad[inside] = world.in_collision_batch(path[inside], threads=1)
+    counts.configurations += len(path)
+    if bad.any():
+        return PathCheck(False, counts.configurations, bad_state=int(np.argmax(bad)))
     for i, (a, b) in enumerate(itertools.pairwise(path)):
         if not checker.certify(a, space.difference(a, b), counts):
             return PathCheck(False, counts.configurations, bad_motion=i)
