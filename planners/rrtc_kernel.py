@@ -69,7 +69,7 @@ class REG(enum.IntEnum):
     SOL_GOAL = 9  # ... and one of the goal tree
     VERDICT = 10  # the caller's verdict of the pending motion (NO_VERDICT, FREE_IN, BLOCKED_IN)
     STEPS = 11  # the pending motion's march so far: its steps ...
-    PROBED = 12  # ... and whether it probed (see motion_start)
+    PROBED = 12  # ... and whether it probed (1 all free, 2 some undecided; see motion_start)
     VERDICT_OUT = 13  # the kernel's verdict of the pending motion (UNDECIDED)
     SIZE = 14
 

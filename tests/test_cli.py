@@ -457,7 +457,7 @@ def test_srdf_option_reaches_the_robot(tmp_path, capsys):
 def test_plan_command(capsys, tmp_path):
     query = (
         "plan --scene examples/scenes/five_obstacles.yaml --start 10 -20 --goal 120 30 --degrees"
-        " --time 10000"
+        f" --time {UNTIMED_S}"
     )
     code = main([*query.split(), "--json", "--param", "range=0.5"])
     out = json.loads(capsys.readouterr().out)
@@ -513,7 +513,9 @@ def test_bench_plan_writes_logs_a_planner_arena_database_and_a_summary(small_sui
     import sqlite3
 
     out = tmp_path / "out"
-    argv = f"bench plan --suite {small_suite} --planners RRTConnect,astar --runs 2 --time 10000"
+    argv = (
+        f"bench plan --suite {small_suite} --planners RRTConnect,astar --runs 2 --time {UNTIMED_S}"
+    )
     assert main([*argv.split(), "--out", str(out), "--quiet"]) == 0
     record = json.loads((out / "summary.json").read_text())
     assert len(record["inputs"]["problems"]) == 4 and len(record["logs"]) == 4
@@ -703,7 +705,9 @@ def test_bench_plan_grid_validity_names_what_each_problem_used(tmp_path, capsys)
     for name in ("segment.yaml", "irb120_table.yaml"):
         (suite / name).write_text((Path("examples/scenes") / name).read_text())
     out = tmp_path / "o"
-    argv = f"bench plan --suite {suite} --planners LOS+RRTConnect --runs 1 --time 10000 --quiet"
+    argv = (
+        f"bench plan --suite {suite} --planners LOS+RRTConnect --runs 1 --time {UNTIMED_S} --quiet"
+    )
     assert main([*argv.split(), "--validity", "grid", "--out", str(out)]) == 0
     record = json.loads((out / "summary.json").read_text())
     assert record["validity"]["segment:q1"].startswith("grid (0.0175/0.0175 [rad, m] cells)")
@@ -801,16 +805,43 @@ def test_bench_pipeline_runs_small_and_writes_json(capsys, tmp_path):
     assert f["query_seeds"] == 1 and f["query_median_plan_s"] > 0
 
 
-def test_view_and_demo_take_the_plans_time_limit(capsys, tmp_path):
-    """``view`` and ``demo`` take ``--time`` for their plans; ``view`` without a goal plans
-    nothing, so a time there is refused rather than ignored."""
+def test_view_and_demo_take_the_plans_time_limit(capsys, tmp_path, monkeypatch):
+    """``view`` and ``demo`` hand ``--time`` to their plans; ``view`` without a goal plans
+    nothing, so a time there is refused rather than ignored; the CLI's copies of the
+    pipeline's defaults are the pipeline's."""
+    import inspect
+
+    import armplan.demo
+    import armplan.pipeline
+    from armplan.cli_pipeline import MAX_TIME_S, PLAN_TIME_S
+    from armplan.planning import plan as plan_function
+
+    planning = sys.modules[plan_function.__module__]
+    assert MAX_TIME_S == planning.MAX_TIME_S
+    for fn in (armplan.pipeline.plan_to_pose, armplan.demo.run_demo):
+        assert inspect.signature(fn).parameters["time_limit"].default == PLAN_TIME_S
     code, _, err = run(capsys, "view", "--scene", "irb120_pick", "--time", "5")
-    assert code == 2 and "--time is the plan's: give the goal" in err
-    code, out, _ = run(capsys, "view", "--scene", "five_obstacles", "--goal-position", "0.9",
-                       "0.9", "--time", "1e-9", "--html", str(tmp_path / "v.html"))  # fmt: skip
-    assert code == 0 and out.startswith("no_path") and "within 1e-09 s" in out, out
-    code, _, err = run(capsys, "demo", "--time", "0")
-    assert code == 2 and "--time: must be > 0" in err
+    assert code == 2 and "--time limits the plan to a goal, and none was given" in err
+    asked = []
+    real = armplan.pipeline.plan_to_pose
+
+    def spy(*args, **kwargs):
+        asked.append(kwargs["time_limit"])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(armplan.pipeline, "plan_to_pose", spy)
+    html = str(tmp_path / "v.html")
+    for more in ([], ["--time", "123"]):
+        code, out, _ = run(capsys, "view", "--scene", "five_obstacles", "--goal-position",
+                           "0.9", "0.9", "--html", html, *more)  # fmt: skip
+        assert code == 0 and out.startswith("solved"), out
+    assert asked == [PLAN_TIME_S, 123.0]
+    monkeypatch.setattr(armplan.demo, "run_demo", lambda **kw: f"demo {kw}")
+    code, out, _ = run(capsys, "demo", "--time", "7", "--out", str(tmp_path / "d"))
+    assert code == 0 and "'time_limit': 7.0" in out
+    for bad in ("0", "2e6", "abc"):
+        code, _, err = run(capsys, "demo", "--time", bad)
+        assert code == 2 and "--time" in err and "Traceback" not in err, (bad, err)
 
 
 def test_plan_pose_arguments(capsys):

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import select
 import signal
 import threading
 import time
@@ -482,10 +483,19 @@ def test_a_fifo_checked_is_let_go_when_the_command_fails(capsys, tmp_path):
     try:
         code, _, err = run(capsys, "fk", "--q", "0", "0", "--json", str(fifo))
         got = _drain(reader)  # BlockingIOError if the command still held the write end
+        hung_up = _writer_came_and_went(reader)
     finally:
         os.close(reader)
     assert code == 2 and "must have shape (6,)" in _one_error_line(err)
-    assert got == b""
+    assert got == b"" and hung_up
+
+
+def _writer_came_and_went(fd: int) -> bool:
+    """Whether a writer opened the FIFO and closed it again: Linux reports POLLHUP on its
+    read end only then (never for a FIFO no writer has opened; checked)."""
+    poller = select.poll()
+    poller.register(fd, select.POLLIN | select.POLLHUP)
+    return any(event & select.POLLHUP for _, event in poller.poll(0))
 
 
 @pytest.mark.skipif(not Path("/dev/null").is_char_device(), reason="no /dev/null here")

@@ -15,6 +15,8 @@ from pathlib import Path
 
 import pytest
 
+from budgets import UNTIMED as UNTIMED_S
+
 # one pytest-xdist worker runs them all (``make test``: --dist loadgroup): one wheel built and
 # its kernels compiled once
 pytestmark = pytest.mark.xdist_group("wheel")
@@ -75,7 +77,7 @@ def test_the_wheel_is_what_runs(installed):
 
 
 # a plan must succeed for its command to exit 0: these end on the planner's own termination
-UNTIMED = ["--time", "10000"]
+UNTIMED = ["--time", str(UNTIMED_S)]
 COMMANDS = [
     ["demo", "--out", "demo", *UNTIMED],
     ["robots"],

@@ -642,3 +642,26 @@ def test_free_status_near_obstacles_is_a_lower_bound_of_coals_distance():
         assert CONTACT_M < low <= exact + 1e-9 and low >= hull - 1e-6
     status, pair, _ = free_status(world, Q[colliding][0])
     assert status == "collision" and pair is not None
+
+
+def test_the_recheck_after_simplification_certifies_as_planning_did(monkeypatch):
+    """Simplification lowers the coal calls a motion may make (a refused shortcut costs only
+    length); the re-check of the path that follows uses the planning allowance again, or a
+    motion the solve certified with more calls would be refused and the plan called invalid."""
+    from armplan.planning.checks import MAX_EXACT
+
+    plan_module = sys.modules["armplan.planning.plan"]  # the package's `plan` is the function
+
+    seen = []
+    original = plan_module.revalidate
+
+    def spy(checker, path):
+        seen.append(checker.max_exact)
+        return original(checker, path)
+
+    monkeypatch.setattr(plan_module, "revalidate", spy)
+    scene = load_scene(SCENES / "irb120_shelf.yaml")
+    query = scene.queries[0]
+    result = plan(scene.world, query.start, query.goal, planner="RRTC", simplify=True, seed=0,
+                  **NO_CLOCK)  # fmt: skip
+    assert result.solved and result.simplified and seen == [MAX_EXACT]

@@ -19,7 +19,7 @@ import numpy as np
 
 from . import _signals, ik
 from ._emit import JSON_ARG, JSON_OPTS, emit
-from .cli_pipeline import PLAN_TIME_S, add_commands
+from .cli_pipeline import PLAN_TIME_S, add_commands, time_s
 from .errors import ArmplanError, InvalidArgumentError, JointLimitError, QuaternionError
 from .pose import Pose
 from .robot import Robot, available_robots, load_robot
@@ -980,7 +980,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument(*JSON_ARG, **JSON_OPTS)
     s.set_defaults(func=cmd_plan)
 
-    add_commands(sub, _positive_float, _seed)
+    add_commands(sub, _seed)
 
     s = sub.add_parser(
         "demo", help="plan to a pose on built-in scenes: a 2R arm, the IRB 120 past a crate"
@@ -989,7 +989,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--out", default="out/demo", help="folder for the figures and pages")
     s.add_argument(
         "--time",
-        type=_positive_float,
+        type=time_s,
         default=PLAN_TIME_S,
         help=f"planning time [s] of each plan (default {PLAN_TIME_S:g})",
     )

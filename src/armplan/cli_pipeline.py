@@ -13,12 +13,26 @@ from ._emit import JSON_ARG, JSON_OPTS, emit
 from .errors import InvalidArgumentError, JointLimitError
 from .pose import Pose
 
-__all__ = ["CHOICES", "add_commands"]
+__all__ = ["CHOICES", "MAX_TIME_S", "PLAN_TIME_S", "add_commands", "time_s"]
 
 # armplan.pipeline.CHOICES, written out: importing the pipeline (OMPL, TOPP-RA) here would
 # add a second to every command's start (a test keeps the two equal)
 CHOICES = ("all", "nearest", "shortest")
-PLAN_TIME_S = 5.0  # [s] plan_to_pose's default time limit (the pipeline is imported lazily)
+# plan_to_pose's default time limit [s] and armplan.planning.plan.MAX_TIME_S, written out
+# likewise (a test keeps them equal)
+PLAN_TIME_S = 5.0
+MAX_TIME_S = 1e6
+
+
+def time_s(text: str) -> float:
+    """A planning time limit [s] on the command line: a number in (0, MAX_TIME_S]."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
+    if not (np.isfinite(value) and 0 < value <= MAX_TIME_S):
+        raise argparse.ArgumentTypeError(f"must be in (0, {MAX_TIME_S:g}] s, got {text}")
+    return value
 
 
 def _goal(args: argparse.Namespace, scene: Any) -> tuple[Any, Any]:
@@ -93,14 +107,15 @@ def cmd_view(args: argparse.Namespace) -> int:
     from .collision import load_scene
     from .viz import SceneView, view_result
 
+    if args.time is not None and args.query is None and args.goal_position is None:
+        raise InvalidArgumentError(
+            "--time limits the plan to a goal, and none was given: add --query NAME or "
+            "--goal-position X Y [Z], or drop --time"
+        )
     scene = load_scene(args.scene)
     goal, start = _goal(args, scene)
     # SIGTERM and SIGHUP stop it as Ctrl-C does (armplan._signals): the meshcat server goes
     # with us (the with below)
-    if goal is None and args.time is not None:
-        raise InvalidArgumentError(
-            "--time is the plan's: give the goal (--query or --goal-position)"
-        )
     if goal is not None:
         from .pipeline import plan_to_pose
 
@@ -172,7 +187,7 @@ def _goal_arguments(s: argparse.ArgumentParser, seed: Any) -> None:
     s.add_argument("--seed", type=seed, default=0)
 
 
-def add_commands(sub: Any, positive_float: Any, seed: Any) -> None:
+def add_commands(sub: Any, seed: Any) -> None:
     """Add ``plan-pose`` and ``view`` to the CLI's subparsers."""
     s = sub.add_parser(
         "plan-pose", help="to a pose: every IK solution, the free ones, a plan, a trajectory"
@@ -191,7 +206,7 @@ def add_commands(sub: Any, positive_float: Any, seed: Any) -> None:
     )
     s.add_argument(
         "--time",
-        type=positive_float,
+        type=time_s,
         default=PLAN_TIME_S,
         help=f"planning time [s] (a planner stops when it has a path; default {PLAN_TIME_S:g})",
     )
@@ -205,7 +220,7 @@ def add_commands(sub: Any, positive_float: Any, seed: Any) -> None:
     s.add_argument("--html", metavar="FILE", help="write a self-contained page and exit")
     s.add_argument(
         "--time",
-        type=positive_float,
+        type=time_s,
         help=f"planning time [s] of the plan to the goal (default {PLAN_TIME_S:g})",
     )
     s.set_defaults(func=cmd_view)

@@ -576,7 +576,9 @@ def motion_start(
        ``max_steps`` steps in all.
 
     Returns (verdict, s, steps, probed, floor): FREE, COLLIDING (a witness, or a probe), or
-    UNDECIDED at s, with ``step_out`` written as :func:`march` writes it."""
+    UNDECIDED at s, the configurations evaluated (march steps, and the probes evaluated where
+    a probe collided), whether it probed (0: no, or a probe collided; 1: all probes free; 2:
+    some undecided), with ``step_out`` written as :func:`march` writes it."""
     npairs = len(pairs[0])
     top = 0.0
     for p in range(npairs):

@@ -36,7 +36,7 @@ from ..collision.scene import Scene, load_scene
 from ..errors import InvalidArgumentError, PlanningError
 from ..ik import IKResult, solve
 from ..planning import JointSpace, MotionChecker, PlanResult, plan
-from ..planning.plan import check_seed, takes_goal_sets
+from ..planning.plan import MAX_TIME_S, check_seed, takes_goal_sets
 from ..pose import Pose
 from ..robot.model import Robot
 from .goals import GoalSolution, classify, outside_limits
@@ -228,8 +228,8 @@ def plan_to_pose(
     vmax, amax = _limits(robot, velocity_limits, acceleration_limits)
     if not (np.isfinite(dt) and dt > 0):
         raise InvalidArgumentError(f"dt must be > 0 s, got {dt}")
-    if not (np.isfinite(time_limit) and time_limit > 0):
-        raise InvalidArgumentError(f"time_limit must be > 0 s, got {time_limit}")
+    if not (np.isfinite(time_limit) and 0 < time_limit <= MAX_TIME_S):
+        raise InvalidArgumentError(f"time_limit must be in (0, {MAX_TIME_S:g}] s, got {time_limit}")
     w = _weights(robot, weights)
     target, mask = _target(goal)
     if mask == "xy" and not _planar(robot):

@@ -268,7 +268,8 @@ class MotionChecker(Checker):
         total: int, probed: int, floor: float, march: MarchState, counts: CheckCounts,
     ) -> bool:  # fmt: skip
         """The rest of :meth:`certify` after the kernel's part returned ``verdict`` at s =
-        ``t`` after ``total`` steps (``probed``: 0 no probes, 1 all free, 2 some undecided;
+        ``t`` after ``total`` steps (``probed``: 0 no probes, or a probe that collided, the
+        probes evaluated then counted in ``total``; 1 all free; 2 some undecided;
         ``floor`` in s; ``march`` its per-pair arrays): coal decides undecided probes and
         measures the pairs that reach the floor, the march goes on between. All the motion's
         work, the kernel's part included, is added to ``counts``."""
@@ -344,6 +345,15 @@ class MotionChecker(Checker):
             return True
         return any(self.world.exact_in_collision(q) for q in Q[verdicts == UNDECIDED])
 
+    def colliding_rows(self, Q: NDArray[np.float64]) -> NDArray[np.bool_]:
+        """Whether each row of ``Q`` collides, decided as :meth:`_any_collides` decides (the
+        kernel's verdicts, coal one row at a time for the undecided), every row."""
+        verdicts = self._clearance.verdicts(Q, self.threads)
+        out = verdicts == COLLIDING
+        for i in np.flatnonzero(verdicts == UNDECIDED):
+            out[i] = self.world.exact_in_collision(Q[i])
+        return out
+
 
 def decided(free: NDArray[np.bool_]) -> int:
     """Segments a ``first`` check decided: those up to the first free one, or all."""
@@ -414,11 +424,11 @@ def revalidate(checker: MotionChecker, path: NDArray[np.float64]) -> PathCheck:
     with fresh counts."""
     world, space = checker.world, checker.space
     counts = CheckCounts()
-    path = np.asarray(path, dtype=float)
+    path = world.robot.check_batch(path, "path")
     inside = np.all((path >= space.lower - 1e-9) & (path <= space.upper + 1e-9), axis=1)
     bad = ~inside
     if inside.any():
-        bad[inside] = world.in_collision_batch(path[inside], threads=1)
+        bad[inside] = checker.colliding_rows(path[inside])
     counts.configurations += len(path)
     if bad.any():
         return PathCheck(False, counts.configurations, bad_state=int(np.argmax(bad)))

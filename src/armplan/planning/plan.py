@@ -454,6 +454,7 @@ def _plan_once(
     if status in ("solved", "approximate"):
         if simplify and status == "solved":
             t_simplify = time.perf_counter()
+            planning_exact = checker.max_exact if isinstance(checker, MotionChecker) else 0
             if isinstance(checker, MotionChecker):  # a refused shortcut costs length only
                 checker.max_exact = SIMPLIFY_EXACT
             # bounded by a budget of configurations (the same path at any load) and by the
@@ -465,7 +466,11 @@ def _plan_once(
                 ob.timedPlannerTerminationCondition(left),
                 ob.PlannerTerminationCondition(lambda: counts.configurations >= budget),
             )
-            setup.simplifySolution(done)
+            try:
+                setup.simplifySolution(done)
+            finally:  # the re-check (the same checker) certifies as planning did
+                if isinstance(checker, MotionChecker):
+                    checker.max_exact = planning_exact
             simplifying = time.perf_counter() - t_simplify
         path = solution_array(setup, space)
     del setup, si, chosen, stop
