@@ -17,6 +17,7 @@ import pytest
 from armplan.cli import main
 from armplan.collision import load_scene, parse_scene
 from armplan.collision.scene import MAX_SCENE_VALUES, SceneError, expanded_size
+from budgets import UNTIMED
 
 P = "type: point, position: [1.4, 0.3]"
 
@@ -204,25 +205,36 @@ def test_d10_sigterm_and_sighup_keep_the_finished_problems_like_ctrl_c(tmp_path,
     what had finished and writes its summary, as Ctrl-C does, with 128 + the signal."""
     suite = tmp_path / "suite"
     suite.mkdir()
-    for k in range(6):  # 5 problems (5 s of RRTstar) still to run when the signal comes
-        (suite / f"s{k}.yaml").write_text(
-            "robot: {name: planar2r}\nobstacles: [{type: point, position: [1.2, 0.6]}]\n"
-            "queries: [{name: q, start: [0, 0], goal: [2.5, 1]}]\n"
-        )
+    robot = "robot: {name: point2d, bounds: [[0, 10], [0, 6]]}\n"
+    query = "queries: [{name: q, start: [1, 1], goal: [8, 3]}]\n"
+    (suite / "s0.yaml").write_text(robot + query)  # solved at once
+    # the goal walled in: RRTConnect searches until the untimed limit, so only the signal
+    # ends the benchmark (at any load)
+    walls = [
+        [[7, 2], [9, 2], [9, 2.2], [7, 2.2]],
+        [[7, 3.8], [9, 3.8], [9, 4], [7, 4]],
+        [[7, 2], [7.2, 2], [7.2, 4], [7, 4]],
+        [[8.8, 2], [9, 2], [9, 4], [8.8, 4]],
+    ]
+    obstacles = ", ".join(f"{{type: polygon, vertices: {w}}}" for w in walls)
+    (suite / "s1.yaml").write_text(robot + f"obstacles: [{obstacles}]\n" + query)
     out = tmp_path / "o"
     script = Path(sys.executable).with_name("armplan")
     err = tmp_path / "err"
     with err.open("w") as sink:
         proc = subprocess.Popen(
-            [str(script), "bench", "plan", "--suite", str(suite), "--planners",
-             "RRTConnect,RRTstar", "--runs", "2", "--time", "0.5", "--out", str(out)],
+            [str(script), "bench", "plan", "--suite", str(suite), "--planners", "RRTConnect",
+             "--runs", "1", "--time", str(UNTIMED), "--out", str(out)],
             stdout=subprocess.PIPE, stderr=sink, text=True,
         )  # fmt: skip
-        while "1/6" not in err.read_text():  # the progress line: one problem kept
+        while "1/2" not in err.read_text():  # the progress line: one problem kept
             assert proc.poll() is None, err.read_text()
             time.sleep(0.05)
         proc.send_signal(signum)
-        stdout, _ = proc.communicate(timeout=600)
+        try:
+            stdout, _ = proc.communicate(timeout=600)
+        finally:  # the walled-in search ends only on a signal
+            proc.kill()
     stderr = err.read_text()
     assert proc.returncode == status, stderr
     record = json.loads((out / "summary.json").read_text())
