@@ -567,7 +567,8 @@ def motion_start(
 
     1. ``rates`` (npairs,) ← ``|d| @ radii`` (how fast each pair's distance can change [m per
        unit s]), ``until`` ← 0, and the floor: ``floor_m`` [m] of motion in s;
-    2. a :func:`march` of ``quick`` steps;
+    2. a :func:`march` of ``quick`` steps (none with ``quick`` = 0: the probes first, and
+       ``step_out`` reads "no pair at the floor" until a march writes it);
     3. if that does not decide, the verdicts of ``a + probes[k]·d`` in the probes' order: the
        first COLLIDING one blocks the motion (the probes after it are not evaluated; those
        evaluated are counted in ``steps``, with probed = 0), an UNDECIDED one needs coal
@@ -589,12 +590,17 @@ def motion_start(
         until[p] = 0.0
         top = max(top, r)
     floor = floor_m / top if top > 0.0 else 1.0
-    verdict, t, steps = march(
-        a, d, 0.0, rates, until, floor, min(quick, max_steps), tree, geom, anchors, pairs,
-        convex, step_out,
-    )  # fmt: skip
-    if verdict != UNDECIDED:
-        return verdict, t, steps, 0, floor
+    t, steps = 0.0, 0
+    if quick > 0:
+        verdict, t, steps = march(
+            a, d, 0.0, rates, until, floor, min(quick, max_steps), tree, geom, anchors, pairs,
+            convex, step_out,
+        )  # fmt: skip
+        if verdict != UNDECIDED:
+            return verdict, t, steps, 0, floor
+    else:  # the probes first: no pair has been bounded, none is at the floor
+        for p in range(npairs):
+            step_out[p] = 1e300
     Q = np.empty((len(probes), len(a)))
     for k in range(len(probes)):
         for j in range(len(a)):

@@ -78,10 +78,13 @@ MAX_STEPS = 10_000  # certified steps of one motion at most (then it counts as b
 MAX_EXACT = 200
 # where a motion is probed before the march: its end, then halves and quarters and eighths
 PROBES = np.array([1.0, 0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875])
-# certified steps tried before the probes: a motion one step certifies needs no probe. 1
-# rather than 4: a blocked motion found by the probes sooner (RRTC on the IRB 120 scenes,
-# 80 queries × 2: mean whole call 17.4 → 14.4 ms; the Panda's unchanged)
-QUICK_STEPS = 1
+# certified steps tried before the probes (a motion they certify needs no probe): none, the
+# probes first. A step bounds every pair (~20 µs on the IRB 120), a probe's verdict ~5 µs,
+# and most motions a search tries are blocked at their end. 4 → 1 → 0, RRTC on the IRB 120
+# scenes: mean whole call 17.4 → 14.4 ms (80 queries × 2); median of 20 seeds, window
+# queries 30–40 → 24–31 ms, shelf 4.8–5.5 → 4.2–4.6, pick 3.3–3.5 → 2.9–3.0, table the same,
+# the same paths; the Panda's unchanged
+QUICK_STEPS = 0
 _BATCH_THREADS = [min(2, os.cpu_count() or 1)]
 
 
@@ -286,7 +289,7 @@ class MotionChecker(Checker):
                 counts.configurations += len(PROBES)
                 if self._any_collides(a + PROBES[:, None] * d):
                     break
-                if step_out.min() > floor:  # only the quick budget stopped the march
+                if step_out.min() > floor:  # no pair at the floor: the march goes on
                     verdict, t, steps = march_kernel(
                         a, d, t, rates, until, floor, MAX_STEPS - total,
                         c.tree, c.geom, c.anchors, c.pairs, c.convex, step_out,
