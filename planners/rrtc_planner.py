@@ -11,9 +11,9 @@ maximum extent, OMPL's default). It needs ``validity="world"``.
 
 Why not OMPL's own: OMPL's RRTConnect calls the checker from Python for every motion and
 state. ``armplan bench plan --vs roboplan --planners RRTC,RRTConnect`` (default suite, 10
-seeds, one run, 2026-12-22): median whole ``plan()`` call on the Panda scene 5.6 ms against
-OMPL's 7.4 ms, 27 against 72 ms through the IRB 120's window, 6.5 against 9.5 ms on the
-shelf; the same on the pick scene (7.3 against 6.9 ms).
+seeds, one run, 2026-12-22): median whole ``plan()`` call on the Panda scene 5.1 ms against
+OMPL's 6.2 ms, 17.3 against 39.5 ms through the IRB 120's window, 4.7 against 6.1 ms on the
+shelf, 3.6 against 3.8 ms on the pick scene.
 """
 
 from __future__ import annotations
