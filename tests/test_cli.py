@@ -825,9 +825,9 @@ def test_view_and_demo_take_the_plans_time_limit(capsys, tmp_path, monkeypatch):
     asked = []
     real = armplan.pipeline.plan_to_pose
 
-    def spy(*args, **kwargs):
+    def spy(*args, **kwargs):  # records the limit asked for, plans without the clock
         asked.append(kwargs["time_limit"])
-        return real(*args, **kwargs)
+        return real(*args, **{**kwargs, "time_limit": UNTIMED_S})
 
     monkeypatch.setattr(armplan.pipeline, "plan_to_pose", spy)
     html = str(tmp_path / "v.html")

@@ -167,6 +167,8 @@ def test_bad_arguments_are_refused_before_any_work(five):
         plan_to_pose(five, (0.9, 0.9), START_2R, acceleration_limits=[1.0])
     with pytest.raises(InvalidArgumentError, match="dt must be > 0"):
         plan_to_pose(five, (0.9, 0.9), START_2R, dt=0.0)
+    with pytest.raises(InvalidArgumentError, match=r"time_limit must be in \(0, 1e\+06\] s"):
+        plan_to_pose(five, (0.9, 0.9), START_2R, time_limit=2e6)
     with pytest.raises(InvalidArgumentError, match="weights must be >= 0"):
         plan_to_pose(five, (0.9, 0.9), START_2R, weights=[1.0, -2.0])
     with pytest.raises(InvalidArgumentError, match="weights"):

@@ -665,3 +665,12 @@ def test_the_recheck_after_simplification_certifies_as_planning_did(monkeypatch)
     result = plan(scene.world, query.start, query.goal, planner="RRTC", simplify=True, seed=0,
                   **NO_CLOCK)  # fmt: skip
     assert result.solved and result.simplified and seen == [MAX_EXACT]
+
+
+def test_a_path_of_the_wrong_shape_is_refused_by_the_recheck(five):
+    checker = MotionChecker(five.world, JointSpace(five.robot))
+    for bad, shape in (([], r"\(0,\)"), (np.zeros(2), r"\(2,\)"), (np.zeros((3, 5)), r"\(3, 5\)")):
+        with pytest.raises(
+            armplan.errors.ShapeError, match=rf"path must have shape \(N, 2\), got {shape}"
+        ):
+            revalidate(checker, bad)
