@@ -34,6 +34,7 @@ import math
 import numba
 import numpy as np
 
+from armplan._leaf import leaf
 from armplan.collision.clearance_kernel import FREE, UNDECIDED, motion_start
 
 __all__ = [
@@ -80,12 +81,12 @@ def seed(value):
     np.random.seed(value)
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
+@leaf()
 def _wrapped(x):
     return (x + math.pi) % (2.0 * math.pi) - math.pi
 
 
-@numba.njit(cache=True, nogil=True)
+@leaf()
 def _distance(a, b, circle, compound):
     total = 0.0
     for j in range(len(a)):
@@ -96,7 +97,7 @@ def _distance(a, b, circle, compound):
     return total if compound else math.sqrt(total)
 
 
-@numba.njit(cache=True, nogil=True)
+@leaf()
 def _nearest(nodes, n, q, circle, compound):
     best, at = 1e300, 0
     for i in range(n):

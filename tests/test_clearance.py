@@ -38,6 +38,26 @@ def test_verdicts_are_coals_on_every_shipped_scene(name):
         assert np.mean(verdicts != kernel.UNDECIDED) > 0.5, name
 
 
+def _grows(n):
+    return np.empty(n)
+
+
+def test_a_leaf_cannot_allocate_and_the_kernels_hot_helpers_are_leaves():
+    """Helpers compiled without numba's runtime (armplan._leaf) count no references: numba
+    refuses to compile one that allocates, so a helper cannot turn back into one that pays
+    them without failing; the ones called per pair, per step and per GJK iteration are."""
+    from armplan._leaf import leaf
+
+    with pytest.raises(numba.core.errors.TypingError):
+        leaf(cache=False)(_grows)(3)
+    from armplan.planners import rrtc_kernel
+
+    hot = [kernel._forward, kernel._coarse, kernel._pair_coarse, kernel._fine, kernel._proven,
+           kernel._pair_convex, kernel.convex_bound, kernel._support, kernel._closest,
+           kernel._sift_down, rrtc_kernel._nearest, rrtc_kernel._distance]  # fmt: skip
+    assert all(f.targetoptions["_nrt"] is False for f in hot)
+
+
 @pytest.mark.parametrize(
     "name", ["panda_pyroboplan.yaml", "irb120_pick.yaml", "five_obstacles.yaml"]
 )

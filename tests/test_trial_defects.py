@@ -598,7 +598,8 @@ def test_every_kernel_is_keyed_by_the_sources_of_the_kernels_it_calls():
     rrtc = modules["armplan.planners.rrtc_kernel"]
     clearance = "armplan.collision.clearance_kernel"
     expected = hashlib.sha256(Path(rrtc.__file__).read_bytes())
-    expected.update(f"{clearance}:{_kernel_cache.STAMPS[clearance]}".encode())
+    for used in ("armplan._leaf", clearance):  # the leaves' compile options, its callee
+        expected.update(f"{used}:{_kernel_cache.STAMPS[used]}".encode())
     assert _kernel_cache.STAMPS[rrtc.__name__] == expected.hexdigest()
     sir = "armplan.ik.sir_kernel"
     assert (

@@ -7,9 +7,10 @@ changed, and a changed callee's layout made the stale caller crash (a segmentati
 ``rrtc`` after an edit of ``clearance_kernel.py``; pip's upgrade leaves ``__pycache__``'s
 ``.nbi``/``.nbc`` files, which it did not install, in place). :func:`stamp`, called at the end
 of each kernel module, re-keys the module's kernels by a hash of its source and of the stamps
-of the kernel modules it uses (those it imports kernels or itself from, stamped before it):
-an edit or an upgrade of a callee recompiles its callers too (``armplan._compile`` does the
-first run's compile in parallel).
+of the kernel modules it uses (those it imports kernels or itself from, stamped before it,
+and :mod:`armplan._leaf`, whose compile options its helpers are built with): an edit or an
+upgrade of a callee recompiles its callers too (``armplan._compile`` does the first run's
+compile in parallel).
 
 It sets numba's private ``_cache._cache_file._source_stamp`` (numba 0.68); where that is not
 there, numba's own keying is left as it is.
@@ -35,8 +36,8 @@ def stamp(namespace: dict[str, Any]) -> None:
     for value in namespace.values():
         if isinstance(value, ModuleType):
             used.add(value.__name__)
-        else:
-            used.add(getattr(getattr(value, "py_func", None), "__module__", None))
+        else:  # a kernel by its Python function's module, a function (``leaf``) by its own
+            used.add(getattr(getattr(value, "py_func", value), "__module__", None))
     digest = hashlib.sha256(Path(namespace["__file__"]).read_bytes())
     for dependency in sorted(m for m in used if m in STAMPS and m != name):
         digest.update(f"{dependency}:{STAMPS[dependency]}".encode())

@@ -59,7 +59,8 @@ def _anchor(shape: coal.CollisionGeometry, M: Any, cell: float) -> tuple[int, li
     balls = cover(shape, cell)
     centres = balls.centres @ R.T + t
     flat = np.column_stack([centres, balls.radii]).reshape(-1)
-    return kernel.BALLS, [float(len(balls)), *flat]
+    centre, radius = balls.bounding
+    return kernel.BALLS, [float(len(balls)), *(R @ centre + t), radius, *flat]
 
 
 class Clearance:

@@ -45,6 +45,8 @@ import numba
 import numpy as np
 from numba import prange
 
+from armplan._leaf import leaf
+
 __all__ = [
     "BALLS",
     "BOX",
@@ -76,7 +78,7 @@ CONTACT_M = 1e-6
 TOLERANCE = 1e-7
 
 
-@numba.njit(cache=True, nogil=True)
+@leaf()
 def _forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op):
     """Every joint's pose in the base frame into ``oR`` (J, 3, 3), ``op`` (J, 3) (indexed, no
     views: see the note on reference counts below)."""
@@ -117,10 +119,11 @@ def _forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op):
         op[j, 0], op[j, 1], op[j, 2] = p0, p1, p2
 
 
-@numba.njit(cache=True, nogil=True)
-def _anchor_distance(kind, P, s, x, y, z):
+@leaf(inline="always")
+def _anchor_distance(kind, P, s, x, y, z, enough):
     """Lower bound of the signed distance from point (x, y, z) to anchor with parameters
-    ``P[s:]``, and whether it is exact."""
+    ``P[s:]``, and whether it is exact. An anchor of balls answers with its bounding ball's
+    bound where that reaches ``enough`` (all a caller needs), else with its balls'."""
     if kind == SPHERE:
         dx, dy, dz = x - P[s], y - P[s + 1], z - P[s + 2]
         return math.sqrt(dx * dx + dy * dy + dz * dz) - P[s + 3], True
@@ -158,27 +161,32 @@ def _anchor_distance(kind, P, s, x, y, z):
             b = s + 2 + 4 * k
             best = max(best, P[b] * x + P[b + 1] * y + P[b + 2] * z + P[b + 3])
         return best - P[s], best <= 0.0
-    # BALLS: count, balls (centre, radius)
+    # BALLS: count, bounding ball (centre, radius), balls (centre, radius); the union lies in
+    # the bounding ball, so the distance to its sphere bounds the union's signed distance
+    # from below, inside it too
     n = int(P[s])
+    dx, dy, dz = x - P[s + 1], y - P[s + 2], z - P[s + 3]
+    outer = math.sqrt(dx * dx + dy * dy + dz * dz) - P[s + 4]
+    if outer >= enough:
+        return outer, False
     best = 1e300
     for k in range(n):
-        b = s + 1 + 4 * k
+        b = s + 5 + 4 * k
         dx, dy, dz = x - P[b], y - P[b + 1], z - P[b + 2]
         d = math.sqrt(dx * dx + dy * dy + dz * dz) - P[b + 3]
         best = min(best, d)
-    return best, False
+    return max(best, outer), False
 
 
-# Reference counts cost: numba increments and decrements the count of every array a call
-# receives or an inlined helper binds (inlining does not remove them), ~7 ns each. A per-pair
-# helper taking 17 arrays cost 220-320 ns a pair against 4 ns for the distance itself: the
-# Panda scene's 124 pairs took 30 µs a configuration. So the hot loops are whole functions:
-# :func:`_coarse` bounds every pair of a configuration in one call, :func:`_fine` refines one
-# pair (called only for the few the coarse bounds leave open), and the entry points unpack
-# the tuples once. The distance to an anchor (one array) and the witnesses (rare) stay calls.
+# Reference counts cost: numba's runtime increments and decrements the count of every array a
+# call receives or an inlined helper binds, ~5 ns each: a per-pair helper taking 17 arrays cost
+# 220-320 ns a pair against 4 ns for the distance itself (the Panda scene's 124 pairs took
+# 30 µs a configuration). Helpers that allocate nothing are compiled without the runtime
+# (:func:`armplan._leaf.leaf`): none of that, so a pair's coarse bound costs ~12 ns as a call,
+# inlined into the loop where it is one. Kernels that allocate (scratch, results) keep it.
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
+@leaf(inline="always")
 def _place(g, gjoint, ball_start, ball_local, oR, op, W, done):
     """World centres of geometry ``g``'s outer balls into ``W`` (once per configuration)."""
     if done[g]:
@@ -192,24 +200,17 @@ def _place(g, gjoint, ball_start, ball_local, oR, op, W, done):
     done[g] = True
 
 
-@numba.njit(cache=True, nogil=True)
+@leaf()
 def _coarse(first, second, self_pair, margin, akind, astart, params, gradius, G, out):
-    """Every pair's coarse bound into ``out`` (npairs,): the distance of its geometries'
-    bounding balls minus its margin (an anchor by its own distance function)."""
+    """Every pair's coarse bound into ``out`` (npairs,) (:func:`_pair_coarse`, where above
+    :data:`TOLERANCE` clears the pair)."""
     for p in range(len(first)):
-        g = first[p]
-        if not self_pair[p]:
-            a = second[p]
-            d, _ = _anchor_distance(akind[a], params, astart[a], G[g, 0], G[g, 1], G[g, 2])
-            out[p] = d - gradius[g] - margin[p]
-        else:
-            h = second[p]
-            dx, dy, dz = G[g, 0] - G[h, 0], G[g, 1] - G[h, 1], G[g, 2] - G[h, 2]
-            d = math.sqrt(dx * dx + dy * dy + dz * dz)
-            out[p] = d - gradius[g] - gradius[h] - margin[p]
+        out[p] = _pair_coarse(
+            p, first, second, self_pair, margin, akind, astart, params, gradius, G, TOLERANCE
+        )
 
 
-@numba.njit(cache=True, nogil=True)
+@leaf()
 def _fine(
     p, coarse, cap, stop, first, second, self_pair, margin, akind, astart, params,
     gjoint, gradius, ball_start, ball_local, ball_radius, oR, op, G, W, done,
@@ -228,8 +229,9 @@ def _fine(
         a = second[p]
         kind, s = akind[a], astart[a]
         for b in range(ball_start[g], ball_start[g + 1]):
-            d, _ = _anchor_distance(kind, params, s, W[b, 0], W[b, 1], W[b, 2])
-            best = min(best, d - ball_radius[b] - m)
+            reach = ball_radius[b] + m  # a ball bounded at best or more leaves best as it is
+            d, _ = _anchor_distance(kind, params, s, W[b, 0], W[b, 1], W[b, 2], best + reach)
+            best = min(best, d - reach)
             if best <= stop:
                 break
         return max(best, coarse)
@@ -251,7 +253,7 @@ def _fine(
     return max(best, coarse)
 
 
-@numba.njit(cache=True, nogil=True)
+@leaf()
 def _proven(
     p, first, second, self_pair, margin, akind, astart, params,
     gjoint, wit_start, wit_local, wit_radius, oR, op,
@@ -264,7 +266,7 @@ def _proven(
         a = second[p]
         for w in range(wit_start[g], wit_start[g + 1]):
             x, y, z = _placed(j, wit_local, w, oR, op)
-            d, exact = _anchor_distance(akind[a], params, astart[a], x, y, z)
+            d, exact = _anchor_distance(akind[a], params, astart[a], x, y, z, -1e300)
             if exact and d < wit_radius[w] + limit:
                 return True
         return False
@@ -283,7 +285,7 @@ def _proven(
     return False
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
+@leaf(inline="always")
 def _placed(j, local, i, oR, op):
     """Row ``i`` of ``local`` (a point in joint ``j``'s frame) in the base frame."""
     x, y, z = local[i, 0], local[i, 1], local[i, 2]
@@ -294,7 +296,7 @@ def _placed(j, local, i, oR, op):
     )
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
+@leaf(inline="always")
 def _centres(gjoint, gbound, oR, op, G, done):
     """World centres of every geometry's bounding ball into ``G``; no ball placed yet."""
     for g in range(len(gjoint)):
@@ -455,14 +457,17 @@ def bounds(Q, tree, geom, anchors, pairs, convex, chunks):
     return low, proof
 
 
-@numba.njit(cache=True, nogil=True)
-def _pair_coarse(p, first, second, self_pair, margin, akind, astart, params, gradius, G):
-    """Pair ``p``'s coarse bound (one pair of :func:`_coarse`)."""
+@leaf(inline="always")
+def _pair_coarse(p, first, second, self_pair, margin, akind, astart, params, gradius, G, enough):
+    """Pair ``p``'s coarse bound: the distance of its geometries' bounding balls minus its
+    margin (an anchor by its own distance function, which may stop at ``enough``)."""
     g = first[p]
     if not self_pair[p]:
         a = second[p]
-        d, _ = _anchor_distance(akind[a], params, astart[a], G[g, 0], G[g, 1], G[g, 2])
-        return d - gradius[g] - margin[p]
+        reach = gradius[g] + margin[p]
+        x, y, z = G[g, 0], G[g, 1], G[g, 2]
+        d, _ = _anchor_distance(akind[a], params, astart[a], x, y, z, enough + reach)
+        return d - reach
     h = second[p]
     dx, dy, dz = G[g, 0] - G[h, 0], G[g, 1] - G[h, 1], G[g, 2] - G[h, 2]
     return math.sqrt(dx * dx + dy * dy + dz * dz) - gradius[g] - gradius[h] - margin[p]
@@ -509,10 +514,10 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, conv
             ahead = until[p] - t  # > 0: certified at t already (0: the pair set the last step)
             if ahead >= step:
                 break
-            coarse = _pair_coarse(
-                p, first, second, self_pair, margin, akind, astart, params, gradius, G
-            )
             cap = step * rates[p] if rates[p] > 0.0 else 1e300
+            coarse = _pair_coarse(
+                p, first, second, self_pair, margin, akind, astart, params, gradius, G, cap
+            )
             b = coarse
             sure[p] = False
             if coarse < cap:  # the coarse bound does not certify the step
@@ -662,7 +667,7 @@ _A, _B, _S, _F, _O = 0, 4, 8, 12, 16
 GJK_ROWS = 20
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
+@leaf(error_model="numpy")
 def _support(kind, X, at, d0, d1, d2, pts, lo, hi, ux, uy, uz):
     """The point of convex set (kind, placement ``X[at:at + 4]``, dims d0-d2, points
     ``pts[lo:hi]``) farthest along (ux, uy, uz), in world coordinates (its radius left out)."""
@@ -693,7 +698,7 @@ def _support(kind, X, at, d0, d1, d2, pts, lo, hi, ux, uy, uz):
     )
 
 
-@numba.njit(cache=True, nogil=True)
+@leaf()
 def _closest(X, n):
     """The point of the simplex ``X[_S:_S + n]`` (n <= 4 points) nearest the origin; the
     simplex is reduced in place to the vertices that carry it. Returns (x, y, z, n); n = 0
@@ -725,7 +730,7 @@ def _closest(X, n):
     return bx, by, bz, pick
 
 
-@numba.njit(cache=True, nogil=True)
+@leaf()
 def _beyond(X, f):
     """Whether the origin lies beyond the face of the tetrahedron ``X[_S:_S + 4]`` opposite
     vertex ``f`` (on the other side of it from ``f``)."""
@@ -739,7 +744,7 @@ def _beyond(X, f):
     return side_f * side_o <= 0.0
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
+@leaf(error_model="numpy")
 def _segment(X):
     ax, ay, az = X[_S, 0], X[_S, 1], X[_S, 2]
     dx, dy, dz = X[_S + 1, 0] - ax, X[_S + 1, 1] - ay, X[_S + 1, 2] - az
@@ -753,7 +758,7 @@ def _segment(X):
     return ax + lam * dx, ay + lam * dy, az + lam * dz, 2
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
+@leaf(error_model="numpy")
 def _triangle(X, ia, ib, ic, o):
     """Nearest point to the origin of triangle X[ia], X[ib], X[ic] (Ericson, Real-Time
     Collision Detection, 5.1.5); the vertices that carry it into rows ``o`` on (read first,
@@ -804,7 +809,7 @@ def _triangle(X, ia, ib, ic, o):
     return ax + abx * v + acx * w, ay + aby * v + acy * w, az + abz * v + acz * w, 3
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
+@leaf(error_model="numpy")
 def convex_bound(ka, da, kb, db, pts, alo, ahi, blo, bhi, X, gap, enough):
     """A lower bound [m] of the distance between convex sets A and B (each a kind, dims and
     points ``pts[lo:hi]``, their radii left out; placed in the world by rows ``X[0:4]`` (A: R's
@@ -840,7 +845,7 @@ def convex_bound(ka, da, kb, db, pts, alo, ahi, blo, bhi, X, gap, enough):
 CHEAP_SUPPORT = 8  # points of a convex descriptor whose GJK costs less than its balls
 
 
-@numba.njit(cache=True, nogil=True)
+@leaf()
 def _cheap_convex(p, first, second, self_pair, ngeom, ckind, cstart):
     """Whether pair ``p``'s convex descriptors are boxes, cylinders or at most
     :data:`CHEAP_SUPPORT` points each (a sphere's centre, a capsule's ends, a small polytope):
@@ -855,7 +860,7 @@ def _cheap_convex(p, first, second, self_pair, ngeom, ckind, cstart):
     return True
 
 
-@numba.njit(cache=True, nogil=True)
+@leaf()
 def _placement(j, R, t, oR, op, X, at):
     """The world placement of a frame placed at (R, t) in joint ``j``'s frame, into
     ``X[at:at + 4]`` (R's rows, then t)."""
@@ -865,7 +870,7 @@ def _placement(j, R, t, oR, op, X, at):
         X[at + 3, r] = op[j, r] + oR[j, r, 0] * t[0] + oR[j, r, 1] * t[1] + oR[j, r, 2] * t[2]
 
 
-@numba.njit(cache=True, nogil=True)
+@leaf()
 def _pair_convex(p, first, second, self_pair, margin, gjoint, convex, oR, op, X, gap, enough):
     """Pair ``p``'s convex lower bound [m] of its distance minus margin (see above), or
     -1e300 where one of its solids has no convex superset; ``X`` the GJK scratch, ``gap`` its
@@ -891,7 +896,7 @@ def _pair_convex(p, first, second, self_pair, margin, gjoint, convex, oR, op, X,
     return low - grown
 
 
-@numba.njit(cache=True, nogil=True)
+@leaf()
 def _sift_down(heap, key, i, n):
     """Restore the min-heap ``heap[:n]`` (of indices into ``key``) below position ``i``."""
     while True:
@@ -906,7 +911,7 @@ def _sift_down(heap, key, i, n):
         i = low
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
+@leaf(inline="always")
 def _step(bound, rate):
     """How far in s a pair whose bound is ``bound`` and rate ``rate`` stays free."""
     if bound <= TOLERANCE:
