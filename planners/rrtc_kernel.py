@@ -126,24 +126,26 @@ def _certify(
 
 @numba.njit(cache=True, nogil=True)
 def rrtc(
-    reg, regf, nodes, parent, count, pending, lower, upper, circle, compound, radii, consts,
-    chunk, tree, geom, anchors, pairs, convex, rates, until, step_out,
+    reg, regf, nodes, parent, moves, count, pending, lower, upper, circle, compound, radii,
+    consts, chunk, tree, geom, anchors, pairs, convex, rates, until, step_out,
 ):  # fmt: skip
     """Run the search until it returns SOLVED, NEED, PAUSE or FULL (see the module doc).
 
-    The caller's arrays: ``reg`` (REG.SIZE,) int64 registers, ``regf`` (3,) float64: the
-    range, the pending motion's s and floor; ``nodes`` (2, capacity, dof) the trees (0: the
-    start tree rooted at its first row, 1: the goal tree with one root per goal, the first
-    ``count[1]`` rows at the start), ``parent`` (2, capacity) int64 (-1 at a root), ``count``
-    (2,); ``pending`` (3, dof): the pending motion's end, the phase's target, its
-    displacement; ``lower``/``upper``/``circle`` (dof,) the joint space, ``compound`` its
-    metric; ``radii`` (dof, npairs) the pairs' sweep radii; ``consts`` the floor [m], the
-    quick steps, the most steps, then the probes; ``rates``/``until``/``step_out`` the
-    pending motion's per-pair arrays. On NEED the caller certifies ``nodes[reg[TREE],
-    reg[NEAREST]]`` → ``+ pending[2]`` on from (REG.VERDICT_OUT, regf[1], REG.STEPS,
-    REG.PROBED, regf[2]) and sets REG.VERDICT; on FULL it grows ``nodes``/``parent``; on
-    SOLVED the path runs from the start root to ``nodes[0, reg[SOL_START]]`` and on from
-    ``nodes[1, reg[SOL_GOAL]]`` to its root."""
+    The caller's arrays: ``reg`` (REG.SIZE,) int64 registers, ``regf`` (3,) float64: the range,
+    the pending motion's s and floor; ``nodes`` (2, capacity, dof) the trees (0: the start tree
+    rooted at its first row, 1: the goal tree with one root per goal, the first ``count[1]``
+    rows at the start), ``parent`` (2, capacity) int64 (-1 at a root), ``moves`` (2, capacity,
+    dof) the displacement each node's motion from its parent was certified with (the motion
+    ``parent + s·move``), ``count`` (2,); ``pending`` (3, dof): the pending motion's end, the
+    phase's target, its displacement; ``lower``/``upper``/``circle`` (dof,) the joint space,
+    ``compound`` its metric; ``radii`` (dof, npairs) the pairs' sweep radii; ``consts`` the
+    floor [m], the quick steps, the most steps, then the probes;
+    ``rates``/``until``/``step_out`` the pending motion's per-pair arrays. On NEED the caller
+    certifies ``nodes[reg[TREE], reg[NEAREST]]`` → ``+ pending[2]`` on from (REG.VERDICT_OUT,
+    regf[1], REG.STEPS, REG.PROBED, regf[2]) and sets REG.VERDICT; on FULL it grows
+    ``nodes``/``parent``/``moves``; on SOLVED the path runs from the start root to ``nodes[0,
+    reg[SOL_START]]`` and on from ``nodes[1, reg[SOL_GOAL]]`` to its root, the motion between
+    them certified from ``nodes[reg[TREE], reg[NEAREST]]`` by ``pending[2]``."""
     dof = len(lower)
     capacity = nodes.shape[1]
     ngoals = 0
@@ -227,6 +229,7 @@ def rrtc(
         i = count[t]
         for j in range(dof):
             nodes[t, i, j] = pending[0, j]
+            moves[t, i, j] = pending[2, j]
         parent[t, i] = near
         count[t] = i + 1
         if phase == _EXTEND:  # connect the other tree to the new node

@@ -75,9 +75,12 @@ class RRTCPlanner(ob.Planner):
             )
         start, first = start_and_goal(self, self.space)
         goals = checker.goals if checker.goals is not None else first[None]
-        path = self._search(checker, start, np.atleast_2d(goals), ptc)
-        if path is None:
+        found = self._search(checker, start, np.atleast_2d(goals), ptc)
+        if found is None:
             return ob.PlannerStatus(ob.PlannerStatus.TIMEOUT)
+        path, certified = found
+        for a, d in certified:  # the search's certificates of the path's motions
+            checker.certificates.add(a, d)
         solution = og.PathGeometric(si)
         for q in path:
             solution.append(self.space.new_state(q))
@@ -90,13 +93,14 @@ class RRTCPlanner(ob.Planner):
         start: NDArray[np.float64],
         goals: NDArray[np.float64],
         ptc: ob.PlannerTerminationCondition,
-    ) -> list[NDArray[np.float64]] | None:
-        """The path from ``start`` to one of ``goals``, or None when ``ptc`` ended the search."""
+    ) -> tuple[list[NDArray[np.float64]], list[Certified]] | None:
+        """The path from ``start`` to one of ``goals`` and the certificates of its motions
+        (:func:`_path`), or None when ``ptc`` ended the search."""
         space, world = self.space, self.world
         self.explored_count, self.handed_back = 1 + len(goals), 0
         if not world.geometry.collisionPairs:  # nothing can collide: the nearest goal
             gaps = [space.length(np.stack([start, g])) for g in goals]
-            return [start, goals[int(np.argmin(gaps))]]
+            return [start, goals[int(np.argmin(gaps))]], []
         clearance = world.clearance
         # the goal tree's roots nearest first: the direct motions are tried in this order
         order = np.argsort([space.length(np.stack([start, g])) for g in goals], kind="stable")
@@ -113,7 +117,7 @@ class RRTCPlanner(ob.Planner):
                 counts.motions += int(counters[1] - seen[1])
                 seen = counters
                 if code == kernel.SOLVED:
-                    return _path(run.nodes, run.parent, reg)
+                    return _path(run, reg)
                 if code == kernel.FULL:
                     run.grow()
                     continue
@@ -143,22 +147,33 @@ class RRTCPlanner(ob.Planner):
         self.explored_count = self.iterations = self.handed_back = 0
 
 
-def _path(
-    nodes: NDArray[np.float64], parent: NDArray[np.int64], reg: NDArray[np.int64]
-) -> list[NDArray[np.float64]]:
+Certified = tuple[NDArray[np.float64], NDArray[np.float64]]  # a certified motion: (a, d)
+
+
+def _path(run: _Run, reg: NDArray[np.int64]) -> tuple[list[NDArray[np.float64]], list[Certified]]:
     """Start root → the start tree's meeting node, then the goal tree's meeting node → its
-    root."""
+    root; and each motion's certificate as the search certified it: from the parent by the
+    child's move in the start tree, from the meeting motion's origin by the pending move
+    between the trees, from the parent outwards in the goal tree (its path runs backwards)."""
+    nodes, parent, moves = run.nodes, run.parent, run.moves
     head: list[NDArray[np.float64]] = []
+    certified: list[Certified] = []
     i = int(reg[kernel.REG.SOL_START])
     while i >= 0:
         head.append(nodes[0, i].copy())
+        if parent[0, i] >= 0:
+            certified.append((nodes[0, parent[0, i]].copy(), moves[0, i].copy()))
         i = int(parent[0, i])
     tail: list[NDArray[np.float64]] = []
     i = int(reg[kernel.REG.SOL_GOAL])
     while i >= 0:
         tail.append(nodes[1, i].copy())
+        if parent[1, i] >= 0:
+            certified.append((nodes[1, parent[1, i]].copy(), moves[1, i].copy()))
         i = int(parent[1, i])
-    return head[::-1] + tail
+    origin = nodes[reg[kernel.REG.TREE], reg[kernel.REG.NEAREST]].copy()
+    certified.append((origin, run.pending[2].copy()))
+    return head[::-1] + tail, certified
 
 
 @dataclass
@@ -169,6 +184,7 @@ class _Run:
     clearance: Any
     nodes: NDArray[np.float64]
     parent: NDArray[np.int64]
+    moves: NDArray[np.float64]
     count: NDArray[np.int64]
     reg: NDArray[np.int64]
     regf: NDArray[np.float64]
@@ -189,7 +205,8 @@ class _Run:
         reg = np.zeros(kernel.REG.SIZE, dtype=np.int64)
         reg[kernel.REG.VERDICT] = kernel.NO_VERDICT
         return cls(
-            space, clearance, nodes, parent, np.array([1, k], dtype=np.int64), reg,
+            space, clearance, nodes, parent, np.zeros_like(nodes), np.array([1, k], dtype=np.int64),
+            reg,
             np.array([reach, 0.0, 0.0]), np.zeros((3, dof)),
             np.concatenate([[FLOOR_M, QUICK_STEPS, MAX_STEPS], PROBES]),
             MarchState.empty(len(clearance.world_pairs)),
@@ -200,7 +217,7 @@ class _Run:
         or FULL)."""
         space, c, march = self.space, self.clearance, self.march
         code = kernel.rrtc(
-            self.reg, self.regf, self.nodes, self.parent, self.count, self.pending,
+            self.reg, self.regf, self.nodes, self.parent, self.moves, self.count, self.pending,
             space.lower, space.upper, space.circle, bool(space.circle.any()),
             c.pair_radii, self.consts, chunk, c.tree, c.geom, c.anchors, c.pairs,
             c.convex, march.rates, march.until, march.step_out,
@@ -214,7 +231,9 @@ class _Run:
         nodes[:, :n] = self.nodes
         parent = np.full((2, 2 * n), -1, dtype=np.int64)
         parent[:, :n] = self.parent
-        self.nodes, self.parent = nodes, parent
+        moves = np.zeros_like(nodes)
+        moves[:, :n] = self.moves
+        self.nodes, self.parent, self.moves = nodes, parent, moves
 
 
 def _warm(world: CollisionWorld, space: JointSpace) -> None:

@@ -24,8 +24,9 @@ free, not only its samples (no board of any thickness is crossed, no corner clip
 costs one kernel call (:func:`~armplan.collision.clearance_kernel.motion_start`) unless a
 probe or a pair needs coal; coal distances only where a pair comes within a micrometre or
 has no convex superset (a plane, an octree).
-Every path a planner returns is certified again (:func:`revalidate`), state by state and motion
-by motion, with fresh counts.
+Every path a planner returns is checked again (:func:`revalidate`), state by state, and motion
+by motion where the query's checker has not certified that very motion already (its
+:class:`~armplan.planning.certificates.Certificates`), with fresh counts.
 """
 
 from __future__ import annotations
@@ -52,6 +53,7 @@ from ..collision.clearance_kernel import (
     motion_start,
 )
 from ..collision.clearance_kernel import march as march_kernel
+from .certificates import Certificates
 from .space import JointSpace
 
 __all__ = [
@@ -203,6 +205,7 @@ class MotionChecker(Checker):
     counts: CheckCounts = field(default_factory=CheckCounts)
     threads: int = field(default_factory=lambda: _BATCH_THREADS[0])
     max_exact: int = MAX_EXACT  # coal distance calls one motion may make
+    certificates: Certificates = field(default_factory=Certificates)  # the motions it freed
 
     def __post_init__(self) -> None:
         clearance = self.world.clearance
@@ -324,6 +327,8 @@ class MotionChecker(Checker):
             total += steps
         counts.configurations += total + exact
         counts.exact += exact
+        if free:
+            self.certificates.add(a, d)
         return free
 
     def _blocked_ahead(
@@ -413,18 +418,21 @@ def checker_of(si: ob.SpaceInformation, space: JointSpace) -> Checker:
 
 @dataclass(frozen=True)
 class PathCheck:
-    """Outcome of :func:`revalidate`: the first bad state or motion, if any."""
+    """Outcome of :func:`revalidate`: the first bad state or motion, if any; the
+    configurations it checked, and the motions the checker's certificates covered."""
 
     valid: bool
     configurations: int
     bad_state: int | None = None
     bad_motion: int | None = None
+    covered: int = 0
 
 
 def revalidate(checker: MotionChecker, path: NDArray[np.float64]) -> PathCheck:
     """Check every state of ``path`` (k, dof) (limits, then the world, in one batch: the
-    first bad one is reported) and certify every motion between consecutive states again,
-    with fresh counts."""
+    first bad one is reported) and certify every motion between consecutive states that
+    ``checker`` has not certified in this query (:mod:`armplan.planning.certificates`: a
+    fresh checker certifies them all), with fresh counts."""
     world, space = checker.world, checker.space
     counts = CheckCounts()
     path = world.robot.check_batch(path, "path")
@@ -435,7 +443,11 @@ def revalidate(checker: MotionChecker, path: NDArray[np.float64]) -> PathCheck:
     counts.configurations += len(path)
     if bad.any():
         return PathCheck(False, counts.configurations, bad_state=int(np.argmax(bad)))
+    covered = 0
     for i, (a, b) in enumerate(itertools.pairwise(path)):
-        if not checker.certify(a, space.difference(a, b), counts):
-            return PathCheck(False, counts.configurations, bad_motion=i)
-    return PathCheck(True, counts.configurations)
+        d = space.difference(a, b)
+        if checker.certificates.covers(a, b, d):
+            covered += 1
+        elif not checker.certify(a, d, counts):
+            return PathCheck(False, counts.configurations, bad_motion=i, covered=covered)
+    return PathCheck(True, counts.configurations, covered=covered)

@@ -83,7 +83,9 @@ class PlanResult:
             simplification's and the re-validation's [s] (parts of ``time_s``).
         states_checked / motions_checked / configurations_checked: collision work of this
             query (a grid planner's cached C-space grid is built once, not counted here).
-        revalidation_checks: configurations the re-validation checked.
+        revalidation_checks: configurations the re-validation checked (the states, and the
+            motions the query's checker had not certified: see
+            :mod:`armplan.planning.certificates`).
         explored: states the planner explored (its graph's vertices; cells a grid search
             expanded; -1 for BITstar, whose planner data cannot be read safely).
         exploration: what a planner of ours saw, as arrays for figures (its
