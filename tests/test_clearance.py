@@ -36,6 +36,8 @@ def test_verdicts_are_coals_on_every_shipped_scene(name):
     if len(world.geometry.collisionPairs):
         # the kernel decides most: coal is asked for the rest only
         assert np.mean(verdicts != kernel.UNDECIDED) > 0.5, name
+    if name.startswith("irb120"):  # boxes and cylinders: the kernel proves their collisions
+        assert not (verdicts == kernel.UNDECIDED).any(), name
 
 
 def _grows(n):

@@ -43,16 +43,31 @@ def test_rrtc_paths_are_free_by_coal_every_millimetre(name):
         assert result.motions_checked >= len(result.path) - 1
 
 
-def test_rrtc_hands_near_contact_motions_to_coal_and_counts_them():
-    """Through the IRB 120's window the kernel cannot decide every motion alone: those go back
-    to the checker (coal distances), and the work is counted."""
-    scene = load_scene(SCENES / "irb120_opening.yaml")
-    query = scene.queries[0]
-    result = plan(scene.world, query.start, query.goal, planner="RRTC", **NO_CLOCK)
+def test_rrtc_hands_what_the_kernel_cannot_decide_to_coal_and_counts_it():
+    """The Panda's links are meshes, known to the kernel by their hulls, which prove no
+    collision: a probe inside an obstacle the witnesses miss goes back to the checker (coal),
+    and the work is counted."""
+    scene = load_scene(SCENES / "panda_pyroboplan.yaml")
+    Q = scene.robot.random_configurations(60, np.random.default_rng(0))
+    free = [q for q in Q if not scene.world.in_collision(q)]
+    result = plan(scene.world, free[0], free[1], planner="RRTC", **NO_CLOCK)
     assert result.solved
     assert result.exploration["handed_back"] > 0
     assert result.exploration["iterations"] >= 1
     assert result.configurations_checked > result.motions_checked
+
+
+def test_rrtc_decides_every_motion_among_solids_that_are_primitives():
+    """The IRB 120's links and the window's walls are boxes and cylinders: the kernel proves
+    their collisions (GJK's tetrahedron around the origin) and their contacts itself, so
+    through the window no motion goes back to coal (7 a query did before)."""
+    scene = load_scene(SCENES / "irb120_opening.yaml")
+    for query in scene.queries:
+        for seed in range(3):
+            result = plan(scene.world, query.start, query.goal, planner="RRTC", seed=seed,
+                          **NO_CLOCK)  # fmt: skip
+            assert result.solved and result.exploration["handed_back"] == 0, (query.name, seed)
+            assert not collides_densely(scene.world, result.path).any()
 
 
 def test_rrtc_repeats_with_a_seed_and_differs_across_seeds():

@@ -272,7 +272,7 @@ def _convex(
         mesh = shape.clone()
         mesh.buildConvexRepresentation(False)
         points = np.asarray(mesh.convex.points(), dtype=float).reshape(-1, 3)
-        return kernel.CX_POINTS, eye, zero, zero, 0.0, points
+        return kernel.CX_HULL, eye, zero, zero, 0.0, points
     return kernel.CX_NONE, eye, zero, zero, 0.0, no_points
 
 

@@ -18,8 +18,10 @@ The arrays it reads are built once per world by :class:`armplan.collision.cleara
    through coal from Python. Where both solids have a small support (boxes, cylinders, a few
    points: :func:`_cheap_convex`) a verdict asks it before the balls, stopped as soon as it
    clears the pair, and a march asks it instead of the balls;
-4. per pair still not clear, its witnesses: one inside the obstacle proves a collision coal
-   also reports.
+4. per pair still not clear, a proof of collision coal also reports: GJK's tetrahedron of
+   points of A - B around the origin where both solids are their convex descriptors (boxes,
+   cylinders, spheres, capsules, polytopes; not a mesh's hull), deep enough beyond the
+   margin; or a witness inside the obstacle.
 
 Anchors are the geometries fixed to the world (obstacles, a base link): spheres, capsules,
 boxes and cylinders by their exact signed distance; convex polytopes by the largest of their
@@ -27,8 +29,10 @@ face planes (a lower bound outside, exact inside); anything else by its own oute
 lower bound, never a proof).
 
 Verdicts of :func:`verdicts`: FREE only where every pair's bound exceeds its margin by
-:data:`TOLERANCE` (coal then reports no collision either), COLLIDING only on a witness, else
-UNDECIDED (coal decides). :func:`march` walks a motion in steps certified by the bound and
+:data:`TOLERANCE` (coal then reports no collision either), COLLIDING only on a proof, else
+UNDECIDED (coal decides). Probes of the IRB 120's motions that coal decided (all blocked:
+7.1 a plan through the window, 1.8 on the shelf, 1.2 on the pick, ~150 µs each) are decided
+here since the overlap proofs. :func:`march` walks a motion in steps certified by the bound and
 the sweep rates (how fast each geometry can move along the motion), and
 :func:`motion_start` is the part of a motion's certification the kernel does alone.
 
@@ -356,7 +360,7 @@ def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs, convex, first_hit=
                 TOLERANCE,
             ) > TOLERANCE:  # fmt: skip
                 continue
-            if _proven(
+            if _overlap(p, first, second, self_pair, margin, len(gjoint), convex, X) or _proven(
                 p, first, second, self_pair, margin, akind, astart, params,
                 gjoint, wit_start, wit_local, wit_radius, oR, op,
             ):  # fmt: skip
@@ -482,8 +486,10 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, conv
     updated in place. Each step goes to the smallest ``until``; only the pairs whose
     certificate ends within the step are bounded again at the new s, the one whose
     certificate ends first first, the coarse bound before the fine one, so a pair far from
-    everything costs nothing for many steps. Stops at 1 (FREE), on a witness (COLLIDING),
-    or after a step of at most ``floor`` or ``budget`` steps (UNDECIDED, at the s that step
+    everything costs nothing for many steps. Stops at 1 (FREE), on a witness or where two
+    solids that are their convex descriptors come within :data:`CONTACT_M` by GJK's upper
+    bound (COLLIDING: the motion is blocked there, as coal's distance would block it), or
+    after a step of at most ``floor`` or ``budget`` steps (UNDECIDED, at the s that step
     reached); returns (verdict, s, steps) and, when UNDECIDED, each pair's certified step
     from the s before the last step into ``step_out`` (untouched otherwise): the pairs at
     ``floor`` or under need an exact distance at s."""
@@ -529,6 +535,12 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, conv
                 if exact > NO_CONVEX:
                     b = max(coarse, exact)
                     sure[p] = exact > CONTACT_M  # no coal asked at the floor
+                    if not sure[p]:  # solids within CONTACT_M block it, as coal's would
+                        solid, _, upper = _solid_gap(
+                            p, first, second, self_pair, margin, len(gjoint), convex, X
+                        )
+                        if solid and upper <= CONTACT_M:
+                            return COLLIDING, t, steps
                 else:  # its balls, down to the floor (below it the step is at the floor)
                     b = _fine(
                         p, coarse, cap, max(TOLERANCE, floor * rates[p]), first, second,
@@ -548,13 +560,29 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, conv
             return FREE, 1.0, steps
         if step <= floor and not steps >= budget:
             # small steps certified by convex bounds go on; a pair the balls alone
-            # bounded there (no convex superset) needs coal
+            # bounded there (no convex superset) needs coal. A pair at the floor whose last
+            # bound was its coarse one is bounded by its convex superset first (through the
+            # IRB 120's shelf, pairs 7 cm apart came back to coal for that alone)
+            renewed = False
             for k in range(npairs):
                 if until[k] - t <= floor and not sure[k]:
-                    break
+                    e = _pair_convex(
+                        k, first, second, self_pair, margin, gjoint, convex, oR, op, X,
+                        STEP_GAP, math.inf,
+                    )  # fmt: skip
+                    if e <= CONTACT_M:  # no convex superset, or at contact: coal decides
+                        break
+                    sure[k] = renewed = True
+                    until[k] = max(until[k], t + _step(e, rates[k]))
             else:
+                if renewed:  # later certificates: the heap again
+                    for i in range(npairs // 2 - 1, -1, -1):
+                        _sift_down(heap, until, i, npairs)
                 t += step
                 continue
+            if renewed:
+                for i in range(npairs // 2 - 1, -1, -1):
+                    _sift_down(heap, until, i, npairs)
         if step <= floor or steps >= budget:
             for k in range(npairs):
                 step_out[k] = until[k] - t
@@ -651,6 +679,9 @@ def motion_start(
 # separating-axis bound): GJK only chooses u well, so its arithmetic can cost tightness,
 # never correctness. Kinds of a convex descriptor:
 CX_NONE, CX_POINTS, CX_BOX, CX_CYLINDER = -1, 0, 1, 2
+# a mesh by the convex hull of its vertices: points like CX_POINTS, but a superset of the
+# solid (bounds only: an overlap of hulls proves nothing); every other kind is the solid
+CX_HULL = 3
 NO_CONVEX = -1e299  # a convex bound at or below this: the pair has no convex superset
 GJK_ITERATIONS = 48  # GJK iterations of one bound at most
 # relative gaps between GJK's upper and lower bounds at which it stops: the tight one for
@@ -662,9 +693,12 @@ STEP_GAP = 1e-2
 
 # Rows of the GJK scratch ``X`` (GJK_ROWS, 3) one call of the kernel allocates once: A's
 # placement (R's rows, then t), B's, the simplex, a face of it, the best face (no allocation
-# per bound: five small arrays a bound and five per tetrahedron cost ~60 % of its time)
-_A, _B, _S, _F, _O = 0, 4, 8, 12, 16
+# per bound: five small arrays a bound and five per tetrahedron cost ~60 % of its time), and
+# the last bound's proof of overlap (:func:`convex_bound`)
+_A, _B, _S, _F, _O, _P = 0, 4, 8, 12, 16, 19
 GJK_ROWS = 20
+# [m] what a proof of overlap leaves for the rounding of the support points (~1e-15 m)
+ROUNDING_M = 1e-12
 
 
 @leaf(error_model="numpy")
@@ -816,7 +850,11 @@ def convex_bound(ka, da, kb, db, pts, alo, ahi, blo, bhi, X, gap, enough):
     rows, then t) and ``X[4:8]`` (B) of the scratch ``X`` (:data:`GJK_ROWS`, 3)): the best
     separating-axis bound over GJK's directions (see above), within the relative ``gap`` of
     the distance where they are apart, or the first that reaches ``enough``; <= 0 where they
-    may touch."""
+    may touch. ``X[_P, 0]`` is left at the depth by which the origin lies inside a
+    tetrahedron of points of A - B where GJK found one (A and B overlap at least that deep),
+    else -1; ``X[_P, 1]`` at the length of GJK's last point of A - B, an upper bound of the
+    distance (0 where they overlap)."""
+    X[_P, 0] = -1.0
     a0, a1, a2, b0, b1, b2 = da[0], da[1], da[2], db[0], db[1], db[2]
     x0, y0, z0 = _support(ka, X, _A, a0, a1, a2, pts, alo, ahi, 1.0, 0.0, 0.0)
     x1, y1, z1 = _support(kb, X, _B, b0, b1, b2, pts, blo, bhi, -1.0, 0.0, 0.0)
@@ -838,8 +876,55 @@ def convex_bound(ka, da, kb, db, pts, alo, ahi, blo, bhi, X, gap, enough):
         X[_S + n, 0], X[_S + n, 1], X[_S + n, 2] = wx, wy, wz
         vx, vy, vz, n = _closest(X, n + 1)
         if n == 0:
+            X[_P, 0] = _depth(X)
             break
+    X[_P, 1] = math.sqrt(vx * vx + vy * vy + vz * vz) if n else 0.0
     return best
+
+
+@leaf(error_model="numpy")
+def _depth(X):
+    """The distance from the origin to the nearest face plane of the tetrahedron
+    ``X[_S:_S + 4]``, which contains it (0 where it is flat)."""
+    best = 1e300
+    for f in range(4):
+        i, j, k = _S + (f + 1) % 4, _S + (f + 2) % 4, _S + (f + 3) % 4
+        ax, ay, az = X[i, 0], X[i, 1], X[i, 2]
+        bx, by, bz = X[j, 0] - ax, X[j, 1] - ay, X[j, 2] - az
+        cx, cy, cz = X[k, 0] - ax, X[k, 1] - ay, X[k, 2] - az
+        nx, ny, nz = by * cz - bz * cy, bz * cx - bx * cz, bx * cy - by * cx
+        norm = math.sqrt(nx * nx + ny * ny + nz * nz)
+        if norm == 0.0:
+            return 0.0
+        best = min(best, abs(nx * ax + ny * ay + nz * az) / norm)
+    return best
+
+
+@leaf()
+def _solid_gap(p, first, second, self_pair, margin, ngeom, convex, X):
+    """What the last :func:`_pair_convex` of pair ``p`` tells of the solids themselves,
+    where both are their convex descriptors (no mesh hull): (True, the depth by which they
+    overlap beyond the margin or -1e300 where GJK found no overlap, an upper bound of their
+    distance minus the margin); else (False, -1e300, 1e300)."""
+    ckind, cradius = convex[0], convex[4]
+    g = first[p]
+    h = second[p] if self_pair[p] else ngeom + second[p]
+    for k in (g, h):
+        if ckind[k] == CX_NONE or ckind[k] == CX_HULL:
+            return False, -1e300, 1e300
+    grown = cradius[g] + cradius[h] + margin[p]
+    depth = X[_P, 0] + grown - ROUNDING_M if X[_P, 0] >= 0.0 else -1e300
+    return True, depth, X[_P, 1] - grown
+
+
+@leaf()
+def _overlap(p, first, second, self_pair, margin, ngeom, convex, X):
+    """Whether the last :func:`_pair_convex` of pair ``p`` proved it collides: both solids
+    are their convex descriptors and GJK found the origin inside A - B deep enough that the
+    solids, grown by their radii, overlap by more than the margin's :data:`TOLERANCE` (coal
+    then reports the collision too)."""
+    solid, depth, _ = _solid_gap(p, first, second, self_pair, margin, ngeom, convex, X)
+    return solid and depth > TOLERANCE
 
 
 CHEAP_SUPPORT = 8  # points of a convex descriptor whose GJK costs less than its balls
@@ -855,7 +940,7 @@ def _cheap_convex(p, first, second, self_pair, ngeom, ckind, cstart):
     for k in (g, h):
         if ckind[k] == CX_NONE:
             return False
-        if ckind[k] == CX_POINTS and cstart[k + 1] - cstart[k] > CHEAP_SUPPORT:
+        if ckind[k] in (CX_POINTS, CX_HULL) and cstart[k + 1] - cstart[k] > CHEAP_SUPPORT:
             return False
     return True
 
