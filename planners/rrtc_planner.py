@@ -37,7 +37,7 @@ from armplan.planning.checks import (
     QUICK_STEPS,
     MarchState,
     MotionChecker,
-    checker_of,
+    motion_checker_of,
 )
 from armplan.planning.registry import register_planner
 from armplan.planning.space import JointSpace
@@ -59,21 +59,21 @@ class RRTCPlanner(ob.Planner):
     ) -> None:
         super().__init__(si, "RRTC")
         self.world = world
-        self.space = JointSpace(world.robot)
         self.range = float(range) if range is not None else 0.2 * si.getMaximumExtent()
-        _warm(world, self.space)
+        _warm(world)
         self.explored_count = 0
         self.iterations = 0
         self.handed_back = 0  # motions the kernel handed back to coal
 
     def solve(self, ptc: ob.PlannerTerminationCondition) -> ob.PlannerStatus:
         si = self.getSpaceInformation()
-        checker = checker_of(si, self.space)
-        if not isinstance(checker, MotionChecker):
+        checker = motion_checker_of(si)
+        if checker is None:
             raise PlanningError(
                 "RRTC certifies motions with the world's sphere kernel: plan with validity='world'"
             )
-        start, first = start_and_goal(self, self.space)
+        space = checker.space  # the problem's joint space (its OMPL space is si's)
+        start, first = start_and_goal(self, space)
         goals = checker.goals if checker.goals is not None else first[None]
         found = self._search(checker, start, np.atleast_2d(goals), ptc)
         if found is None:
@@ -83,7 +83,7 @@ class RRTCPlanner(ob.Planner):
             checker.certificates.add(a, d)
         solution = og.PathGeometric(si)
         for q in path:
-            solution.append(self.space.new_state(q))
+            solution.append(space.new_state(q))
         self.getProblemDefinition().addSolutionPath(solution, False, 0.0, self.getName())
         return ob.PlannerStatus(ob.PlannerStatus.EXACT_SOLUTION)
 
@@ -96,7 +96,7 @@ class RRTCPlanner(ob.Planner):
     ) -> tuple[list[NDArray[np.float64]], list[Certified]] | None:
         """The path from ``start`` to one of ``goals`` and the certificates of its motions
         (:func:`_path`), or None when ``ptc`` ended the search."""
-        space, world = self.space, self.world
+        space, world = checker.space, self.world
         self.explored_count, self.handed_back = 1 + len(goals), 0
         if not world.geometry.collisionPairs:  # nothing can collide: the nearest goal
             gaps = [space.length(np.stack([start, g])) for g in goals]
@@ -236,10 +236,11 @@ class _Run:
         self.nodes, self.parent, self.moves = nodes, parent, moves
 
 
-def _warm(world: CollisionWorld, space: JointSpace) -> None:
+def _warm(world: CollisionWorld) -> None:
     """Load (or compile, once per install) the search's code before a timed solve: a search
     with no goal, stopped before its first iteration."""
     if world.geometry.collisionPairs and not _WARM:
+        space = JointSpace(world.robot)
         start = np.clip(np.zeros(world.robot.dof), space.lower, space.upper)
         run = _Run.new(space, world.clearance, start, np.zeros((0, len(start))), 1.0)
         run.step(0)

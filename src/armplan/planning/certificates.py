@@ -37,32 +37,36 @@ __all__ = ["ENDS_ULP", "Certificates"]
 ENDS_ULP = 4  # units in the last place a backward certificate's end may differ by
 
 
+def _key(x: NDArray[np.float64]) -> bytes:
+    """The bytes of ``x`` as float64, -0.0 as 0.0 (a joint that does not move is 0 either
+    way)."""
+    return (np.asarray(x, dtype=np.float64) + 0.0).tobytes()
+
+
 @dataclass
 class Certificates:
-    """Certified segments, by the bytes of their origin (see the module doc)."""
+    """Certified segments, by the bytes of their origin and displacement (see the module
+    doc): a lookup is two dictionary probes."""
 
-    _from: dict[bytes, list[NDArray[np.float64]]] = field(default_factory=dict)
+    _segments: dict[tuple[bytes, bytes], NDArray[np.float64]] = field(default_factory=dict)
 
     def __len__(self) -> int:
-        return sum(len(v) for v in self._from.values())
+        return len(self._segments)
 
     def add(self, a: NDArray[np.float64], d: NDArray[np.float64]) -> None:
         """Record that the segment ``a + s·d``, s in [0, 1], was certified free."""
-        a = np.ascontiguousarray(a, dtype=np.float64)
-        self._from.setdefault(a.tobytes(), []).append(np.array(d, dtype=np.float64))
+        a = np.array(a, dtype=np.float64)
+        self._segments[_key(a), _key(d)] = a + np.asarray(d, dtype=np.float64)
 
     def covers(
         self, p: NDArray[np.float64], q: NDArray[np.float64], e: NDArray[np.float64]
     ) -> bool:
         """Whether the motion ``p → q`` along ``e`` is a certified segment (forward or
         backward, see the module doc)."""
-        p = np.ascontiguousarray(p, dtype=np.float64)
-        q = np.ascontiguousarray(q, dtype=np.float64)
-        e = np.asarray(e, dtype=np.float64)
-        if any(np.array_equal(d, e) for d in self._from.get(p.tobytes(), ())):
+        if (_key(p), _key(e)) in self._segments:
             return True
-        slack = ENDS_ULP * np.spacing(np.abs(p))
-        return any(
-            np.array_equal(d, -e) and bool(np.all(np.abs(q + d - p) <= slack))
-            for d in self._from.get(q.tobytes(), ())
-        )
+        end = self._segments.get((_key(q), _key(-np.asarray(e, dtype=np.float64))))
+        if end is None:
+            return False
+        p = np.asarray(p, dtype=np.float64)
+        return bool(np.all(np.abs(end - p) <= ENDS_ULP * np.spacing(np.abs(p))))

@@ -68,6 +68,7 @@ __all__ = [
     "SpaceInformationChecker",
     "checker_of",
     "decided",
+    "motion_checker_of",
     "revalidate",
     "set_batch_threads",
 ]
@@ -404,6 +405,15 @@ class SpaceInformationChecker(Checker):
     def motion_free(self, a: NDArray[np.float64], b: NDArray[np.float64]) -> bool:
         self.counts.motions += 1
         return bool(self.si.checkMotion(self.space.new_state(a), self.space.new_state(b)))
+
+
+def motion_checker_of(si: ob.SpaceInformation) -> MotionChecker | None:
+    """The :class:`MotionChecker` behind ``si``'s motion validator, or None where it is not
+    one (a grid, or a problem armplan did not set up)."""
+    validator = si.getMotionValidator()
+    if isinstance(validator, _MotionValidator) and isinstance(validator.checker, MotionChecker):
+        return validator.checker
+    return None
 
 
 def checker_of(si: ob.SpaceInformation, space: JointSpace) -> Checker:

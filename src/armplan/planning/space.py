@@ -11,7 +11,6 @@ The sweep bound (how far a joint motion moves any robot point) is
 
 from __future__ import annotations
 
-import itertools
 import math
 from dataclasses import dataclass
 
@@ -122,9 +121,13 @@ class JointSpace:
         """Length of a (k, dof) path in OMPL's metric of this space (what its benchmarks
         report): Euclidean over the joints without circles; with circles the compound space's
         sum of the joints' distances, the short way round [rad, m]."""
+        path = np.asarray(path, dtype=np.float64)
         if len(path) < 2:
             return 0.0
-        steps = np.abs(np.array([self.difference(a, b) for a, b in itertools.pairwise(path)]))
+        steps = np.diff(path, axis=0)
+        if self.circle.any():
+            steps = np.where(self.circle, wrap_angle(steps), steps)
+        steps = np.abs(steps)
         if self.compound:
             return float(steps.sum())
         return float(np.linalg.norm(steps, axis=1).sum())
