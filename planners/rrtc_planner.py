@@ -11,9 +11,12 @@ maximum extent, OMPL's default). It needs ``validity="world"``.
 
 Why not OMPL's own: OMPL's RRTConnect calls the checker from Python for every motion and
 state. ``armplan bench plan --vs roboplan --planners RRTC,RRTConnect`` (default suite, 10
-seeds, one run, 2026-12-22): median whole ``plan()`` call on the Panda scene 5.1 ms against
-OMPL's 6.2 ms, 17.3 against 39.5 ms through the IRB 120's window, 4.7 against 6.1 ms on the
-shelf, 3.6 against 3.8 ms on the pick scene.
+seeds, one run, 2026-12-22): median whole ``plan()`` call on the Panda scene 2.8 ms against
+OMPL's 3.5 ms, 9.7 against 28.5 ms through the IRB 120's window, 2.2 against 3.3 ms on the
+shelf, 2.0 against 2.3 ms on the pick scene.
+
+The search hands the checker the certificates of its path's motions as it issued them
+(:mod:`armplan.planning.certificates`), so the re-check of the path checks its states only.
 """
 
 from __future__ import annotations

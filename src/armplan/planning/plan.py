@@ -3,7 +3,8 @@
 The problem: :class:`~armplan.planning.space.JointSpace` (circle joints wrap), validity and
 motions from :class:`~armplan.planning.checks.MotionChecker`, OMPL's ``SimpleSetup`` and the
 planner by name. The answer is a :class:`PlanResult` whatever happens — solved, timed out,
-approximate — whose path has been re-checked state by state and motion by motion
+approximate — whose path has been re-checked state by state and motion by motion, a motion
+the query's checker certified already by its certificate
 (:func:`~armplan.planning.checks.revalidate`). Bad queries raise: a start or goal of the
 wrong length, outside the limits (JointLimitError) or in collision (PlanningError naming the
 pair). OMPL objects live only inside one call, so nothing is left for nanobind to report as
