@@ -1,7 +1,8 @@
 """Plan every query of a scene with several planners; print what each found and what it cost.
 
 A* on the explicit (conservative) C-space and OMPL's RRTConnect side by side, each path
-re-checked state by state and motion by motion. With ``--png`` the 2R arm's paths are drawn in
+re-checked state by state and motion by motion (a motion the query's checker certified already
+by its certificate). With ``--png`` the 2R arm's paths are drawn in
 the workspace and the C-space: a path short in joint space is not straight for the tool.
 
 Run:  python examples/06_plan_queries.py [--headless] [--scene FILE] [--png FILE] [--time S]

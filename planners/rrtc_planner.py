@@ -10,13 +10,12 @@ it is). Parameters: ``range`` (the longest extension, OMPL's name; default 0.2 o
 maximum extent, OMPL's default). It needs ``validity="world"``.
 
 Why not OMPL's own: OMPL's RRTConnect calls the checker from Python for every motion and
-state. ``armplan bench plan --vs roboplan --planners RRTC,RRTConnect`` (default suite, 10
-seeds, one run, 2026-12-22): median whole ``plan()`` call on the Panda scene 2.8 ms against
-OMPL's 3.5 ms, 9.7 against 28.5 ms through the IRB 120's window, 2.2 against 3.3 ms on the
-shelf, 2.0 against 2.3 ms on the pick scene.
+state; ``armplan bench plan --vs roboplan --planners RRTC,RRTConnect`` compares the two (the
+CHANGELOG and the README give the figures).
 
 The search hands the checker the certificates of its path's motions as it issued them
-(:mod:`armplan.planning.certificates`), so the re-check of the path checks its states only.
+(:mod:`armplan.planning.certificates`), so the re-check of the path checks its states and
+certifies only what no certificate covers (a circle joint's motion walked backwards).
 """
 
 from __future__ import annotations
@@ -49,6 +48,8 @@ from . import rrtc_kernel as kernel
 from .inputs import start_and_goal
 
 __all__ = ["RRTCPlanner"]
+
+Certified = tuple[NDArray[np.float64], NDArray[np.float64]]  # a certified motion: (a, d)
 
 CHUNK = 64  # iterations between two looks at the termination condition
 CAPACITY = 1024  # nodes a tree holds at first (doubled when full)
@@ -99,7 +100,7 @@ class RRTCPlanner(ob.Planner):
     ) -> tuple[list[NDArray[np.float64]], list[Certified]] | None:
         """The path from ``start`` to one of ``goals`` and the certificates of its motions
         (:func:`_path`), or None when ``ptc`` ended the search."""
-        space, world = checker.space, self.world
+        space, world = checker.space, checker.world  # the problem's: its certificates' world
         self.explored_count, self.handed_back = 1 + len(goals), 0
         if not world.geometry.collisionPairs:  # nothing can collide: the nearest goal
             gaps = [space.length(np.stack([start, g])) for g in goals]
@@ -148,9 +149,6 @@ class RRTCPlanner(ob.Planner):
     def clear(self) -> None:
         super().clear()
         self.explored_count = self.iterations = self.handed_back = 0
-
-
-Certified = tuple[NDArray[np.float64], NDArray[np.float64]]  # a certified motion: (a, d)
 
 
 def _path(run: _Run, reg: NDArray[np.int64]) -> tuple[list[NDArray[np.float64]], list[Certified]]:
@@ -208,8 +206,8 @@ class _Run:
         reg = np.zeros(kernel.REG.SIZE, dtype=np.int64)
         reg[kernel.REG.VERDICT] = kernel.NO_VERDICT
         return cls(
-            space, clearance, nodes, parent, np.zeros_like(nodes), np.array([1, k], dtype=np.int64),
-            reg,
+            space, clearance, nodes, parent, np.zeros_like(nodes),
+            np.array([1, k], dtype=np.int64), reg,
             np.array([reach, 0.0, 0.0]), np.zeros((3, dof)),
             np.concatenate([[FLOOR_M, QUICK_STEPS, MAX_STEPS], PROBES]),
             MarchState.empty(len(clearance.world_pairs)),

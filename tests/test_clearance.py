@@ -11,6 +11,7 @@ import pytest
 
 from armplan.collision import CollisionWorld, load_scene
 from armplan.collision import clearance_kernel as kernel
+from armplan.collision import gjk_kernel as gjk
 from armplan.collision.obstacles import Box, Sphere
 from armplan.planning import JointSpace, MotionChecker
 from armplan.planning.checks import CheckCounts
@@ -44,20 +45,39 @@ def _grows(n):
     return np.empty(n)
 
 
-def test_a_leaf_cannot_allocate_and_the_kernels_hot_helpers_are_leaves():
+# the kernels that allocate (their scratch, their results) and so keep numba's runtime
+ALLOCATING = {
+    "armplan.collision.clearance_kernel": {
+        "_scratch", "_verdict_rows", "verdicts_serial", "verdicts", "_bound_rows",
+        "bounds_serial", "bounds", "march", "motion_start",
+    },
+    "armplan.collision.gjk_kernel": set(),
+    "armplan.planners.rrtc_kernel": {"seed", "rrtc", "_certify"},
+}  # fmt: skip
+
+
+def test_a_leaf_cannot_allocate_and_every_kernel_that_need_not_is_one():
     """Helpers compiled without numba's runtime (armplan._leaf) count no references: numba
     refuses to compile one that allocates, so a helper cannot turn back into one that pays
-    them without failing; the ones called per pair, per step and per GJK iteration are."""
+    them without failing; every kernel of the planning modules but those that allocate is
+    one."""
+    import importlib
+
+    from numba.core.registry import CPUDispatcher
+
     from armplan._leaf import leaf
 
     with pytest.raises(numba.core.errors.TypingError):
         leaf(cache=False)(_grows)(3)
-    from armplan.planners import rrtc_kernel
-
-    hot = [kernel._forward, kernel._coarse, kernel._pair_coarse, kernel._fine, kernel._proven,
-           kernel._pair_convex, kernel.convex_bound, kernel._support, kernel._closest,
-           kernel._sift_down, rrtc_kernel._nearest, rrtc_kernel._distance]  # fmt: skip
-    assert all(f.targetoptions["_nrt"] is False for f in hot)
+    for name, allocating in ALLOCATING.items():
+        module = importlib.import_module(name)
+        kernels = {
+            k: f for k, f in vars(module).items()
+            if isinstance(f, CPUDispatcher) and f.py_func.__module__ == name
+        }  # fmt: skip
+        assert allocating <= set(kernels), name
+        leaves = [k for k, f in kernels.items() if f.targetoptions.get("_nrt") is False]
+        assert sorted(leaves) == sorted(set(kernels) - allocating), name
 
 
 @pytest.mark.parametrize(
@@ -179,10 +199,10 @@ def _convex_bounds(q, tree, geom, pairs, convex):
     first, second, self_pair, margin = pairs
     oR, op = np.empty((len(parent), 3, 3)), np.empty((len(parent), 3))
     kernel._forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op)
-    out, X = np.empty(len(first)), np.empty((kernel.GJK_ROWS, 3))
+    out, X = np.empty(len(first)), np.empty((gjk.GJK_ROWS, 3))
     for p in range(len(first)):
-        out[p] = kernel._pair_convex(
-            p, first, second, self_pair, margin, geom[0], convex, oR, op, X, kernel.GJK_GAP, np.inf
+        out[p] = gjk._pair_convex(
+            p, first, second, self_pair, margin, geom[0], convex, oR, op, X, gjk.GJK_GAP, np.inf
         )
     return out
 

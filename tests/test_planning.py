@@ -139,6 +139,8 @@ def test_paths_are_free_by_the_closed_form_check(tmp_path):
         assert not truth.check(dense).any(), planner
         assert result.length >= float(np.linalg.norm(space.difference(start, goal)))
         assert result.motions_checked > 0 and result.revalidation_checks >= len(result.path)
+        fresh = revalidate(MotionChecker(scene.world, space), result.path)  # no certificate
+        assert fresh.valid and fresh.covered == 0 and fresh.configurations > len(result.path)
 
 
 def test_irb120_query_is_solved_and_revalidated():

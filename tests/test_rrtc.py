@@ -60,7 +60,7 @@ def test_rrtc_hands_what_the_kernel_cannot_decide_to_coal_and_counts_it():
 def test_rrtc_decides_every_motion_among_solids_that_are_primitives():
     """The IRB 120's links and the window's walls are boxes and cylinders: the kernel proves
     their collisions (GJK's tetrahedron around the origin) and their contacts itself, so
-    through the window no motion goes back to coal (7 a query did before)."""
+    through the window no motion goes back to coal."""
     scene = load_scene(SCENES / "irb120_opening.yaml")
     for query in scene.queries:
         for seed in range(3):

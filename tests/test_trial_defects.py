@@ -563,6 +563,7 @@ def test_d20_prm_without_neighbours_is_refused():
 
 KERNEL_MODULES = (
     "armplan.collision.clearance_kernel",
+    "armplan.collision.gjk_kernel",
     "armplan.ik.arm_kernel",
     "armplan.ik.chain_kernel",
     "armplan.ik.opw_kernel",

@@ -6,7 +6,7 @@ A problem is one query of one scene file. Per problem, one ``Benchmark`` over th
 ``time_limit`` s, simplified as OMPL's benchmark does. armplan adds four columns to each run —
 ``configurations checked``, ``motions checked``, ``explored states`` (grid cells expanded, else
 the planner graph's vertices) and ``revalidated`` (the returned path re-checked state by state
-and motion by motion at half the planning step) — by writing them into OMPL's log before it is
+and motion by motion by a checker of its own) — by writing them into OMPL's log before it is
 parsed: keys a post-run event adds are lost, it receives a copy (STACK-NOTES). Logs and the
 database are written atomically; on Ctrl-C the finished problems are kept and the database is
 built from them. The summary (success, median and p95 time, median raw and simplified length,
@@ -245,7 +245,9 @@ def _run_problem(
         return None, skipped, config.validity
     seed_ompl(_problem_seed(config.seed, name))
     setup, space, checker, said = _setup(scene, query, config)
-    exact = checker if isinstance(checker, MotionChecker) else MotionChecker(world, space)
+    # the re-check is independent of the run: a checker of its own, with no certificate of
+    # the planner's motions (it certifies every motion of the path)
+    exact = MotionChecker(world, space)
     si = setup.getSpaceInformation()
     bench = ot.Benchmark(setup, name)
     planners = [
@@ -260,11 +262,14 @@ def _run_problem(
 
     def before(planner: Any) -> None:
         checker.counts.__init__()  # type: ignore[misc]
+        if isinstance(checker, MotionChecker):  # a run's certificates are that run's
+            checker.certificates.clear()
 
     def after(planner: Any, run: Any) -> None:
         valid = False
         if setup.haveExactSolutionPath():
             valid = revalidate(exact, solution_array(setup, space)).valid
+            exact.certificates.clear()
         counts = checker.counts
         row = [counts.configurations, counts.motions, explored_states(planner, si), int(valid)]
         trace = getattr(planner, "trace", None)

@@ -9,8 +9,10 @@ for verdicts and bounds; where the bound cannot decide, coal does (see the world
 
 Theorem: for each pair, ``d(A, B) >= min over A's balls of d(ball, B)`` because A lies in the
 union of its balls; so a bound above the margin means coal's distance is above it too (up to
-:data:`~armplan.collision.clearance_kernel.TOLERANCE`). A witness ball inside A (or a point
-of A's triangles) that meets B means A meets B.
+:data:`~armplan.collision.gjk_kernel.TOLERANCE`). A witness ball inside A (or a point
+of A's triangles) that meets B means A meets B; so does a tetrahedron of points of A - B
+around the origin where A and B are their convex descriptors
+(:mod:`armplan.collision.gjk_kernel`).
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..robot.sweep import geometry_sweep_radii
 from . import clearance_kernel as kernel
+from . import gjk_kernel as gjk
 from .spheres import CELL_M, cover, swept_radius
 
 __all__ = ["Clearance", "kernel_array"]
@@ -256,24 +259,24 @@ def _convex(
     eye, zero, no_points = np.eye(3), np.zeros(3), np.zeros((0, 3))
     swept = swept_radius(shape)
     if isinstance(shape, coal.Sphere):
-        return kernel.CX_POINTS, eye, zero, zero, shape.radius + swept, np.zeros((1, 3))
+        return gjk.CX_POINTS, eye, zero, zero, shape.radius + swept, np.zeros((1, 3))
     if isinstance(shape, coal.Capsule):
         ends = np.array([[0.0, 0.0, -shape.halfLength], [0.0, 0.0, shape.halfLength]])
-        return kernel.CX_POINTS, eye, zero, zero, shape.radius + swept, ends
+        return gjk.CX_POINTS, eye, zero, zero, shape.radius + swept, ends
     if isinstance(shape, coal.Box):
-        return kernel.CX_BOX, eye, zero, np.asarray(shape.halfSide, dtype=float), swept, no_points
+        return gjk.CX_BOX, eye, zero, np.asarray(shape.halfSide, dtype=float), swept, no_points
     if isinstance(shape, coal.Cylinder):
         dims = np.array([shape.radius, shape.halfLength, 0.0])
-        return kernel.CX_CYLINDER, eye, zero, dims, swept, no_points
+        return gjk.CX_CYLINDER, eye, zero, dims, swept, no_points
     if isinstance(shape, coal.ConvexBase):
         points = np.asarray(shape.points(), dtype=float).reshape(-1, 3)
-        return kernel.CX_POINTS, eye, zero, zero, swept, points
+        return gjk.CX_POINTS, eye, zero, zero, swept, points
     if isinstance(shape, coal.BVHModelBase):
         mesh = shape.clone()
         mesh.buildConvexRepresentation(False)
         points = np.asarray(mesh.convex.points(), dtype=float).reshape(-1, 3)
-        return kernel.CX_HULL, eye, zero, zero, 0.0, points
-    return kernel.CX_NONE, eye, zero, zero, 0.0, no_points
+        return gjk.CX_HULL, eye, zero, zero, 0.0, points
+    return gjk.CX_NONE, eye, zero, zero, 0.0, no_points
 
 
 def _placed_in(

@@ -7,6 +7,7 @@ from .checks import (
     PathCheck,
     SpaceInformationChecker,
     checker_of,
+    motion_checker_of,
     revalidate,
     set_batch_threads,
 )
@@ -39,6 +40,7 @@ __all__ = [
     "free_status",
     "make_ompl_planner",
     "make_planner",
+    "motion_checker_of",
     "plan",
     "planner_supports",
     "register_planner",

@@ -2,12 +2,10 @@
 
 A certificate is the outcome of :meth:`~armplan.planning.checks.MotionChecker.certify`: the
 whole straight segment ``a + s·d``, s in [0, 1], is free. It is a proof, and certifying the
-same segment again computes the same numbers: the re-check of a returned path
-(:func:`~armplan.planning.checks.revalidate`) certified every motion of it a second time,
-more configurations than the search itself on the IRB 120's pick and shelf queries (201
-against a median 161 on the pick). Now the re-check asks this record first and certifies
-what it does not cover: a motion some code path assembled without a check (a planner's bug, a
-state OMPL made up) still meets the full certification.
+same segment again computes the same numbers, often more work than the search that found the
+path. The re-check of a returned path (:func:`~armplan.planning.checks.revalidate`) asks this
+record first and certifies what it does not cover: a motion some code path assembled without
+a check (a planner's bug, a state OMPL made up) still meets the full certification.
 
 A motion ``p → q`` (``e`` = q − p, the short way round) is covered by a certificate
 ``(a, d)`` when it is the same segment:
@@ -48,10 +46,19 @@ class Certificates:
     """Certified segments, by the bytes of their origin and displacement (see the module
     doc): a lookup is two dictionary probes."""
 
-    _segments: dict[tuple[bytes, bytes], NDArray[np.float64]] = field(default_factory=dict)
+    _segments: dict[tuple[bytes, bytes], NDArray[np.float64]] = field(
+        default_factory=dict, init=False, repr=False
+    )
 
     def __len__(self) -> int:
         return len(self._segments)
+
+    def __repr__(self) -> str:
+        return f"Certificates({len(self)} segments)"
+
+    def clear(self) -> None:
+        """Forget every certificate (a new query, a new run)."""
+        self._segments.clear()
 
     def add(self, a: NDArray[np.float64], d: NDArray[np.float64]) -> None:
         """Record that the segment ``a + s·d``, s in [0, 1], was certified free."""
@@ -62,7 +69,8 @@ class Certificates:
         self, p: NDArray[np.float64], q: NDArray[np.float64], e: NDArray[np.float64]
     ) -> bool:
         """Whether the motion ``p → q`` along ``e`` is a certified segment (forward or
-        backward, see the module doc)."""
+        backward, see the module doc); ``e`` must be the motion's displacement (the joint
+        space's ``difference(p, q)``, as :func:`~armplan.planning.checks.revalidate` gives)."""
         if (_key(p), _key(e)) in self._segments:
             return True
         end = self._segments.get((_key(q), _key(-np.asarray(e, dtype=np.float64))))

@@ -16,8 +16,10 @@ configuration on it is, and that is *certified by clearance*, not sampled:
   bound of (or one within :data:`CONTACT_M` by it), coal measures the distance of the pairs
   that close (a mesh by its convex hull: a lower bound), and certifies them as far as that
   distance goes;
-* a pair within :data:`CONTACT_M` of contact blocks the motion, as does a witness of a
-  collision, or a motion that needs more than :data:`MAX_STEPS` steps.
+* a pair within :data:`CONTACT_M` of contact blocks the motion (found by the kernel where both
+  solids are their convex descriptors, by GJK's upper bound, else by coal), as does a proof of
+  a collision (GJK's, where both solids are their descriptors, or a witness), or a motion that
+  needs more than :data:`MAX_STEPS` steps.
 
 No spacing and no margin: a start 0.1 mm from contact can be left, and the whole motion is
 free, not only its samples (no board of any thickness is crossed, no corner clipped). A motion
@@ -206,7 +208,8 @@ class MotionChecker(Checker):
     counts: CheckCounts = field(default_factory=CheckCounts)
     threads: int = field(default_factory=lambda: _BATCH_THREADS[0])
     max_exact: int = MAX_EXACT  # coal distance calls one motion may make
-    certificates: Certificates = field(default_factory=Certificates)  # the motions it freed
+    # the motions it certified free (see armplan.planning.certificates)
+    certificates: Certificates = field(default_factory=Certificates, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         clearance = self.world.clearance
