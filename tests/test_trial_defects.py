@@ -593,7 +593,8 @@ def test_every_kernel_is_keyed_by_the_sources_of_the_kernels_it_calls():
             if getattr(getattr(v, "py_func", None), "__module__", None) == name
             and getattr(v, "_cache", None) is not None
         ]  # fmt: skip
-        assert ("cache=True" in source) == bool(kernels), name
+        cached = "cache=True" in source or "@leaf(" in source  # leaves are cached (_leaf)
+        assert cached == bool(kernels), name
         assert all(k._cache._cache_file._source_stamp == ("armplan", _kernel_cache.STAMPS[name])
                    for k in kernels), name  # fmt: skip
     rrtc = modules["armplan.planners.rrtc_kernel"]
