@@ -228,3 +228,44 @@ def test_the_convex_bound_is_coals_hull_distance_from_below(name):
         apart += int(far.sum())
         np.testing.assert_allclose(mine[far], coal_hulls[far], rtol=2e-2, atol=1e-9)
     assert apart > 100
+
+
+def _frame(z):
+    """A rotation whose third column is the unit vector ``z``."""
+    z = np.asarray(z, dtype=float) / np.linalg.norm(z)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    x = np.cross(helper, z)
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(z, x), z])
+
+
+@pytest.mark.parametrize(
+    "axis", [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.3, -0.5, 0.8]], ids=["z", "x", "oblique"]
+)
+def test_gjk_proves_the_overlap_of_parallel_cylinders(axis):
+    """Two parallel cylinders 3 cm apart across their axis: started from one origin towards
+    the other, GJK's support points stay in the plane of that direction and the axis, which
+    holds the origin, and it reaches the origin on a triangle; its second run, from a fixed
+    axis, finds the tetrahedron that proves the overlap (no deeper than the true 2 cm along
+    the axis). Apart along the axis, the bound is the closed-form gap."""
+    R = _frame(axis)
+    axis, across = R[:, 2], R[:, 0]
+    dims = np.array([0.05, 0.1, 0.0])  # radius, half length
+    pts = np.zeros((0, 3))
+    for offset, overlap in ((0.18, True), (0.23, False)):
+        X = np.zeros((gjk.GJK_ROWS, 3))
+        X[0:3] = R  # A's rotation (its rows), then its origin; B's the same
+        X[3] = [0.1, -0.2, 0.3]
+        X[4:7] = R
+        X[7] = X[3] + offset * axis + 0.03 * across
+        low = gjk.convex_bound(
+            gjk.CX_CYLINDER, dims, gjk.CX_CYLINDER, dims, pts, 0, 0, 0, 0, X, gjk.GJK_GAP, np.inf
+        )
+        depth, upper = X[gjk._P, 0], X[gjk._P, 1]
+        if overlap:
+            assert low <= 0.0
+            assert 1e-4 < depth <= 0.02 + 1e-12, depth
+            assert upper == 0.0
+        else:
+            assert depth == -1.0
+            np.testing.assert_allclose([low, upper], 0.03, rtol=1e-6)

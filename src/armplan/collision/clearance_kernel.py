@@ -488,10 +488,11 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, conv
     pair p's bound b certifies it free for ``Δs <= b / rates[p]`` (its geometries move at
     most ``rates[p]`` [m] per unit s): ``until[p]`` (npairs,) holds the s up to which each
     pair is certified, by the kernel or by an exact distance before (the caller's), and is
-    updated in place. Each step goes to the smallest ``until``; only the pairs whose
-    certificate ends within the step are bounded again at the new s, the one whose
-    certificate ends first first, the coarse bound before the fine one, so a pair far from
-    everything costs nothing for many steps. Stops at 1 (FREE), on a witness or where two
+    updated in place. At the start every pair not certified at t gets its coarse bound.
+    Each step goes to the smallest ``until``; only the pairs whose certificate ends within
+    the step are bounded again at the new s, the one whose certificate ends first first, the
+    coarse bound before the fine one, so a pair far from everything costs nothing for many
+    steps. Stops at 1 (FREE), on a witness or where two
     solids that are their convex descriptors come within :data:`CONTACT_M` by GJK's upper
     bound (COLLIDING: the motion is blocked there, as coal's distance would block it), or
     after a step of at most ``floor`` or ``budget`` steps (UNDECIDED, at the s that step
@@ -509,9 +510,8 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, conv
     heap = np.arange(npairs)  # the pairs, a binary min-heap keyed by their certificate's end
     sure = np.zeros(npairs, dtype=np.bool_)  # certified by the convex bound at their last bound
     # every pair not certified at t gets its coarse bound first: the heap then hands out the
-    # tightest pairs first, the step shrinks to theirs at once, and fewer pairs need GJK to
-    # certify it (15.4 -> 12.3 GJK bounds in a motion's first step through the IRB 120's
-    # window, 11 % less time a motion)
+    # pairs whose coarse certificate ends first, the step shrinks to theirs at once, and fewer
+    # pairs need GJK to certify it
     for k in range(len(a)):
         q[k] = a[k] + t * d[k]
     _forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op)
@@ -525,21 +525,23 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, conv
             until[p] = t + _step(coarse, rates[p])  # a lower bound: a certificate
     _heapify(heap, until, npairs)
     steps = 0
-    placed = True  # the robot is placed at t
+    at_t = True  # the robot is placed at t
     while True:
-        if not placed:
+        if not at_t:
             for k in range(len(a)):
                 q[k] = a[k] + t * d[k]
             _forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op)
             _centres(gjoint, gbound, oR, op, G, done)
-        placed = False
+        at_t = False
         need = 1.0 - t  # a pair certified this far needs no new bound
         step = need
         # the pair whose certificate ends first, bounded again at t, while it limits the
         # step (a renewed one still on top is the step: ahead == step then)
         while npairs:
             p = heap[0]
-            ahead = until[p] - t  # > 0: certified at t already (0: the pair set the last step)
+            # > 0: certified at t already (0: the pair set the last step, or its coarse bound
+            # at t certifies nothing)
+            ahead = until[p] - t
             if ahead >= step:
                 break
             cap = step * rates[p] if rates[p] > 0.0 else 1e300

@@ -219,30 +219,35 @@ def convex_bound(ka, da, kb, db, pts, alo, ahi, blo, bhi, X, gap, enough):
     may touch. ``X[_P, 0]`` is left at the depth by which the origin lies inside a
     tetrahedron of points of A - B where GJK found one (A and B overlap at least that deep),
     else -1; ``X[_P, 1]`` at the length of GJK's last point of A - B, an upper bound of the
-    distance (0 where they overlap)."""
-    # the first direction from A's origin towards B's: near the answer for most pairs (the
-    # motions of OMPL's RRTConnect through the IRB 120's window are certified 6 % faster than
-    # from a fixed axis, the same verdicts), ...
+    distance (0 where they overlap).
+
+    GJK starts from the direction from A's origin towards B's, near the answer for most
+    pairs. Where it then reaches the origin on a segment or a triangle of A - B, it has no
+    tetrahedron to prove an overlap with, and it runs once more from a fixed axis; the bounds
+    are the best of both runs. That happens to parallel cylinders: A - B is a cylinder whose
+    axis passes through B's origin minus A's, so the plane of that axis and the first
+    direction holds the origin, and every support point stays in it. No first direction
+    helps two coaxial cylinders (the axis of A - B then passes through the origin itself):
+    their overlap is left to the balls, the witnesses and coal."""
     ux = X[_B + 3, 0] - X[_A + 3, 0]
     uy = X[_B + 3, 1] - X[_A + 3, 1]
     uz = X[_B + 3, 2] - X[_A + 3, 2]
     if ux == 0.0 and uy == 0.0 and uz == 0.0:
         ux = 1.0
     a0, a1, a2, b0, b1, b2 = da[0], da[1], da[2], db[0], db[1], db[2]
-    best = -1e300
-    for _attempt in range(2):
+    best, upper = -1e300, 1e300
+    for _run in range(2):
         X[_P, 0] = -1.0
         x0, y0, z0 = _support(ka, X, _A, a0, a1, a2, pts, alo, ahi, ux, uy, uz)
         x1, y1, z1 = _support(kb, X, _B, b0, b1, b2, pts, blo, bhi, -ux, -uy, -uz)
         vx, vy, vz = x0 - x1, y0 - y1, z0 - z1
         X[_S, 0], X[_S, 1], X[_S, 2] = vx, vy, vz
         n = 1
-        best = -1e300
-        touching = False
+        unproven = False  # the origin reached on fewer than four points
         for _ in range(GJK_ITERATIONS):
             norm = math.sqrt(vx * vx + vy * vy + vz * vz)
             if norm <= 1e-12:
-                touching = True
+                unproven = True
                 break  # the origin is in A - B: they touch or overlap
             ax, ay, az = _support(ka, X, _A, a0, a1, a2, pts, alo, ahi, -vx, -vy, -vz)
             bx, by, bz = _support(kb, X, _B, b0, b1, b2, pts, blo, bhi, vx, vy, vz)
@@ -256,13 +261,13 @@ def convex_bound(ka, da, kb, db, pts, alo, ahi, blo, bhi, X, gap, enough):
             if n == 0:
                 X[_P, 0] = _depth(X)
                 break
-        X[_P, 1] = math.sqrt(vx * vx + vy * vy + vz * vz) if n else 0.0
-        if not touching:
+        upper = min(upper, math.sqrt(vx * vx + vy * vy + vz * vz) if n else 0.0)
+        if not unproven:
             break
-        # ... but from there two coaxial cylinders' support points stay on their common
-        # axis: GJK reaches the origin on a segment and cannot prove their overlap. Once
-        # more, from a fixed axis
-        ux, uy, uz = 1.0, 0.0, 0.0
+        # from a fixed axis (y where the first direction was along x)
+        along_x = abs(ux) >= 0.9 * math.sqrt(ux * ux + uy * uy + uz * uz)
+        ux, uy, uz = (0.0, 1.0, 0.0) if along_x else (1.0, 0.0, 0.0)
+    X[_P, 1] = upper
     return best
 
 
