@@ -103,11 +103,10 @@ class RRTCPlanner(ob.Planner):
         space, world = checker.space, checker.world  # the problem's: its certificates' world
         self.explored_count, self.handed_back = 1 + len(goals), 0
         if not world.geometry.collisionPairs:  # nothing can collide: the nearest goal
-            gaps = [space.length(np.stack([start, g])) for g in goals]
-            return [start, goals[int(np.argmin(gaps))]], []
+            return [start, goals[int(np.argmin(space.distances(start, goals)))]], []
         clearance = world.clearance
         # the goal tree's roots nearest first: the direct motions are tried in this order
-        order = np.argsort([space.length(np.stack([start, g])) for g in goals], kind="stable")
+        order = np.argsort(space.distances(start, goals), kind="stable")
         run = _Run.new(space, clearance, start, goals[order], self.range)
         kernel.seed(int(ou.RNG().uniformInt(0, 2**31 - 2)))
         counts = checker.counts

@@ -104,11 +104,31 @@ def test_the_recheck_certifies_what_the_checker_did_not():
     assert not world.exact_in_collision(through)
     assert collides_densely(world, np.array([b, through])).any()  # the oracle: it collides
     check = revalidate(checker, np.array([a, b]))
-    assert check.valid and check.covered == 1 and check.configurations == 2
+    # both states are the ends of the certified motion: nothing is asked of the world
+    assert check.valid and check.covered == 1 and check.configurations == 0
     check = revalidate(checker, np.array([a, b, through]))
     assert not check.valid and check.bad_motion == 1 and check.covered == 1
     fresh = revalidate(MotionChecker(world, JointSpace(world.robot)), np.array([a, b]))
     assert fresh.valid and fresh.covered == 0 and fresh.configurations > 2
+
+
+def test_the_recheck_asks_the_world_for_the_states_no_certificate_holds():
+    """A state in the box after a certified motion is reported (it is the end of no certified
+    motion), the states of the certified motion are not asked, and one outside the limits is
+    reported even where a certificate would hold it."""
+    world, checker = _boxed_irb120()
+    a = np.array([1.4, 0.0, 0.0, 0.0, 0.0, 0.0])
+    b = np.array([1.2, 0.2, 0.0, 0.0, 0.0, 0.0])
+    inside_box = np.array([0.0, 0.6, 0.0, 0.0, 0.0, 0.0])
+    assert world.exact_in_collision(inside_box)
+    assert checker.motion_free(a, b)
+    check = revalidate(checker, np.array([a, b, inside_box]))
+    assert not check.valid and check.bad_state == 2 and check.configurations == 1
+    beyond = b.copy()
+    beyond[0] = world.robot.upper[0] + 0.1
+    checker.certificates.add(a, beyond - a)  # as if certified: the limits still refuse it
+    check = revalidate(checker, np.array([a, beyond]))
+    assert not check.valid and check.bad_state == 1
 
 
 def test_a_refused_motion_leaves_no_certificate():
@@ -153,7 +173,7 @@ def test_rrtc_certifies_every_motion_of_its_path_and_only_free_ones(name):
                 result = plan(world, start, goal, planner="RRTC", seed=seed, **NO_CLOCK)
             assert result.solved
             handed_back += result.exploration["handed_back"]
-            assert result.revalidation_checks == len(result.path), seed
+            assert result.revalidation_checks == 0, seed  # every motion and state covered
             fresh = MotionChecker(world, space)
             motions = len(result.path) - 1
             assert len(seen) >= motions
@@ -174,7 +194,7 @@ def test_a_plan_with_circle_joints_is_revalidated_whole():
     for start, goal in _queries(scene):
         result = plan(world, start, goal, planner="RRTC", **NO_CLOCK)
         assert result.solved
-        assert result.revalidation_checks >= len(result.path)
+        assert result.revalidation_checks > 0  # a motion walked backwards, certified again
         check = revalidate(MotionChecker(world, space), result.path)
         assert check.valid and check.covered == 0
         assert not collides_densely(world, result.path).any()

@@ -138,9 +138,10 @@ def test_paths_are_free_by_the_closed_form_check(tmp_path):
         )
         assert not truth.check(dense).any(), planner
         assert result.length >= float(np.linalg.norm(space.difference(start, goal)))
-        assert result.motions_checked > 0 and result.revalidation_checks >= len(result.path)
+        assert result.motions_checked > 0
         fresh = revalidate(MotionChecker(scene.world, space), result.path)  # no certificate
         assert fresh.valid and fresh.covered == 0 and fresh.configurations > len(result.path)
+        assert result.revalidation_checks <= fresh.configurations  # certificates spare work
 
 
 def test_irb120_query_is_solved_and_revalidated():
@@ -399,6 +400,11 @@ def test_length_is_omplss_path_length(robots):
         for q in Q:
             path.append(space.new_state(q))
         assert space.length(Q) == pytest.approx(path.length(), abs=1e-12)
+        # a configuration's distance to each of several is OMPL's distance between them
+        si = og.SimpleSetup(space.space).getSpaceInformation()
+        a = space.new_state(Q[0])
+        expected = [si.distance(a, space.new_state(q)) for q in Q[1:]]
+        np.testing.assert_allclose(space.distances(Q[0], Q[1:]), expected, rtol=0, atol=1e-12)
 
 
 @pytest.mark.parametrize("planner", ["BITstar", "InformedRRTstar", "KPIECE1", "LBKPIECE1"])

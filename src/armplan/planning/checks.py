@@ -26,9 +26,10 @@ free, not only its samples (no board of any thickness is crossed, no corner clip
 costs one kernel call (:func:`~armplan.collision.clearance_kernel.motion_start`) unless a
 probe or a pair needs coal; coal distances only where a pair comes within a micrometre or
 has no convex superset (a plane, an octree).
-Every path a planner returns is checked again (:func:`revalidate`), state by state, and motion
+Every path a planner returns is checked again (:func:`revalidate`), state by state and motion
 by motion where the query's checker has not certified that very motion already (its
-:class:`~armplan.planning.certificates.Certificates`), with fresh counts.
+:class:`~armplan.planning.certificates.Certificates`; a certified motion's states are free by
+its certificate), with fresh counts.
 """
 
 from __future__ import annotations
@@ -445,22 +446,30 @@ def revalidate(checker: MotionChecker, path: NDArray[np.float64]) -> PathCheck:
     """Check every state of ``path`` (k, dof) (limits, then the world, in one batch: the
     first bad one is reported) and certify every motion between consecutive states that
     ``checker`` has not certified in this query (:mod:`armplan.planning.certificates`: a
-    fresh checker certifies them all), with fresh counts."""
+    fresh checker certifies them all), with fresh counts. A state at an end of a motion the
+    checker certified is free by that certificate (its configurations include their ends, to
+    the ulps of the certificates' rule): only the other states ask the world."""
     world, space = checker.world, checker.space
     counts = CheckCounts()
     path = world.robot.check_batch(path, "path")
+    pairs = list(itertools.pairwise(path))
+    steps = [space.difference(a, b) for a, b in pairs]
+    covered = np.array(
+        [checker.certificates.covers(a, b, d) for (a, b), d in zip(pairs, steps, strict=True)],
+        dtype=bool,
+    )
+    certified = np.zeros(len(path), dtype=bool)
+    certified[:-1] |= covered
+    certified[1:] |= covered
     inside = np.all((path >= space.lower - 1e-9) & (path <= space.upper + 1e-9), axis=1)
     bad = ~inside
-    if inside.any():
-        bad[inside] = checker.colliding_rows(path[inside])
-    counts.configurations += len(path)
+    ask = inside & ~certified
+    if ask.any():
+        bad[ask] = checker.colliding_rows(path[ask])
+    counts.configurations += int(ask.sum())
     if bad.any():
         return PathCheck(False, counts.configurations, bad_state=int(np.argmax(bad)))
-    covered = 0
-    for i, (a, b) in enumerate(itertools.pairwise(path)):
-        d = space.difference(a, b)
-        if checker.certificates.covers(a, b, d):
-            covered += 1
-        elif not checker.certify(a, d, counts):
-            return PathCheck(False, counts.configurations, bad_motion=i, covered=covered)
-    return PathCheck(True, counts.configurations, covered=covered)
+    for i, ((a, _), d) in enumerate(zip(pairs, steps, strict=True)):
+        if not covered[i] and not checker.certify(a, d, counts):
+            return PathCheck(False, counts.configurations, bad_motion=i, covered=int(covered.sum()))
+    return PathCheck(True, counts.configurations, covered=int(covered.sum()))

@@ -4,7 +4,7 @@ The problem: :class:`~armplan.planning.space.JointSpace` (circle joints wrap), v
 motions from :class:`~armplan.planning.checks.MotionChecker`, OMPL's ``SimpleSetup`` and the
 planner by name. The answer is a :class:`PlanResult` whatever happens — solved, timed out,
 approximate — whose path has been re-checked state by state and motion by motion, a motion
-the query's checker certified already by its certificate
+the query's checker certified already (and its two states) by its certificate
 (:func:`~armplan.planning.checks.revalidate`). Bad queries raise: a start or goal of the
 wrong length, outside the limits (JointLimitError) or in collision (PlanningError naming the
 pair). OMPL objects live only inside one call, so nothing is left for nanobind to report as
@@ -84,9 +84,9 @@ class PlanResult:
             simplification's and the re-validation's [s] (parts of ``time_s``).
         states_checked / motions_checked / configurations_checked: collision work of this
             query (a grid planner's cached C-space grid is built once, not counted here).
-        revalidation_checks: configurations the re-validation checked (the states, and the
-            motions the query's checker had not certified: see
-            :mod:`armplan.planning.certificates`).
+        revalidation_checks: configurations the re-validation checked (the states and the
+            motions the query's checker had not certified, a certified motion's ends
+            included: see :mod:`armplan.planning.certificates`).
         explored: states the planner explored (its graph's vertices; cells a grid search
             expanded; -1 for BITstar, whose planner data cannot be read safely).
         exploration: what a planner of ours saw, as arrays for figures (its
@@ -339,10 +339,10 @@ class PlanningContext:
         def whole(result: PlanResult) -> PlanResult:  # time_s: the call, its checks included
             return dataclasses.replace(result, time_s=time.perf_counter() - t_call)
 
-        at_goal = [i for i, g in enumerate(goals) if self.space.length(np.stack([q0, g])) <= 1e-12]
-        if at_goal:  # the start is a goal: no motion (a planner would still wander, or turn
+        at_goal = np.flatnonzero(self.space.distances(q0, goals) <= 1e-12)
+        if len(at_goal):  # the start is a goal: no motion (a planner would still wander, or turn
             # a wrist a full turn to a 2π copy of the goal)
-            i = at_goal[0]
+            i = int(at_goal[0])
             return whole(
                 PlanResult(
                     planner=planner,
@@ -362,7 +362,7 @@ class PlanningContext:
         if len(goals) == 1 or takes_goal_sets(planner):
             return whole(once(goals, float(time_limit), max_checks))
         space = self.space
-        order = np.argsort([space.length(np.stack([q0, g])) for g in goals], kind="stable")
+        order = np.argsort(space.distances(q0, goals), kind="stable")
         deadline = time.perf_counter() + float(time_limit)
         tried: list[PlanResult] = []
         spent = 0
@@ -487,8 +487,7 @@ def _plan_once(
             status = "invalid_path"
     goal_index = -1
     if status == "solved":
-        gaps = [space.length(np.stack([path[-1], g])) for g in goals]
-        goal_index = int(np.argmin(gaps))
+        goal_index = int(np.argmin(space.distances(path[-1], goals)))
     return PlanResult(
         planner=planner,
         status=status,

@@ -117,6 +117,17 @@ class JointSpace:
             return Q
         return np.where(self.circle, wrap_angle(Q), Q)
 
+    def distances(self, a: NDArray[np.float64], B: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The distance from ``a`` (dof,) to each row of ``B`` (k, dof) in the metric of
+        :meth:`length` [rad, m], (k,): a path's length is the sum of its steps' distances."""
+        steps = np.asarray(B, dtype=np.float64) - np.asarray(a, dtype=np.float64)
+        if self.circle.any():
+            steps = np.where(self.circle, wrap_angle(steps), steps)
+        steps = np.abs(np.atleast_2d(steps))
+        if self.compound:
+            return steps.sum(axis=1)
+        return np.linalg.norm(steps, axis=1)
+
     def length(self, path: NDArray[np.float64]) -> float:
         """Length of a (k, dof) path in OMPL's metric of this space (what its benchmarks
         report): Euclidean over the joints without circles; with circles the compound space's
