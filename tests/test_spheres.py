@@ -110,6 +110,21 @@ def test_a_capsule_and_a_sphere_are_covered_exactly_where_they_can_be():
     np.testing.assert_allclose(grown.radii, plain.radii + 0.02, rtol=1e-8)
 
 
+@pytest.mark.parametrize("size", [(2.0, 2.0, 0.3), (1.0, 1.0, 0.01), (0.01, 3.0, 0.02)])
+def test_a_large_flat_box_is_covered_within_the_ball_budget(size):
+    """A plate or a floor as a link: the cover coarsens its finest axis that can be coarsened
+    (an axis already one piece thick was picked for ever before: the loop never ended) and
+    contains every corner, edge and face point within MAX_BALLS balls."""
+    box = coal.Box(*size)
+    balls = sph.cover(box)
+    assert len(balls) <= sph.MAX_BALLS
+    half = np.asarray(size) / 2
+    rng = np.random.default_rng(5)
+    points = rng.uniform(-half, half, size=(4000, 3))
+    corners = np.array(np.meshgrid(*[[-h, h] for h in half], indexing="ij")).reshape(3, -1).T
+    assert _covered(balls, np.vstack([points, corners])).all()
+
+
 def test_covers_are_cached_on_disk(tmp_path, monkeypatch):
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     sph._MEMORY.clear()

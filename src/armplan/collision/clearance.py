@@ -12,7 +12,9 @@ union of its balls; so a bound above the margin means coal's distance is above i
 :data:`~armplan.collision.gjk_kernel.TOLERANCE`). A witness ball inside A (or a point
 of A's triangles) that meets B means A meets B; so does a tetrahedron of points of A - B
 around the origin where A and B are their convex descriptors
-(:mod:`armplan.collision.gjk_kernel`).
+(:mod:`armplan.collision.gjk_kernel`), and a core of a mesh A (a ball inside its closed
+surface) that holds a point of a solid B when B also reaches outside A's hull: B crosses A's
+triangles (:mod:`armplan.collision.cores`).
 """
 
 from __future__ import annotations
@@ -97,6 +99,7 @@ class Clearance:
         gjoint, gbound, gradius = [], [], []
         ball_start, ball_local, ball_radius = [0], [], []
         wit_start, wit_local, wit_radius = [0], [], []
+        core_start, core_local, core_radius = [0], [], []
         for gid in moving:
             obj = objects[gid]
             balls = cover(obj.geometry, cell)
@@ -111,6 +114,9 @@ class Clearance:
             wit_local.append(balls.inner_centres.reshape(-1, 3) @ R.T + t)
             wit_radius.append(balls.inner_radii)
             wit_start.append(wit_start[-1] + len(balls.inner_radii))
+            core_local.append(balls.core_centres.reshape(-1, 3) @ R.T + t)
+            core_radius.append(balls.core_radii)
+            core_start.append(core_start[-1] + len(balls.core_radii))
         self.balls = int(ball_start[-1])
         self.geom = (
             np.array(gjoint, dtype=np.int64),
@@ -122,6 +128,9 @@ class Clearance:
             np.array(wit_start, dtype=np.int64),
             _stack(wit_local),
             _concat(wit_radius),
+            np.array(core_start, dtype=np.int64),
+            _stack(core_local),
+            _concat(core_radius),
         )
 
         fixed = sorted({i for p in geom.collisionPairs for i in (p.first, p.second)} - set(moving))

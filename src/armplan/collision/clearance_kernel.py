@@ -21,7 +21,10 @@ The arrays it reads are built once per world by :class:`armplan.collision.cleara
 4. per pair still not clear, a proof of collision coal also reports: GJK's tetrahedron of
    points of A - B around the origin where both solids are their convex descriptors (boxes,
    cylinders, spheres, capsules, polytopes; not a mesh's hull), deep enough beyond the
-   margin; or a witness inside the obstacle.
+   margin; a witness inside the obstacle; or, for a mesh, a core of it
+   (:mod:`armplan.collision.cores`) holding a point of the solid or of the other mesh's core,
+   that solid reaching outside the mesh's hull (:func:`_mesh_proven`): on the Panda scene
+   1.3 % of random configurations are left to coal, 2.9 % without cores.
 
 Anchors are the geometries fixed to the world (obstacles, a base link): spheres, capsules,
 boxes and cylinders by their exact signed distance; convex polytopes by the largest of their
@@ -53,6 +56,8 @@ from armplan._leaf import leaf
 
 from .gjk_kernel import (
     CONTACT_M,
+    CX_HULL,
+    CX_NONE,
     GJK_GAP,
     GJK_ROWS,
     NO_CONVEX,
@@ -61,6 +66,7 @@ from .gjk_kernel import (
     _cheap_convex,
     _overlap,
     _pair_convex,
+    _reaches_beyond,
     _touching,
 )
 
@@ -294,6 +300,65 @@ def _proven(
     return False
 
 
+@leaf()
+def _cores_meet(
+    p, first, second, self_pair, akind, astart, params, gjoint, core_start, core_local,
+    core_radius, ckind, oR, op,
+):  # fmt: skip
+    """Whether a core of pair ``p``'s mesh (:mod:`armplan.collision.cores`) holds a point of
+    the obstacle, a solid that is its convex descriptor, or, for two meshes, meets a core of
+    the other; by more than :data:`TOLERANCE`. Half of a proof (see
+    :func:`_mesh_proven`)."""
+    g = first[p]
+    if core_start[g] == core_start[g + 1]:
+        return False
+    j = gjoint[g]
+    if not self_pair[p]:
+        a = second[p]
+        kind_b = ckind[len(gjoint) + a]
+        if kind_b in (CX_NONE, CX_HULL):
+            return False  # a mesh obstacle is triangles to coal, no solid
+        for w in range(core_start[g], core_start[g + 1]):
+            x, y, z = _placed(j, core_local, w, oR, op)
+            d, exact = _anchor_distance(akind[a], params, astart[a], x, y, z, -1e300)
+            if exact and d < core_radius[w] - TOLERANCE:
+                return True
+        return False
+    h = second[p]
+    if core_start[h] == core_start[h + 1]:
+        return False
+    k = gjoint[h]
+    for w in range(core_start[g], core_start[g + 1]):
+        x, y, z = _placed(j, core_local, w, oR, op)
+        for v in range(core_start[h], core_start[h + 1]):
+            e0, e1, e2 = _placed(k, core_local, v, oR, op)
+            dx, dy, dz = x - e0, y - e1, z - e2
+            if math.sqrt(dx * dx + dy * dy + dz * dz) < core_radius[w] + core_radius[v] - TOLERANCE:
+                return True
+    return False
+
+
+@leaf()
+def _mesh_proven(
+    p, first, second, self_pair, akind, astart, params, gjoint, core_start, core_local,
+    core_radius, convex, oR, op, X,
+):  # fmt: skip
+    """Whether pair ``p``, a mesh against a solid or two meshes, collides as coal sees it
+    (triangles): a core of the mesh holds a point of the other (:func:`_cores_meet`), and the
+    other holds a point outside the mesh's convex hull, so it crosses the mesh's surface
+    (:mod:`armplan.collision.cores`); for two meshes each reaches outside the other's hull.
+    Reads the placements the pair's last :func:`_pair_convex` left in ``X``."""
+    ngeom = len(gjoint)
+    if not _cores_meet(
+        p, first, second, self_pair, akind, astart, params, gjoint, core_start, core_local,
+        core_radius, convex[0], oR, op,
+    ):  # fmt: skip
+        return False
+    if not _reaches_beyond(p, first, second, self_pair, ngeom, convex, X, False):
+        return False
+    return not self_pair[p] or _reaches_beyond(p, first, second, self_pair, ngeom, convex, X, True)
+
+
 @leaf(inline="always")
 def _placed(j, local, i, oR, op):
     """Row ``i`` of ``local`` (a point in joint ``j``'s frame) in the base frame."""
@@ -331,7 +396,8 @@ def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs, convex, first_hit=
     ``first_hit``, up to the first COLLIDING row. Returns the end of the rows written."""
     parent, jR, jt, kind, axis, column, mult, offset = tree
     gjoint, gbound, gradius, ball_start, ball_local, ball_radius = geom[:6]
-    wit_start, wit_local, wit_radius = geom[6:]
+    wit_start, wit_local, wit_radius = geom[6:9]
+    core_start, core_local, core_radius = geom[9:]
     akind, astart, params = anchors
     first, second, self_pair, margin = pairs
     oR, op, G, W, done, X = _scratch(len(parent), len(gjoint), len(ball_radius))
@@ -365,9 +431,16 @@ def _verdict_rows(Q, lo, hi, out, tree, geom, anchors, pairs, convex, first_hit=
                 TOLERANCE,
             ) > TOLERANCE:  # fmt: skip
                 continue
-            if _overlap(p, first, second, self_pair, margin, len(gjoint), convex, X) or _proven(
-                p, first, second, self_pair, margin, akind, astart, params,
-                gjoint, wit_start, wit_local, wit_radius, oR, op,
+            if (
+                _overlap(p, first, second, self_pair, margin, len(gjoint), convex, X)
+                or _proven(
+                    p, first, second, self_pair, margin, akind, astart, params,
+                    gjoint, wit_start, wit_local, wit_radius, oR, op,
+                )
+                or _mesh_proven(
+                    p, first, second, self_pair, akind, astart, params, gjoint, core_start,
+                    core_local, core_radius, convex, oR, op, X,
+                )
             ):  # fmt: skip
                 verdict = COLLIDING
                 break
@@ -409,7 +482,7 @@ def _bound_rows(Q, lo, hi, low, proof, tree, geom, anchors, pairs, convex):
     the smallest bound found so far is never refined."""
     parent, jR, jt, kind, axis, column, mult, offset = tree
     gjoint, gbound, gradius, ball_start, ball_local, ball_radius = geom[:6]
-    wit_start, wit_local, wit_radius = geom[6:]
+    wit_start, wit_local, wit_radius = geom[6:9]
     akind, astart, params = anchors
     first, second, self_pair, margin = pairs
     oR, op, G, W, done, X = _scratch(len(parent), len(gjoint), len(ball_radius))
@@ -501,7 +574,7 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, conv
     ``floor`` or under need an exact distance at s."""
     parent, jR, jt, kind, axis, column, mult, offset = tree
     gjoint, gbound, gradius, ball_start, ball_local, ball_radius = geom[:6]
-    wit_start, wit_local, wit_radius = geom[6:]
+    wit_start, wit_local, wit_radius = geom[6:9]
     akind, astart, params = anchors
     first, second, self_pair, margin = pairs[:4]
     oR, op, G, W, done, X = _scratch(len(parent), len(gjoint), len(ball_radius))

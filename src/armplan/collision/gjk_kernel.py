@@ -325,6 +325,44 @@ def _overlap(p, first, second, self_pair, margin, ngeom, convex, X):
     return solid and depth > TOLERANCE
 
 
+@leaf()
+def _reaches_beyond(p, first, second, self_pair, ngeom, convex, X, inner_is_a):
+    """Whether, at the placements the last :func:`_pair_convex` of pair ``p`` wrote into
+    ``X``, one of its convex sets grown by its radius (A's with ``inner_is_a``, else B's)
+    holds a point more than :data:`TOLERANCE` beyond the other's supporting plane along one
+    of seven directions (the other's three axes both ways, and from its origin towards the
+    first's): a point outside the other's convex superset, so outside the other solid."""
+    ckind, cdim, cradius, cstart, cpts = convex[0], convex[3], convex[4], convex[5], convex[6]
+    g = first[p]
+    h = second[p] if self_pair[p] else ngeom + second[p]
+    i, o = (g, h) if inner_is_a else (h, g)
+    irow, orow = (_A, _B) if inner_is_a else (_B, _A)
+    for n in range(7):
+        if n < 6:
+            c = n // 2
+            sign = 1.0 if n % 2 == 0 else -1.0
+            ux, uy, uz = sign * X[orow, c], sign * X[orow + 1, c], sign * X[orow + 2, c]
+        else:
+            ux = X[irow + 3, 0] - X[orow + 3, 0]
+            uy = X[irow + 3, 1] - X[orow + 3, 1]
+            uz = X[irow + 3, 2] - X[orow + 3, 2]
+            norm = math.sqrt(ux * ux + uy * uy + uz * uz)
+            if norm == 0.0:
+                return False
+            ux, uy, uz = ux / norm, uy / norm, uz / norm
+        di, do = cdim[i], cdim[o]
+        xi, yi, zi = _support(
+            ckind[i], X, irow, di[0], di[1], di[2], cpts, cstart[i], cstart[i + 1], ux, uy, uz
+        )
+        xo, yo, zo = _support(
+            ckind[o], X, orow, do[0], do[1], do[2], cpts, cstart[o], cstart[o + 1], ux, uy, uz
+        )
+        beyond = (xi - xo) * ux + (yi - yo) * uy + (zi - zo) * uz + cradius[i] - cradius[o]
+        if beyond > TOLERANCE:
+            return True
+    return False
+
+
 CHEAP_SUPPORT = 8  # points of a convex descriptor whose GJK costs less than its balls
 
 

@@ -10,6 +10,9 @@ A cover (:class:`SphereSet`) of a coal shape has two parts:
 * **witnesses** (``inner_centres``, ``inner_radii``): balls (or points, radius 0) that lie
   inside what coal collides with — inside the solid of a convex shape, on the triangles of a
   mesh. A witness that meets an obstacle proves a collision coal also reports.
+* **cores** of a mesh (``core_centres``, ``core_radii``; none for other shapes): balls inside
+  the solid its closed surface encloses (:mod:`armplan.collision.cores`), half of a proof of
+  a collision with the mesh's triangles.
 
 How each shape is covered, and why the cover contains it:
 
@@ -32,12 +35,13 @@ How each shape is covered, and why the cover contains it:
 Radii are rounded up by :data:`ROUND_UP` (relative) plus 1e-12 m. ``tests/test_spheres.py``
 samples every shipped robot's solids densely and checks each sample is inside a ball.
 
-Covers of polytopes take milliseconds each (a Panda about 0.3 s), so they are cached on disk,
-keyed by the shape's type, dimensions or vertices and the cover's parameters
-(``$XDG_CACHE_HOME/armplan/spheres``, else ``~/.cache/armplan/spheres``; a cache that cannot
-be written is skipped). Hand-written rather than a library's: the sphere-tree tools of the
-field (spheretree, foam, VAMP's cricket) are C++ programs not on the package registries, and
-they fit spheres to samples, without the containment this needs.
+Covers of polytopes take tens of milliseconds each (a Panda's 1.5 s, its meshes' cores 0.15 s
+of it, measured cold), so they are cached on disk, keyed by the shape's type, dimensions or
+vertices (and a mesh's triangles) and the cover's parameters (``$XDG_CACHE_HOME/armplan/spheres``,
+else ``~/.cache/armplan/spheres``; a cache that cannot be written is skipped). Hand-written
+rather than a library's: the sphere-tree tools of the field (spheretree, foam, VAMP's cricket)
+are C++ programs not on the package registries, and they fit spheres to samples, without the
+containment this needs.
 """
 
 from __future__ import annotations
@@ -48,7 +52,7 @@ import os
 import tempfile
 from collections import OrderedDict
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import coal
@@ -56,6 +60,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._checks import frozen
+from .cores import core_balls, mesh_triangles
 
 __all__ = [
     "CELL_M",
@@ -74,21 +79,25 @@ MAX_CAPSULE_BALLS = 128
 ROUND_UP = 1e-9  # relative: radii are rounded up by this (and 1e-12 m)
 PRISM_SIDES = 16  # a cylinder is covered through the 16-gon prism around it
 _SAMPLES = 4000  # points k-means sees per polytope
-_VERSION = 2  # of the cover's algorithm: part of the cache key
+_VERSION = 3  # of the cover's algorithm: part of the cache key
+_FIELDS = ("centres", "radii", "inner_centres", "inner_radii", "core_centres", "core_radii")
 
 
 @dataclass(frozen=True)
 class SphereSet:
-    """Outer balls (n, 3) / (n,) [m] whose union contains the shape, and witnesses (m, 3) /
-    (m,) [m] inside what coal collides with, in the shape's own frame (see the module doc)."""
+    """Outer balls (n, 3) / (n,) [m] whose union contains the shape, witnesses (m, 3) /
+    (m,) [m] inside what coal collides with, and a mesh's cores (c, 3) / (c,) [m] inside the
+    solid its surface encloses, in the shape's own frame (see the module doc)."""
 
     centres: NDArray[np.float64]
     radii: NDArray[np.float64]
     inner_centres: NDArray[np.float64]
     inner_radii: NDArray[np.float64]
+    core_centres: NDArray[np.float64] = field(default_factory=lambda: np.zeros((0, 3)))
+    core_radii: NDArray[np.float64] = field(default_factory=lambda: np.zeros(0))
 
     def __post_init__(self) -> None:
-        for name in ("centres", "radii", "inner_centres", "inner_radii"):
+        for name in _FIELDS:
             object.__setattr__(self, name, frozen(np.asarray(getattr(self, name), dtype=float)))
 
     @property
@@ -126,9 +135,9 @@ def cover(shape: coal.CollisionGeometry, cell: float = CELL_M) -> SphereSet:
         key = ("convex", points.tobytes(), cell)
         return _inflated(_cached(key, lambda: _polytope(points, cell, solid=True)), swept)
     if isinstance(shape, coal.BVHModelBase):
-        points = np.asarray(shape.vertices(), dtype=float)
-        key = ("mesh", points.tobytes(), cell)
-        return _inflated(_cached(key, lambda: _polytope(points, cell, solid=False)), swept)
+        points, tris = mesh_triangles(shape)
+        key = ("mesh", points.tobytes(), tris.tobytes(), cell)
+        return _inflated(_cached(key, lambda: _with_cores(shape, points, cell)), swept)
     raise TypeError(f"no sphere cover for coal shape {type(shape).__name__}")
 
 
@@ -143,6 +152,7 @@ def _inflated(s: SphereSet, swept: float) -> SphereSet:
     it (a point within ``swept`` of a ball of radius r is in the ball of radius r + swept)."""
     if swept == 0:
         return s
+    # no cores: a mesh has no swept sphere, and a grown surface encloses nothing of its own
     return SphereSet(s.centres, _up(s.radii + swept), s.inner_centres, s.inner_radii + swept)
 
 
@@ -160,9 +170,10 @@ def _capsule(radius: float, half: float, cell: float) -> SphereSet:
 
 def _box(half: NDArray[np.float64], cell: float) -> SphereSet:
     n = np.maximum(1, np.ceil(2 * half / cell)).astype(int)
-    while int(np.prod(n)) > MAX_BALLS:  # coarsen the finest axis first
-        k = int(np.argmax(n / np.maximum(half, 1e-300)))
-        n[k] = max(1, n[k] - 1)
+    while int(np.prod(n)) > MAX_BALLS:  # coarsen the finest axis that can be, first
+        fineness = np.where(n > 1, n / np.maximum(half, 1e-300), -np.inf)
+        k = int(np.argmax(fineness))
+        n[k] -= 1
     sub = half / n
     axes = [np.linspace(-h + s, h - s, k) for h, s, k in zip(half, sub, n, strict=True)]
     centres = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
@@ -224,6 +235,16 @@ def _polytope(points: NDArray[np.float64], cell: float, solid: bool) -> SphereSe
         keep = inner_a > 0
         return SphereSet(centres_a, _up(np.array(radii)), centres_a[keep], inner_a[keep])
     return SphereSet(centres_a, _up(np.array(radii)), points, np.zeros(len(points)))
+
+
+def _with_cores(mesh: coal.BVHModelBase, points: NDArray[np.float64], cell: float) -> SphereSet:
+    """A mesh's cover (:func:`_polytope` of its vertices) and its cores: those of its outer
+    balls' centres that :func:`~armplan.collision.cores.core_balls` certifies inside."""
+    outer = _polytope(points, cell, solid=False)
+    centres, radii = core_balls(mesh, outer.centres)
+    return SphereSet(
+        outer.centres, outer.radii, outer.inner_centres, outer.inner_radii, centres, radii
+    )
 
 
 def _generators(samples: NDArray[np.float64], k: int, kmeans2) -> NDArray[np.float64]:
@@ -294,20 +315,14 @@ def _from_disk(digest: str, compute: Callable[[], SphereSet]) -> SphereSet:
     path = _cache_dir() / f"{digest[:32]}.npz"
     try:
         with np.load(path) as f:
-            return SphereSet(f["centres"], f["radii"], f["inner_centres"], f["inner_radii"])
+            return SphereSet(*(f[name] for name in _FIELDS))
     except (OSError, KeyError, ValueError):
         pass
     found = compute()
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         with tempfile.NamedTemporaryFile(dir=path.parent, suffix=".tmp", delete=False) as tmp:
-            np.savez(
-                tmp,
-                centres=found.centres,
-                radii=found.radii,
-                inner_centres=found.inner_centres,
-                inner_radii=found.inner_radii,
-            )
+            np.savez(tmp, **{name: getattr(found, name) for name in _FIELDS})
         os.replace(tmp.name, path)  # atomic: a reader never sees half a file
     except OSError:
         pass
