@@ -139,13 +139,13 @@ def test_a_refused_motion_leaves_no_certificate():
     assert len(checker.certificates) == 0
 
 
-def _queries(scene):
-    """A scene's queries, or (for a scene without) six random free pairs."""
+def _queries(scene, pairs=6):
+    """A scene's queries, or (for a scene without) ``pairs`` random free pairs."""
     if scene.queries:
         return [(q.start, q.goal) for q in scene.queries[:2]]
-    Q = scene.robot.random_configurations(60, np.random.default_rng(0))
+    Q = scene.robot.random_configurations(20 * pairs, np.random.default_rng(0))
     free = [q for q in Q if not scene.world.in_collision(q)]
-    return [(free[i], free[i + 1]) for i in range(0, 12, 2)]
+    return [(free[i], free[i + 1]) for i in range(0, 2 * pairs, 2)]
 
 
 @pytest.mark.parametrize(
@@ -154,12 +154,13 @@ def _queries(scene):
 def test_rrtc_certifies_every_motion_of_its_path_and_only_free_ones(name):
     """Every motion of RRTC's path is covered by a certificate the search issued (start tree
     forward, goal tree backward, the meeting motion; on the Panda some motions go back to coal
-    and come back certified), so the re-check checks its states only; every certificate it
-    issued is a free segment by a fresh certification and by coal every millimetre."""
+    and come back certified: 4 of 24 random pairs hand some back), so the re-check asks for
+    nothing; every certificate it issued is a free segment by a fresh certification and by
+    coal every millimetre."""
     scene = load_scene(SCENES / name)
     world, space = scene.world, JointSpace(scene.robot)
     handed_back = 0
-    for start, goal in _queries(scene):
+    for start, goal in _queries(scene, pairs=24):
         for seed in range(1 if name.startswith("panda") else 3):
             seen = []
             original = Certificates.add

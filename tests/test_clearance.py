@@ -39,8 +39,8 @@ def test_verdicts_are_coals_on_every_shipped_scene(name):
         assert np.mean(verdicts != kernel.UNDECIDED) > 0.5, name
     if name.startswith("irb120"):  # boxes and cylinders: the kernel proves their collisions
         assert not (verdicts == kernel.UNDECIDED).any(), name
-    if name.startswith("panda"):  # meshes: proven by their cores (1.3 % left, 2.9 % without)
-        assert np.mean(verdicts == kernel.UNDECIDED) < 0.02, name
+    if name.startswith("panda"):  # meshes: proven by their cores (0.9 % left, 2.9 % without)
+        assert np.mean(verdicts == kernel.UNDECIDED) < 0.015, name
 
 
 def _grows(n):

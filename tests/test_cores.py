@@ -123,7 +123,8 @@ def test_an_obstacle_inside_a_mesh_is_not_a_collision_and_one_across_its_surface
     """coal collides with a mesh's triangles: a 5 mm sphere inside link 3 (in its core)
     touches none, and coal says free; the kernel's proof needs the sphere to reach outside
     the link's hull as well, so it does not call it a collision. A 20 cm sphere at the same
-    place crosses the surface: the kernel proves the collision coal reports."""
+    place crosses the surface, and the kernel proves the collision coal reports (by a core or
+    by the link's vertices inside it)."""
     small, q = _link3_world(0.005)
     assert not small.exact_in_collision(q)
     assert small.clearance.verdicts(q[None])[0] != kernel.COLLIDING
@@ -136,9 +137,9 @@ def test_an_obstacle_inside_a_mesh_is_not_a_collision_and_one_across_its_surface
 @pytest.mark.parametrize("seed", [0, 1])
 def test_mesh_proofs_agree_with_coal_on_self_collisions(seed):
     """Random Panda configurations where only self pairs (mesh against mesh) are checked: every
-    configuration the kernel calls colliding, coal does too, and the kernel proves a good
-    part of the collisions (81 of 190 for seed 0; none without cores: two meshes had no
-    proof at all)."""
+    configuration the kernel calls colliding, coal does too, and the kernel proves a good part
+    of the collisions. Only cores can: a mesh's witnesses are points on its triangles, and two
+    points prove nothing (94 of 190 are proven for seed 0, none without cores)."""
     robot = load_scene(SCENES / "panda_pyroboplan.yaml").robot
     world = CollisionWorld(robot)
     Q = robot.random_configurations(5000, np.random.default_rng(seed))
@@ -147,3 +148,50 @@ def test_mesh_proofs_agree_with_coal_on_self_collisions(seed):
     assert not (~exact & (verdicts == kernel.COLLIDING)).any()
     assert not (exact & (verdicts == kernel.FREE)).any()
     assert (exact & (verdicts == kernel.COLLIDING)).sum() > 0.3 * exact.sum()
+
+
+def _closed_mesh(vertices: np.ndarray, tris: np.ndarray) -> coal.BVHModelOBBRSS:
+    mesh = coal.BVHModelOBBRSS()
+    mesh.beginModel(len(tris), len(vertices))
+    mesh.addVertices(np.asarray(vertices, dtype=float))
+    mesh.addTriangles(np.asarray(tris, dtype=np.int64))
+    mesh.endModel()
+    return mesh
+
+
+def _torus(n: int = 8, big: float = 0.1, small: float = 0.03) -> tuple[np.ndarray, np.ndarray]:
+    """A closed torus of n × n quads (each two triangles): V − E + F = 0."""
+    u, v = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
+    a, b = 2 * np.pi * u / n, 2 * np.pi * v / n
+    vertices = np.stack(
+        [
+            (big + small * np.cos(b)) * np.cos(a),
+            (big + small * np.cos(b)) * np.sin(a),
+            small * np.sin(b),
+        ],
+        axis=-1,
+    ).reshape(-1, 3)
+    index = lambda i, j: (i % n) * n + (j % n)  # noqa: E731
+    tris = []
+    for i in range(n):
+        for j in range(n):
+            tris += [[index(i, j), index(i + 1, j), index(i + 1, j + 1)],
+                     [index(i, j), index(i + 1, j + 1), index(i, j + 1)]]  # fmt: skip
+    return vertices, np.array(tris)
+
+
+def test_only_one_closed_surface_of_a_spheres_topology_gets_cores():
+    """A tetrahedron is one; a torus is not (V − E + F = 0); a tetrahedron beside a torus
+    passes the edge and Euler checks (2 + 0) and only its two pieces refuse it; a vertex on no
+    triangle (a hull vertex off the surface) refuses it too."""
+    tet_v = np.array([[0.0, 0.0, 0.0], [0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.1]])
+    tet_t = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    assert is_closed_sphere(tet_v, tet_t)
+    torus_v, torus_t = _torus()
+    assert not is_closed_sphere(torus_v, torus_t)
+    both_v = np.vstack([tet_v + np.array([1.0, 0.0, 0.0]), torus_v])
+    both_t = np.vstack([tet_t, torus_t + len(tet_v)])
+    assert not is_closed_sphere(both_v, both_t)
+    assert not is_closed_sphere(np.vstack([tet_v, [[1.0, 1.0, 1.0]]]), tet_t)
+    centres, _ = core_balls(_closed_mesh(both_v, both_t), np.array([[1.02, 0.02, 0.02]]))
+    assert len(centres) == 0

@@ -44,14 +44,18 @@ def test_rrtc_paths_are_free_by_coal_every_millimetre(name):
 
 
 def test_rrtc_hands_what_the_kernel_cannot_decide_to_coal_and_counts_it():
-    """The Panda's links are meshes, known to the kernel by their hulls, which prove no
-    collision: a probe inside an obstacle the witnesses miss goes back to the checker (coal),
-    and the work is counted."""
+    """The Panda's links are meshes, known to the kernel by their hulls, their vertices and
+    their cores: a probe in collision that none of them proves goes back to the checker
+    (coal), and the work is counted. Random pairs are planned until one hands a motion back
+    (the ninth of these does, three motions; 4 of 24 do)."""
     scene = load_scene(SCENES / "panda_pyroboplan.yaml")
-    Q = scene.robot.random_configurations(60, np.random.default_rng(0))
+    Q = scene.robot.random_configurations(120, np.random.default_rng(0))
     free = [q for q in Q if not scene.world.in_collision(q)]
-    result = plan(scene.world, free[0], free[1], planner="RRTC", **NO_CLOCK)
-    assert result.solved
+    for i in range(0, 48, 2):
+        result = plan(scene.world, free[i], free[i + 1], planner="RRTC", **NO_CLOCK)
+        assert result.solved
+        if result.exploration["handed_back"]:
+            break
     assert result.exploration["handed_back"] > 0
     assert result.exploration["iterations"] >= 1
     assert result.configurations_checked > result.motions_checked

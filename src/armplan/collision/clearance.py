@@ -12,9 +12,10 @@ union of its balls; so a bound above the margin means coal's distance is above i
 :data:`~armplan.collision.gjk_kernel.TOLERANCE`). A witness ball inside A (or a point
 of A's triangles) that meets B means A meets B; so does a tetrahedron of points of A - B
 around the origin where A and B are their convex descriptors
-(:mod:`armplan.collision.gjk_kernel`), and a core of a mesh A (a ball inside its closed
-surface) that holds a point of a solid B when B also reaches outside A's hull: B crosses A's
-triangles (:mod:`armplan.collision.cores`).
+(:mod:`armplan.collision.gjk_kernel`); and a core of a mesh A (a ball inside its closed
+surface) that holds a point of a solid B when B also reaches outside A's hull (B crosses A's
+triangles), or meets a core of a mesh B when each reaches outside the other's hull (their
+surfaces cross; :mod:`armplan.collision.cores`).
 """
 
 from __future__ import annotations

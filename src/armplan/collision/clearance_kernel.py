@@ -22,9 +22,10 @@ The arrays it reads are built once per world by :class:`armplan.collision.cleara
    points of A - B around the origin where both solids are their convex descriptors (boxes,
    cylinders, spheres, capsules, polytopes; not a mesh's hull), deep enough beyond the
    margin; a witness inside the obstacle; or, for a mesh, a core of it
-   (:mod:`armplan.collision.cores`) holding a point of the solid or of the other mesh's core,
-   that solid reaching outside the mesh's hull (:func:`_mesh_proven`): on the Panda scene
-   1.3 % of random configurations are left to coal, 2.9 % without cores.
+   (:mod:`armplan.collision.cores`) holding a point of the solid that also reaches outside
+   the mesh's hull, or meeting a core of another mesh, each reaching outside the other's
+   hull (:func:`_mesh_proven`): on the Panda scene 0.9 % of random configurations are left
+   to coal, 2.9 % without cores.
 
 Anchors are the geometries fixed to the world (obstacles, a base link): spheres, capsules,
 boxes and cylinders by their exact signed distance; convex polytopes by the largest of their
@@ -310,8 +311,8 @@ def _cores_meet(
     the other; by more than :data:`TOLERANCE`. Half of a proof (see
     :func:`_mesh_proven`)."""
     g = first[p]
-    if core_start[g] == core_start[g + 1]:
-        return False
+    if core_start[g] == core_start[g + 1] or ckind[g] != CX_HULL:
+        return False  # cores are a mesh's, and a mesh's convex descriptor is its hull
     j = gjoint[g]
     if not self_pair[p]:
         a = second[p]

@@ -79,7 +79,7 @@ MAX_CAPSULE_BALLS = 128
 ROUND_UP = 1e-9  # relative: radii are rounded up by this (and 1e-12 m)
 PRISM_SIDES = 16  # a cylinder is covered through the 16-gon prism around it
 _SAMPLES = 4000  # points k-means sees per polytope
-_VERSION = 3  # of the cover's algorithm: part of the cache key
+_VERSION = 4  # of the cover's algorithm: part of the cache key
 _FIELDS = ("centres", "radii", "inner_centres", "inner_radii", "core_centres", "core_radii")
 
 
@@ -152,7 +152,7 @@ def _inflated(s: SphereSet, swept: float) -> SphereSet:
     it (a point within ``swept`` of a ball of radius r is in the ball of radius r + swept)."""
     if swept == 0:
         return s
-    # no cores: a mesh has no swept sphere, and a grown surface encloses nothing of its own
+    # no cores: only meshes have them, and meshes have no swept sphere
     return SphereSet(s.centres, _up(s.radii + swept), s.inner_centres, s.inner_radii + swept)
 
 
