@@ -270,6 +270,13 @@ def _fine(
 
 
 @leaf()
+def _point_to_anchor(kind, P, s, x, y, z):
+    """:func:`_anchor_distance` to the end (no early stop), in a function of its own: the
+    proofs share one compiled copy of it (each inlined copy costs compile time)."""
+    return _anchor_distance(kind, P, s, x, y, z, -1e300)
+
+
+@leaf()
 def _proven(
     p, first, second, self_pair, margin, akind, astart, params,
     gjoint, wit_start, wit_local, wit_radius, oR, op,
@@ -282,7 +289,7 @@ def _proven(
         a = second[p]
         for w in range(wit_start[g], wit_start[g + 1]):
             x, y, z = _placed(j, wit_local, w, oR, op)
-            d, exact = _anchor_distance(akind[a], params, astart[a], x, y, z, -1e300)
+            d, exact = _point_to_anchor(akind[a], params, astart[a], x, y, z)
             if exact and d < wit_radius[w] + limit:
                 return True
         return False
@@ -301,7 +308,7 @@ def _proven(
     return False
 
 
-@leaf()
+@leaf(inline="always")  # one compiled function with _mesh_proven: each costs compile time
 def _cores_meet(
     p, first, second, self_pair, akind, astart, params, gjoint, core_start, core_local,
     core_radius, ckind, oR, op,
@@ -321,7 +328,7 @@ def _cores_meet(
             return False  # a mesh obstacle is triangles to coal, no solid
         for w in range(core_start[g], core_start[g + 1]):
             x, y, z = _placed(j, core_local, w, oR, op)
-            d, exact = _anchor_distance(akind[a], params, astart[a], x, y, z, -1e300)
+            d, exact = _point_to_anchor(akind[a], params, astart[a], x, y, z)
             if exact and d < core_radius[w] - TOLERANCE:
                 return True
         return False
@@ -590,13 +597,11 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, conv
         q[k] = a[k] + t * d[k]
     _forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op)
     _centres(gjoint, gbound, oR, op, G, done)
+    coarse_at_t = np.empty(npairs)
+    _coarse(first, second, self_pair, margin, akind, astart, params, gradius, G, coarse_at_t)
     for p in range(npairs):
-        if until[p] <= t:
-            cap = (1.0 - t) * rates[p] if rates[p] > 0.0 else 1e300
-            coarse = _pair_coarse(
-                p, first, second, self_pair, margin, akind, astart, params, gradius, G, cap
-            )
-            until[p] = t + _step(coarse, rates[p])  # a lower bound: a certificate
+        if until[p] <= t:  # a lower bound of the distance: a certificate
+            until[p] = t + _step(coarse_at_t[p], rates[p])
     _heapify(heap, until, npairs)
     steps = 0
     at_t = True  # the robot is placed at t

@@ -325,7 +325,7 @@ def _overlap(p, first, second, self_pair, margin, ngeom, convex, X):
     return solid and depth > TOLERANCE
 
 
-@leaf()
+@leaf(inline="always")  # compiled into its one caller: each function costs compile time
 def _reaches_beyond(p, first, second, self_pair, ngeom, convex, X, inner_is_a):
     """Whether, at the placements the last :func:`_pair_convex` of pair ``p`` wrote into
     ``X``, one of its convex sets grown by its radius (A's with ``inner_is_a``, else B's)
