@@ -270,42 +270,51 @@ def _fine(
 
 
 @leaf()
-def _point_to_anchor(kind, P, s, x, y, z):
-    """:func:`_anchor_distance` to the end (no early stop), in a function of its own: the
-    proofs share one compiled copy of it (each inlined copy costs compile time)."""
-    return _anchor_distance(kind, P, s, x, y, z, -1e300)
+def _balls_meet(
+    p, first, second, self_pair, akind, astart, params, gjoint, start, local, radius, slack,
+    oR, op,
+):  # fmt: skip
+    """Whether a ball of pair ``p``'s first geometry (rows ``start[g]:start[g + 1]`` of
+    ``local`` and ``radius``, in its joint's frame) comes nearer the obstacle than its radius
+    plus ``slack`` (by the obstacle's exact distance), or, for a self pair, nearer a ball of
+    the second geometry than their radii plus ``slack`` (two points prove nothing). The
+    witnesses' and the cores' proofs both ask it: one compiled copy of every anchor's
+    distance for both."""
+    g = first[p]
+    j = gjoint[g]
+    if not self_pair[p]:
+        a = second[p]
+        for w in range(start[g], start[g + 1]):
+            x, y, z = _placed(j, local, w, oR, op)
+            d, exact = _anchor_distance(akind[a], params, astart[a], x, y, z, -1e300)
+            if exact and d < radius[w] + slack:
+                return True
+        return False
+    h = second[p]
+    k = gjoint[h]
+    for w in range(start[g], start[g + 1]):
+        x, y, z = _placed(j, local, w, oR, op)
+        for v in range(start[h], start[h + 1]):
+            reach = radius[w] + radius[v]
+            if reach <= 0.0:
+                continue  # two points: no proof
+            e0, e1, e2 = _placed(k, local, v, oR, op)
+            dx, dy, dz = x - e0, y - e1, z - e2
+            if math.sqrt(dx * dx + dy * dy + dz * dz) < reach + slack:
+                return True
+    return False
 
 
-@leaf()
+@leaf(inline="always")
 def _proven(
     p, first, second, self_pair, margin, akind, astart, params,
     gjoint, wit_start, wit_local, wit_radius, oR, op,
 ):  # fmt: skip
     """Whether a witness proves pair ``p`` collides (closer than its margin)."""
-    g = first[p]
-    j = gjoint[g]
-    limit = margin[p] - TOLERANCE
-    if not self_pair[p]:
-        a = second[p]
-        for w in range(wit_start[g], wit_start[g + 1]):
-            x, y, z = _placed(j, wit_local, w, oR, op)
-            d, exact = _point_to_anchor(akind[a], params, astart[a], x, y, z)
-            if exact and d < wit_radius[w] + limit:
-                return True
-        return False
-    h = second[p]
-    k = gjoint[h]
-    for w in range(wit_start[g], wit_start[g + 1]):
-        x, y, z = _placed(j, wit_local, w, oR, op)
-        for v in range(wit_start[h], wit_start[h + 1]):
-            reach = wit_radius[w] + wit_radius[v]
-            if reach <= 0.0:
-                continue  # two points: no proof
-            e0, e1, e2 = _placed(k, wit_local, v, oR, op)
-            dx, dy, dz = x - e0, y - e1, z - e2
-            if math.sqrt(dx * dx + dy * dy + dz * dz) < reach + limit:
-                return True
-    return False
+    return _balls_meet(
+        p, first, second, self_pair, akind, astart, params, gjoint, wit_start, wit_local,
+        wit_radius, margin[p] - TOLERANCE, oR, op,
+    )  # fmt: skip
 
 
 @leaf(inline="always")  # one compiled function with _mesh_proven: each costs compile time
@@ -317,33 +326,14 @@ def _cores_meet(
     the obstacle, a solid that is its convex descriptor, or, for two meshes, meets a core of
     the other; by more than :data:`TOLERANCE`. Half of a proof (see
     :func:`_mesh_proven`)."""
-    g = first[p]
-    if core_start[g] == core_start[g + 1] or ckind[g] != CX_HULL:
+    if ckind[first[p]] != CX_HULL:
         return False  # cores are a mesh's, and a mesh's convex descriptor is its hull
-    j = gjoint[g]
-    if not self_pair[p]:
-        a = second[p]
-        kind_b = ckind[len(gjoint) + a]
-        if kind_b in (CX_NONE, CX_HULL):
-            return False  # a mesh obstacle is triangles to coal, no solid
-        for w in range(core_start[g], core_start[g + 1]):
-            x, y, z = _placed(j, core_local, w, oR, op)
-            d, exact = _point_to_anchor(akind[a], params, astart[a], x, y, z)
-            if exact and d < core_radius[w] - TOLERANCE:
-                return True
-        return False
-    h = second[p]
-    if core_start[h] == core_start[h + 1]:
-        return False
-    k = gjoint[h]
-    for w in range(core_start[g], core_start[g + 1]):
-        x, y, z = _placed(j, core_local, w, oR, op)
-        for v in range(core_start[h], core_start[h + 1]):
-            e0, e1, e2 = _placed(k, core_local, v, oR, op)
-            dx, dy, dz = x - e0, y - e1, z - e2
-            if math.sqrt(dx * dx + dy * dy + dz * dz) < core_radius[w] + core_radius[v] - TOLERANCE:
-                return True
-    return False
+    if not self_pair[p] and ckind[len(gjoint) + second[p]] in (CX_NONE, CX_HULL):
+        return False  # a mesh obstacle is triangles to coal, no solid
+    return _balls_meet(
+        p, first, second, self_pair, akind, astart, params, gjoint, core_start, core_local,
+        core_radius, -TOLERANCE, oR, op,
+    )  # fmt: skip
 
 
 @leaf()
@@ -590,28 +580,24 @@ def march(a, d, t, rates, until, floor, budget, tree, geom, anchors, pairs, conv
     npairs = len(first)
     heap = np.arange(npairs)  # the pairs, a binary min-heap keyed by their certificate's end
     sure = np.zeros(npairs, dtype=np.bool_)  # certified by the convex bound at their last bound
-    # every pair not certified at t gets its coarse bound first: the heap then hands out the
-    # pairs whose coarse certificate ends first, the step shrinks to theirs at once, and fewer
-    # pairs need GJK to certify it
-    for k in range(len(a)):
-        q[k] = a[k] + t * d[k]
-    _forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op)
-    _centres(gjoint, gbound, oR, op, G, done)
-    coarse_at_t = np.empty(npairs)
-    _coarse(first, second, self_pair, margin, akind, astart, params, gradius, G, coarse_at_t)
-    for p in range(npairs):
-        if until[p] <= t:  # a lower bound of the distance: a certificate
-            until[p] = t + _step(coarse_at_t[p], rates[p])
-    _heapify(heap, until, npairs)
     steps = 0
-    at_t = True  # the robot is placed at t
     while True:
-        if not at_t:
-            for k in range(len(a)):
-                q[k] = a[k] + t * d[k]
-            _forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op)
-            _centres(gjoint, gbound, oR, op, G, done)
-        at_t = False
+        for k in range(len(a)):
+            q[k] = a[k] + t * d[k]
+        _forward(q, parent, jR, jt, kind, axis, column, mult, offset, oR, op)
+        _centres(gjoint, gbound, oR, op, G, done)
+        if steps == 0:
+            # every pair not certified at t gets its coarse bound first: the heap then hands
+            # out the pairs whose coarse certificate ends first, the step shrinks to theirs
+            # at once, and fewer pairs need GJK to certify it
+            coarse_at_t = np.empty(npairs)
+            _coarse(
+                first, second, self_pair, margin, akind, astart, params, gradius, G, coarse_at_t
+            )
+            for p in range(npairs):
+                if until[p] <= t:  # a lower bound of the distance: a certificate
+                    until[p] = t + _step(coarse_at_t[p], rates[p])
+            _heapify(heap, until, npairs)
         need = 1.0 - t  # a pair certified this far needs no new bound
         step = need
         # the pair whose certificate ends first, bounded again at t, while it limits the

@@ -121,12 +121,7 @@ class JointSpace:
         """The distance from ``a`` (dof,) to each row of ``B`` (k, dof) in the metric of
         :meth:`length` [rad, m], (k,): a path's length is the sum of its steps' distances."""
         steps = np.asarray(B, dtype=np.float64) - np.asarray(a, dtype=np.float64)
-        if self.circle.any():
-            steps = np.where(self.circle, wrap_angle(steps), steps)
-        steps = np.abs(np.atleast_2d(steps))
-        if self.compound:
-            return steps.sum(axis=1)
-        return np.linalg.norm(steps, axis=1)
+        return self._step_lengths(np.atleast_2d(steps))
 
     def length(self, path: NDArray[np.float64]) -> float:
         """Length of a (k, dof) path in OMPL's metric of this space (what its benchmarks
@@ -135,10 +130,13 @@ class JointSpace:
         path = np.asarray(path, dtype=np.float64)
         if len(path) < 2:
             return 0.0
-        steps = np.diff(path, axis=0)
+        return float(self._step_lengths(np.diff(path, axis=0)).sum())
+
+    def _step_lengths(self, steps: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The length of each joint-space step (rows of ``steps``), in OMPL's metric."""
         if self.circle.any():
             steps = np.where(self.circle, wrap_angle(steps), steps)
         steps = np.abs(steps)
         if self.compound:
-            return float(steps.sum())
-        return float(np.linalg.norm(steps, axis=1).sum())
+            return steps.sum(axis=1)
+        return np.linalg.norm(steps, axis=1)
